@@ -1,0 +1,94 @@
+#include "asset/Image.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/FileIO.h"
+
+namespace scree {
+namespace {
+std::string lowerExt(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e;
+}
+std::string oneLine(std::string s) {
+    std::replace(s.begin(), s.end(), '\n', ' ');
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+}  // namespace
+
+float linearToSrgb(float v) {
+    v = std::clamp(v, 0.f, 1.f);
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.f / 2.4f) - 0.055f;
+}
+float srgbToLinear(float v) {
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+Result<Image> loadImage(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return makeError(path + ": file not found");
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return makeError(path + ": cannot read image (" + oneLine(OIIO::geterror()) + ")");
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension ||
+        size_t(spec.width) * size_t(spec.height) > kMaxImagePixels)
+        return makeError(path + ": image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         " is outside the limit (" + std::to_string(kMaxImageDimension) + " per side, " +
+                         std::to_string(kMaxImagePixels) + " pixels)");
+    if (spec.nchannels < 1 || spec.nchannels > 4)
+        return makeError(path + ": " + std::to_string(spec.nchannels) + " channels (1 to 4 supported)");
+    Image img(spec.width, spec.height, spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+        return makeError(path + ": corrupt image data (" + oneLine(in->geterror()) + ")");
+    for (float& v : img.pixels)
+        if (!std::isfinite(v)) return makeError(path + ": image contains NaN or infinite values");
+    return img;
+}
+
+Status saveImage(const std::string& path, const Image& image, const ImageSaveOptions& opts) {
+    if (image.empty()) return makeError(path + ": nothing to write (empty image)");
+    const std::string ext = lowerExt(path);
+    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    if (ext == ".exr") type = OIIO::TypeDesc::HALF;
+    else if (ext == ".png" || ext == ".tif" || ext == ".tiff") type = opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+    else return makeError(path + ": unsupported image extension '" + ext + "' (use .png, .exr or .tif)");
+
+    return writeAtomicWith(path, [&](const std::string& tmp) -> Status {
+        auto out = OIIO::ImageOutput::create(tmp);
+        if (!out) return makeError(path + ": cannot create image writer (" + oneLine(OIIO::geterror()) + ")");
+        OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
+        if (ext == ".png" || ext == ".tif" || ext == ".tiff") {
+            // Quantise ourselves with rounding and clamping; OIIO would clamp but truncation differs.
+            spec.attribute("oiio:ColorSpace", "sRGB");
+        } else {
+            spec.attribute("oiio:ColorSpace", "Linear");
+            spec.attribute("compression", "zip");
+        }
+        if (!out->open(tmp, spec)) return makeError(path + ": cannot open for writing (" + oneLine(out->geterror()) + ")");
+        bool ok;
+        if (type == OIIO::TypeDesc::UINT8) {
+            std::vector<unsigned char> q(image.pixels.size());
+            for (size_t i = 0; i < q.size(); ++i)
+                q[i] = static_cast<unsigned char>(std::lround(std::clamp(image.pixels[i], 0.f, 1.f) * 255.f));
+            ok = out->write_image(OIIO::TypeDesc::UINT8, q.data());
+        } else if (type == OIIO::TypeDesc::UINT16) {
+            std::vector<unsigned short> q(image.pixels.size());
+            for (size_t i = 0; i < q.size(); ++i)
+                q[i] = static_cast<unsigned short>(std::lround(std::clamp(image.pixels[i], 0.f, 1.f) * 65535.f));
+            ok = out->write_image(OIIO::TypeDesc::UINT16, q.data());
+        } else {
+            ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+        }
+        if (!ok) return makeError(path + ": write failed (" + oneLine(out->geterror()) + ")");
+        if (!out->close()) return makeError(path + ": write failed on close (" + oneLine(out->geterror()) + ")");
+        return okStatus();
+    });
+}
+
+}  // namespace scree

@@ -1,0 +1,185 @@
+#include "core/Json.h"
+
+#include <cmath>
+
+namespace scree {
+
+const char* jsonTypeName(const Json& j) {
+    switch (j.type()) {
+        case Json::value_t::null: return "null";
+        case Json::value_t::object: return "an object";
+        case Json::value_t::array: return "an array";
+        case Json::value_t::string: return "a string";
+        case Json::value_t::boolean: return "a boolean";
+        case Json::value_t::number_integer:
+        case Json::value_t::number_unsigned: return "an integer";
+        case Json::value_t::number_float: return "a number";
+        default: return "an unsupported value";
+    }
+}
+
+JsonObject::JsonObject(const Json& j, std::string path, JsonErrors& errs) : mPath(std::move(path)), mErrs(&errs) {
+    if (!j.is_object()) {
+        errs.fail(mPath, std::string("expected an object, got ") + jsonTypeName(j));
+        return;
+    }
+    mObj = &j;
+}
+
+bool JsonObject::has(const char* key) const { return mObj && mObj->contains(key); }
+
+const Json* JsonObject::field(const char* key, bool required) {
+    if (!mObj) return nullptr;
+    mSeen.insert(key);
+    auto it = mObj->find(key);
+    if (it == mObj->end()) {
+        if (required) mErrs->fail(pathOf(key), "required field is missing");
+        return nullptr;
+    }
+    return &*it;
+}
+
+namespace {
+std::string rangeText(double lo, double hi) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[%g, %g]", lo, hi);
+    return buf;
+}
+}  // namespace
+
+bool JsonObject::number(const char* key, float& out, float lo, float hi, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return false;
+    if (!v->is_number()) {
+        mErrs->fail(pathOf(key), std::string("expected a number, got ") + jsonTypeName(*v));
+        return false;
+    }
+    double d = v->get<double>();
+    if (!std::isfinite(d) || d < lo || d > hi) {
+        mErrs->fail(pathOf(key), "value " + v->dump() + " is outside the allowed range " + rangeText(lo, hi));
+        return false;
+    }
+    out = static_cast<float>(d);
+    return true;
+}
+
+bool JsonObject::integer(const char* key, int& out, int lo, int hi, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return false;
+    if (!v->is_number_integer()) {
+        mErrs->fail(pathOf(key), std::string("expected an integer, got ") + jsonTypeName(*v));
+        return false;
+    }
+    // Compare as signed/unsigned 64-bit to avoid overflow on huge values.
+    if (v->is_number_unsigned() ? v->get<uint64_t>() > static_cast<uint64_t>(hi)
+                                : (v->get<int64_t>() < lo || v->get<int64_t>() > hi)) {
+        mErrs->fail(pathOf(key), "value " + v->dump() + " is outside the allowed range " + rangeText(lo, hi));
+        return false;
+    }
+    out = static_cast<int>(v->get<int64_t>());
+    return true;
+}
+
+bool JsonObject::uinteger(const char* key, uint32_t& out, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return false;
+    if (!v->is_number_integer() || (!v->is_number_unsigned() && v->get<int64_t>() < 0) ||
+        v->get<uint64_t>() > 0xFFFFFFFFull) {
+        mErrs->fail(pathOf(key), std::string("expected an integer in [0, 4294967295], got ") +
+                                     (v->is_number_integer() ? v->dump() : jsonTypeName(*v)));
+        return false;
+    }
+    out = static_cast<uint32_t>(v->get<uint64_t>());
+    return true;
+}
+
+bool JsonObject::boolean(const char* key, bool& out, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return false;
+    if (!v->is_boolean()) {
+        mErrs->fail(pathOf(key), std::string("expected true or false, got ") + jsonTypeName(*v));
+        return false;
+    }
+    out = v->get<bool>();
+    return true;
+}
+
+bool JsonObject::string(const char* key, std::string& out, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return false;
+    if (!v->is_string()) {
+        mErrs->fail(pathOf(key), std::string("expected a string, got ") + jsonTypeName(*v));
+        return false;
+    }
+    out = v->get<std::string>();
+    return true;
+}
+
+bool JsonObject::vec3(const char* key, glm::vec3& out, float lo, float hi, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return false;
+    if (!v->is_array() || v->size() != 3) {
+        mErrs->fail(pathOf(key), std::string("expected an array of 3 numbers, got ") +
+                                     (v->is_array() ? "an array of " + std::to_string(v->size()) : jsonTypeName(*v)));
+        return false;
+    }
+    glm::vec3 r;
+    for (int i = 0; i < 3; ++i) {
+        const Json& c = (*v)[static_cast<size_t>(i)];
+        std::string p = pathOf(key) + "[" + std::to_string(i) + "]";
+        if (!c.is_number()) {
+            mErrs->fail(p, std::string("expected a number, got ") + jsonTypeName(c));
+            return false;
+        }
+        double d = c.get<double>();
+        if (!std::isfinite(d) || d < lo || d > hi) {
+            mErrs->fail(p, "value " + c.dump() + " is outside the allowed range " + rangeText(lo, hi));
+            return false;
+        }
+        r[i] = static_cast<float>(d);
+    }
+    out = r;
+    return true;
+}
+
+bool JsonObject::scalarOrVec3(const char* key, glm::vec3& out, float lo, float hi, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return false;
+    if (v->is_number()) {
+        float s = 0.f;
+        if (!number(key, s, lo, hi)) return false;
+        out = glm::vec3(s);
+        return true;
+    }
+    return vec3(key, out, lo, hi, required);
+}
+
+std::optional<JsonObject> JsonObject::object(const char* key, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return std::nullopt;
+    JsonObject o(*v, pathOf(key), *mErrs);
+    if (!o.valid()) return std::nullopt;
+    return o;
+}
+
+const Json* JsonObject::array(const char* key, bool required) {
+    const Json* v = field(key, required);
+    if (!v) return nullptr;
+    if (!v->is_array()) {
+        mErrs->fail(pathOf(key), std::string("expected an array, got ") + jsonTypeName(*v));
+        return nullptr;
+    }
+    return v;
+}
+
+void JsonObject::finish() {
+    if (!mObj) return;
+    for (auto it = mObj->begin(); it != mObj->end(); ++it) {
+        if (!mSeen.count(it.key())) {
+            mErrs->fail(pathOf(it.key().c_str()), "unknown field");
+            return;
+        }
+    }
+}
+
+}  // namespace scree

@@ -1,0 +1,73 @@
+// Reading JSON documents strictly: every value is type- and range-checked, every error names the
+// file and a JSON path ("scene.json: $.instances[3].scale: expected a number, got a string"),
+// and keys the reader did not consume are reported as unknown instead of being dropped.
+//
+//   JsonErrors errs{"scene.json"};
+//   JsonObject root(doc, "$", errs);
+//   root.number("exposure", settings.exposure, 0.f, 100.f);
+//   root.finish();               // reports unknown keys
+//   if (errs.failed()) return makeError(errs.message());
+#pragma once
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace scree {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+struct JsonErrors {
+    std::string file;
+    std::string first;  // the first error; later ones are usually consequences
+    bool failed() const { return !first.empty(); }
+    void fail(const std::string& path, const std::string& what) {
+        if (first.empty()) first = path + ": " + what;
+    }
+    std::string message() const { return file + ": " + first; }
+};
+
+const char* jsonTypeName(const Json& j);
+
+class JsonObject {
+public:
+    JsonObject(const Json& j, std::string path, JsonErrors& errs);
+
+    bool valid() const { return mObj != nullptr; }
+    bool has(const char* key) const;
+    const std::string& path() const { return mPath; }
+    std::string pathOf(const char* key) const { return mPath + "." + key; }
+
+    // Each reader leaves `out` untouched when the key is absent (and not required) or invalid.
+    bool number(const char* key, float& out, float lo, float hi, bool required = false);
+    bool integer(const char* key, int& out, int lo, int hi, bool required = false);
+    bool uinteger(const char* key, uint32_t& out, bool required = false);
+    bool boolean(const char* key, bool& out, bool required = false);
+    bool string(const char* key, std::string& out, bool required = false);
+    // A 3-vector; each component in [lo, hi].
+    bool vec3(const char* key, glm::vec3& out, float lo, float hi, bool required = false);
+    // A scalar s (meaning s,s,s) or a 3-vector.
+    bool scalarOrVec3(const char* key, glm::vec3& out, float lo, float hi, bool required = false);
+
+    // Sub-object and array accessors; null when absent (an error when required or mistyped).
+    std::optional<JsonObject> object(const char* key, bool required = false);
+    const Json* array(const char* key, bool required = false);
+    // Marks a key consumed without reading it (e.g. "format"/"version" handled elsewhere).
+    void consume(const char* key) { mSeen.insert(key); }
+
+    // Reports the first key that no reader consumed.
+    void finish();
+
+private:
+    const Json* field(const char* key, bool required);
+
+    const Json* mObj = nullptr;
+    std::string mPath;
+    JsonErrors* mErrs;
+    std::set<std::string> mSeen;
+};
+
+}  // namespace scree

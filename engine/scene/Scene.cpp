@@ -1,0 +1,292 @@
+#include "scene/Scene.h"
+
+#include <cmath>
+#include <filesystem>
+#include <glm/geometric.hpp>
+#include <set>
+
+#include "core/FileIO.h"
+
+namespace scree {
+
+std::string Scene::resolve(const std::string& relative) const {
+    if (relative.empty()) return relative;
+    return resolveRelativeTo(path.empty() ? std::string("./scene.json") : path, relative);
+}
+
+const Camera* Scene::findCamera(const std::string& name) const {
+    if (cameras.empty()) return nullptr;
+    if (name.empty()) return &cameras.front();
+    for (const Camera& c : cameras)
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
+DepositParams Scene::instanceDeposit(const Instance& inst) const {
+    DepositParams p = deposit;
+    inst.deposit.applyTo(p);
+    return p;
+}
+
+DepositParams Scene::terrainDepositParams() const {
+    DepositParams p = deposit;
+    terrainDeposit.applyTo(p);
+    return p;
+}
+
+namespace {
+
+constexpr float kBig = 1e6f;
+
+void readDepositOverride(JsonObject& parent, const char* key, DepositOverride& out) {
+    if (auto o = parent.object(key)) {
+        readDepositParams(*o, out.values, &out.mask);
+        o->finish();
+    }
+}
+
+bool checkDirection(JsonErrors& errs, const std::string& path, const glm::vec3& d) {
+    if (glm::length(d) < 1e-6f) {
+        errs.fail(path, "direction must not be the zero vector");
+        return false;
+    }
+    return true;
+}
+
+void readTextures(JsonObject& o, SurfaceTextures& t) {
+    o.string("diffuse", t.diffuse, true);
+    o.string("specular", t.specular, true);
+    o.string("normal", t.normal, true);
+    o.string("cavity", t.cavity, true);
+    o.string("detail_diffuse", t.detailDiffuse, true);
+    o.string("detail_normal", t.detailNormal, true);
+    o.finish();
+}
+
+}  // namespace
+
+Result<Scene> parseScene(const std::string& text, const std::string& path) {
+    Json doc;
+    try {
+        doc = Json::parse(text);
+    } catch (const Json::parse_error& e) {
+        std::string what = e.what();
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> keep the tail.
+        if (size_t p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
+        return makeError(path + ": invalid JSON: " + what);
+    }
+    JsonErrors errs{path, {}};
+    JsonObject root(doc, "$", errs);
+    if (!root.valid()) return makeError(errs.message());
+
+    std::string format;
+    if (!root.string("format", format, true)) return makeError(errs.message());
+    if (format != kSceneFormat) return makeError(path + ": $.format: expected \"" + std::string(kSceneFormat) + "\", got \"" + format + "\"");
+    Scene s;
+    s.path = path;
+    if (!root.integer("version", s.version, 1, 1 << 30, true)) return makeError(errs.message());
+    if (s.version > kSceneVersion)
+        return makeError(path + ": scene version " + std::to_string(s.version) + " is newer than this program supports (" +
+                         std::to_string(kSceneVersion) + "); update Scree");
+
+    if (auto d = root.object("deposit")) {
+        readDepositParams(*d, s.deposit, nullptr);
+        d->finish();
+        if (!errs.failed()) checkDirection(errs, "$.deposit.direction", s.deposit.direction);
+    }
+
+    if (root.has("terrain")) {
+        if (auto t = root.object("terrain")) {
+            TerrainDesc& td = s.terrain;
+            t->number("size", td.size, 1.f, 100000.f);
+            t->integer("resolution", td.resolution, 2, kMaxTerrainResolution);
+            t->number("height", td.height, 0.f, 10000.f);
+            t->uinteger("seed", td.seed);
+            t->integer("octaves", td.octaves, 1, 16);
+            t->number("frequency", td.frequency, 1e-6f, 100.f);
+            t->number("ridged", td.ridged, 0.f, 1.f);
+            t->number("warp", td.warp, 0.f, 10000.f);
+            t->number("texture_tiling", td.textureTiling, 1e-4f, 1000.f);
+            if (auto tx = t->object("textures")) readTextures(*tx, s.terrainTextures);
+            readDepositOverride(*t, "deposit", s.terrainDeposit);
+            t->finish();
+        }
+    } else {
+        s.hasTerrain = false;
+    }
+
+    if (auto a = root.object("asset", true)) {
+        a->string("mesh", s.asset.mesh, true);
+        a->integer("subdivision", s.asset.subdivision, 0, 6);
+        if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures);
+        a->finish();
+    }
+    if (auto t = root.object("deposit_textures", true)) {
+        t->string("diffuse", s.depositTextures.diffuse, true);
+        t->string("normal", s.depositTextures.normal, true);
+        t->string("specular", s.depositTextures.specular, true);
+        t->finish();
+    }
+
+    if (const Json* arr = root.array("instances")) {
+        if (arr->size() > kMaxSceneInstances)
+            errs.fail("$.instances", std::to_string(arr->size()) + " instances, over the limit of " + std::to_string(kMaxSceneInstances));
+        std::set<uint32_t> ids;
+        for (size_t i = 0; i < arr->size() && !errs.failed(); ++i) {
+            std::string ip = "$.instances[" + std::to_string(i) + "]";
+            JsonObject o((*arr)[i], ip, errs);
+            if (!o.valid()) break;
+            Instance inst;
+            o.uinteger("id", inst.id, true);
+            if (!errs.failed() && !ids.insert(inst.id).second) errs.fail(ip + ".id", "duplicate id " + std::to_string(inst.id));
+            o.vec3("position", inst.position, -kBig, kBig, true);
+            o.vec3("rotation", inst.rotation, -36000.f, 36000.f);
+            o.scalarOrVec3("scale", inst.scale, 1e-4f, 1e4f);
+            std::string anchor = "world";
+            if (o.string("anchor", anchor)) {
+                if (anchor == "terrain") inst.anchor = Anchor::Terrain;
+                else if (anchor != "world") errs.fail(ip + ".anchor", "expected \"world\" or \"terrain\", got \"" + anchor + "\"");
+            }
+            readDepositOverride(o, "deposit", inst.deposit);
+            if (!errs.failed() && inst.deposit.isSet(5)) checkDirection(errs, ip + ".deposit.direction", inst.deposit.values.direction);
+            o.finish();
+            s.instances.push_back(inst);
+        }
+    }
+
+    if (auto o = root.object("sun")) {
+        o->vec3("direction", s.sun.direction, -1.f, 1.f);
+        o->vec3("color", s.sun.color, 0.f, 1000.f);
+        o->number("intensity", s.sun.intensity, 0.f, 1e5f);
+        o->finish();
+        if (!errs.failed()) checkDirection(errs, "$.sun.direction", s.sun.direction);
+    }
+    if (auto o = root.object("sky")) {
+        o->vec3("color", s.sky.color, 0.f, 1000.f);
+        o->vec3("ground_color", s.sky.groundColor, 0.f, 1000.f);
+        o->number("intensity", s.sky.intensity, 0.f, 1e5f);
+        o->vec3("background", s.sky.background, 0.f, 1000.f);
+        o->finish();
+    }
+    if (const Json* arr = root.array("cameras")) {
+        std::set<std::string> names;
+        for (size_t i = 0; i < arr->size() && !errs.failed(); ++i) {
+            std::string cp = "$.cameras[" + std::to_string(i) + "]";
+            JsonObject o((*arr)[i], cp, errs);
+            if (!o.valid()) break;
+            Camera c;
+            o.string("name", c.name, true);
+            o.vec3("position", c.position, -kBig, kBig, true);
+            o.vec3("target", c.target, -kBig, kBig, true);
+            o.number("fov", c.fov, 1.f, 170.f);
+            o.number("near", c.nearPlane, 1e-4f, 1e5f);
+            o.number("far", c.farPlane, 1e-3f, 1e7f);
+            o.finish();
+            if (errs.failed()) break;
+            if (!names.insert(c.name).second) errs.fail(cp + ".name", "duplicate camera name \"" + c.name + "\"");
+            else if (c.farPlane <= c.nearPlane) errs.fail(cp + ".far", "far must be greater than near");
+            else if (glm::length(c.target - c.position) < 1e-6f) errs.fail(cp + ".target", "target equals position");
+            s.cameras.push_back(c);
+        }
+    }
+    if (auto o = root.object("render")) {
+        o->integer("width", s.render.width, 1, kMaxRenderDimension);
+        o->integer("height", s.render.height, 1, kMaxRenderDimension);
+        o->integer("samples", s.render.samples, 1, 16);
+        o->number("exposure", s.render.exposure, 0.f, 1e4f);
+        std::string tm = "aces";
+        if (o->string("tonemap", tm)) {
+            if (tm == "aces") s.render.tonemap = Tonemap::Aces;
+            else if (tm == "none") s.render.tonemap = Tonemap::None;
+            else errs.fail("$.render.tonemap", "expected \"aces\" or \"none\", got \"" + tm + "\"");
+        }
+        o->finish();
+    }
+    root.consume("format");
+    root.finish();
+    if (errs.failed()) return makeError(errs.message());
+    if (s.cameras.empty()) s.cameras.push_back(Camera{});
+    return s;
+}
+
+Result<Scene> loadScene(const std::string& path) {
+    Result<std::string> text = readTextFile(path, kMaxSceneFileBytes);
+    if (!text) return text.takeError();
+    return parseScene(*text, path);
+}
+
+namespace {
+OrderedJson vec(const glm::vec3& v) { return OrderedJson::array({v.x, v.y, v.z}); }
+}  // namespace
+
+std::string serializeScene(const Scene& s) {
+    OrderedJson j;
+    j["format"] = kSceneFormat;
+    j["version"] = kSceneVersion;
+    if (s.hasTerrain) {
+        const TerrainDesc& t = s.terrain;
+        OrderedJson tj = {{"size", t.size}, {"resolution", t.resolution}, {"height", t.height},
+                          {"seed", t.seed}, {"octaves", t.octaves}, {"frequency", t.frequency},
+                          {"ridged", t.ridged}, {"warp", t.warp}, {"texture_tiling", t.textureTiling}};
+        if (!s.terrainTextures.diffuse.empty()) {
+            const SurfaceTextures& x = s.terrainTextures;
+            tj["textures"] = {{"diffuse", x.diffuse}, {"specular", x.specular}, {"normal", x.normal},
+                              {"cavity", x.cavity}, {"detail_diffuse", x.detailDiffuse}, {"detail_normal", x.detailNormal}};
+        }
+        if (!s.terrainDeposit.empty()) tj["deposit"] = writeDepositParams(s.terrainDeposit.values, s.terrainDeposit.mask);
+        j["terrain"] = tj;
+    }
+    const SurfaceTextures& tx = s.asset.textures;
+    j["asset"] = {{"mesh", s.asset.mesh},
+                  {"subdivision", s.asset.subdivision},
+                  {"textures", {{"diffuse", tx.diffuse}, {"specular", tx.specular}, {"normal", tx.normal},
+                                {"cavity", tx.cavity}, {"detail_diffuse", tx.detailDiffuse}, {"detail_normal", tx.detailNormal}}}};
+    j["deposit_textures"] = {{"diffuse", s.depositTextures.diffuse}, {"normal", s.depositTextures.normal},
+                             {"specular", s.depositTextures.specular}};
+    j["deposit"] = writeDepositParams(s.deposit);
+    OrderedJson insts = OrderedJson::array();
+    for (const Instance& i : s.instances) {
+        OrderedJson ij = {{"id", i.id}, {"position", vec(i.position)}, {"rotation", vec(i.rotation)}};
+        if (i.scale.x == i.scale.y && i.scale.y == i.scale.z) ij["scale"] = i.scale.x;
+        else ij["scale"] = vec(i.scale);
+        if (i.anchor == Anchor::Terrain) ij["anchor"] = "terrain";
+        if (!i.deposit.empty()) ij["deposit"] = writeDepositParams(i.deposit.values, i.deposit.mask);
+        insts.push_back(ij);
+    }
+    j["instances"] = insts;
+    j["sun"] = {{"direction", vec(s.sun.direction)}, {"color", vec(s.sun.color)}, {"intensity", s.sun.intensity}};
+    j["sky"] = {{"color", vec(s.sky.color)}, {"ground_color", vec(s.sky.groundColor)}, {"intensity", s.sky.intensity},
+                {"background", vec(s.sky.background)}};
+    OrderedJson cams = OrderedJson::array();
+    for (const Camera& c : s.cameras)
+        cams.push_back({{"name", c.name}, {"position", vec(c.position)}, {"target", vec(c.target)}, {"fov", c.fov},
+                        {"near", c.nearPlane}, {"far", c.farPlane}});
+    j["cameras"] = cams;
+    j["render"] = {{"width", s.render.width}, {"height", s.render.height}, {"samples", s.render.samples},
+                   {"exposure", s.render.exposure},
+                   {"tonemap", s.render.tonemap == Tonemap::Aces ? "aces" : "none"}};
+    return j.dump(2) + "\n";
+}
+
+Status saveScene(const Scene& scene, const std::string& path) {
+    // "Save as" into another folder: rebase every relative path so it still names the same file.
+    namespace fs = std::filesystem;
+    fs::path from = fs::absolute(fs::path(scene.path.empty() ? "./scene.json" : scene.path)).parent_path();
+    fs::path to = fs::absolute(fs::path(path)).parent_path();
+    if (from.lexically_normal() == to.lexically_normal()) return writeFileAtomic(path, serializeScene(scene));
+    Scene copy = scene;
+    auto rebase = [&](std::string& p) {
+        if (p.empty() || fs::path(p).is_absolute()) return;
+        p = (from / p).lexically_normal().lexically_proximate(to).string();
+    };
+    SurfaceTextures& t = copy.asset.textures;
+    SurfaceTextures& g = copy.terrainTextures;
+    for (std::string* p : {&g.diffuse, &g.specular, &g.normal, &g.cavity, &g.detailDiffuse, &g.detailNormal}) rebase(*p);
+    for (std::string* p : {&copy.asset.mesh, &t.diffuse, &t.specular, &t.normal, &t.cavity, &t.detailDiffuse,
+                           &t.detailNormal, &copy.depositTextures.diffuse, &copy.depositTextures.normal,
+                           &copy.depositTextures.specular})
+        rebase(*p);
+    return writeFileAtomic(path, serializeScene(copy));
+}
+
+}  // namespace scree

@@ -1,0 +1,113 @@
+// The scene document: plain data that can be loaded, edited and saved without a GL context.
+// JSON on disk ({"format": "scree-scene", "version": 1, ...}); relative paths are resolved against
+// the scene file's folder; unknown fields, wrong types and out-of-range values are refused with
+// a JSON path; a newer version is refused. Instances carry stable ids so that edits, overrides
+// and animation tracks can address them.
+//
+//   Result<Scene> s = loadScene("content/scenes/default.json");
+//   s->instances[0].deposit.set("coverage", 0.9f);
+//   Status ok = saveScene(*s, "my.json");
+#pragma once
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+#include "core/Result.h"
+#include "deposit/DepositParams.h"
+#include "terrain/Heightfield.h"
+
+namespace scree {
+
+constexpr const char* kSceneFormat = "scree-scene";
+constexpr int kSceneVersion = 1;
+constexpr size_t kMaxSceneFileBytes = 64u << 20;
+constexpr size_t kMaxSceneInstances = 1u << 20;
+constexpr int kMaxRenderDimension = 8192;
+
+// The base surface maps of an asset (DESIGN.md §4). Paths as written in the file; resolve with
+// Scene::resolve().
+struct SurfaceTextures {
+    std::string diffuse, specular, normal, cavity, detailDiffuse, detailNormal;
+};
+// The deposit's own maps.
+struct DepositTextures {
+    std::string diffuse, normal, specular;
+};
+
+struct AssetDesc {
+    std::string mesh;     // OBJ cage
+    int subdivision = 2;  // Catmull-Clark level
+    SurfaceTextures textures;
+};
+
+enum class Anchor { World, Terrain };  // Terrain: position.y is an offset above the ground
+
+struct Instance {
+    uint32_t id = 0;
+    glm::vec3 position{0.f};
+    glm::vec3 rotation{0.f};  // degrees; applied about X, then Y, then Z (matrix Rz*Ry*Rx)
+    glm::vec3 scale{1.f};
+    Anchor anchor = Anchor::World;
+    DepositOverride deposit;  // only the parameters this instance changes
+};
+
+struct Sun {
+    glm::vec3 direction{0.4f, 0.8f, 0.3f};  // towards the sun; normalised on use
+    glm::vec3 color{1.f, 0.96f, 0.9f};
+    float intensity = 3.f;
+};
+
+struct Sky {
+    glm::vec3 color{0.55f, 0.65f, 0.85f};     // light from above
+    glm::vec3 groundColor{0.25f, 0.22f, 0.2f};// light bounced from below
+    float intensity = 0.6f;
+    glm::vec3 background{0.62f, 0.72f, 0.86f};
+};
+
+struct Camera {
+    std::string name = "main";
+    glm::vec3 position{0.f, 5.f, 12.f};
+    glm::vec3 target{0.f};
+    float fov = 45.f;  // vertical, degrees
+    float nearPlane = 0.1f, farPlane = 500.f;
+};
+
+enum class Tonemap { None, Aces };
+
+struct RenderSettings {
+    int width = 1280, height = 720;
+    int samples = 4;       // MSAA
+    float exposure = 1.f;  // multiplies linear radiance before output
+    Tonemap tonemap = Tonemap::Aces;  // applied to PNG output only (EXR stays linear)
+};
+
+struct Scene {
+    int version = kSceneVersion;
+    TerrainDesc terrain;
+    bool hasTerrain = true;
+    SurfaceTextures terrainTextures;  // "terrain.textures"; empty: the asset's maps
+    DepositOverride terrainDeposit;  // what "terrain.deposit" changes from the scene defaults
+    AssetDesc asset;
+    DepositTextures depositTextures;
+    DepositParams deposit;         // scene-wide defaults every instance starts from
+    std::vector<Instance> instances;
+    Sun sun;
+    Sky sky;
+    std::vector<Camera> cameras;
+    RenderSettings render;
+
+    std::string path;  // the file it was loaded from (for resolving and messages)
+
+    std::string resolve(const std::string& relative) const;
+    const Camera* findCamera(const std::string& name) const;  // empty name: the first camera
+    DepositParams instanceDeposit(const Instance& inst) const;
+    DepositParams terrainDepositParams() const;
+};
+
+Result<Scene> parseScene(const std::string& text, const std::string& path);
+Result<Scene> loadScene(const std::string& path);
+std::string serializeScene(const Scene& scene);
+Status saveScene(const Scene& scene, const std::string& path);
+
+}  // namespace scree

@@ -1,0 +1,34 @@
+// Shared declarations: the per-frame uniform block and the per-instance data block.
+// Keep in sync with FrameGpu / InstanceGpu in engine/render/Renderer.cpp.
+#pragma once
+
+layout(std140, binding = 0) uniform Frame {
+    mat4 view;
+    mat4 proj;
+    mat4 viewProj;
+    vec4 cameraPos;     // xyz
+    vec4 sunDirection;  // xyz, towards the sun, normalised
+    vec4 sunColor;      // rgb * intensity
+    vec4 skyColor;      // rgb * intensity
+    vec4 groundColor;   // rgb * intensity
+    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal)
+} frame;
+
+// One block per instance: its transform and its deposit parameters (DepositParams).
+struct InstanceData {
+    mat4 model;
+    mat4 normalMatrix;      // inverse-transpose of the model's 3x3, in a mat4 for alignment
+    vec4 coverage;          // x coverage, y transition, z thickness, w shadow width
+    vec4 direction;         // xyz deposit direction (normalised), w profile (0 dot, 1 smoothstep)
+    vec4 shadowColor;       // rgb, w rim power
+    vec4 rimLight;          // rgb, w specular strength
+    vec4 rimLightDeposit;   // rgb, w specular deposit strength
+    vec4 gloss;             // x glossiness, y glossiness deposit, z deposit tiling, w normal deposit strength
+    vec4 tiling;            // x detail tiling
+};
+
+layout(std430, binding = 1) readonly buffer Instances {
+    InstanceData instances[];
+};
+
+float sat(float x) { return clamp(x, 0.0, 1.0); }

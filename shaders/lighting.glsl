@@ -1,0 +1,25 @@
+// Lighting shared by BasicPhong and the deposit shader: one directional sun (Phong), a
+// hemispherical sky/ground ambient term. All in linear space.
+#pragma once
+
+vec3 phongLighting(vec3 N, vec3 V, vec3 albedo, vec3 specularColor, float exponent) {
+    vec3 L = frame.sunDirection.xyz;
+    float ndl = max(dot(N, L), 0.0);
+    vec3 R = reflect(-L, N);
+    // The ndl factor keeps the highlight from leaking onto faces turned away from the sun.
+    float spec = pow(max(dot(R, V), 0.0), exponent) * min(ndl * 4.0, 1.0);
+    vec3 ambient = mix(frame.groundColor.rgb, frame.skyColor.rgb, N.y * 0.5 + 0.5);
+    return albedo * (frame.sunColor.rgb * ndl + ambient) + specularColor * frame.sunColor.rgb * spec;
+}
+
+// Tangent-space normal from an RGB-encoded map (OpenGL convention, +Y green up).
+vec3 unpackNormal(vec3 rgb) { return rgb * 2.0 - 1.0; }
+
+mat3 tangentFrame(vec3 normal, vec4 tangent) {
+    vec3 N = normalize(normal);
+    vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
+    float tl = length(T);
+    T = tl > 1e-6 ? T / tl : normalize(cross(abs(N.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0), N));
+    vec3 B = cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
+    return mat3(T, B, N);
+}

@@ -1,0 +1,33 @@
+# Command-line tools. They depend on the engine, never the reverse.
+
+add_executable(scree-content
+  scree-content/main.cpp
+  scree-content/RockCage.cpp
+  scree-content/Textures.cpp)
+target_include_directories(scree-content PRIVATE scree-content)
+target_link_libraries(scree-content PRIVATE scree_engine CLI11::CLI11)
+
+# The generated textures are build outputs (never committed): regenerated when the generator or
+# the cage changes. They land in content/textures/ (git-ignored) so scenes find them by the
+# relative paths they were written with.
+set(SCREE_TEXTURES
+  rock_diffuse rock_specular rock_normal rock_cavity detail_diffuse detail_normal
+  snow_diffuse snow_normal snow_specular ground_diffuse ground_normal ground_specular ground_cavity)
+list(TRANSFORM SCREE_TEXTURES PREPEND ${SCREE_CONTENT_DIR}/textures/)
+list(TRANSFORM SCREE_TEXTURES APPEND .png)
+add_custom_command(
+  OUTPUT ${SCREE_TEXTURES}
+  COMMAND scree-content --cage ${SCREE_CONTENT_DIR}/meshes/rock.obj --out ${SCREE_CONTENT_DIR}/textures
+  DEPENDS scree-content ${SCREE_CONTENT_DIR}/meshes/rock.obj
+  COMMENT "Generating content textures"
+  VERBATIM)
+add_custom_target(content ALL DEPENDS ${SCREE_TEXTURES})
+
+add_executable(scree-render scree-render/main.cpp)
+target_link_libraries(scree-render PRIVATE scree_engine CLI11::CLI11)
+add_dependencies(scree-render content)
+
+add_executable(scree-bench scree-bench/main.cpp)
+target_link_libraries(scree-bench PRIVATE scree_engine CLI11::CLI11 benchmark::benchmark)
+target_compile_definitions(scree-bench PRIVATE SCREE_CONTENT_DIR_DEFAULT="${SCREE_CONTENT_DIR}")
+add_dependencies(scree-bench content)

@@ -1,0 +1,98 @@
+// scree-render: renders a scene headlessly (EGL; no X server needed) to PNG (8-bit sRGB) or EXR
+// (linear half float). Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "render/GlContext.h"
+#include "render/Renderer.h"
+#include "scene/Scene.h"
+#include "scene/SceneAssets.h"
+
+using namespace scree;
+
+namespace {
+int fail(const std::string& msg, int code) {
+    std::fprintf(stderr, "error: %s\n", msg.c_str());
+    return code;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Renders a Scree scene to an image, headlessly.\n"
+                 "  scree-render SCENE.json -o OUT.png|OUT.exr [--size WxH] [--camera NAME]"};
+    std::string scenePath, outPath, size, cameraName, view = "shaded";
+    int samples = 0;
+    bool verbose = false;
+    app.add_option("scene", scenePath, "Scene file (JSON)")->required();
+    app.add_option("-o,--output", outPath, "Output image: .png (8-bit sRGB) or .exr (linear half)")->required();
+    app.add_option("--size", size, "Image size WxH (default: the scene's render settings)");
+    app.add_option("--camera", cameraName, "Camera name (default: the scene's first camera)");
+    app.add_option("--samples", samples, "MSAA samples (default: the scene's)")->check(CLI::Range(1, 16));
+    app.add_option("--view", view, "shaded | masks (R Mask, G NormalMask, B ShadowMask) | normals | geometric-normals")
+        ->check(CLI::IsMember({"shaded", "masks", "normals", "geometric-normals"}));
+    app.add_flag("-v,--verbose", verbose, "Print timings and the GL renderer on stderr");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // CLI11 uses exit codes above 100 for parse errors; our contract says 2.
+        int rc = app.exit(e);
+        return rc == 0 ? 0 : 2;
+    }
+
+    std::string ext = std::filesystem::path(outPath).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".png" && ext != ".exr") return fail(outPath + ": output must end in .png or .exr", 2);
+    RenderOptions opts;
+    if (!size.empty()) {
+        int w = 0, h = 0;
+        char tail = 0;
+        if (std::sscanf(size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 || w > kMaxRenderDimension ||
+            h > kMaxRenderDimension)
+            return fail("--size " + size + ": expected WxH with each side in [1, " + std::to_string(kMaxRenderDimension) + "]", 2);
+        opts.width = w;
+        opts.height = h;
+    }
+    opts.samples = samples;
+    opts.view = view == "masks" ? DebugView::Masks : view == "normals" ? DebugView::BaseNormal
+              : view == "geometric-normals" ? DebugView::GeometricNormal : DebugView::Shaded;
+
+    auto t0 = std::chrono::steady_clock::now();
+    auto lap = [&](const char* what) {
+        if (!verbose) return;
+        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::fprintf(stderr, "scree-render: %-20s %.3f s\n", what, s);
+        t0 = std::chrono::steady_clock::now();
+    };
+
+    Result<Scene> scene = loadScene(scenePath);
+    if (!scene) return fail(scene.error(), 2);
+    const Camera* cam = scene->findCamera(cameraName);
+    if (!cam) return fail(scenePath + ": no camera named \"" + cameraName + "\"", 2);
+    Result<SceneAssets> assets = loadSceneAssets(*scene);
+    if (!assets) return fail(assets.error(), 2);
+    lap("load scene + assets");
+
+    Result<std::unique_ptr<GlContext>> ctx = GlContext::createHeadless();
+    if (!ctx) return fail(ctx.error(), 1);
+    if (verbose) std::fprintf(stderr, "scree-render: GL %s (%s)\n", (*ctx)->renderer().c_str(), (*ctx)->platform().c_str());
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create();
+    if (!renderer) return fail(renderer.error(), 1);
+    if (Status s = (*renderer)->upload(*scene, *assets); !s) return fail(s.error(), 1);
+    lap("context + upload");
+    Result<Image> img = (*renderer)->render(*scene, *cam, opts);
+    if (!img) return fail(img.error(), 1);
+    lap("render");
+
+    std::error_code ec;
+    std::filesystem::path parent = std::filesystem::path(outPath).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    float exposure = opts.view == DebugView::Shaded ? scene->render.exposure : 1.f;
+    // Debug views are data: written without exposure or tone curve.
+    Tonemap tm = opts.view == DebugView::Shaded ? scene->render.tonemap : Tonemap::None;
+    if (Status s = saveRender(outPath, *img, exposure, tm); !s) return fail(s.error(), 2);
+    lap("write");
+    std::printf("%s\n", outPath.c_str());
+    return 0;
+}

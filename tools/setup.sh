@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Scree needs to build, test and run headless.
+# Fast when everything is present (dpkg check first, apt only for what is missing).
+# Usage: tools/setup.sh [--dev]   (--dev adds the fuzzing/sanitizer toolchain and Xvfb)
+set -euo pipefail
+
+PKGS=(
+  build-essential cmake ninja-build ccache git pkg-config ca-certificates
+  libglfw3-dev libglm-dev libosd-dev
+  libopenvdb-dev libboost-dev libboost-iostreams-dev libtbb-dev
+  libopenimageio-dev openimageio-tools
+  libegl-dev libgl-dev libepoxy-dev libegl-mesa0 libgl1-mesa-dri libgbm1
+  libimgui-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth
+)
+if [[ "${1:-}" == "--dev" ]]; then
+  PKGS+=(clang-14 libclang-rt-14-dev)
+fi
+
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${#missing[@]} package(s): ${missing[*]}" >&2
+  SUDO=""
+  if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  echo "setup: all packages present" >&2
+fi
