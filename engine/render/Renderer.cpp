@@ -321,15 +321,17 @@ float tonemap(Tonemap op, float v) {
 }
 
 Status saveRender(const std::string& path, const Image& linear, float exposure, Tonemap op) {
-    Image out = linear;
     std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     const bool png = ext == ".png";
-    for (size_t i = 0; i < out.pixels.size(); ++i) {
-        if (i % 4 == 3) continue;  // alpha stays linear coverage
-        float v = out.pixels[i] * exposure;
-        out.pixels[i] = png ? linearToSrgb(tonemap(op, v)) : v;
-    }
+    // RGB out: every pixel is opaque (sky or geometry), so alpha would carry nothing.
+    Image out(linear.width, linear.height, 3);
+    for (int y = 0; y < linear.height; ++y)
+        for (int x = 0; x < linear.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                float v = linear.at(x, y)[c] * exposure;
+                out.at(x, y)[c] = png ? linearToSrgb(tonemap(op, v)) : v;
+            }
     return saveImage(path, out);
 }
 

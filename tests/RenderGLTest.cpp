@@ -1,0 +1,234 @@
+// GL tests: headless EGL renders on llvmpipe (or whatever EGL gives), pixels read back from the
+// GPU. The deposit masks are checked through the renderer's debug views (R = Mask), the base
+// normals through the normal view, and the final look against a golden image.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "GoldenImage.h"
+#include "render/GlContext.h"
+#include "render/Renderer.h"
+#include "render/ShaderLibrary.h"
+#include "scene/Scene.h"
+#include "scene/SceneAssets.h"
+
+using namespace scree;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kDefault = std::string(SCREE_CONTENT_DIR) + "/scenes/default.json";
+
+class GL : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        auto c = GlContext::createHeadless();
+        ASSERT_TRUE(c) << c.error();
+        sCtx = c->release();
+    }
+    static void TearDownTestSuite() {
+        delete sCtx;
+        sCtx = nullptr;
+    }
+    static GlContext* sCtx;
+};
+GlContext* GL::sCtx = nullptr;
+
+// One rock on its own (no terrain), at the origin, with the given rotation and deposit.
+Scene singleRock(glm::vec3 rotation, float coverage, float transition) {
+    Result<Scene> s = loadScene(kDefault);
+    EXPECT_TRUE(s) << s.error();
+    Scene scene = *s;
+    scene.hasTerrain = false;
+    Instance inst;
+    inst.id = 1;
+    inst.rotation = rotation;
+    inst.deposit.set("coverage", coverage);
+    inst.deposit.set("transition", transition);
+    scene.instances = {inst};
+    Camera above{"above", {0.f, 3.5f, 3.0f}, {0.f, 0.f, 0.f}, 40.f};
+    Camera below{"below", {0.f, -3.5f, 3.0f}, {0.f, 0.f, 0.f}, 40.f};
+    scene.cameras = {above, below};
+    return scene;
+}
+
+struct Views {
+    Image masks, normals, shaded;
+};
+
+Views renderViews(const Scene& scene, const std::string& camera, int size = 128) {
+    Result<SceneAssets> a = loadSceneAssets(scene);
+    EXPECT_TRUE(a) << a.error();
+    auto r = Renderer::create();
+    EXPECT_TRUE(r) << r.error();
+    EXPECT_TRUE((*r)->upload(scene, *a));
+    const Camera* cam = scene.findCamera(camera);
+    RenderOptions o{.width = size, .height = size, .samples = 1};
+    Views v;
+    o.view = DebugView::Masks;
+    v.masks = *(*r)->render(scene, *cam, o);
+    o.view = DebugView::BaseNormal;
+    v.normals = *(*r)->render(scene, *cam, o);
+    o.view = DebugView::Shaded;
+    v.shaded = *(*r)->render(scene, *cam, o);
+    return v;
+}
+
+// Rock pixels are where the debug views wrote alpha 1 (the clear colour has alpha 0).
+bool isRock(const Image& img, int x, int y) { return img.at(x, y)[3] > 0.5f; }
+float worldUp(const Image& normals, int x, int y) { return normals.at(x, y)[1] * 2.f - 1.f; }
+
+struct Counts {
+    int rock = 0, up = 0, upCovered = 0, down = 0, downCovered = 0, anyDeposit = 0;
+};
+Counts count(const Views& v, float coveredAbove) {
+    Counts c;
+    for (int y = 0; y < v.masks.height; ++y)
+        for (int x = 0; x < v.masks.width; ++x) {
+            if (!isRock(v.masks, x, y)) continue;
+            c.rock++;
+            float mask = v.masks.at(x, y)[0];
+            float ny = worldUp(v.normals, x, y);
+            if (mask > 0.f) c.anyDeposit++;
+            if (ny > 0.5f) {
+                c.up++;
+                c.upCovered += mask >= coveredAbove;
+            }
+            if (ny < -0.05f) {
+                c.down++;
+                c.downCovered += mask > 0.f;
+            }
+        }
+    return c;
+}
+}  // namespace
+
+TEST_F(GL, ContextIsOpenGL45Core) {
+    EXPECT_FALSE(sCtx->renderer().empty());
+    EXPECT_NE(sCtx->version().find("4."), std::string::npos) << sCtx->version();
+}
+
+TEST_F(GL, CoverageZeroGivesNoDepositPixel) {
+    Scene s = singleRock({0, 0, 0}, 0.f, 50.f);
+    Views v = renderViews(s, "above");
+    Counts c = count(v, 1.f);
+    ASSERT_GT(c.rock, 2000);  // the rock fills a good part of the frame
+    EXPECT_EQ(c.anyDeposit, 0);
+}
+
+TEST_F(GL, CoverageOneWithSteepTransitionCoversEveryUpwardPixel) {
+    Scene s = singleRock({0, 0, 0}, 1.f, 50.f);
+    Views v = renderViews(s, "above");
+    Counts c = count(v, 1.f);
+    ASSERT_GT(c.up, 500);
+    EXPECT_EQ(c.upCovered, c.up);
+    // Every pixel with a non-negative facing is covered too, not only the steep-up ones.
+    int notCovered = 0;
+    for (int y = 0; y < v.masks.height; ++y)
+        for (int x = 0; x < v.masks.width; ++x)
+            if (isRock(v.masks, x, y) && worldUp(v.normals, x, y) >= 0.01f && v.masks.at(x, y)[0] < 1.f) ++notCovered;
+    EXPECT_EQ(notCovered, 0);
+}
+
+TEST_F(GL, CoverageChangesTheShadedImage) {
+    Views none = renderViews(singleRock({0, 0, 0}, 0.f, 50.f), "above");
+    Views full = renderViews(singleRock({0, 0, 0}, 1.f, 50.f), "above");
+    // Mean linear brightness over the rock's pixels only (the sky would dilute the difference).
+    auto rockMean = [](const Views& v) {
+        double sum = 0;
+        int n = 0;
+        for (int y = 0; y < v.masks.height; ++y)
+            for (int x = 0; x < v.masks.width; ++x)
+                if (isRock(v.masks, x, y)) {
+                    const float* p = v.shaded.at(x, y);
+                    sum += p[0] + p[1] + p[2];
+                    ++n;
+                }
+        return n ? sum / n : 0.0;
+    };
+    double a = rockMean(none), b = rockMean(full);
+    EXPECT_GT(b, a * 2.0) << "snow-covered rock must be much brighter than bare rock";
+}
+
+TEST_F(GL, UpsideDownRockKeepsDepositOnItsWorldUpSide) {
+    for (glm::vec3 rot : {glm::vec3(0, 0, 0), glm::vec3(180, 0, 0), glm::vec3(0, 0, 90)}) {
+        SCOPED_TRACE("rotation " + std::to_string(rot.x) + "," + std::to_string(rot.z));
+        Scene s = singleRock(rot, 0.5f, 4.f);
+        Views above = renderViews(s, "above");
+        Views below = renderViews(s, "below");
+        Counts a = count(above, 0.75f), b = count(below, 0.75f);
+        ASSERT_GT(a.up, 300);
+        ASSERT_GT(b.down, 300);
+        // Upward surfaces are covered (their facing is >= 0.5, the cavity term keeps >= 0.4 of it).
+        EXPECT_GE(a.upCovered, int(0.97 * a.up)) << a.upCovered << " of " << a.up;
+        // Surfaces facing down carry none at all, seen from above or below.
+        EXPECT_EQ(a.downCovered, 0);
+        EXPECT_EQ(b.downCovered, 0);
+    }
+}
+
+TEST_F(GL, RenderIsDeterministic) {
+    Result<Scene> s = loadScene(kDefault);
+    ASSERT_TRUE(s);
+    Result<SceneAssets> a = loadSceneAssets(*s);
+    ASSERT_TRUE(a);
+    auto r = Renderer::create();
+    ASSERT_TRUE(r);
+    ASSERT_TRUE((*r)->upload(*s, *a));
+    RenderOptions o{.width = 96, .height = 64};
+    Image x = *(*r)->render(*s, *s->findCamera(""), o);
+    Image y = *(*r)->render(*s, *s->findCamera(""), o);
+    EXPECT_EQ(x.pixels, y.pixels);
+}
+
+TEST_F(GL, DrawsAreOnePerMeshNotPerInstance) {
+    Result<Scene> s = loadScene(kDefault);
+    ASSERT_TRUE(s);
+    Result<SceneAssets> a = loadSceneAssets(*s);
+    ASSERT_TRUE(a);
+    auto r = Renderer::create();
+    ASSERT_TRUE(r);
+    ASSERT_TRUE((*r)->upload(*s, *a));
+    ASSERT_TRUE((*r)->render(*s, *s->findCamera(""), {.width = 32, .height = 32}));
+    EXPECT_EQ((*r)->lastStats().drawCalls, 2);  // terrain + all rocks
+    EXPECT_EQ((*r)->lastStats().instances, s->instances.size());
+}
+
+TEST_F(GL, ShaderCompileErrorNamesFileAndLine) {
+    fs::path dir = fs::temp_directory_path() / ("scree_shaders_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    for (auto& e : fs::directory_iterator(SCREE_SHADER_SOURCE_DIR)) fs::copy_file(e.path(), dir / e.path().filename());
+    // Break line 3 of lighting.glsl (an included file) with a syntax error.
+    std::ifstream in(dir / "lighting.glsl");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    size_t third = text.find('\n', text.find('\n') + 1) + 1;
+    text.insert(third, "this is not glsl;\n");
+    std::ofstream(dir / "lighting.glsl") << text;
+    auto r = Renderer::create(dir.string());
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().find("lighting.glsl:3:"), std::string::npos) << r.error();
+    EXPECT_EQ(r.error().find('\n'), std::string::npos) << r.error();
+    fs::remove_all(dir);
+}
+
+TEST_F(GL, DefaultSceneMatchesGolden) {
+    Result<Scene> s = loadScene(kDefault);
+    ASSERT_TRUE(s) << s.error();
+    Result<SceneAssets> a = loadSceneAssets(*s);
+    ASSERT_TRUE(a) << a.error();
+    auto r = Renderer::create();
+    ASSERT_TRUE(r) << r.error();
+    ASSERT_TRUE((*r)->upload(*s, *a));
+    Result<Image> img = (*r)->render(*s, *s->findCamera("main"), {.width = 256, .height = 256});
+    ASSERT_TRUE(img) << img.error();
+    // The image as the PNG writer would encode it (exposure, tone curve, sRGB), 8-bit quantised.
+    Image out(img->width, img->height, 3);
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < img->width; ++x)
+            for (int c = 0; c < 3; ++c)
+                out.at(x, y)[c] = std::round(linearToSrgb(tonemap(s->render.tonemap, img->at(x, y)[c] * s->render.exposure)) * 255.f) / 255.f;
+    std::string why = test::compareWithGolden(out, "default_256", {});
+    EXPECT_TRUE(why.empty()) << why;
+}
