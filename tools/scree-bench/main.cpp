@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
         rows.push_back({"first frame", ms, "ms", note});
     }
     if (matches("fill", filter)) {
-        Result<std::vector<FillResult>> fill = runFillBenchmark(*assets, {.width = 1920, .height = 1080, .rounds = rounds});
+        Result<std::vector<FillResult>> fill = runFillBenchmark(*assets, {.width = 1920, .height = 1080, .rounds = rounds, .drawsPerRound = 4, .shaderDir = ""});
         if (!fill) {
             std::fprintf(stderr, "error: %s\n", fill.error().c_str());
             return 1;
