@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/Noise.h"
+#include "core/Rng.h"
 
 namespace scree {
 namespace {
@@ -42,6 +43,26 @@ Image normalFromHeight(int size, const std::function<float(float, float)>& h, fl
             putNormal(n, x, y, glm::vec3(-du * strength, -dv * strength, 1.f));
         }
     return n;
+}
+
+// Sparse rounded stones on a periodic grid of `cells` x `cells`: about `density` of the cells
+// hold one stone (a dome of random radius at a random spot). Tiles exactly.
+float stones(float u, float v, int cells, float density, uint32_t seed) {
+    float x = u * float(cells), y = v * float(cells);
+    int cx = int(std::floor(x)), cy = int(std::floor(y));
+    float h = 0.f;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            int gx = cx + dx, gy = cy + dy;
+            uint32_t wx = uint32_t(((gx % cells) + cells) % cells), wy = uint32_t(((gy % cells) + cells) % cells);
+            Rng r(seed, (uint64_t(wx) << 32) | wy);
+            if (r.uniform() > density) continue;
+            float px = float(gx) + r.uniform(0.2f, 0.8f), py = float(gy) + r.uniform(0.2f, 0.8f);
+            float radius = r.uniform(0.25f, 0.5f), height = r.uniform(0.5f, 1.f);
+            float d = std::hypot(px - x, (py - y) * r.uniform(0.7f, 1.3f)) / radius;
+            if (d < 1.f) h = std::max(h, height * std::sqrt(1.f - d * d));
+        }
+    return h;
 }
 
 }  // namespace
@@ -136,10 +157,10 @@ TileMaps makeSnow(int size, uint32_t seed) {
 
 TileMaps makeGround(int size, uint32_t seed) {
     TileMaps t{Image(size, size, 3), Image(size, size, 1), Image(), Image(size, size, 1)};
+    // Rounded stones (cellular noise: a dome per cell, gaps where cells meet) in fine soil.
     auto height = [&](float u, float v) {
-        glm::vec2 p(u * 6.f, v * 6.f);
-        float pebbles = ridged2(p * 2.f, {.octaves = 3, .seed = seed}, 12);
-        return 0.03f * pebbles + 0.01f * fbm2(p * 4.f, {.octaves = 3, .seed = seed + 1}, 24);
+        float big = stones(u, v, 10, 0.35f, seed), small = stones(u, v, 32, 0.3f, seed + 9);
+        return 0.035f * big + 0.012f * small + 0.008f * fbm2({u * 12.f, v * 12.f}, {.octaves = 4, .seed = seed + 1}, 12);
     };
     t.normal = normalFromHeight(size, height, 1.f);
     for (int y = 0; y < size; ++y)
