@@ -12,6 +12,7 @@ endif()
 option(SCREE_BUILD_TESTS "Build the test suite" ON)
 option(SCREE_BUILD_EDITOR "Build the interactive editor (needs GLFW + Dear ImGui)" ON)
 option(SCREE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SCREE_FUZZ "Build only the libFuzzer targets (needs clang-14)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -26,12 +27,20 @@ if(SCREE_SANITIZE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
-include(ScreeDependencies)
 
 # Where the engine finds its GLSL sources and the bundled content when run from the build tree.
 set(SCREE_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set(SCREE_CONTENT_DIR ${CMAKE_SOURCE_DIR}/content)
 
+if(SCREE_FUZZ)
+  set(SCREE_BUILD_TESTS OFF)
+  set(SCREE_BUILD_EDITOR OFF)
+  include(ScreeDependencies)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
+include(ScreeDependencies)
 add_subdirectory(engine)
 add_subdirectory(tools)
 if(SCREE_BUILD_EDITOR)

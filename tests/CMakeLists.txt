@@ -6,9 +6,14 @@ add_executable(scree_tests
   SceneTest.cpp
   ObjImportTest.cpp
   SubdivisionTest.cpp
-  CoreTest.cpp)
+  CoreTest.cpp
+  AtomicSaveTest.cpp)
 target_link_libraries(scree_tests PRIVATE scree_engine GTest::gtest_main)
+add_executable(scree_save_helper save_helper.cpp)
+target_link_libraries(scree_save_helper PRIVATE scree_engine)
+add_dependencies(scree_tests scree_save_helper)
 target_compile_definitions(scree_tests PRIVATE
+  SCREE_SAVE_HELPER="$<TARGET_FILE:scree_save_helper>"
   SCREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
 gtest_discover_tests(scree_tests DISCOVERY_TIMEOUT 60)
@@ -25,3 +30,15 @@ gtest_discover_tests(scree_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 add_test(NAME cli_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_render PROPERTIES LABELS cli)
+
+add_executable(scree_layout_dump layout_dump.cpp)
+target_link_libraries(scree_layout_dump PRIVATE scree_engine)
+add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
+  $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_layout_dump> ${SCREE_CONTENT_DIR}/scenes/default.json
+  ${CMAKE_CURRENT_BINARY_DIR}/determinism)
+set_tests_properties(determinism PROPERTIES LABELS cli)
+
+# The bad-input corpus: generated into the build tree, every file fed through scree-render.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bad_input_corpus COMMAND sh -c "\"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/generate.py\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\" \"${SCREE_CONTENT_DIR}\" && \"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py\" \"$<TARGET_FILE:scree-render>\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\"")
+set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900)

@@ -12,7 +12,7 @@ PKGS=(
   libegl-dev libgl-dev libepoxy-dev libegl-mesa0 libgl1-mesa-dri libgbm1
   libimgui-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth python3
 )
 if [[ "${1:-}" == "--dev" ]]; then
   PKGS+=(clang-14 libclang-rt-14-dev)

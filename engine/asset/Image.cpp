@@ -2,7 +2,10 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 
@@ -30,11 +33,61 @@ float srgbToLinear(float v) {
     return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
+namespace {
+// libpng (inside OpenImageIO) prints its complaints straight to stderr, which would break the
+// one-line error contract. While an image is read, stderr goes to a temporary file; what was
+// printed is folded into our message when the read fails. Image loading is single-threaded.
+class StderrCapture {
+public:
+    StderrCapture() {
+        std::fflush(stderr);
+        mFile = std::tmpfile();
+        if (!mFile) return;
+        mSaved = ::dup(2);
+        if (mSaved >= 0) ::dup2(::fileno(mFile), 2);
+    }
+    ~StderrCapture() { restore(); }
+    std::string restore() {
+        std::string text;
+        if (mSaved >= 0) {
+            std::fflush(stderr);
+            ::dup2(mSaved, 2);
+            ::close(mSaved);
+            mSaved = -1;
+        }
+        if (mFile) {
+            std::rewind(mFile);
+            char buf[512];
+            size_t n = std::fread(buf, 1, sizeof buf - 1, mFile);
+            text.assign(buf, n);
+            std::fclose(mFile);
+            mFile = nullptr;
+        }
+        return oneLine(text);
+    }
+
+private:
+    FILE* mFile = nullptr;
+    int mSaved = -1;
+};
+
+std::string withDetail(const std::string& oiio, const std::string& captured) {
+    std::string s = oneLine(oiio);
+    if (!captured.empty() && s.find(captured) == std::string::npos) s += s.empty() ? captured : "; " + captured;
+    return s.empty() ? "unknown reason" : s;
+}
+}  // namespace
+
 Result<Image> loadImage(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return makeError(path + ": file not found");
+    if (std::filesystem::is_directory(path, ec)) return makeError(path + ": is a directory, not an image");
+    StderrCapture capture;
     auto in = OIIO::ImageInput::open(path);
-    if (!in) return makeError(path + ": cannot read image (" + oneLine(OIIO::geterror()) + ")");
+    if (!in) {
+        std::string err = OIIO::geterror();
+        return makeError(path + ": cannot read image (" + withDetail(err, capture.restore()) + ")");
+    }
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension ||
         size_t(spec.width) * size_t(spec.height) > kMaxImagePixels)
@@ -44,8 +97,11 @@ Result<Image> loadImage(const std::string& path) {
     if (spec.nchannels < 1 || spec.nchannels > 4)
         return makeError(path + ": " + std::to_string(spec.nchannels) + " channels (1 to 4 supported)");
     Image img(spec.width, spec.height, spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
-        return makeError(path + ": corrupt image data (" + oneLine(in->geterror()) + ")");
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
+        std::string err = in->geterror();
+        return makeError(path + ": corrupt image data (" + withDetail(err, capture.restore()) + ")");
+    }
+    capture.restore();
     for (float& v : img.pixels)
         if (!std::isfinite(v)) return makeError(path + ": image contains NaN or infinite values");
     return img;

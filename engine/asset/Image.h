@@ -15,7 +15,7 @@
 
 namespace scree {
 
-constexpr int kMaxImageDimension = 16384;
+constexpr int kMaxImageDimension = 8192;
 constexpr size_t kMaxImagePixels = size_t(8192) * 8192;
 
 struct Image {

@@ -4,7 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <signal.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +47,31 @@ Status fsyncPath(const std::string& path, bool directory) {
     return okStatus();
 }
 
+// Temporary files left by a process that was killed mid-save: ".<stem>.tmp<pid><ext>" whose pid
+// is no longer running. Removed before the next save of the same file.
+void removeStaleTemps(const fs::path& target) {
+    std::error_code ec;
+    fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    const std::string prefix = "." + target.stem().string() + ".tmp", ext = target.extension().string();
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        std::string name = it->path().filename().string();
+        if (name.size() <= prefix.size() + ext.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+            name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+            continue;
+        std::string pid = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());
+        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+        pid_t p = static_cast<pid_t>(std::stol(pid));
+        if (p != ::getpid() && ::kill(p, 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
+    }
+}
+
+// Test-only slowdown (the kill test needs saves that take a while): SCREE_TEST_WRITE_DELAY_US
+// microseconds after every 4 KiB written.
+unsigned testWriteDelay() {
+    const char* e = std::getenv("SCREE_TEST_WRITE_DELAY_US");
+    return e ? static_cast<unsigned>(std::strtoul(e, nullptr, 10)) : 0u;
+}
+
 std::string tmpPathFor(const fs::path& target) {
     fs::path dir = target.parent_path();
     std::string name = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
@@ -57,7 +86,9 @@ Status writeAtomicWith(const std::string& pathStr, const std::function<Status(co
     fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return makeError(pathStr + ": folder " + dir.string() + " does not exist");
-    std::string tmp = tmpPathFor(target.parent_path().empty() ? fs::path(".") / target : target);
+    const fs::path full = target.parent_path().empty() ? fs::path(".") / target : target;
+    removeStaleTemps(full);
+    std::string tmp = tmpPathFor(full);
 
     Status written = writer(tmp);
     if (!written) {
@@ -90,8 +121,11 @@ Status writeFileAtomic(const std::string& path, const std::string& bytes) {
         int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (fd < 0) return makeError(path + ": cannot create a file in its folder (" + std::strerror(errno) + ")");
         size_t done = 0;
+        const unsigned delay = testWriteDelay();
+        const size_t chunk = delay ? 4096 : bytes.size();
         while (done < bytes.size()) {
-            ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+            if (delay && done) ::usleep(delay);
+            ssize_t n = ::write(fd, bytes.data() + done, std::min(chunk, bytes.size() - done));
             if (n < 0) {
                 if (errno == EINTR) continue;
                 int err = errno;

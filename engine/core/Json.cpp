@@ -55,7 +55,11 @@ bool JsonObject::number(const char* key, float& out, float lo, float hi, bool re
         return false;
     }
     double d = v->get<double>();
-    if (!std::isfinite(d) || d < lo || d > hi) {
+    if (!std::isfinite(d)) {
+        mErrs->fail(pathOf(key), "not a finite number (overflows a double)");
+        return false;
+    }
+    if (d < lo || d > hi) {
         mErrs->fail(pathOf(key), "value " + v->dump() + " is outside the allowed range " + rangeText(lo, hi));
         return false;
     }
@@ -132,7 +136,11 @@ bool JsonObject::vec3(const char* key, glm::vec3& out, float lo, float hi, bool 
             return false;
         }
         double d = c.get<double>();
-        if (!std::isfinite(d) || d < lo || d > hi) {
+        if (!std::isfinite(d)) {
+            mErrs->fail(p, "not a finite number (overflows a double)");
+            return false;
+        }
+        if (d < lo || d > hi) {
             mErrs->fail(p, "value " + c.dump() + " is outside the allowed range " + rangeText(lo, hi));
             return false;
         }

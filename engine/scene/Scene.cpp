@@ -69,10 +69,11 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
     Json doc;
     try {
         doc = Json::parse(text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) {
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> drop the tag.
+        // Numbers too large for a double come as out_of_range ("number overflow parsing ...").
         std::string what = e.what();
-        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> keep the tail.
-        if (size_t p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
+        if (size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
         return makeError(path + ": invalid JSON: " + what);
     }
     JsonErrors errs{path, {}};

@@ -21,8 +21,8 @@ namespace scree {
 
 constexpr const char* kSceneFormat = "scree-scene";
 constexpr int kSceneVersion = 1;
-constexpr size_t kMaxSceneFileBytes = 64u << 20;
-constexpr size_t kMaxSceneInstances = 1u << 20;
+constexpr size_t kMaxSceneFileBytes = 32u << 20;
+constexpr size_t kMaxSceneInstances = 100000;  // explicit instances; scatter layers will generate more
 constexpr int kMaxRenderDimension = 8192;
 
 // The base surface maps of an asset (DESIGN.md §4). Paths as written in the file; resolve with

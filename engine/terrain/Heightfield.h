@@ -12,7 +12,7 @@
 
 namespace scree {
 
-constexpr int kMaxTerrainResolution = 8193;
+constexpr int kMaxTerrainResolution = 4097;  // ~1.2 GB of mesh at most until terrain LOD
 
 struct TerrainDesc {
     float size = 64.f;        // metres along X and Z

@@ -1,0 +1,134 @@
+// Atomic saves: a save killed at any point leaves the complete old or the complete new file; a
+// save that fails (disk full, read-only folder) reports a clear error, leaves the original
+// untouched and no temporary file behind.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "core/FileIO.h"
+#include "core/Rng.h"
+#include "scene/Scene.h"
+
+extern char** environ;
+using namespace scree;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path freshDir(const std::string& name) {
+    fs::path d = fs::temp_directory_path() / ("scree_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+bool allOf(const std::string& s, size_t n, char c) { return s.size() == n && s.find_first_not_of(c) == std::string::npos; }
+
+int tempFiles(const fs::path& dir) {
+    int n = 0;
+    for (auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().find(".tmp") != std::string::npos) ++n;
+    return n;
+}
+}  // namespace
+
+TEST(AtomicSave, SigkillAtRandomPointsNeverLeavesAPartialFile) {
+    fs::path dir = freshDir("kill");
+    const std::string file = (dir / "scene.json").string();
+    const size_t size = 256 * 1024;  // 64 chunks of 4 KiB with a delay after each: ~15 ms a save
+    ASSERT_TRUE(writeFileAtomic(file, std::string(size, 'A')));
+    setenv("SCREE_TEST_WRITE_DELAY_US", "200", 1);
+    Rng rng(2024);
+    char current = 'A';
+    int intact = 0, killedMidway = 0;
+    const int trials = 100;
+    for (int t = 0; t < trials; ++t) {
+        char next = current == 'A' ? 'B' : 'A';
+        std::string sizeArg = std::to_string(size), mark(1, next);
+        char* argv[] = {const_cast<char*>(SCREE_SAVE_HELPER), const_cast<char*>(file.c_str()), sizeArg.data(), mark.data(), nullptr};
+        pid_t pid = 0;
+        ASSERT_EQ(posix_spawn(&pid, SCREE_SAVE_HELPER, nullptr, nullptr, argv, environ), 0);
+        std::this_thread::sleep_for(std::chrono::microseconds(rng.below(25000)));
+        ::kill(pid, SIGKILL);
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        if (WIFSIGNALED(status)) ++killedMidway;
+        Result<std::string> now = readTextFile(file, size * 2);
+        ASSERT_TRUE(now) << now.error();
+        if (allOf(*now, size, current)) {
+            ++intact;
+        } else if (allOf(*now, size, next)) {
+            ++intact;
+            current = next;
+        } else {
+            ADD_FAILURE() << "trial " << t << ": file is neither the old nor the new version (" << now->size() << " bytes)";
+        }
+        // The backup, when present, is always a complete version too.
+        if (fs::exists(file + ".bak")) {
+            Result<std::string> bak = readTextFile(file + ".bak", size * 2);
+            ASSERT_TRUE(bak);
+            EXPECT_TRUE(allOf(*bak, size, 'A') || allOf(*bak, size, 'B')) << "trial " << t;
+        }
+    }
+    unsetenv("SCREE_TEST_WRITE_DELAY_US");
+    EXPECT_EQ(intact, trials);
+    EXPECT_GT(killedMidway, trials / 4) << "the kills should land while saving, not only after";
+    std::printf("[ kill test ] intact in %d/%d trials, %d killed mid-save\n", intact, trials, killedMidway);
+    // The next save clears the temporaries that killed saves left behind.
+    ASSERT_TRUE(writeFileAtomic(file, std::string(size, 'C')));
+    EXPECT_EQ(tempFiles(dir), 0);
+    fs::remove_all(dir);
+}
+
+TEST(AtomicSave, DiskFullLeavesOriginalAndNoTemp) {
+    // A per-process file-size limit makes write() fail with EFBIG just like a full disk, and needs
+    // no privileges.
+    fs::path dir = freshDir("full");
+    const std::string file = (dir / "scene.json").string();
+    ASSERT_TRUE(writeFileAtomic(file, "original"));
+    struct rlimit old {};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+    struct rlimit small = old;
+    small.rlim_cur = 64 * 1024;
+    auto oldHandler = signal(SIGXFSZ, SIG_IGN);
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    Status s = writeFileAtomic(file, std::string(1 << 20, 'x'));
+    setrlimit(RLIMIT_FSIZE, &old);
+    signal(SIGXFSZ, oldHandler);
+    ASSERT_FALSE(s);
+    EXPECT_EQ(s.error().rfind(file + ": write failed", 0), 0u) << s.error();
+    EXPECT_EQ(*readTextFile(file, 100), "original");
+    EXPECT_EQ(tempFiles(dir), 0);
+    fs::remove_all(dir);
+}
+
+TEST(AtomicSave, FullTmpfsAndReadOnlyFolder) {
+    fs::path dir = freshDir("tmpfs");
+    if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=64k") != 0)
+        GTEST_SKIP() << "mounting a tmpfs needs CAP_SYS_ADMIN; DiskFullLeavesOriginalAndNoTemp covers the failure path";
+    const std::string file = (dir / "scene.json").string();
+    ASSERT_TRUE(writeFileAtomic(file, "original"));
+    Status full = writeFileAtomic(file, std::string(1 << 20, 'x'));
+    ASSERT_FALSE(full);
+    EXPECT_NE(full.error().find("No space left on device"), std::string::npos) << full.error();
+    EXPECT_EQ(*readTextFile(file, 100), "original");
+    EXPECT_EQ(tempFiles(dir), 0);
+    // Read-only: root ignores permission bits, so remount the file system read-only instead.
+    ASSERT_EQ(::mount("tmpfs", dir.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, "size=64k"), 0);
+    Result<Scene> scene = loadScene(std::string(SCREE_CONTENT_DIR) + "/scenes/default.json");
+    ASSERT_TRUE(scene);
+    Status ro = saveScene(*scene, file);
+    ASSERT_FALSE(ro);
+    EXPECT_NE(ro.error().find(file), std::string::npos) << ro.error();
+    EXPECT_NE(ro.error().find("Read-only file system"), std::string::npos) << ro.error();
+    EXPECT_EQ(*readTextFile(file, 100), "original");
+    ::umount(dir.c_str());
+    fs::remove_all(dir);
+}

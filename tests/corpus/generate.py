@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""Generates the bad-input corpus into OUT: scenes that are each wrong in one way, plus the broken
+assets (OBJ, PNG, EXR) they point at. Deterministic. Writes OUT/manifest.json: for every scene,
+the file the error must name ("culprit") and a phrase the message must contain ("expect").
+
+Usage: generate.py OUT CONTENT_DIR
+"""
+import json, os, random, struct, sys, zlib
+
+out, content = sys.argv[1], os.path.abspath(sys.argv[2])
+os.makedirs(out, exist_ok=True)
+rng = random.Random(1234)
+default_path = os.path.join(content, "scenes", "default.json")
+default_text = open(default_path).read()
+base = json.loads(default_text)
+manifest = []
+
+def absolutise(doc):
+    """Rewrites the default scene's relative paths to absolute ones so the copy works from OUT."""
+    d = json.loads(json.dumps(doc))
+    scenes = os.path.join(content, "scenes")
+    fix = lambda p: os.path.normpath(os.path.join(scenes, p))
+    d["asset"]["mesh"] = fix(d["asset"]["mesh"])
+    for k in d["asset"]["textures"]: d["asset"]["textures"][k] = fix(d["asset"]["textures"][k])
+    for k in d["terrain"]["textures"]: d["terrain"]["textures"][k] = fix(d["terrain"]["textures"][k])
+    for k in d["deposit_textures"]: d["deposit_textures"][k] = fix(d["deposit_textures"][k])
+    return d
+
+good = absolutise(base)
+
+def write(name, data):
+    path = os.path.join(out, name)
+    with open(path, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+    return path
+
+def case(name, text, expect, culprit=None):
+    write(name, text)
+    manifest.append({"scene": name, "culprit": culprit or name, "expect": expect})
+
+def variant(name, expect, edit, culprit=None):
+    d = json.loads(json.dumps(good))
+    edit(d)
+    case(name, json.dumps(d, indent=1), expect, culprit)
+
+good_text = json.dumps(good, indent=1)
+
+# Truncated scenes.
+for i, frac in enumerate([0.0, 0.01, 0.1, 0.25, 0.5, 0.75, 0.9, 0.99]):
+    case(f"truncated_{i}.json", good_text[: int(len(good_text) * frac)], "invalid JSON" if frac > 0 else "invalid JSON")
+# Byte-flipped scenes: a control character anywhere is invalid JSON, in or out of strings.
+for i in range(12):
+    b = bytearray(good_text.encode())
+    pos = rng.randrange(len(b))
+    b[pos] = rng.choice([0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x0B, 0x0C, 0x1F])
+    case(f"flipped_{i}.json", bytes(b), "invalid JSON")
+case("empty.json", "", "invalid JSON")
+case("binary.json", bytes(rng.randrange(256) for _ in range(4096)), "invalid JSON")
+case("top_level_array.json", "[1, 2, 3]", "expected an object")
+case("not_scree.json", '{"format": "gltf", "version": 1}', "$.format")
+case("newer_version.json", '{"format": "scree-scene", "version": 7}', "newer than this program")
+case("version_string.json", '{"format": "scree-scene", "version": "1"}', "$.version: expected an integer")
+
+# Wrong types.
+variant("type_asset.json", "$.asset: expected an object", lambda d: d.update(asset=5))
+variant("type_instances.json", "$.instances: expected an array", lambda d: d.update(instances={}))
+variant("type_scale.json", "$.instances[0].scale", lambda d: d["instances"][0].update(scale="big"))
+variant("type_position.json", "$.instances[0].position[1]", lambda d: d["instances"][0].update(position=[1, "a", 3]))
+variant("type_fov.json", "$.cameras[0].fov", lambda d: d["cameras"][0].update(fov=True))
+variant("type_coverage.json", "$.instances[2].deposit.coverage", lambda d: d["instances"][2]["deposit"].update(coverage=[0.5]))
+variant("type_mesh.json", "$.asset.mesh", lambda d: d["asset"].update(mesh=None))
+variant("unknown_field.json", "$.sun.colour: unknown field", lambda d: d["sun"].update(colour=[1, 1, 1]))
+variant("duplicate_id.json", "duplicate id", lambda d: d["instances"][1].update(id=d["instances"][0]["id"]))
+
+# NaN / Inf (JSON has no NaN; literals and overflowing numbers must both be refused).
+case("nan_literal.json", good_text.replace('"exposure": 1.0', '"exposure": NaN'), "invalid JSON")
+case("inf_literal.json", good_text.replace('"exposure": 1.0', '"exposure": -Infinity'), "invalid JSON")
+case("inf_number.json", good_text.replace('"exposure": 1.0', '"exposure": 1e999'), "number overflow")
+case("inf_position.json", good_text.replace('"position": [\n    0,', '"position": [\n    1e400,', 1), "number overflow")
+
+# Absurd values.
+variant("huge_heightfield.json", "$.terrain.resolution", lambda d: d["terrain"].update(resolution=1000000))
+variant("negative_size.json", "$.terrain.size", lambda d: d["terrain"].update(size=-5))
+variant("zero_scale.json", "$.instances[0].scale", lambda d: d["instances"][0].update(scale=0))
+variant("subdivision_20.json", "$.asset.subdivision", lambda d: d["asset"].update(subdivision=20))
+variant("huge_render.json", "$.render.width", lambda d: d["render"].update(width=1000000000))
+variant("samples_1000.json", "$.render.samples", lambda d: d["render"].update(samples=1000))
+variant("zero_direction.json", "zero vector", lambda d: d["deposit"].update(direction=[0, 0, 0]))
+variant("near_far.json", "far must be greater", lambda d: d["cameras"][0].update(near=10, far=1))
+def many(d):
+    d["instances"] = [{"id": i, "position": [0, 0, 0]} for i in range(100001)]
+variant("too_many_instances.json", "over the limit", many)
+variant("huge_id.json", "$.instances[0].id", lambda d: d["instances"][0].update(id=10**12))
+
+# Missing and unreadable referenced files.
+variant("missing_mesh.json", "file not found", lambda d: d["asset"].update(mesh=os.path.join(out, "no_such_rock.obj")), "no_such_rock.obj")
+variant("missing_texture.json", "file not found",
+        lambda d: d["asset"]["textures"].update(cavity=os.path.join(out, "no_such_cavity.png")), "no_such_cavity.png")
+os.makedirs(os.path.join(out, "a_folder.png"), exist_ok=True)
+variant("texture_is_folder.json", "a_folder.png", lambda d: d["deposit_textures"].update(normal=os.path.join(out, "a_folder.png")), "a_folder.png")
+os.makedirs(os.path.join(out, "a_folder.obj"), exist_ok=True)
+variant("mesh_is_folder.json", "is a directory", lambda d: d["asset"].update(mesh=os.path.join(out, "a_folder.obj")), "a_folder.obj")
+
+# Corrupt images.
+png = open(os.path.join(content, "textures", "detail_diffuse.png"), "rb").read()
+def png_chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+images = {
+    "truncated.png": png[: len(png) // 3],
+    "garbage.png": bytes(rng.randrange(256) for _ in range(2000)),
+    "header_only.png": png[:8],
+    "zero_length.png": b"",
+    "bad_crc.png": png[:40] + bytes(b ^ 0x5A for b in png[40:400]) + png[400:],
+    "claims_huge.png": b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", 100000, 100000, 8, 2, 0, 0, 0)) + png_chunk(b"IEND", b""),
+    "claims_8k_truncated.png": b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", 8192, 8192, 8, 2, 0, 0, 0))
+                               + png_chunk(b"IDAT", zlib.compress(b"\0" * 5000)) + png_chunk(b"IEND", b""),
+    "truncated.exr": b"v/1\x01\x02\x00\x00\x00channels\x00chlist\x00" + bytes(40),
+    "garbage.exr": bytes(rng.randrange(256) for _ in range(3000)),
+}
+for name, data in images.items():
+    path = write(name, data)
+    variant(f"image_{name.replace('.', '_')}.json", name, lambda d, p=path: d["asset"]["textures"].update(diffuse=p), name)
+
+# Malformed OBJ.
+objs = {
+    "bad_index.obj": "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n",
+    "zero_index.obj": "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 0 1 2\n",
+    "empty.obj": "",
+    "no_faces.obj": "v 0 0 0\nv 1 0 0\n",
+    "nan_vertex.obj": "v nan 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n",
+    "huge_number.obj": "v 1e39 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 99999999999999999999999\n",
+    "binary_garbage.obj": bytes(rng.randrange(256) for _ in range(8192)),
+    "ngon_too_big.obj": "".join(f"v {i} {i % 3} 0\n" for i in range(100)) + "f " + " ".join(str(i + 1) for i in range(100)) + "\n",
+}
+for name, data in objs.items():
+    path = write(name, data)
+    variant(f"obj_{name.replace('.', '_')}.json", name, lambda d, p=path: d["asset"].update(mesh=p), name)
+# A 100 MB single line (generated, never committed).
+with open(os.path.join(out, "long_line.obj"), "wb") as f:
+    f.write(b"v 0 0 0 " + b"1" * (100 * 1024 * 1024) + b"\n")
+variant("obj_long_line.json", "long_line.obj", lambda d: d["asset"].update(mesh=os.path.join(out, "long_line.obj")), "long_line.obj")
+
+json.dump(manifest, open(os.path.join(out, "manifest.json"), "w"), indent=1)
+print(f"{len(manifest)} corpus scenes in {out}")

@@ -1,0 +1,23 @@
+# libFuzzer targets for every parser of untrusted input (configure with -DSCREE_FUZZ=ON and
+# clang-14; tools/fuzz.sh does it). Only the engine sources that parse files are built, with
+# ASan + UBSan and fuzzer coverage, so header-only third-party parsers (nlohmann-json,
+# tinyobjloader) are instrumented with them.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SCREE_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+endif()
+set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(E ${CMAKE_SOURCE_DIR}/engine)
+add_library(scree_fuzz_engine STATIC
+  ${E}/core/Log.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp
+  ${E}/deposit/DepositParams.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
+  ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/scene/Scene.cpp)
+target_include_directories(scree_fuzz_engine PUBLIC ${E} PRIVATE ${TINYOBJ_INCLUDE_DIR})
+target_compile_options(scree_fuzz_engine PRIVATE ${FUZZ_FLAGS})
+target_link_libraries(scree_fuzz_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Scree::OpenSubdiv Scree::OpenImageIO)
+
+foreach(t scene obj image)
+  add_executable(fuzz_${t} fuzz_${t}.cpp)
+  target_compile_options(fuzz_${t} PRIVATE ${FUZZ_FLAGS})
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${t} PRIVATE scree_fuzz_engine)
+endforeach()

@@ -1,0 +1,24 @@
+// Fuzzes the scene reader. Oracle beyond "no crash": whatever parses must serialise, parse again
+// and serialise to the same text (the document round-trips).
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "scene/Scene.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    std::string text(reinterpret_cast<const char*>(data), size);
+    scree::Result<scree::Scene> s = scree::parseScene(text, "fuzz.json");
+    if (!s) {
+        if (s.error().find('\n') != std::string::npos) std::abort();  // messages are one line
+        return 0;
+    }
+    std::string once = scree::serializeScene(*s);
+    scree::Result<scree::Scene> again = scree::parseScene(once, "fuzz.json");
+    if (!again) {
+        std::fprintf(stderr, "re-parse failed: %s\n", again.error().c_str());
+        std::abort();
+    }
+    if (scree::serializeScene(*again) != once) std::abort();
+    return 0;
+}

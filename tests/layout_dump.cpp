@@ -1,0 +1,26 @@
+// Test helper: prints a scene's layout (every instance's id and world matrix, as exact hex
+// floats) so the determinism test can compare runs under different environments.
+#include <cstdio>
+
+#include "scene/SceneAssets.h"
+
+int main(int argc, char** argv) {
+    if (argc != 2) return 2;
+    scree::Result<scree::Scene> s = scree::loadScene(argv[1]);
+    if (!s) {
+        std::fprintf(stderr, "error: %s\n", s.error().c_str());
+        return 2;
+    }
+    scree::Result<scree::SceneAssets> a = scree::loadSceneAssets(*s);
+    if (!a) {
+        std::fprintf(stderr, "error: %s\n", a.error().c_str());
+        return 2;
+    }
+    for (size_t i = 0; i < s->instances.size(); ++i) {
+        std::printf("%u", s->instances[i].id);
+        const float* m = &a->instanceMatrices[i][0][0];
+        for (int k = 0; k < 16; ++k) std::printf(" %a", double(m[k]));
+        std::printf("\n");
+    }
+    return 0;
+}
