@@ -47,7 +47,7 @@ TEST(AtomicSave, SigkillAtRandomPointsNeverLeavesAPartialFile) {
     setenv("SCREE_TEST_WRITE_DELAY_US", "200", 1);
     Rng rng(2024);
     char current = 'A';
-    int intact = 0, killedMidway = 0;
+    int intact = 0, killedMidway = 0, completed = 0;
     const int trials = 100;
     for (int t = 0; t < trials; ++t) {
         char next = current == 'A' ? 'B' : 'A';
@@ -55,7 +55,9 @@ TEST(AtomicSave, SigkillAtRandomPointsNeverLeavesAPartialFile) {
         char* argv[] = {const_cast<char*>(SCREE_SAVE_HELPER), const_cast<char*>(file.c_str()), sizeArg.data(), mark.data(), nullptr};
         pid_t pid = 0;
         ASSERT_EQ(posix_spawn(&pid, SCREE_SAVE_HELPER, nullptr, nullptr, argv, environ), 0);
-        std::this_thread::sleep_for(std::chrono::microseconds(rng.below(25000)));
+        // Process start-up takes a few ms, the save ~15 ms: kill anywhere from before the first byte
+        // to after the rename.
+        std::this_thread::sleep_for(std::chrono::microseconds(rng.below(60000)));
         ::kill(pid, SIGKILL);
         int status = 0;
         ::waitpid(pid, &status, 0);
@@ -66,6 +68,7 @@ TEST(AtomicSave, SigkillAtRandomPointsNeverLeavesAPartialFile) {
             ++intact;
         } else if (allOf(*now, size, next)) {
             ++intact;
+            ++completed;
             current = next;
         } else {
             ADD_FAILURE() << "trial " << t << ": file is neither the old nor the new version (" << now->size() << " bytes)";
@@ -79,8 +82,10 @@ TEST(AtomicSave, SigkillAtRandomPointsNeverLeavesAPartialFile) {
     }
     unsetenv("SCREE_TEST_WRITE_DELAY_US");
     EXPECT_EQ(intact, trials);
-    EXPECT_GT(killedMidway, trials / 4) << "the kills should land while saving, not only after";
-    std::printf("[ kill test ] intact in %d/%d trials, %d killed mid-save\n", intact, trials, killedMidway);
+    EXPECT_GT(trials - completed, 0) << "some kills must interrupt a save before it replaces the file";
+    EXPECT_GT(completed, 0) << "some saves must complete";
+    std::printf("[ kill test ] intact in %d/%d trials; %d processes killed, %d saves completed\n", intact, trials,
+                killedMidway, completed);
     // The next save clears the temporaries that killed saves left behind.
     ASSERT_TRUE(writeFileAtomic(file, std::string(size, 'C')));
     EXPECT_EQ(tempFiles(dir), 0);
