@@ -45,19 +45,30 @@ TEST(AtomicSave, SigkillAtRandomPointsNeverLeavesAPartialFile) {
     const size_t size = 256 * 1024;  // 64 chunks of 4 KiB with a delay after each: ~15 ms a save
     ASSERT_TRUE(writeFileAtomic(file, std::string(size, 'A')));
     setenv("SCREE_TEST_WRITE_DELAY_US", "200", 1);
+    // Time one whole save (process start-up included; sanitizer builds start slower), then kill
+    // at uniformly random moments over 1.2 times that span: before the first byte, mid-write,
+    // around the rename, after.
+    auto runHelper = [&](char mark) {
+        std::string sizeArg = std::to_string(size), m(1, mark);
+        char* argv[] = {const_cast<char*>(SCREE_SAVE_HELPER), const_cast<char*>(file.c_str()), sizeArg.data(), m.data(), nullptr};
+        pid_t pid = 0;
+        EXPECT_EQ(posix_spawn(&pid, SCREE_SAVE_HELPER, nullptr, nullptr, argv, environ), 0);
+        return pid;
+    };
+    auto t0 = std::chrono::steady_clock::now();
+    int st = 0;
+    ::waitpid(runHelper('A'), &st, 0);
+    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+    const auto span = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0);
+    const uint32_t window = uint32_t(span.count() * 12 / 10);
     Rng rng(2024);
     char current = 'A';
     int intact = 0, killedMidway = 0, completed = 0;
     const int trials = 100;
     for (int t = 0; t < trials; ++t) {
         char next = current == 'A' ? 'B' : 'A';
-        std::string sizeArg = std::to_string(size), mark(1, next);
-        char* argv[] = {const_cast<char*>(SCREE_SAVE_HELPER), const_cast<char*>(file.c_str()), sizeArg.data(), mark.data(), nullptr};
-        pid_t pid = 0;
-        ASSERT_EQ(posix_spawn(&pid, SCREE_SAVE_HELPER, nullptr, nullptr, argv, environ), 0);
-        // Process start-up takes a few ms, the save ~15 ms: kill anywhere from before the first byte
-        // to after the rename.
-        std::this_thread::sleep_for(std::chrono::microseconds(rng.below(60000)));
+        pid_t pid = runHelper(next);
+        std::this_thread::sleep_for(std::chrono::microseconds(rng.below(window)));
         ::kill(pid, SIGKILL);
         int status = 0;
         ::waitpid(pid, &status, 0);
@@ -84,8 +95,8 @@ TEST(AtomicSave, SigkillAtRandomPointsNeverLeavesAPartialFile) {
     EXPECT_EQ(intact, trials);
     EXPECT_GT(trials - completed, 0) << "some kills must interrupt a save before it replaces the file";
     EXPECT_GT(completed, 0) << "some saves must complete";
-    std::printf("[ kill test ] intact in %d/%d trials; %d processes killed, %d saves completed\n", intact, trials,
-                killedMidway, completed);
+    std::printf("[ kill test ] intact in %d/%d trials; %d processes killed, %d saves completed (save takes %lld us)\n",
+                intact, trials, killedMidway, completed, static_cast<long long>(span.count()));
     // The next save clears the temporaries that killed saves left behind.
     ASSERT_TRUE(writeFileAtomic(file, std::string(size, 'C')));
     EXPECT_EQ(tempFiles(dir), 0);

@@ -1,10 +1,29 @@
 #!/usr/bin/env bash
 # Quick start #2: installs what is missing, builds everything and runs every test (unit, GL on
-# llvmpipe through EGL, command-line). Usage: tools/test.sh [extra ctest options]
+# llvmpipe through EGL, command-line, bad-input corpus).
+#   tools/test.sh            the test suite in the normal build
+#   tools/test.sh --full     what CI runs: also the whole suite under ASan + UBSan, and the fuzz
+#                            targets for their budget (SCREE_FUZZ_SECONDS, default 60 each)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+full=0
+if [[ "${1:-}" == "--full" ]]; then full=1; shift; fi
 bash tools/setup.sh --dev
+
+echo "== normal build" >&2
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j2
-cd build
-ctest -j2 --output-on-failure "$@"
+(cd build && ctest -j2 --output-on-failure "$@")
+
+if [[ $full -eq 1 ]]; then
+    echo "== AddressSanitizer + UndefinedBehaviorSanitizer build" >&2
+    cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_SANITIZE=ON -DSCREE_BUILD_EDITOR=OFF >/dev/null
+    cmake --build build-asan -j2
+    # Leaks inside the GL driver stack (Mesa, LLVM) are not ours; tests/lsan.supp lists only those.
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+    export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    (cd build-asan && ctest -j2 --output-on-failure "$@")
+    echo "== fuzzing" >&2
+    bash tools/fuzz.sh "${SCREE_FUZZ_SECONDS:-60}"
+fi

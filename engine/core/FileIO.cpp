@@ -102,7 +102,8 @@ Status writeAtomicWith(const std::string& pathStr, const std::function<Status(co
     // Keep the previous version as .bak: hard-link it first so the target never disappears.
     if (fs::exists(target, ec)) {
         std::string bak = pathStr + ".bak";
-        std::string bakTmp = bak + ".tmp" + std::to_string(::getpid());
+        removeStaleTemps(fs::path(bak));
+        std::string bakTmp = tmpPathFor(fs::path(bak));  // ".<name>.tmp<pid>.bak": same clean-up rule
         fs::remove(bakTmp, ec);
         if (::link(pathStr.c_str(), bakTmp.c_str()) == 0) {
             if (::rename(bakTmp.c_str(), bak.c_str()) != 0) fs::remove(bakTmp, ec);
