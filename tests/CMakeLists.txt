@@ -25,18 +25,26 @@ target_compile_definitions(scree_gl_tests PRIVATE
   SCREE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SCREE_SHADER_SOURCE_DIR="${SCREE_SHADER_DIR}")
 add_dependencies(scree_gl_tests content)
-gtest_discover_tests(scree_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+# Under the sanitizers, processes that load the GL driver run without LeakSanitizer: Mesa's
+# llvmpipe keeps allocations at exit, and without frame pointers in the driver their stacks
+# cannot be unwound to match a suppression. ASan and UBSan stay on; every process that does not
+# load GL (unit tests, the bad-input corpus) keeps leak detection.
+set(GL_ENV "")
+if(SCREE_SANITIZE)
+  set(GL_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+endif()
+gtest_discover_tests(scree_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl ENVIRONMENT "${GL_ENV}")
 
 add_test(NAME cli_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli)
-set_tests_properties(cli_render PROPERTIES LABELS cli)
+set_tests_properties(cli_render PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 
 add_executable(scree_layout_dump layout_dump.cpp)
 target_link_libraries(scree_layout_dump PRIVATE scree_engine)
 add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
   $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_layout_dump> ${SCREE_CONTENT_DIR}/scenes/default.json
   ${CMAKE_CURRENT_BINARY_DIR}/determinism)
-set_tests_properties(determinism PROPERTIES LABELS cli)
+set_tests_properties(determinism PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 
 # The bad-input corpus: generated into the build tree, every file fed through scree-render.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

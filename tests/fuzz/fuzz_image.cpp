@@ -7,7 +7,16 @@
 #include <cstdlib>
 #include <string>
 
+#include <OpenImageIO/imageio.h>
+
 #include "asset/Image.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    // One thread: OIIO's pool start-up would dominate each tiny input.
+    OIIO::attribute("threads", 1);
+    OIIO::attribute("exr_threads", 1);
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size < 1) return 0;
