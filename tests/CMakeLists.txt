@@ -2,6 +2,15 @@
 # EGL context (llvmpipe in CI), cli_* runs the built tools.
 include(GoogleTest)
 
+# Sanitizer settings travel with the tests, so a plain `ctest` in the sanitizer build behaves
+# like CI. Leaks inside the GL driver stack and OpenImageIO are listed in lsan.supp.
+set(SAN_ENV "")
+if(SCREE_SANITIZE)
+  set(SAN_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
+              "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+              "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1")
+endif()
+
 add_executable(scree_tests
   SceneTest.cpp
   ObjImportTest.cpp
@@ -16,7 +25,7 @@ target_compile_definitions(scree_tests PRIVATE
   SCREE_SAVE_HELPER="$<TARGET_FILE:scree_save_helper>"
   SCREE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
-gtest_discover_tests(scree_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(scree_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SAN_ENV}")
 
 add_executable(scree_gl_tests RenderGLTest.cpp GoldenImage.cpp)
 target_link_libraries(scree_gl_tests PRIVATE scree_engine GTest::gtest_main Scree::OpenImageIO)
@@ -31,7 +40,7 @@ add_dependencies(scree_gl_tests content)
 # load GL (unit tests, the bad-input corpus) keeps leak detection.
 set(GL_ENV "")
 if(SCREE_SANITIZE)
-  set(GL_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+  set(GL_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1" "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
 gtest_discover_tests(scree_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl ENVIRONMENT "${GL_ENV}")
 
@@ -49,4 +58,4 @@ set_tests_properties(determinism PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 # The bad-input corpus: generated into the build tree, every file fed through scree-render.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME bad_input_corpus COMMAND sh -c "\"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/generate.py\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\" \"${SCREE_CONTENT_DIR}\" && \"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py\" \"$<TARGET_FILE:scree-render>\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\"")
-set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900)
+set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900 ENVIRONMENT "${SAN_ENV}")

@@ -19,10 +19,7 @@ if [[ $full -eq 1 ]]; then
     echo "== AddressSanitizer + UndefinedBehaviorSanitizer build" >&2
     cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_SANITIZE=ON -DSCREE_BUILD_EDITOR=OFF >/dev/null
     cmake --build build-asan -j2
-    # Leaks inside the GL driver stack (Mesa, LLVM) are not ours; tests/lsan.supp lists only those.
-    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
-    export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
-    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    # The sanitizer options (and tests/lsan.supp) are set per test by tests/CMakeLists.txt.
     (cd build-asan && ctest -j2 --output-on-failure "$@")
     echo "== fuzzing" >&2
     bash tools/fuzz.sh "${SCREE_FUZZ_SECONDS:-60}"
