@@ -71,6 +71,47 @@ private:
     int mSaved = -1;
 };
 
+// OpenEXR sizes its tables from the header's data window before any check of ours can run: a
+// corrupt header claiming a huge window made it take 2 GB inside ImageInput::open (found by
+// fuzz_image). So EXR headers are read here first and absurd windows refused.
+std::string checkExrHeader(const std::string& path) {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return {};
+    unsigned char buf[65536];
+    size_t n = std::fread(buf, 1, sizeof buf, f);
+    std::fclose(f);
+    if (n < 8 || !(buf[0] == 0x76 && buf[1] == 0x2f && buf[2] == 0x31 && buf[3] == 0x01)) return {};  // not EXR
+    size_t pos = 8;
+    auto readCString = [&](std::string& out) {
+        size_t start = pos;
+        while (pos < n && buf[pos] != 0 && pos - start < 256) ++pos;
+        if (pos >= n || buf[pos] != 0) return false;
+        out.assign(reinterpret_cast<const char*>(buf + start), pos - start);
+        ++pos;
+        return true;
+    };
+    auto i32 = [&](size_t at) {
+        return int32_t(uint32_t(buf[at]) | uint32_t(buf[at + 1]) << 8 | uint32_t(buf[at + 2]) << 16 | uint32_t(buf[at + 3]) << 24);
+    };
+    const bool wholeFile = n < sizeof buf;  // past our buffer we cannot judge: leave it to OpenEXR
+    while (pos < n && buf[pos] != 0) {
+        std::string name, type;
+        if (!readCString(name) || !readCString(type) || pos + 4 > n) return wholeFile ? "corrupt OpenEXR header" : "";
+        int32_t size = i32(pos);
+        pos += 4;
+        if (size < 0) return "corrupt OpenEXR header (attribute '" + name + "')";
+        if (pos + size_t(size) > n) return wholeFile ? "corrupt OpenEXR header (attribute '" + name + "' runs past the end)" : "";
+        if ((name == "dataWindow" || name == "displayWindow") && type == "box2i" && size == 16) {
+            int64_t w = int64_t(i32(pos + 8)) - i32(pos) + 1, h = int64_t(i32(pos + 12)) - i32(pos + 4) + 1;
+            if (w <= 0 || h <= 0 || w > kMaxImageDimension || h > kMaxImageDimension || uint64_t(w) * uint64_t(h) > kMaxImagePixels)
+                return "OpenEXR " + name + " of " + std::to_string(w) + "x" + std::to_string(h) + " is outside the limit (" +
+                       std::to_string(kMaxImageDimension) + " per side, " + std::to_string(kMaxImagePixels) + " pixels)";
+        }
+        pos += size_t(size);
+    }
+    return {};
+}
+
 std::string withDetail(const std::string& oiio, const std::string& captured) {
     std::string s = oneLine(oiio);
     if (!captured.empty() && s.find(captured) == std::string::npos) s += s.empty() ? captured : "; " + captured;
@@ -82,6 +123,7 @@ Result<Image> loadImage(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) return makeError(path + ": file not found");
     if (std::filesystem::is_directory(path, ec)) return makeError(path + ": is a directory, not an image");
+    if (std::string why = checkExrHeader(path); !why.empty()) return makeError(path + ": " + why);
     StderrCapture capture;
     auto in = OIIO::ImageInput::open(path);
     if (!in) {

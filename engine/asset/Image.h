@@ -16,7 +16,7 @@
 namespace scree {
 
 constexpr int kMaxImageDimension = 8192;
-constexpr size_t kMaxImagePixels = size_t(8192) * 8192;
+constexpr size_t kMaxImagePixels = size_t(4097) * 4097;  // 4K textures and 4097² heightmaps; bounds memory to ~270 MB of floats
 
 struct Image {
     int width = 0, height = 0, channels = 0;

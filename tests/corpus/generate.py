@@ -112,8 +112,9 @@ images = {
     "zero_length.png": b"",
     "bad_crc.png": png[:40] + bytes(b ^ 0x5A for b in png[40:400]) + png[400:],
     "claims_huge.png": b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", 100000, 100000, 8, 2, 0, 0, 0)) + png_chunk(b"IEND", b""),
-    "claims_8k_truncated.png": b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", 8192, 8192, 8, 2, 0, 0, 0))
+    "claims_4k_truncated.png": b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", 4096, 4096, 8, 2, 0, 0, 0))
                                + png_chunk(b"IDAT", zlib.compress(b"\0" * 5000)) + png_chunk(b"IEND", b""),
+    "huge_window.exr": b"v/1\x01\x02\x00\x00\x00" + b"dataWindow\x00box2i\x00" + struct.pack("<i4i", 16, 0, 0, 199999, 99999) + b"\x00",
     "truncated.exr": b"v/1\x01\x02\x00\x00\x00channels\x00chlist\x00" + bytes(40),
     "garbage.exr": bytes(rng.randrange(256) for _ in range(3000)),
 }
