@@ -86,7 +86,7 @@ void main() {
     float FinalGloss = mix(Glossiness, GlossinessDeposit, Mask);
     vec3 nDep = unpackNormal(texture(NormalDeposit, dUv).rgb);
     nDep.xy *= NormalDepositStrength;
-    vec3 FinalNormal = normalize(mix(nBase, normalize(TBN * nDep), NormalMask));
+    vec3 FinalNormal = normalize(mix(nBase, TBN * nDep, NormalMask));  // as DESIGN.md §4: the scaled deposit normal, unnormalised, in the mix
 
     // Lighting: Phong with specular colour FinalDiffuse * FinalSpecStr, plus the rim light as
     // an emissive term.

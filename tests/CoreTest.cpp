@@ -72,22 +72,42 @@ TEST(FileIO, AtomicWriteReplacesAndKeepsBackup) {
 }
 
 TEST(FileIO, FailedWriteLeavesTheOriginalUntouched) {
-    if (::geteuid() == 0) {
-        // Root ignores directory permissions; use a path whose folder does not exist instead.
-        Status s = writeFileAtomic("/nonexistent-folder/doc.json", "x");
-        ASSERT_FALSE(s);
-        EXPECT_NE(s.error().find("/nonexistent-folder/doc.json"), std::string::npos);
-        return;
-    }
-    fs::path dir = fs::temp_directory_path() / ("scree_ro_" + std::to_string(::getpid()));
+    // A writer that creates its temporary file and then fails: the original stays, the temporary
+    // goes, and the error comes back unchanged. (Disk-full and read-only cases: AtomicSaveTest.)
+    fs::path dir = fs::temp_directory_path() / ("scree_fail_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     std::string f = (dir / "doc.json").string();
     ASSERT_TRUE(writeFileAtomic(f, "original"));
-    ::chmod(dir.c_str(), 0555);
-    Status s = writeFileAtomic(f, "replacement");
-    ::chmod(dir.c_str(), 0755);
+    Status s = writeAtomicWith(f, [&](const std::string& tmp) -> Status {
+        std::ofstream(tmp) << "half of the new";
+        return makeError(f + ": simulated failure");
+    });
     ASSERT_FALSE(s);
+    EXPECT_EQ(s.error(), f + ": simulated failure");
     EXPECT_EQ(*readTextFile(f, 100), "original");
+    for (auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+    fs::remove_all(dir);
+}
+
+TEST(FileIO, ReadRefusesFifos) {
+    fs::path f = fs::temp_directory_path() / ("scree_fifo_" + std::to_string(::getpid()));
+    ASSERT_EQ(::mkfifo(f.c_str(), 0600), 0);
+    Result<std::string> r = readTextFile(f.string(), 100);  // must not block
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().find("not a regular file"), std::string::npos) << r.error();
+    fs::remove(f);
+}
+
+TEST(FileIO, SaveKeepsPermissions) {
+    fs::path dir = fs::temp_directory_path() / ("scree_perm_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::string f = (dir / "private.json").string();
+    ASSERT_TRUE(writeFileAtomic(f, "a"));
+    ::chmod(f.c_str(), 0600);
+    ASSERT_TRUE(writeFileAtomic(f, "b"));
+    struct stat st {};
+    ASSERT_EQ(::stat(f.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0600u);
     fs::remove_all(dir);
 }
 

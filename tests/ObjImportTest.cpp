@@ -74,8 +74,26 @@ INSTANTIATE_TEST_SUITE_P(
         BadObj{"repeated_vertex", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 2\n", "same vertex twice"},
         BadObj{"binary", std::string("v 0 0 0\n\x7f" "ELF\0\0\x01", 14), "binary data"},
         BadObj{"long_line", "v 0 0 0 " + std::string(100000, '1') + "\n", "longer than"},
+        BadObj{"vertex_weight", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nvw 0 1e10 1\n", "unsupported statement 'vw'"},
+        BadObj{"lone_cr", "v 0 0 0\nv 1 0 0\nv 0 1 0\n# c\rf 1 2 99999999999999999999\n", "stray control character"},
+        BadObj{"form_feed", "v\f1 0 0\n", "stray control character"},
+        BadObj{"empty_component", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/ 2/ 3/1\n", "nothing after '/'"},
+        BadObj{"face_65", [] {
+                   std::string t;
+                   for (int i = 0; i < 65; ++i) t += "v " + std::to_string(i) + " 0 0\n";
+                   t += "f";
+                   for (int i = 1; i <= 65; ++i) t += " " + std::to_string(i);
+                   return t + "\n";
+               }(), "more than 64 vertices"},
+        BadObj{"coordinate_1e20", "v 0 0 0\nv 0 1e20 0\nv 0 0 1e20\nf 1 2 3\n", "within +-1e6"},
         BadObj{"mixed_uvs", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1 3 4\n", "some faces have texture"}),
     [](const ::testing::TestParamInfo<BadObj>& i) { return std::string(i.param.name); });
+
+TEST(ObjImport, CommentsSmoothingGroupsAndCrlfAreFine) {
+    Result<PolyMesh> m = parseObj("# rock\r\no r\r\ns 1\r\nv 0 0 0 # origin\r\nv 1 0 0\r\nv 0 1 0\r\ns off\r\nf 1 2 3\r\n", "t.obj");
+    ASSERT_TRUE(m) << m.error();
+    EXPECT_EQ(m->faceSizes.size(), 1u);
+}
 
 TEST(ObjImport, MissingFile) {
     Result<PolyMesh> m = importObj("/nonexistent/rock.obj");

@@ -127,6 +127,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_anchor", minimalScene(R"(, "instances": [{"id": 1, "position": [0,0,0], "anchor": "sky"}])"), "anchor"},
         BadCase{"negative_size", minimalScene(R"(, "terrain": {"size": -5})"), "$.terrain.size"},
         BadCase{"huge_resolution", minimalScene(R"(, "terrain": {"resolution": 1000000})"), "$.terrain.resolution"},
+        BadCase{"zero_width", minimalScene(R"(, "render": {"width": 0})"), "$.render.width: value 0 is outside"},
+        BadCase{"resolution_1", minimalScene(R"(, "terrain": {"resolution": 1})"), "$.terrain.resolution: value 1 is outside"},
+        BadCase{"version_0", R"({"format": "scree-scene", "version": 0})", "$.version: value 0 is outside"},
+        BadCase{"duplicate_key", minimalScene(R"(, "instances": [{"id": 1, "position": [0,0,0]}], "instances": [])"),
+                "key \"instances\" appears twice"},
+        BadCase{"empty_path", R"({"format": "scree-scene", "version": 1, "asset": {"mesh": ""}})", "$.asset.mesh: path must not be empty"},
+        BadCase{"terrain_zero_direction", minimalScene(R"(, "terrain": {"deposit": {"direction": [0,0,0]}})"), "$.terrain.deposit.direction"},
         BadCase{"missing_asset", R"({"format": "scree-scene", "version": 1})", "$.asset: required"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
 

@@ -85,6 +85,36 @@ TEST(Subdivision, TangentsFollowTheUvsAndAreOrthogonalToNormals) {
         }
 }
 
+TEST(Subdivision, TangentFollowsRotatedUvs) {
+    // The +Z face's UVs turned a quarter: u now grows towards -Y (u = 1 at y = -1, 0 at y = +1)
+    // and v towards +X, so dP/du (the tangent) must point along -Y there, not along the ptex
+    // direction +X, and the frame stays right-handed (w = +1).
+    Result<PolyMesh> c = parseObj(
+        "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+        "f 5/2 6/3 7/4 8/1\nf 2/1 1/2 4/3 3/4\nf 6/1 2/2 3/3 7/4\nf 1/1 5/2 8/3 4/4\nf 8/1 7/2 3/3 4/4\nf 1/1 2/2 6/3 5/4\n",
+        "rot.obj");
+    ASSERT_TRUE(c) << c.error();
+    Result<TriMesh> m = subdivide(*c, {.level = 2}, "rot.obj");
+    ASSERT_TRUE(m) << m.error();
+    int checked = 0;
+    for (const Vertex& v : m->vertices)
+        if (v.normal.z > 0.99f) {
+            EXPECT_LT(v.tangent.y, -0.9f) << v.tangent.x << " " << v.tangent.y << " " << v.tangent.z;
+            EXPECT_EQ(v.tangent.w, 1.f);
+            ++checked;
+        }
+    EXPECT_GT(checked, 0);
+}
+
+TEST(Subdivision, PlanarNgonNormalsFaceTheWinding) {
+    Result<PolyMesh> c = parseObj("v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.6 0\nv -0.5 1 0\nf 1 2 3 4 5\n", "pent");
+    ASSERT_TRUE(c);
+    Result<TriMesh> m = subdivide(*c, {.level = 2}, "pent");
+    ASSERT_TRUE(m) << m.error();
+    for (const Vertex& v : m->vertices) EXPECT_GT(v.normal.z, 0.99f);  // counter-clockwise seen from +Z
+}
+
 TEST(Subdivision, UvsStayInsideTheCharts) {
     Result<TriMesh> m = subdivide(cube(true), {.level = 2}, "cube");
     ASSERT_TRUE(m);
@@ -118,6 +148,6 @@ TEST(Subdivision, NonManifoldCageStillGivesAFiniteSurface) {
     Result<TriMesh> m = subdivide(*c, {.level = 2}, "nm.obj");
     if (!m) return;  // refusing is acceptable too
     for (const Vertex& v : m->vertices) {
-        EXPECT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.normal.x));
+        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(v.position[k]) && std::isfinite(v.normal[k]));
     }
 }

@@ -14,10 +14,12 @@
 namespace scree {
 namespace {
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+// Only space and tab separate tokens for tinyobj; \r, \v and \f are refused below.
+bool isSpace(char c) { return c == ' ' || c == '\t'; }
 
-// Checks a real-number token: strtod must consume it whole and give a finite value that fits a
-// float comfortably.
+constexpr double kMaxObjCoordinate = 1e6;  // metres; beyond this, squared lengths overflow floats
+
+// Checks a real-number token: strtod must consume it whole and give a finite, sane value.
 bool validReal(std::string_view tok) {
     if (tok.empty() || tok.size() > 64) return false;
     std::string s(tok);
@@ -25,7 +27,7 @@ bool validReal(std::string_view tok) {
     errno = 0;
     double d = std::strtod(s.c_str(), &end);
     if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(d)) return false;
-    return std::fabs(d) < 1e30;
+    return std::fabs(d) <= kMaxObjCoordinate;
 }
 
 // Checks an index (possibly negative, never 0) that must fit in [-limit, limit].
@@ -43,10 +45,15 @@ std::string lineError(const std::string& name, size_t line, const std::string& w
     return name + ":" + std::to_string(line) + ": " + what;
 }
 
-// The validating pre-pass: returns an empty string when the text is safe to hand to tinyobj.
-std::string prevalidate(const std::string& text, const std::string& name) {
+// The validating pre-pass. It does not merely check the text: it rewrites it into the subset
+// tinyobj is then given (v, vt, vn and f statements only, single spaces, \n line ends, no
+// comments), so the library never tokenises anything this pass did not check. Returns an error
+// message, or "" with `clean` filled.
+std::string prevalidate(const std::string& text, const std::string& name, std::string& clean) {
     long nv = 0, nvt = 0, nvn = 0;
     size_t lineNo = 0, pos = 0;
+    clean.clear();
+    clean.reserve(text.size());
     while (pos < text.size()) {
         ++lineNo;
         size_t eol = text.find('\n', pos);
@@ -55,14 +62,19 @@ std::string prevalidate(const std::string& text, const std::string& name) {
             return lineError(name, lineNo, "line longer than " + std::to_string(kMaxObjLineBytes) + " bytes");
         std::string_view line(text.data() + pos, eol - pos);
         pos = eol + 1;
-        if (line.find('\0') != std::string_view::npos) return lineError(name, lineNo, "binary data (NUL byte) in a text OBJ");
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF
+        for (char c : line) {
+            if (c == '\0') return lineError(name, lineNo, "binary data (NUL byte) in a text OBJ");
+            if (c == '\r' || c == '\v' || c == '\f') return lineError(name, lineNo, "stray control character (CR, VT or FF) in a line");
+        }
+        if (size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
         // Tokenise.
-        std::string_view toks[kMaxObjFaceVertices + 2];
+        std::string_view toks[kMaxObjFaceVertices + 1];
         size_t nt = 0, i = 0;
         bool tooMany = false;
         while (i < line.size()) {
             while (i < line.size() && isSpace(line[i])) ++i;
-            if (i >= line.size() || line[i] == '#') break;
+            if (i >= line.size()) break;
             size_t start = i;
             while (i < line.size() && !isSpace(line[i])) ++i;
             if (nt < std::size(toks)) toks[nt++] = line.substr(start, i - start);
@@ -71,45 +83,55 @@ std::string prevalidate(const std::string& text, const std::string& name) {
         if (nt == 0) continue;
         std::string_view kw = toks[0];
         if (kw == "v" || kw == "vn" || kw == "vt") {
-            size_t need = kw == "vt" ? 2 : 3;
+            size_t need = kw == "vt" ? 2 : 3, most = kw == "v" ? 6 : 3;  // v may carry an RGB colour
             if (nt - 1 < need) return lineError(name, lineNo, "'" + std::string(kw) + "' needs " + std::to_string(need) + " numbers");
-            if (tooMany || nt - 1 > 7) return lineError(name, lineNo, "too many numbers after '" + std::string(kw) + "'");
+            if (tooMany || nt - 1 > most) return lineError(name, lineNo, "too many numbers after '" + std::string(kw) + "'");
             for (size_t k = 1; k < nt; ++k)
                 if (!validReal(toks[k]))
-                    return lineError(name, lineNo, "'" + std::string(toks[k].substr(0, 32)) + "' is not a finite number of sane size");
+                    return lineError(name, lineNo, "'" + std::string(toks[k].substr(0, 32)) + "' is not a finite number within +-1e6");
+            // Only what we use goes on: positions (no colours), 2D texture coordinates, normals.
+            size_t keep = kw == "vt" ? 2 : 3;
+            clean += kw;
+            for (size_t k = 1; k <= keep; ++k) {
+                clean += ' ';
+                clean += toks[k];
+            }
+            clean += '\n';
             (kw == "v" ? nv : kw == "vt" ? nvt : nvn)++;
         } else if (kw == "f") {
-            if (tooMany) return lineError(name, lineNo, "face with more than " + std::to_string(kMaxObjFaceVertices) + " vertices");
+            if (tooMany || nt - 1 > size_t(kMaxObjFaceVertices))
+                return lineError(name, lineNo, "face with more than " + std::to_string(kMaxObjFaceVertices) + " vertices");
             if (nt - 1 < 3) return lineError(name, lineNo, "face with fewer than 3 vertices");
+            clean += 'f';
             for (size_t k = 1; k < nt; ++k) {
                 std::string_view t = toks[k];
                 size_t s1 = t.find('/');
                 std::string_view vi = t.substr(0, s1);
                 if (!validIndex(vi, nv))
                     return lineError(name, lineNo, "vertex index '" + std::string(vi.substr(0, 16)) + "' is out of range (" + std::to_string(nv) + " vertices so far)");
-                if (s1 == std::string_view::npos) continue;
-                std::string_view rest = t.substr(s1 + 1);
-                size_t s2 = rest.find('/');
-                std::string_view ti = rest.substr(0, s2);
-                if (!ti.empty() && !validIndex(ti, nvt))
-                    return lineError(name, lineNo, "texture coordinate index '" + std::string(ti.substr(0, 16)) + "' is out of range");
-                if (s2 == std::string_view::npos) continue;
-                std::string_view ni = rest.substr(s2 + 1);
-                if (ni.find('/') != std::string_view::npos) return lineError(name, lineNo, "malformed face vertex '" + std::string(t.substr(0, 32)) + "'");
-                if (!ni.empty() && !validIndex(ni, nvn))
-                    return lineError(name, lineNo, "normal index '" + std::string(ni.substr(0, 16)) + "' is out of range");
+                if (s1 != std::string_view::npos) {
+                    std::string_view rest = t.substr(s1 + 1);
+                    size_t s2 = rest.find('/');
+                    std::string_view ti = rest.substr(0, s2);
+                    std::string_view ni = s2 == std::string_view::npos ? std::string_view() : rest.substr(s2 + 1);
+                    if (ti.empty() && s2 == std::string_view::npos)
+                        return lineError(name, lineNo, "malformed face vertex '" + std::string(t.substr(0, 32)) + "' (nothing after '/')");
+                    if (!ti.empty() && !validIndex(ti, nvt))
+                        return lineError(name, lineNo, "texture coordinate index '" + std::string(ti.substr(0, 16)) + "' is out of range");
+                    if (s2 != std::string_view::npos && (ni.empty() || ni.find('/') != std::string_view::npos))
+                        return lineError(name, lineNo, "malformed face vertex '" + std::string(t.substr(0, 32)) + "'");
+                    if (!ni.empty() && !validIndex(ni, nvn))
+                        return lineError(name, lineNo, "normal index '" + std::string(ni.substr(0, 16)) + "' is out of range");
+                }
+                clean += ' ';
+                clean += t;
             }
-        } else if (kw == "l" || kw == "p") {
-            // Lines and points are not part of a surface; checked so tinyobj never sees bad ints.
-            for (size_t k = 1; k < nt; ++k) {
-                std::string_view vi = toks[k].substr(0, toks[k].find('/'));
-                if (!validIndex(vi, nv)) return lineError(name, lineNo, "index '" + std::string(vi.substr(0, 16)) + "' is out of range");
-            }
-        } else if (kw == "s" || kw == "o" || kw == "g" || kw == "usemtl" || kw == "mtllib") {
-            // harmless
-        } else if (kw == "t" || kw == "vp" || kw == "curv" || kw == "surf") {
-            return lineError(name, lineNo, "unsupported statement '" + std::string(kw) + "'");
+            clean += '\n';
+        } else if (kw == "vp" || kw == "curv" || kw == "curv2" || kw == "surf" || kw == "cstype" || kw == "t" || kw == "vw") {
+            return lineError(name, lineNo, "unsupported statement '" + std::string(kw) + "' (only polygon meshes are read)");
         }
+        // Everything else (o, g, s, usemtl, mtllib, l, p, ...) carries nothing Scree uses and
+        // is not passed on.
     }
     if (nv == 0) return name + ": no vertices";
     return {};
@@ -119,13 +141,14 @@ std::string prevalidate(const std::string& text, const std::string& name) {
 
 Result<PolyMesh> parseObj(const std::string& text, const std::string& name) {
     if (text.empty()) return makeError(name + ": file is empty");
-    if (std::string e = prevalidate(text, name); !e.empty()) return makeError(e);
+    std::string clean;
+    if (std::string e = prevalidate(text, name, clean); !e.empty()) return makeError(e);
 
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;  // keep quads and n-gons: the subdivision needs the real cage
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromString(text, std::string(), config)) {
+    if (!reader.ParseFromString(clean, std::string(), config)) {
         std::string err = reader.Error();
         while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
         if (size_t nl = err.find('\n'); nl != std::string::npos) err = err.substr(0, nl);
@@ -169,7 +192,10 @@ Result<PolyMesh> parseObj(const std::string& text, const std::string& name) {
                 if (idx.vertex_index < 0 || static_cast<size_t>(idx.vertex_index) >= nv)
                     return makeError(name + ": vertex index out of range");
                 mesh.faceIndices.push_back(idx.vertex_index);
-                if (useUv) mesh.faceUvIndices.push_back(idx.texcoord_index);
+                if (useUv) {
+                    if (size_t(idx.texcoord_index) >= mesh.uvs.size()) return makeError(name + ": texture coordinate index out of range");
+                    mesh.faceUvIndices.push_back(idx.texcoord_index);
+                }
                 if (useN) mesh.faceNormalIndices.push_back(idx.normal_index);
             }
             offset += fv;

@@ -161,11 +161,14 @@ Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& d, const 
             Ds += wDs[k] * c;
             Dt += wDt[k] * c;
         }
-        glm::vec3 n = glm::cross(Ds, Dt);
+        v.position = P;  // kept even when the derivative is degenerate (the caller nudges for the frame)
+        // Normalise the derivatives first so the cross product cannot overflow on large meshes.
+        float ls = glm::length(Ds), lt = glm::length(Dt);
+        if (!(ls > 1e-20f) || !(lt > 1e-20f) || !std::isfinite(ls) || !std::isfinite(lt)) return false;
+        glm::vec3 n = glm::cross(Ds / ls, Dt / lt);
         float len = glm::length(n);
-        if (!(len > 1e-12f)) return false;  // degenerate derivative: caller nudges inward
+        if (!(len > 1e-6f)) return false;  // degenerate derivative: caller nudges inward
         n /= len;
-        v.position = P;
         v.normal = n;
         glm::vec3 dPdU = Ds, dPdV = Dt;
         v.uv = glm::vec2(s, t);
@@ -214,10 +217,13 @@ Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& d, const 
                     float s = float(i) / float(N), t = float(j) / float(N);
                     Vertex v{};
                     if (!evaluate(face, s, t, v)) {
-                        // Nudge towards the face centre: the limit normal is the same in the limit.
+                        // Nudge towards the face centre for the normal and tangent only: the
+                        // position stays at (s, t) so neighbouring ptex faces meet without cracks.
+                        const glm::vec3 p = v.position;
                         const float e = 1e-3f;
                         if (!evaluate(face, s + (s < 0.5f ? e : -e), t + (t < 0.5f ? e : -e), v))
                             return makeError(name + ": cannot evaluate the limit surface (degenerate cage?)");
+                        v.position = p;
                     }
                     out.vertices.push_back(v);
                 }

@@ -7,6 +7,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -21,6 +22,8 @@ Result<std::string> readTextFile(const std::string& path, size_t maxBytes) {
     auto status = fs::status(path, ec);
     if (ec || !fs::exists(status)) return makeError(path + ": file not found");
     if (fs::is_directory(status)) return makeError(path + ": is a directory, not a file");
+    // A FIFO or device would block or never end.
+    if (!fs::is_regular_file(status)) return makeError(path + ": not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in) return makeError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
     auto size = fs::file_size(path, ec);
@@ -47,7 +50,7 @@ Status fsyncPath(const std::string& path, bool directory) {
     return okStatus();
 }
 
-// Temporary files left by a process that was killed mid-save: ".<stem>.tmp<pid><ext>" whose pid
+// Temporary files left by a process that was killed mid-save: ".<stem>.tmp<pid>-<n><ext>" whose pid
 // is no longer running. Removed before the next save of the same file.
 void removeStaleTemps(const fs::path& target) {
     std::error_code ec;
@@ -58,8 +61,11 @@ void removeStaleTemps(const fs::path& target) {
         if (name.size() <= prefix.size() + ext.size() || name.compare(0, prefix.size(), prefix) != 0 ||
             name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
             continue;
-        std::string pid = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());
+        std::string mid = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());
+        size_t dash = mid.find('-');
+        std::string pid = mid.substr(0, dash), n = dash == std::string::npos ? "" : mid.substr(dash + 1);
         if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid.size() > 9) continue;
+        if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos) continue;
         pid_t p = static_cast<pid_t>(std::stol(pid));
         if (p != ::getpid() && ::kill(p, 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
     }
@@ -72,10 +78,13 @@ unsigned testWriteDelay() {
     return e ? static_cast<unsigned>(std::strtoul(e, nullptr, 10)) : 0u;
 }
 
+// ".<stem>.tmp<pid>-<n><ext>": the stale-temp rule reads the pid back; n, a per-process counter,
+// keeps concurrent saves of one file (two threads) apart.
 std::string tmpPathFor(const fs::path& target) {
+    static std::atomic<unsigned> counter{0};
     fs::path dir = target.parent_path();
     std::string name = "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                       target.extension().string();
+                       "-" + std::to_string(counter++) + target.extension().string();
     return (dir / name).string();
 }
 }  // namespace
@@ -99,27 +108,36 @@ Status writeAtomicWith(const std::string& pathStr, const std::function<Status(co
         fs::remove(tmp, ec);
         return s;
     }
-    // Keep the previous version as .bak: hard-link it first so the target never disappears.
-    if (fs::exists(target, ec)) {
-        std::string bak = pathStr + ".bak";
+    // Keep the previous version as .bak. A hard link to the old file is made first (a copy where
+    // the file system has no hard links); it only replaces the old .bak once the new file is in
+    // place, so a failed save loses no backup either.
+    std::string bak = pathStr + ".bak", bakTmp;
+    struct stat old {};
+    const bool hadTarget = ::stat(pathStr.c_str(), &old) == 0;
+    if (hadTarget) {
+        ::chmod(tmp.c_str(), old.st_mode & 07777);  // a saved file keeps its permissions
         removeStaleTemps(fs::path(bak));
-        std::string bakTmp = tmpPathFor(fs::path(bak));  // ".<name>.tmp<pid>.bak": same clean-up rule
+        bakTmp = tmpPathFor(fs::path(bak));
         fs::remove(bakTmp, ec);
-        if (::link(pathStr.c_str(), bakTmp.c_str()) == 0) {
-            if (::rename(bakTmp.c_str(), bak.c_str()) != 0) fs::remove(bakTmp, ec);
+        if (::link(pathStr.c_str(), bakTmp.c_str()) != 0) {
+            std::error_code cec;
+            if (!fs::copy_file(pathStr, bakTmp, fs::copy_options::overwrite_existing, cec)) bakTmp.clear();
+            else if (Status s = fsyncPath(bakTmp, false); !s) bakTmp.clear();
         }
     }
     if (::rename(tmp.c_str(), pathStr.c_str()) != 0) {
         int err = errno;
         fs::remove(tmp, ec);
+        if (!bakTmp.empty()) fs::remove(bakTmp, ec);
         return makeError(pathStr + ": cannot replace the file (" + std::strerror(err) + ")");
     }
+    if (!bakTmp.empty() && ::rename(bakTmp.c_str(), bak.c_str()) != 0) fs::remove(bakTmp, ec);
     return fsyncPath(dir.string(), true);
 }
 
 Status writeFileAtomic(const std::string& path, const std::string& bytes) {
     return writeAtomicWith(path, [&](const std::string& tmp) -> Status {
-        int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
         if (fd < 0) return makeError(path + ": cannot create a file in its folder (" + std::strerror(errno) + ")");
         size_t done = 0;
         const unsigned delay = testWriteDelay();

@@ -75,8 +75,11 @@ bool JsonObject::integer(const char* key, int& out, int lo, int hi, bool require
         return false;
     }
     // Compare as signed/unsigned 64-bit to avoid overflow on huge values.
-    if (v->is_number_unsigned() ? v->get<uint64_t>() > static_cast<uint64_t>(hi)
-                                : (v->get<int64_t>() < lo || v->get<int64_t>() > hi)) {
+    // nlohmann stores every non-negative literal as unsigned: check both bounds in both forms.
+    const bool outside = v->is_number_unsigned()
+                             ? (v->get<uint64_t>() > static_cast<uint64_t>(hi) || (lo > 0 && v->get<uint64_t>() < static_cast<uint64_t>(lo)))
+                             : (v->get<int64_t>() < lo || v->get<int64_t>() > hi);
+    if (outside) {
         mErrs->fail(pathOf(key), "value " + v->dump() + " is outside the allowed range " + rangeText(lo, hi));
         return false;
     }

@@ -53,22 +53,43 @@ bool checkDirection(JsonErrors& errs, const std::string& path, const glm::vec3& 
     return true;
 }
 
-void readTextures(JsonObject& o, SurfaceTextures& t) {
-    o.string("diffuse", t.diffuse, true);
-    o.string("specular", t.specular, true);
-    o.string("normal", t.normal, true);
-    o.string("cavity", t.cavity, true);
-    o.string("detail_diffuse", t.detailDiffuse, true);
-    o.string("detail_normal", t.detailNormal, true);
+// A required path: present, a string, not empty.
+void readPath(JsonObject& o, const char* key, std::string& out, JsonErrors& errs) {
+    if (o.string(key, out, true) && out.empty()) errs.fail(o.pathOf(key), "path must not be empty");
+}
+
+void readTextures(JsonObject& o, SurfaceTextures& t, JsonErrors& errs) {
+    readPath(o, "diffuse", t.diffuse, errs);
+    readPath(o, "specular", t.specular, errs);
+    readPath(o, "normal", t.normal, errs);
+    readPath(o, "cavity", t.cavity, errs);
+    readPath(o, "detail_diffuse", t.detailDiffuse, errs);
+    readPath(o, "detail_normal", t.detailNormal, errs);
     o.finish();
 }
+
+// Refuses repeated keys in an object: nlohmann would silently keep the last one.
+struct DuplicateKey {
+    std::string key;
+};
+
 
 }  // namespace
 
 Result<Scene> parseScene(const std::string& text, const std::string& path) {
     Json doc;
+    std::vector<std::set<std::string>> keys;  // one set per open object
+    Json::parser_callback_t noDuplicates = [&keys](int, Json::parse_event_t event, Json& parsed) {
+        if (event == Json::parse_event_t::object_start) keys.emplace_back();
+        else if (event == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+        else if (event == Json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+            throw DuplicateKey{parsed.get<std::string>()};
+        return true;
+    };
     try {
-        doc = Json::parse(text);
+        doc = Json::parse(text, noDuplicates);
+    } catch (const DuplicateKey& d) {
+        return makeError(path + ": invalid JSON: key \"" + d.key + "\" appears twice in one object");
     } catch (const Json::exception& e) {
         // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> drop the tag.
         // Numbers too large for a double come as out_of_range ("number overflow parsing ...").
@@ -108,8 +129,10 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
             t->number("ridged", td.ridged, 0.f, 1.f);
             t->number("warp", td.warp, 0.f, 10000.f);
             t->number("texture_tiling", td.textureTiling, 1e-4f, 1000.f);
-            if (auto tx = t->object("textures")) readTextures(*tx, s.terrainTextures);
+            if (auto tx = t->object("textures")) readTextures(*tx, s.terrainTextures, errs);
             readDepositOverride(*t, "deposit", s.terrainDeposit);
+            if (!errs.failed() && s.terrainDeposit.isSet(5))
+                checkDirection(errs, "$.terrain.deposit.direction", s.terrainDeposit.values.direction);
             t->finish();
         }
     } else {
@@ -117,15 +140,15 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
     }
 
     if (auto a = root.object("asset", true)) {
-        a->string("mesh", s.asset.mesh, true);
+        readPath(*a, "mesh", s.asset.mesh, errs);
         a->integer("subdivision", s.asset.subdivision, 0, 6);
-        if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures);
+        if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures, errs);
         a->finish();
     }
     if (auto t = root.object("deposit_textures", true)) {
-        t->string("diffuse", s.depositTextures.diffuse, true);
-        t->string("normal", s.depositTextures.normal, true);
-        t->string("specular", s.depositTextures.specular, true);
+        readPath(*t, "diffuse", s.depositTextures.diffuse, errs);
+        readPath(*t, "normal", s.depositTextures.normal, errs);
+        readPath(*t, "specular", s.depositTextures.specular, errs);
         t->finish();
     }
 

@@ -123,19 +123,25 @@ for name, data in images.items():
     variant(f"image_{name.replace('.', '_')}.json", name, lambda d, p=path: d["asset"]["textures"].update(diffuse=p), name)
 
 # Malformed OBJ.
+# name -> (content, phrase the message must contain)
 objs = {
-    "bad_index.obj": "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n",
-    "zero_index.obj": "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 0 1 2\n",
-    "empty.obj": "",
-    "no_faces.obj": "v 0 0 0\nv 1 0 0\n",
-    "nan_vertex.obj": "v nan 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n",
-    "huge_number.obj": "v 1e39 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 99999999999999999999999\n",
-    "binary_garbage.obj": bytes(rng.randrange(256) for _ in range(8192)),
-    "ngon_too_big.obj": "".join(f"v {i} {i % 3} 0\n" for i in range(100)) + "f " + " ".join(str(i + 1) for i in range(100)) + "\n",
+    "bad_index.obj": ("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n", "vertex index '7' is out of range"),
+    "zero_index.obj": ("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 0 1 2\n", "vertex index '0' is out of range"),
+    "empty.obj": ("", "file is empty"),
+    "no_faces.obj": ("v 0 0 0\nv 1 0 0\n", "no faces"),
+    "nan_vertex.obj": ("v nan 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", "not a finite number"),
+    "huge_coordinate.obj": ("v 1e39 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", "not a finite number"),
+    "huge_index.obj": ("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 99999999999999999999999\n", "is out of range"),
+    "binary_garbage.obj": (b"v 0 0 0\n" + bytes(rng.randrange(0, 256) for _ in range(8192)), "binary_garbage.obj:"),
+    "ngon_too_big.obj": ("".join(f"v {i} {i % 3} 0\n" for i in range(100)) + "f " + " ".join(str(i + 1) for i in range(100)) + "\n",
+                         "more than 64 vertices"),
+    "vertex_weight.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nvw 0 1e10 1\n", "unsupported statement 'vw'"),
+    "lone_cr.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\n# c\rf 1 2 99999999999999999999\n", "stray control character"),
+    "bad_uv_index.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n", "texture coordinate index '2' is out of range"),
 }
-for name, data in objs.items():
+for name, (data, phrase) in objs.items():
     path = write(name, data)
-    variant(f"obj_{name.replace('.', '_')}.json", name, lambda d, p=path: d["asset"].update(mesh=p), name)
+    variant(f"obj_{name.replace('.', '_')}.json", phrase, lambda d, p=path: d["asset"].update(mesh=p), name)
 # A 100 MB single line (generated, never committed).
 with open(os.path.join(out, "long_line.obj"), "wb") as f:
     f.write(b"v 0 0 0 " + b"1" * (100 * 1024 * 1024) + b"\n")
