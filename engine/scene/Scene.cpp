@@ -1,5 +1,6 @@
 #include "scene/Scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -73,21 +74,50 @@ struct DuplicateKey {
     std::string key;
 };
 
+// SAX handler that only tracks the keys of each open object. Objects have few keys: a flat
+// list per depth, reused across objects, keeps this linear for 10^5 instances.
+struct DuplicateKeyCheck : nlohmann::json_sax<Json> {
+    std::vector<std::vector<std::string>> keys;
+    size_t depth = 0;
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override {
+        if (keys.size() <= depth) keys.emplace_back();
+        keys[depth++].clear();
+        return true;
+    }
+    bool key(string_t& k) override {
+        std::vector<std::string>& seen = keys[depth - 1];
+        if (std::find(seen.begin(), seen.end(), k) != seen.end()) throw DuplicateKey{k};
+        seen.push_back(k);
+        return true;
+    }
+    bool end_object() override {
+        --depth;
+        return true;
+    }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    // Syntax errors are reported by the DOM parse that follows, with nlohmann's own message.
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
 
 }  // namespace
 
 Result<Scene> parseScene(const std::string& text, const std::string& path) {
     Json doc;
-    std::vector<std::set<std::string>> keys;  // one set per open object
-    Json::parser_callback_t noDuplicates = [&keys](int, Json::parse_event_t event, Json& parsed) {
-        if (event == Json::parse_event_t::object_start) keys.emplace_back();
-        else if (event == Json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-        else if (event == Json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
-            throw DuplicateKey{parsed.get<std::string>()};
-        return true;
-    };
     try {
-        doc = Json::parse(text, noDuplicates);
+        // First a SAX pass that refuses repeated keys (nlohmann's callback parser would do it in
+        // one pass but is quadratic on large arrays of objects), then the DOM parse.
+        DuplicateKeyCheck check;
+        Json::sax_parse(text, &check);
+        doc = Json::parse(text);
     } catch (const DuplicateKey& d) {
         return makeError(path + ": invalid JSON: key \"" + d.key + "\" appears twice in one object");
     } catch (const Json::exception& e) {
