@@ -18,8 +18,11 @@ std::string lowerExt(const std::string& path) {
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return e;
 }
+// Messages quote file contents (attribute names, library text): control bytes become spaces so
+// an error stays one printable line.
 std::string oneLine(std::string s) {
-    std::replace(s.begin(), s.end(), '\n', ' ');
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
     while (!s.empty() && s.back() == ' ') s.pop_back();
     return s;
 }
@@ -86,7 +89,7 @@ std::string checkExrHeader(const std::string& path) {
         size_t start = pos;
         while (pos < n && buf[pos] != 0 && pos - start < 256) ++pos;
         if (pos >= n || buf[pos] != 0) return false;
-        out.assign(reinterpret_cast<const char*>(buf + start), pos - start);
+        out = oneLine(std::string(reinterpret_cast<const char*>(buf + start), pos - start));
         ++pos;
         return true;
     };

@@ -25,7 +25,12 @@ struct JsonErrors {
     std::string first;  // the first error; later ones are usually consequences
     bool failed() const { return !first.empty(); }
     void fail(const std::string& path, const std::string& what) {
-        if (first.empty()) first = path + ": " + what;
+        if (!first.empty()) return;
+        first = path + ": " + what;
+        // Keys and values from the file may hold control characters (JSON escapes like "\n"):
+        // the message must stay one printable line.
+        for (char& c : first)
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
     }
     std::string message() const { return file + ": " + first; }
 };
