@@ -135,6 +135,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"empty_path", R"({"format": "scree-scene", "version": 1, "asset": {"mesh": ""}})", "$.asset.mesh: path must not be empty"},
         BadCase{"terrain_zero_direction", minimalScene(R"(, "terrain": {"deposit": {"direction": [0,0,0]}})"), "$.terrain.deposit.direction"},
         BadCase{"newline_in_key", minimalScene(R"(, "sun": {"a\nb": 1})"), "$.sun.a?b: unknown field"},
+        BadCase{"newline_in_format", R"({"format": "scree-sc\ne", "version": 1})", "$.format: expected \"scree-scene\", got \"scree-sc?e\""},
         BadCase{"missing_asset", R"({"format": "scree-scene", "version": 1})", "$.asset: required"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
 

@@ -119,7 +119,9 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
         Json::sax_parse(text, &check);
         doc = Json::parse(text);
     } catch (const DuplicateKey& d) {
-        return makeError(path + ": invalid JSON: key \"" + d.key + "\" appears twice in one object");
+        JsonErrors dup{path, {}};
+        dup.fail("invalid JSON", "key \"" + d.key.substr(0, 64) + "\" appears twice in one object");
+        return makeError(dup.message());
     } catch (const Json::exception& e) {
         // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> drop the tag.
         // Numbers too large for a double come as out_of_range ("number overflow parsing ...").
@@ -133,7 +135,10 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
 
     std::string format;
     if (!root.string("format", format, true)) return makeError(errs.message());
-    if (format != kSceneFormat) return makeError(path + ": $.format: expected \"" + std::string(kSceneFormat) + "\", got \"" + format + "\"");
+    if (format != kSceneFormat) {
+        errs.fail("$.format", "expected \"" + std::string(kSceneFormat) + "\", got \"" + format.substr(0, 64) + "\"");
+        return makeError(errs.message());
+    }
     Scene s;
     s.path = path;
     if (!root.integer("version", s.version, 1, 1 << 30, true)) return makeError(errs.message());
