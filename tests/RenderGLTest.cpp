@@ -102,6 +102,26 @@ Counts count(const Views& v, float coveredAbove) {
         }
     return c;
 }
+// The default scene loaded, its assets prepared and uploaded to a fresh renderer.
+struct Uploaded {
+    Scene scene;
+    SceneAssets assets;
+    std::unique_ptr<Renderer> renderer;
+};
+Uploaded uploadDefault() {
+    Uploaded u;
+    Result<Scene> s = loadScene(kDefault);
+    EXPECT_TRUE(s) << s.error();
+    u.scene = *s;
+    Result<SceneAssets> a = loadSceneAssets(u.scene);
+    EXPECT_TRUE(a) << a.error();
+    u.assets = std::move(*a);
+    auto r = Renderer::create();
+    EXPECT_TRUE(r) << r.error();
+    u.renderer = std::move(*r);
+    EXPECT_TRUE(u.renderer->upload(u.scene, u.assets));
+    return u;
+}
 }  // namespace
 
 TEST_F(GL, ContextIsOpenGL45Core) {
@@ -169,30 +189,18 @@ TEST_F(GL, UpsideDownRockKeepsDepositOnItsWorldUpSide) {
 }
 
 TEST_F(GL, RenderIsDeterministic) {
-    Result<Scene> s = loadScene(kDefault);
-    ASSERT_TRUE(s);
-    Result<SceneAssets> a = loadSceneAssets(*s);
-    ASSERT_TRUE(a);
-    auto r = Renderer::create();
-    ASSERT_TRUE(r);
-    ASSERT_TRUE((*r)->upload(*s, *a));
+    Uploaded u = uploadDefault();
     RenderOptions o{.width = 96, .height = 64};
-    Image x = *(*r)->render(*s, *s->findCamera(""), o);
-    Image y = *(*r)->render(*s, *s->findCamera(""), o);
+    Image x = *u.renderer->render(u.scene, *u.scene.findCamera(""), o);
+    Image y = *u.renderer->render(u.scene, *u.scene.findCamera(""), o);
     EXPECT_EQ(x.pixels, y.pixels);
 }
 
 TEST_F(GL, DrawsAreOnePerMeshNotPerInstance) {
-    Result<Scene> s = loadScene(kDefault);
-    ASSERT_TRUE(s);
-    Result<SceneAssets> a = loadSceneAssets(*s);
-    ASSERT_TRUE(a);
-    auto r = Renderer::create();
-    ASSERT_TRUE(r);
-    ASSERT_TRUE((*r)->upload(*s, *a));
-    ASSERT_TRUE((*r)->render(*s, *s->findCamera(""), {.width = 32, .height = 32}));
-    EXPECT_EQ((*r)->lastStats().drawCalls, 2);  // terrain + all rocks
-    EXPECT_EQ((*r)->lastStats().instances, s->instances.size());
+    Uploaded u = uploadDefault();
+    ASSERT_TRUE(u.renderer->render(u.scene, *u.scene.findCamera(""), {.width = 32, .height = 32}));
+    EXPECT_EQ(u.renderer->lastStats().drawCalls, 2);  // terrain + all rocks
+    EXPECT_EQ(u.renderer->lastStats().instances, u.scene.instances.size());
 }
 
 TEST_F(GL, ShaderCompileErrorNamesFileAndLine) {
@@ -214,14 +222,9 @@ TEST_F(GL, ShaderCompileErrorNamesFileAndLine) {
 }
 
 TEST_F(GL, DefaultSceneMatchesGolden) {
-    Result<Scene> s = loadScene(kDefault);
-    ASSERT_TRUE(s) << s.error();
-    Result<SceneAssets> a = loadSceneAssets(*s);
-    ASSERT_TRUE(a) << a.error();
-    auto r = Renderer::create();
-    ASSERT_TRUE(r) << r.error();
-    ASSERT_TRUE((*r)->upload(*s, *a));
-    Result<Image> img = (*r)->render(*s, *s->findCamera("main"), {.width = 256, .height = 256});
+    Uploaded u = uploadDefault();
+    const Scene* s = &u.scene;
+    Result<Image> img = u.renderer->render(*s, *s->findCamera("main"), {.width = 256, .height = 256});
     ASSERT_TRUE(img) << img.error();
     // The image as the PNG writer would encode it (exposure, tone curve, sRGB), 8-bit quantised.
     Image out(img->width, img->height, 3);
