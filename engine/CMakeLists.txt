@@ -12,6 +12,9 @@ add_library(scree_engine STATIC
   asset/Image.cpp
   asset/UvRaster.cpp
   terrain/Heightfield.cpp
+  terrain/Erosion.cpp
+  terrain/HeightmapIO.cpp
+  scatter/Scatter.cpp
   scene/Scene.cpp
   scene/SceneAssets.cpp
   render/GlContext.cpp

@@ -23,5 +23,5 @@ void main() {
     vec3 N = normalize(TBN * unpackNormal(texture(NormalMap, vi.uv).rgb));
     float specular = I.rimLight.w * texture(SpecularMap, vi.uv).r;
     vec3 V = normalize(frame.cameraPos.xyz - vi.worldPos);
-    outColor = vec4(phongLighting(N, V, diffuse, diffuse * specular, I.gloss.x), 1.0);
+    outColor = vec4(phongLighting(N, V, diffuse, diffuse * specular, I.gloss.x, sunShadow(vi.worldPos, vi.normal)), 1.0);
 }

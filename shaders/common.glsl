@@ -11,7 +11,9 @@ layout(std140, binding = 0) uniform Frame {
     vec4 sunColor;      // rgb * intensity
     vec4 skyColor;      // rgb * intensity
     vec4 groundColor;   // rgb * intensity
-    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal)
+    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal), y: sun shadows on
+    mat4 shadowViewProj;// world -> sun shadow map clip space
+    vec4 shadowParams;  // x: texel size (uv), y: normal offset (m), z: depth bias, w: PCF radius (texels)
 } frame;
 
 // One block per instance: its transform and its deposit parameters (DepositParams).
@@ -29,6 +31,11 @@ struct InstanceData {
 
 layout(std430, binding = 1) readonly buffer Instances {
     InstanceData instances[];
+};
+
+// The instances that survived culling this frame, grouped by LOD: each draw reads its range.
+layout(std430, binding = 2) readonly buffer Visible {
+    uint visible[];
 };
 
 float sat(float x) { return clamp(x, 0.0, 1.0); }

@@ -91,7 +91,8 @@ void main() {
     // Lighting: Phong with specular colour FinalDiffuse * FinalSpecStr, plus the rim light as
     // an emissive term.
     vec3 V = normalize(frame.cameraPos.xyz - vi.worldPos);
-    vec3 color = phongLighting(FinalNormal, V, FinalDiffuse, FinalDiffuse * FinalSpecStr, FinalGloss);
+    vec3 color = phongLighting(FinalNormal, V, FinalDiffuse, FinalDiffuse * FinalSpecStr, FinalGloss,
+                                sunShadow(vi.worldPos, vi.normal));
     float rim = pow(1.0 - sat(dot(FinalNormal, V)), RimPower);
     color += rim * FinalDiffuse * mix(I.rimLight.rgb, I.rimLightDeposit.rgb, Mask);
 

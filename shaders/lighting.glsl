@@ -2,9 +2,31 @@
 // hemispherical sky/ground ambient term. All in linear space.
 #pragma once
 
-vec3 phongLighting(vec3 N, vec3 V, vec3 albedo, vec3 specularColor, float exponent) {
+layout(binding = 11) uniform sampler2DShadow SunShadowMap;
+
+// Sun visibility in [0,1] from the shadow map: the lookup point is pushed along the geometric
+// normal (normal-offset shadows) and filtered with four bilinear compare taps (a 3x3-texel PCF).
+float sunShadow(vec3 worldPos, vec3 geometricNormal) {
+    if (frame.options.y == 0) return 1.0;
+    vec3 Ng = normalize(geometricNormal);
+    float ndl = dot(Ng, frame.sunDirection.xyz);
+    vec3 p = worldPos + Ng * frame.shadowParams.y * (1.0 - 0.5 * sat(ndl));
+    vec4 c = frame.shadowViewProj * vec4(p, 1.0);
+    vec3 s = c.xyz / c.w * 0.5 + 0.5;
+    if (any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0))) || s.z > 1.0) return 1.0;
+    float r = frame.shadowParams.x * frame.shadowParams.w;
+    float z = s.z - frame.shadowParams.z;
+    float v = texture(SunShadowMap, vec3(s.xy + vec2(-r, -r), z));
+    v += texture(SunShadowMap, vec3(s.xy + vec2(r, -r), z));
+    v += texture(SunShadowMap, vec3(s.xy + vec2(-r, r), z));
+    v += texture(SunShadowMap, vec3(s.xy + vec2(r, r), z));
+    return v * 0.25;
+}
+
+// shadow: the sun's visibility (sunShadow), scales the sun's diffuse and specular terms.
+vec3 phongLighting(vec3 N, vec3 V, vec3 albedo, vec3 specularColor, float exponent, float shadow) {
     vec3 L = frame.sunDirection.xyz;
-    float ndl = max(dot(N, L), 0.0);
+    float ndl = max(dot(N, L), 0.0) * shadow;
     vec3 R = reflect(-L, N);
     // The ndl factor keeps the highlight from leaking onto faces turned away from the sun.
     float spec = pow(max(dot(R, V), 0.0), exponent) * min(ndl * 4.0, 1.0);

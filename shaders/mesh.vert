@@ -1,5 +1,6 @@
-// Instanced mesh vertex shader: one draw for all instances of a mesh; each instance's transform
-// and deposit parameters come from the Instances buffer.
+// Instanced mesh vertex shader: one draw per LOD for all visible instances of a mesh; the draw's
+// range of the Visible list names the instances, whose transform and deposit parameters come from
+// the Instances buffer. DEPTH_ONLY: the sun shadow pass.
 #include "common.glsl"
 
 layout(location = 0) in vec3 aPosition;
@@ -7,7 +8,7 @@ layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec4 aTangent;
 layout(location = 3) in vec2 aUv;
 
-uniform int uInstanceBase;
+uniform int uVisibleBase;
 
 out VsOut {
     vec3 worldPos;
@@ -18,7 +19,7 @@ out VsOut {
 } vo;
 
 void main() {
-    int index = uInstanceBase + gl_InstanceID;
+    int index = int(visible[uVisibleBase + gl_InstanceID]);
     mat4 model = instances[index].model;
     vec4 world = model * vec4(aPosition, 1.0);
     vo.worldPos = world.xyz;
@@ -26,5 +27,9 @@ void main() {
     vo.tangent = vec4(mat3(model) * aTangent.xyz, aTangent.w);
     vo.uv = aUv;
     vo.instance = index;
+#ifdef DEPTH_ONLY
+    gl_Position = frame.shadowViewProj * world;
+#else
     gl_Position = frame.viewProj * world;
+#endif
 }

@@ -16,7 +16,9 @@ add_executable(scree_tests
   ObjImportTest.cpp
   SubdivisionTest.cpp
   CoreTest.cpp
-  AtomicSaveTest.cpp)
+  AtomicSaveTest.cpp
+  TerrainTest.cpp
+  ScatterTest.cpp)
 target_link_libraries(scree_tests PRIVATE scree_engine GTest::gtest_main)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)

@@ -41,6 +41,7 @@ Scene singleRock(glm::vec3 rotation, float coverage, float transition) {
     EXPECT_TRUE(s) << s.error();
     Scene scene = *s;
     scene.hasTerrain = false;
+    scene.layers.clear();
     Instance inst;
     inst.id = 1;
     inst.rotation = rotation;
@@ -196,11 +197,156 @@ TEST_F(GL, RenderIsDeterministic) {
     EXPECT_EQ(x.pixels, y.pixels);
 }
 
-TEST_F(GL, DrawsAreOnePerMeshNotPerInstance) {
-    Uploaded u = uploadDefault();
-    ASSERT_TRUE(u.renderer->render(u.scene, *u.scene.findCamera(""), {.width = 32, .height = 32}));
-    EXPECT_EQ(u.renderer->lastStats().drawCalls, 2);  // terrain + all rocks
-    EXPECT_EQ(u.renderer->lastStats().instances, u.scene.instances.size());
+namespace {
+// A quick level: a small hilly terrain without erosion and one layer of `count` rocks.
+Scene scatteredScene(int count, float scaleMax = 0.6f) {
+    Result<Scene> s = loadScene(kDefault);
+    EXPECT_TRUE(s) << s.error();
+    Scene scene = *s;
+    scene.terrain.resolution = 129;
+    scene.terrain.erosion = {};
+    scene.instances.clear();
+    ScatterLayer L;
+    L.name = "rocks";
+    L.seed = 4;
+    L.count = count;
+    L.spacing = 0.45f;
+    L.scale = {0.2f, scaleMax};
+    L.rotation = RotationMode::Random;
+    L.avoidOverlap = false;
+    scene.layers = {L};
+    scene.cameras = {Camera{"view", {-30.f, 12.f, 30.f}, {0.f, 0.f, 0.f}, 50.f}};
+    return scene;
+}
+
+struct Prepared {
+    Scene scene;
+    SceneAssets assets;
+    std::unique_ptr<Renderer> renderer;
+};
+Prepared prepare(Scene scene) {
+    Prepared p;
+    p.scene = std::move(scene);
+    Result<SceneAssets> a = loadSceneAssets(p.scene);
+    EXPECT_TRUE(a) << a.error();
+    p.assets = std::move(*a);
+    auto r = Renderer::create();
+    EXPECT_TRUE(r) << r.error();
+    p.renderer = std::move(*r);
+    EXPECT_TRUE(p.renderer->upload(p.scene, p.assets));
+    return p;
+}
+}  // namespace
+
+TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
+    int draws = -1;
+    for (int n : {1000, 10000, 40000}) {
+        SCOPED_TRACE("instances " + std::to_string(n));
+        Prepared p = prepare(scatteredScene(n));
+        ASSERT_EQ(p.assets.scatter.instances.size(), size_t(n));
+        // Low over the ground; lodScale 10: LOD 0 reaches ten times further, so that a small
+        // frame uses every LOD.
+        Camera low{"low", {-25.f, p.assets.terrain->height(-25.f, 25.f) + 2.f, 25.f}, {0.f, 0.f, 0.f}, 50.f};
+        ASSERT_TRUE(p.renderer->render(p.scene, low, {.width = 96, .height = 96, .samples = 1, .lodScale = 10.f}));
+        const FrameStats& st = p.renderer->lastStats();
+        for (size_t lod : st.lodInstances) EXPECT_GT(lod, 0u) << st.lodInstances[0] << " " << st.lodInstances[1] << " " << st.lodInstances[2];
+        EXPECT_GT(st.culled, 0u);
+        EXPECT_GT(st.instances, size_t(n) / 10);
+        EXPECT_LE(st.drawCalls, 2 * (kTerrainLodCount + 3));
+        if (draws < 0) draws = st.drawCalls;
+        EXPECT_EQ(st.drawCalls, draws);
+    }
+}
+
+TEST_F(GL, FrustumCullingNeverRemovesAVisibleRock) {
+    Prepared p = prepare(scatteredScene(400, 1.2f));
+    const Camera& cam = p.scene.cameras[0];
+    // Finest LOD everywhere, so only culling differs between the two renders.
+    RenderOptions o{.width = 96, .height = 96, .samples = 1, .lodScale = 1e6f};
+    Image culled = *p.renderer->render(p.scene, cam, o);
+    size_t drawn = p.renderer->lastStats().instances;
+    EXPECT_GT(p.renderer->lastStats().culled, 0u);
+    o.cull = false;
+    Image all = *p.renderer->render(p.scene, cam, o);
+    EXPECT_EQ(p.renderer->lastStats().instances, 400u);
+    EXPECT_LT(drawn, 400u);
+    EXPECT_EQ(culled.pixels, all.pixels);
+    // Looking away from the terrain: nothing drawn.
+    Camera away{"away", {0.f, 50.f, 0.f}, {0.f, 100.f, 1.f}, 40.f};
+    ASSERT_TRUE(p.renderer->render(p.scene, away, {.width = 32, .height = 32, .samples = 1}));
+    EXPECT_EQ(p.renderer->lastStats().instances, 0u);
+    EXPECT_EQ(p.renderer->lastStats().terrainChunks, 0u);
+}
+
+TEST_F(GL, LodFollowsProjectedSize) {
+    Scene s = scatteredScene(10);
+    s.layers.clear();
+    for (float z : {1.f, -60.f}) {  // one rock near the camera, one far away
+        Instance i;
+        i.id = uint32_t(s.instances.size() + 1);
+        i.position = {0.f, 0.f, z};
+        s.instances.push_back(i);
+    }
+    s.hasTerrain = false;
+    Prepared p = prepare(s);
+    Camera cam{"c", {0.f, 1.f, 4.f}, {0.f, 0.f, -10.f}, 50.f};
+    ASSERT_TRUE(p.renderer->render(p.scene, cam, {.width = 256, .height = 256, .samples = 1}));
+    const FrameStats& st = p.renderer->lastStats();
+    EXPECT_EQ(st.lodInstances[0], 1u);
+    EXPECT_EQ(st.lodInstances[2], 1u);
+    EXPECT_EQ(st.instances, 2u);
+}
+
+TEST_F(GL, SunShadowDarkensTheGroundBehindARock) {
+    Scene s = scatteredScene(10);
+    s.layers.clear();
+    s.terrain.height = 0.f;  // flat ground at y = 0
+    s.terrainDeposit.set("coverage", 0.f);
+    Instance rock;
+    rock.id = 1;
+    rock.position = {0.f, 1.f, 0.f};
+    rock.scale = glm::vec3(1.f);
+    s.instances = {rock};
+    s.sun.direction = glm::normalize(glm::vec3(1.f, 1.f, 0.f));  // sun low in +X: shadow towards -X
+    Prepared p = prepare(s);
+    Camera top{"top", {0.f, 14.f, 0.01f}, {0.f, 0.f, 0.f}, 40.f};
+    RenderOptions o{.width = 128, .height = 128, .samples = 1};
+    Image lit = *p.renderer->render(p.scene, top, (o.shadows = false, o));
+    o.shadows = true;
+    Image shadowed = *p.renderer->render(p.scene, top, o);
+    EXPECT_GT(p.renderer->lastStats().shadowDrawCalls, 0);
+    // Ground 1.5 m on the -X side (in the shadow) and on the +X side (in the sun) of the rock.
+    auto mean = [&](const Image& img, float wx) {
+        // 40° fov from 14 m: the frame spans 2 * 14 * tan(20°) = 10.19 m.
+        int cx = int((wx / 10.19f + 0.5f) * 128.f), cy = 64;
+        double sum = 0;
+        for (int y = cy - 3; y <= cy + 3; ++y)
+            for (int x = cx - 3; x <= cx + 3; ++x) sum += img.at(x, y)[0] + img.at(x, y)[1] + img.at(x, y)[2];
+        return sum;
+    };
+    EXPECT_LT(mean(shadowed, -1.5f), 0.5 * mean(lit, -1.5f));
+    EXPECT_NEAR(mean(shadowed, 2.6f), mean(lit, 2.6f), 0.02 * mean(lit, 2.6f));
+}
+
+TEST_F(GL, LargeTerrainRendersInChunks) {
+    Scene s = scatteredScene(10);
+    s.layers.clear();
+    s.terrain.resolution = 1025;
+    s.terrain.size = 512.f;
+    s.terrain.height = 60.f;
+    Prepared p = prepare(s);
+    Camera cam{"c", {-200.f, 80.f, 200.f}, {0.f, 0.f, 0.f}, 50.f};
+    Result<Image> img = p.renderer->render(p.scene, cam, {.width = 128, .height = 96, .samples = 1});
+    ASSERT_TRUE(img) << img.error();
+    const FrameStats& st = p.renderer->lastStats();
+    EXPECT_GT(st.terrainChunks, 50u);
+    EXPECT_LE(st.terrainChunks, 256u);
+    // Coarser LODs far away: fewer triangles than the full 1024² grid (2 M).
+    EXPECT_LT(st.triangles, size_t(1024) * 1024);
+    // The terrain fills the lower part of the frame.
+    int sky = 0;
+    for (int x = 0; x < 128; ++x) sky += std::fabs(img->at(x, 90)[2] - s.sky.background.z) < 1e-3f;
+    EXPECT_EQ(sky, 0);
 }
 
 TEST_F(GL, ShaderCompileErrorNamesFileAndLine) {

@@ -6,6 +6,7 @@
 
 #include "core/FileIO.h"
 #include "scene/Scene.h"
+#include "scene/SceneAssets.h"
 
 using namespace scree;
 namespace fs = std::filesystem;
@@ -32,15 +33,22 @@ TEST(Scene, DefaultSceneLoadsWithEveryPart) {
     Result<Scene> s = loadScene(kDefault);
     ASSERT_TRUE(s) << s.error();
     EXPECT_TRUE(s->hasTerrain);
-    EXPECT_GE(s->instances.size(), 8u);
+    EXPECT_GT(s->terrain.erosion.droplets, 0);
+    EXPECT_GE(s->layers.size(), 2u);
     EXPECT_FALSE(s->cameras.empty());
-    bool upsideDown = false, onSide = false;
-    for (const Instance& i : s->instances) {
-        if (std::fabs(std::fabs(i.rotation.x) - 180.f) < 1.f) upsideDown = true;
-        if (std::fabs(std::fabs(i.rotation.z) - 90.f) < 1.f) onSide = true;
+    // Some layer tumbles its rocks: the deposit must stay on top whatever the orientation.
+    bool tumbled = false, yawOnly = false;
+    for (const ScatterLayer& l : s->layers) {
+        tumbled |= l.rotation == RotationMode::Random;
+        yawOnly |= l.rotation == RotationMode::Yaw;
     }
-    EXPECT_TRUE(upsideDown);
-    EXPECT_TRUE(onSide);
+    EXPECT_TRUE(tumbled);
+    EXPECT_TRUE(yawOnly);
+    Result<SceneAssets> a = loadSceneAssets(*s);
+    ASSERT_TRUE(a) << a.error();
+    EXPECT_GE(a->scatter.instances.size(), 2000u);  // a few thousand rocks
+    EXPECT_LE(a->scatter.instances.size(), 10000u);
+    for (size_t i = 0; i < s->layers.size(); ++i) EXPECT_GT(a->scatter.stats[i].placed, 10u) << s->layers[i].name;
 }
 
 TEST(Scene, RoundTripGivesTheSameDocument) {

@@ -12,7 +12,7 @@ target_link_libraries(scree-content PRIVATE scree_engine CLI11::CLI11)
 # relative paths they were written with.
 set(SCREE_TEXTURES
   rock_diffuse rock_specular rock_normal rock_cavity detail_diffuse detail_normal
-  snow_diffuse snow_normal snow_specular ground_diffuse ground_normal ground_specular ground_cavity)
+  snow_diffuse snow_normal snow_specular ground_diffuse ground_normal ground_specular ground_cavity boulder_mask)
 list(TRANSFORM SCREE_TEXTURES PREPEND ${SCREE_CONTENT_DIR}/textures/)
 list(TRANSFORM SCREE_TEXTURES APPEND .png)
 add_custom_command(

@@ -156,7 +156,7 @@ Status saveImage(const std::string& path, const Image& image, const ImageSaveOpt
     if (image.empty()) return makeError(path + ": nothing to write (empty image)");
     const std::string ext = lowerExt(path);
     OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
-    if (ext == ".exr") type = OIIO::TypeDesc::HALF;
+    if (ext == ".exr") type = opts.bits == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
     else if (ext == ".png" || ext == ".tif" || ext == ".tiff") type = opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
     else return makeError(path + ": unsupported image extension '" + ext + "' (use .png, .exr or .tif)");
 

@@ -30,7 +30,7 @@ struct Image {
 };
 
 struct ImageSaveOptions {
-    int bits = 0;  // 0 -> 8 for PNG, 16 (half) for EXR; 16 for a 16-bit PNG/TIFF
+    int bits = 0;  // 0 -> 8 for PNG, 16 (half) for EXR; 16 for a 16-bit PNG/TIFF; 32 for a float EXR (data)
 };
 
 Result<Image> loadImage(const std::string& path);

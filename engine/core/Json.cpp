@@ -122,16 +122,16 @@ bool JsonObject::string(const char* key, std::string& out, bool required) {
     return true;
 }
 
-bool JsonObject::vec3(const char* key, glm::vec3& out, float lo, float hi, bool required) {
+bool JsonObject::numbers(const char* key, float* out, int count, float lo, float hi, bool required) {
     const Json* v = field(key, required);
     if (!v) return false;
-    if (!v->is_array() || v->size() != 3) {
-        mErrs->fail(pathOf(key), std::string("expected an array of 3 numbers, got ") +
-                                     (v->is_array() ? "an array of " + std::to_string(v->size()) : jsonTypeName(*v)));
+    if (!v->is_array() || v->size() != size_t(count)) {
+        mErrs->fail(pathOf(key), "expected an array of " + std::to_string(count) + " numbers, got " +
+                                     (v->is_array() ? "an array of " + std::to_string(v->size()) : std::string(jsonTypeName(*v))));
         return false;
     }
-    glm::vec3 r;
-    for (int i = 0; i < 3; ++i) {
+    float r[4];
+    for (int i = 0; i < count; ++i) {
         const Json& c = (*v)[static_cast<size_t>(i)];
         std::string p = pathOf(key) + "[" + std::to_string(i) + "]";
         if (!c.is_number()) {
@@ -149,8 +149,16 @@ bool JsonObject::vec3(const char* key, glm::vec3& out, float lo, float hi, bool 
         }
         r[i] = static_cast<float>(d);
     }
-    out = r;
+    for (int i = 0; i < count; ++i) out[i] = r[i];
     return true;
+}
+
+bool JsonObject::vec3(const char* key, glm::vec3& out, float lo, float hi, bool required) {
+    return numbers(key, &out.x, 3, lo, hi, required);
+}
+
+bool JsonObject::vec2(const char* key, glm::vec2& out, float lo, float hi, bool required) {
+    return numbers(key, &out.x, 2, lo, hi, required);
 }
 
 bool JsonObject::scalarOrVec3(const char* key, glm::vec3& out, float lo, float hi, bool required) {

@@ -9,6 +9,7 @@
 //   if (errs.failed()) return makeError(errs.message());
 #pragma once
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -54,6 +55,7 @@ public:
     bool string(const char* key, std::string& out, bool required = false);
     // A 3-vector; each component in [lo, hi].
     bool vec3(const char* key, glm::vec3& out, float lo, float hi, bool required = false);
+    bool vec2(const char* key, glm::vec2& out, float lo, float hi, bool required = false);
     // A scalar s (meaning s,s,s) or a 3-vector.
     bool scalarOrVec3(const char* key, glm::vec3& out, float lo, float hi, bool required = false);
 
@@ -68,6 +70,7 @@ public:
 
 private:
     const Json* field(const char* key, bool required);
+    bool numbers(const char* key, float* out, int count, float lo, float hi, bool required);
 
     const Json* mObj = nullptr;
     std::string mPath;

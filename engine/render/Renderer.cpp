@@ -21,8 +21,10 @@ struct FrameGpu {
     glm::mat4 view, proj, viewProj;
     glm::vec4 cameraPos, sunDirection, sunColor, skyColor, groundColor;
     glm::ivec4 options;
+    glm::mat4 shadowViewProj;
+    glm::vec4 shadowParams;
 };
-static_assert(sizeof(FrameGpu) == 3 * 64 + 6 * 16);
+static_assert(sizeof(FrameGpu) == 4 * 64 + 7 * 16);
 
 struct InstanceGpu {
     glm::mat4 model, normalMatrix;
@@ -156,15 +158,126 @@ struct Target {
 
 }  // namespace
 
+// [SECTION] Culling and LOD helpers
+namespace {
+
+struct Frustum {
+    glm::vec4 planes[6];  // inside: dot(plane.xyz, p) + plane.w >= 0
+    explicit Frustum(const glm::mat4& m) {
+        glm::mat4 t = glm::transpose(m);
+        planes[0] = t[3] + t[0];
+        planes[1] = t[3] - t[0];
+        planes[2] = t[3] + t[1];
+        planes[3] = t[3] - t[1];
+        planes[4] = t[3] + t[2];
+        planes[5] = t[3] - t[2];
+        for (glm::vec4& p : planes) p /= glm::length(glm::vec3(p));
+    }
+    bool sphere(const glm::vec3& c, float r) const {
+        for (const glm::vec4& p : planes)
+            if (glm::dot(glm::vec3(p), c) + p.w < -r) return false;
+        return true;
+    }
+    bool box(const glm::vec3& lo, const glm::vec3& hi) const {
+        for (const glm::vec4& p : planes) {
+            glm::vec3 v(p.x >= 0 ? hi.x : lo.x, p.y >= 0 ? hi.y : lo.y, p.z >= 0 ? hi.z : lo.z);
+            if (glm::dot(glm::vec3(p), v) + p.w < 0) return false;
+        }
+        return true;
+    }
+};
+
+// A terrain patch: (Q+1)² grid vertices then a skirt copy of the border, as (i, j, skirt).
+struct PatchMesh {
+    gl::VertexArray vao;
+    gl::Buffer vbo, ibo;
+    GLsizei indexCount = 0;
+};
+
+PatchMesh makePatch(int q) {
+    std::vector<glm::vec3> v;
+    std::vector<uint32_t> idx;
+    for (int j = 0; j <= q; ++j)
+        for (int i = 0; i <= q; ++i) v.push_back({float(i), float(j), 0.f});
+    auto id = [&](int i, int j) { return uint32_t(j * (q + 1) + i); };
+    for (int j = 0; j < q; ++j)
+        for (int i = 0; i < q; ++i) {
+            uint32_t a = id(i, j), b = id(i + 1, j), c = id(i, j + 1), e = id(i + 1, j + 1);
+            idx.insert(idx.end(), {a, c, b, b, c, e});
+        }
+    // Skirts along the four borders, both windings (seen from either side of the seam).
+    auto border = [&](auto at) {
+        for (int k = 0; k < q; ++k) {
+            glm::ivec2 p0 = at(k), p1 = at(k + 1);
+            uint32_t t0 = id(p0.x, p0.y), t1 = id(p1.x, p1.y);
+            uint32_t s0 = uint32_t(v.size()), s1 = s0 + 1;
+            v.push_back({float(p0.x), float(p0.y), 1.f});
+            v.push_back({float(p1.x), float(p1.y), 1.f});
+            idx.insert(idx.end(), {t0, s0, t1, t1, s0, s1, t0, t1, s0, t1, s1, s0});
+        }
+    };
+    border([&](int k) { return glm::ivec2(k, 0); });
+    border([&](int k) { return glm::ivec2(k, q); });
+    border([&](int k) { return glm::ivec2(0, k); });
+    border([&](int k) { return glm::ivec2(q, k); });
+    PatchMesh m;
+    m.vao = gl::createVertexArray();
+    m.vbo = gl::createBuffer();
+    m.ibo = gl::createBuffer();
+    glNamedBufferStorage(m.vbo.id(), GLsizeiptr(v.size() * sizeof(glm::vec3)), v.data(), 0);
+    glNamedBufferStorage(m.ibo.id(), GLsizeiptr(idx.size() * sizeof(uint32_t)), idx.data(), 0);
+    glVertexArrayVertexBuffer(m.vao.id(), 0, m.vbo.id(), 0, sizeof(glm::vec3));
+    glVertexArrayElementBuffer(m.vao.id(), m.ibo.id());
+    glEnableVertexArrayAttrib(m.vao.id(), 0);
+    glVertexArrayAttribFormat(m.vao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(m.vao.id(), 0, 0);
+    m.indexCount = GLsizei(idx.size());
+    return m;
+}
+
+struct TerrainChunk {
+    glm::ivec2 firstPost;
+    glm::vec3 lo, hi;  // world bounds (skirts included)
+};
+
+// Fills a dynamic storage buffer, growing it when needed.
+void uploadDynamic(gl::Buffer& buf, size_t& capacity, const void* data, size_t bytes) {
+    if (!buf || bytes > capacity) {
+        capacity = std::max<size_t>(bytes, 256) * 3 / 2;
+        buf = gl::createBuffer();
+        glNamedBufferData(buf.id(), GLsizeiptr(capacity), nullptr, GL_DYNAMIC_DRAW);
+    }
+    if (bytes) glNamedBufferSubData(buf.id(), 0, GLsizeiptr(bytes), data);
+}
+
+}  // namespace
+
 // [SECTION] Renderer state
 struct Renderer::Impl {
     ShaderLibrary shaders;
-    GpuMesh rock, terrain;
-    bool hasTerrain = false;
+    // Rock LODs in one vertex/index buffer; lodFirst/lodCount index into it.
+    GpuMesh rock;
+    std::vector<GLint> lodBaseVertex;
+    std::vector<size_t> lodFirstIndex;
+    std::vector<GLsizei> lodIndexCount;
     GpuMaterial rockMaps, terrainMaps;
     gl::Texture deposit[3];  // diffuse, normal, specular
-    gl::Buffer frameUbo, instanceSsbo;
-    size_t instanceCount = 0;  // rock instances; the terrain block sits after them
+    gl::Buffer frameUbo, instanceSsbo, visibleSsbo, chunkSsbo;
+    size_t visibleCapacity = 0, chunkCapacity = 0;
+    size_t instanceCount = 0;        // rock instances; the terrain block sits after them
+    std::vector<glm::vec4> spheres;  // world bounding sphere per rock instance
+    // Terrain
+    bool hasTerrain = false;
+    gl::Texture heights;
+    PatchMesh patches[kTerrainLodCount];
+    std::vector<TerrainChunk> chunks;
+    int terrainRes = 0;
+    float terrainSize = 0.f, terrainSpacing = 0.f, textureTiling = 1.f;
+    glm::vec2 terrainHeightRange{0.f};
+    // Shadow map
+    gl::Texture shadowMap;
+    gl::Framebuffer shadowFbo;
+    int shadowSize = 0;
     Target target;
 
     explicit Impl(std::string dir) : shaders(std::move(dir)) {}
@@ -174,18 +287,76 @@ struct Renderer::Impl {
         for (GLuint i = 0; i < 3; ++i) glBindTextureUnit(6 + i, deposit[i].id());
     }
 
-    Result<GLuint> program(ShadingModel model, bool dropShadow) {
+    Result<GLuint> program(ShadingModel model, bool dropShadow, bool terrain = false) {
         std::vector<std::string> defs;
         if (dropShadow) defs.push_back("DROP_SHADOW");
-        Result<unsigned> p = model == ShadingModel::BasicPhong ? shaders.program("mesh.vert", "basic_phong.frag", defs)
-                                                               : shaders.program("mesh.vert", "deposit.frag", defs);
+        const char* vs = terrain ? "terrain.vert" : "mesh.vert";
+        Result<unsigned> p = model == ShadingModel::BasicPhong ? shaders.program(vs, "basic_phong.frag", defs)
+                                                               : shaders.program(vs, "deposit.frag", defs);
         if (!p) return p.takeError();
         return GLuint(*p);
+    }
+    Result<GLuint> depthProgram(bool terrain) {
+        Result<unsigned> p = shaders.program(terrain ? "terrain.vert" : "mesh.vert", "depth_only.frag", {"DEPTH_ONLY"});
+        if (!p) return p.takeError();
+        return GLuint(*p);
+    }
+
+    void ensureShadowMap(int size) {
+        if (size == shadowSize) return;
+        shadowSize = size;
+        shadowMap = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(shadowMap.id(), 1, GL_DEPTH_COMPONENT32F, size, size);
+        glTextureParameteri(shadowMap.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(shadowMap.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(shadowMap.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(shadowMap.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(shadowMap.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTextureParameteri(shadowMap.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        shadowFbo = gl::createFramebuffer();
+        glNamedFramebufferTexture(shadowFbo.id(), GL_DEPTH_ATTACHMENT, shadowMap.id(), 0);
+        glNamedFramebufferDrawBuffer(shadowFbo.id(), GL_NONE);
+    }
+
+    // Rock instances inside `frustum`, grouped by LOD (lodOf: sphere -> LOD, or -1 to skip).
+    template <class LodOf>
+    void selectInstances(const Frustum& frustum, bool cull, LodOf lodOf, std::vector<uint32_t>& out, size_t counts[3]) {
+        const int lods = int(lodIndexCount.size());
+        std::vector<uint32_t> byLod[3];
+        for (size_t i = 0; i < instanceCount; ++i) {
+            const glm::vec4& s = spheres[i];
+            if (cull && !frustum.sphere(glm::vec3(s), s.w)) continue;
+            int lod = cull ? std::clamp(lodOf(s), 0, lods - 1) : 0;
+            byLod[lod].push_back(uint32_t(i));
+        }
+        out.clear();
+        for (int l = 0; l < 3; ++l) {
+            counts[l] = byLod[l].size();
+            out.insert(out.end(), byLod[l].begin(), byLod[l].end());
+        }
+    }
+
+    // Terrain chunks inside `frustum` by LOD; `out` gets (first post, stride) per chunk.
+    template <class LodOf>
+    void selectChunks(const Frustum& frustum, bool cull, LodOf lodOf, std::vector<glm::ivec4>& out, size_t counts[kTerrainLodCount]) {
+        std::vector<glm::ivec4> byLod[kTerrainLodCount];
+        for (const TerrainChunk& c : chunks) {
+            if (cull && !frustum.box(c.lo, c.hi)) continue;
+            int lod = cull ? std::clamp(lodOf(c), 0, kTerrainLodCount - 1) : 0;
+            byLod[lod].push_back(glm::ivec4(c.firstPost, 1 << lod, 0));
+        }
+        out.clear();
+        for (int l = 0; l < kTerrainLodCount; ++l) {
+            counts[l] = byLod[l].size();
+            out.insert(out.end(), byLod[l].begin(), byLod[l].end());
+        }
     }
 };
 
 Renderer::Renderer() = default;
 Renderer::~Renderer() = default;
+
+size_t Renderer::instanceCount() const { return mImpl->instanceCount; }
 
 Result<std::unique_ptr<Renderer>> Renderer::create(const std::string& shaderDir) {
     std::unique_ptr<Renderer> r(new Renderer());
@@ -199,18 +370,74 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const std::string& shaderDir)
 Status Renderer::compileShaders() {
     for (ShadingModel m : {ShadingModel::Deposit, ShadingModel::BasicPhong})
         for (bool shadow : {true, false})
-            if (Result<GLuint> p = mImpl->program(m, shadow); !p) return p.takeError();
+            for (bool terrain : {false, true})
+                if (Result<GLuint> p = mImpl->program(m, shadow, terrain); !p) return p.takeError();
+    for (bool terrain : {false, true})
+        if (Result<GLuint> p = mImpl->depthProgram(terrain); !p) return p.takeError();
     return okStatus();
 }
 
 Status Renderer::upload(const Scene& scene, const SceneAssets& a) {
     Impl& I = *mImpl;
-    if (a.rock.vertices.empty()) return makeError(scene.path + ": the rock mesh is empty");
-    I.rock = uploadMesh(a.rock);
+    if (a.rockLods.empty() || a.rockLods[0].vertices.empty()) return makeError(scene.path + ": the rock mesh is empty");
+    // All rock LODs in one buffer pair.
+    TriMesh all;
+    I.lodBaseVertex.clear();
+    I.lodFirstIndex.clear();
+    I.lodIndexCount.clear();
+    for (const TriMesh& m : a.rockLods) {
+        I.lodBaseVertex.push_back(GLint(all.vertices.size()));
+        I.lodFirstIndex.push_back(all.indices.size());
+        I.lodIndexCount.push_back(GLsizei(m.indices.size()));
+        all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
+        all.indices.insert(all.indices.end(), m.indices.begin(), m.indices.end());
+    }
+    I.rock = uploadMesh(all);
     I.rockMaps = uploadMaterial(a.rockMaps);
     I.hasTerrain = a.terrain.has_value();
+    I.chunks.clear();
     if (I.hasTerrain) {
-        I.terrain = uploadMesh(a.terrainMesh);
+        const Heightfield& T = *a.terrain;
+        I.terrainRes = T.resolution();
+        I.terrainSize = T.size();
+        I.terrainSpacing = T.spacing();
+        I.textureTiling = scene.terrain.textureTiling;
+        std::vector<float> h(size_t(I.terrainRes) * size_t(I.terrainRes));
+        float lo = 1e30f, hi = -1e30f;
+        for (int j = 0; j < I.terrainRes; ++j)
+            for (int i = 0; i < I.terrainRes; ++i) {
+                float v = T.post(i, j);
+                h[size_t(j) * size_t(I.terrainRes) + size_t(i)] = v;
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+            }
+        I.terrainHeightRange = {lo, hi};
+        I.heights = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(I.heights.id(), 1, GL_R32F, I.terrainRes, I.terrainRes);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTextureSubImage2D(I.heights.id(), 0, 0, 0, I.terrainRes, I.terrainRes, GL_RED, GL_FLOAT, h.data());
+        glTextureParameteri(I.heights.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(I.heights.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        for (int l = 0; l < kTerrainLodCount; ++l) I.patches[l] = makePatch(kTerrainChunkQuads >> l);
+        const int n = std::max(1, (I.terrainRes - 2) / kTerrainChunkQuads + 1);
+        const float skirt = 2.f * I.terrainSpacing * float(1 << (kTerrainLodCount - 1));
+        for (int cj = 0; cj < n; ++cj)
+            for (int ci = 0; ci < n; ++ci) {
+                TerrainChunk c;
+                c.firstPost = {ci * kTerrainChunkQuads, cj * kTerrainChunkQuads};
+                int i1 = std::min(c.firstPost.x + kTerrainChunkQuads, I.terrainRes - 1);
+                int j1 = std::min(c.firstPost.y + kTerrainChunkQuads, I.terrainRes - 1);
+                float cl = 1e30f, ch = -1e30f;
+                for (int j = c.firstPost.y; j <= j1; ++j)
+                    for (int i = c.firstPost.x; i <= i1; ++i) {
+                        cl = std::min(cl, T.post(i, j));
+                        ch = std::max(ch, T.post(i, j));
+                    }
+                float x0 = -0.5f * I.terrainSize;
+                c.lo = {x0 + float(c.firstPost.x) * I.terrainSpacing, cl - skirt, x0 + float(c.firstPost.y) * I.terrainSpacing};
+                c.hi = {x0 + float(i1) * I.terrainSpacing, ch, x0 + float(j1) * I.terrainSpacing};
+                I.chunks.push_back(c);
+            }
         I.terrainMaps = uploadMaterial(a.terrainMaps);
     }
     I.deposit[0] = uploadTexture(a.depositDiffuse, true);
@@ -222,12 +449,20 @@ Status Renderer::upload(const Scene& scene, const SceneAssets& a) {
 
 void Renderer::updateInstances(const Scene& scene, const SceneAssets& a) {
     Impl& I = *mImpl;
+    std::vector<RenderInstance> list;
+    collectRenderInstances(scene, a, list);
     std::vector<InstanceGpu> data;
-    data.reserve(scene.instances.size() + 1);
-    for (size_t i = 0; i < scene.instances.size(); ++i)
-        data.push_back(packInstance(a.instanceMatrices[i], scene.instanceDeposit(scene.instances[i])));
+    data.reserve(list.size() + 1);
+    I.spheres.clear();
+    I.spheres.reserve(list.size());
+    for (const RenderInstance& r : list) {
+        data.push_back(packInstance(r.model, r.deposit));
+        float s = std::max({glm::length(glm::vec3(r.model[0])), glm::length(glm::vec3(r.model[1])),
+                            glm::length(glm::vec3(r.model[2]))});
+        I.spheres.push_back(glm::vec4(glm::vec3(r.model[3]), a.rockRadius * s));
+    }
     data.push_back(packInstance(glm::mat4(1.f), scene.terrainDepositParams()));
-    I.instanceCount = scene.instances.size();
+    I.instanceCount = list.size();
     I.instanceSsbo = gl::createBuffer();
     glNamedBufferStorage(I.instanceSsbo.id(), GLsizeiptr(data.size() * sizeof(InstanceGpu)), data.data(), 0);
 }
@@ -244,57 +479,194 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
 
     Result<GLuint> prog = I.program(o.shading, o.dropShadow);
     if (!prog) return prog.takeError();
+    Result<GLuint> terrainProg = I.program(o.shading, o.dropShadow, true);
+    if (!terrainProg) return terrainProg.takeError();
 
     FrameGpu f{};
     f.view = glm::lookAt(cam.position, cam.target, glm::vec3(0, 1, 0));
     if (std::fabs(glm::normalize(cam.target - cam.position).y) > 0.999f)
         f.view = glm::lookAt(cam.position, cam.target, glm::vec3(0, 0, -1));  // looking straight down/up
-    f.proj = glm::perspective(glm::radians(cam.fov), float(w) / float(h), cam.nearPlane, cam.farPlane);
+    const float aspect = float(w) / float(h);
+    f.proj = glm::perspective(glm::radians(cam.fov), aspect, cam.nearPlane, cam.farPlane);
     f.viewProj = f.proj * f.view;
     f.cameraPos = glm::vec4(cam.position, 1.f);
-    f.sunDirection = glm::vec4(glm::normalize(scene.sun.direction), 0.f);
+    const glm::vec3 sunDir = glm::normalize(scene.sun.direction);
+    f.sunDirection = glm::vec4(sunDir, 0.f);
     f.sunColor = glm::vec4(scene.sun.color * scene.sun.intensity, 0.f);
     f.skyColor = glm::vec4(scene.sky.color * scene.sky.intensity, 0.f);
     f.groundColor = glm::vec4(scene.sky.groundColor * scene.sky.intensity, 0.f);
-    f.options = glm::ivec4(int(o.view), 0, 0, 0);
+    const bool shadows = o.shadows && sunDir.y > 0.f;
+    f.options = glm::ivec4(int(o.view), shadows ? 1 : 0, 0, 0);
+
+    // The shadow map covers a sphere around the view frustum up to the shadow distance; its
+    // centre is snapped to whole texels so the map does not shimmer when the camera moves.
+    if (shadows) {
+        float dist = o.shadowDistance > 0.f ? o.shadowDistance : std::min(cam.farPlane, 400.f);
+        glm::mat4 invView = glm::inverse(f.view);
+        float ty = std::tan(glm::radians(cam.fov) * 0.5f), tx = ty * aspect;
+        glm::vec3 pts[8];
+        int k = 0;
+        for (float d : {cam.nearPlane, dist})
+            for (int sx : {-1, 1})
+                for (int sy : {-1, 1}) pts[k++] = glm::vec3(invView * glm::vec4(float(sx) * tx * d, float(sy) * ty * d, -d, 1.f));
+        glm::vec3 centre(0.f);
+        for (const glm::vec3& p : pts) centre += p / 8.f;
+        float radius = 0.f;
+        for (const glm::vec3& p : pts) radius = std::max(radius, glm::length(p - centre));
+        if (I.hasTerrain) {  // no need to cover more than the terrain
+            float tr = 0.5f * I.terrainSize * 1.4143f + 0.5f * (I.terrainHeightRange.y - I.terrainHeightRange.x);
+            if (tr < radius) {
+                radius = tr;
+                centre = glm::vec3(0.f, 0.5f * (I.terrainHeightRange.x + I.terrainHeightRange.y), 0.f);
+            }
+        }
+        I.ensureShadowMap(std::clamp(o.shadowMapSize, 256, 8192));
+        glm::vec3 up = std::fabs(sunDir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+        glm::mat4 lightView = glm::lookAt(glm::vec3(0.f), -sunDir, up);
+        glm::vec3 lc = glm::vec3(lightView * glm::vec4(centre, 1.f));
+        float texel = 2.f * radius / float(I.shadowSize);
+        lc.x = std::floor(lc.x / texel) * texel;
+        lc.y = std::floor(lc.y / texel) * texel;
+        // Casters between the sphere and the sun (a hill outside the view) still cast.
+        float extra = I.hasTerrain ? (I.terrainHeightRange.y - I.terrainHeightRange.x) / std::max(sunDir.y, 0.1f) : radius;
+        glm::mat4 lightProj = glm::ortho(lc.x - radius, lc.x + radius, lc.y - radius, lc.y + radius, -lc.z - radius - extra, -lc.z + radius);
+        f.shadowViewProj = lightProj * lightView;
+        f.shadowParams = glm::vec4(1.f / float(I.shadowSize), 1.5f * texel, 0.0005f, 0.75f);
+    }
     glNamedBufferSubData(I.frameUbo.id(), 0, sizeof f, &f);
 
-    glBindFramebuffer(GL_FRAMEBUFFER, I.target.drawFbo());
-    glViewport(0, 0, w, h);
+    // Visibility: main view and (when on) the sun's view, each grouped by LOD.
+    const float pixelsPerRadian = 0.5f * float(h) / std::tan(glm::radians(cam.fov) * 0.5f);
+    auto rockLod = [&](const glm::vec4& s) {
+        float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
+        float px = s.w / d * pixelsPerRadian * o.lodScale;  // projected radius in pixels
+        return px > 60.f ? 0 : px > 20.f ? 1 : 2;
+    };
+    auto chunkLod = [&](const TerrainChunk& c) {
+        glm::vec3 q = glm::clamp(cam.position, c.lo, c.hi);
+        float d = glm::length(q - cam.position);
+        float worldChunk = float(kTerrainChunkQuads) * I.terrainSpacing;
+        // Post spacing on screen stays near a few pixels: one LOD step per doubling of distance.
+        float px = worldChunk / std::max(d, 1e-3f) * pixelsPerRadian * o.lodScale;
+        int lod = 0;
+        while (lod + 1 < kTerrainLodCount && px < 320.f / float(1 << lod)) ++lod;
+        return lod;
+    };
+    std::vector<uint32_t> visible, shadowVisible;
+    size_t lodCounts[3], shadowLodCounts[3] = {0, 0, 0};
+    I.selectInstances(Frustum(f.viewProj), o.cull, rockLod, visible, lodCounts);
+    std::vector<glm::ivec4> chunkList, shadowChunkList;
+    size_t chunkCounts[kTerrainLodCount], shadowChunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
+    if (I.hasTerrain) I.selectChunks(Frustum(f.viewProj), o.cull, chunkLod, chunkList, chunkCounts);
+    if (shadows) {
+        // Casters: what the sun sees, one LOD coarser than the view would pick.
+        Frustum lf(f.shadowViewProj);
+        I.selectInstances(lf, true, [&](const glm::vec4& s) { return rockLod(s) + 1; }, shadowVisible, shadowLodCounts);
+        if (I.hasTerrain) I.selectChunks(lf, true, [&](const TerrainChunk& c) { return chunkLod(c) + 1; }, shadowChunkList, shadowChunkCounts);
+    }
+    std::vector<uint32_t> allVisible = visible;
+    allVisible.insert(allVisible.end(), shadowVisible.begin(), shadowVisible.end());
+    std::vector<glm::ivec4> allChunks = chunkList;
+    allChunks.insert(allChunks.end(), shadowChunkList.begin(), shadowChunkList.end());
+    uploadDynamic(I.visibleSsbo, I.visibleCapacity, allVisible.data(), allVisible.size() * sizeof(uint32_t));
+    uploadDynamic(I.chunkSsbo, I.chunkCapacity, allChunks.data(), allChunks.size() * sizeof(glm::ivec4));
+
+    mStats = {};
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, I.frameUbo.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, I.instanceSsbo.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, I.visibleSsbo.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, I.chunkSsbo.id());
+    if (I.hasTerrain) glBindTextureUnit(10, I.heights.id());
+
+    auto drawTerrain = [&](GLuint p, const size_t counts[], size_t base) {
+        glUseProgram(p);
+        glUniform1i(glGetUniformLocation(p, "uTerrainInstance"), GLint(I.instanceCount));
+        glUniform1i(glGetUniformLocation(p, "uResolution"), I.terrainRes);
+        float skirt = 2.f * I.terrainSpacing;
+        glUniform4f(glGetUniformLocation(p, "uTerrain"), -0.5f * I.terrainSize, I.terrainSpacing, skirt, I.textureTiling);
+        GLint baseLoc = glGetUniformLocation(p, "uChunkBase");
+        size_t first = base;
+        int draws = 0;
+        for (int l = 0; l < kTerrainLodCount; ++l) {
+            if (counts[l] == 0) continue;
+            glUniform1i(baseLoc, GLint(first));
+            glBindVertexArray(I.patches[l].vao.id());
+            glDrawElementsInstanced(GL_TRIANGLES, I.patches[l].indexCount, GL_UNSIGNED_INT, nullptr, GLsizei(counts[l]));
+            first += counts[l];
+            ++draws;
+        }
+        return draws;
+    };
+    auto drawRocks = [&](GLuint p, const size_t counts[], size_t base, size_t* triangles) {
+        glUseProgram(p);
+        GLint baseLoc = glGetUniformLocation(p, "uVisibleBase");
+        glBindVertexArray(I.rock.vao.id());
+        size_t first = base;
+        int draws = 0;
+        for (size_t l = 0; l < I.lodIndexCount.size(); ++l) {
+            if (counts[l] == 0) continue;
+            glUniform1i(baseLoc, GLint(first));
+            glDrawElementsInstancedBaseVertex(GL_TRIANGLES, I.lodIndexCount[l], GL_UNSIGNED_INT,
+                                              reinterpret_cast<const void*>(I.lodFirstIndex[l] * sizeof(uint32_t)),
+                                              GLsizei(counts[l]), I.lodBaseVertex[l]);
+            if (triangles) *triangles += size_t(I.lodIndexCount[l] / 3) * counts[l];
+            first += counts[l];
+            ++draws;
+        }
+        return draws;
+    };
+
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
     glDisable(GL_FRAMEBUFFER_SRGB);  // linear RGBA16F target: sRGB happens on output
+
+    if (shadows) {
+        Result<GLuint> dRock = I.depthProgram(false), dTerrain = I.depthProgram(true);
+        if (!dRock) return dRock.takeError();
+        if (!dTerrain) return dTerrain.takeError();
+        glBindFramebuffer(GL_FRAMEBUFFER, I.shadowFbo.id());
+        glViewport(0, 0, I.shadowSize, I.shadowSize);
+        float one = 1.f;
+        glClearNamedFramebufferfv(I.shadowFbo.id(), GL_DEPTH, 0, &one);
+        glDisable(GL_CULL_FACE);  // rocks are closed; both faces keep thin parts casting
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.5f, 2.f);
+        int d = 0;
+        if (I.hasTerrain) d += drawTerrain(*dTerrain, shadowChunkCounts, chunkList.size());
+        d += drawRocks(*dRock, shadowLodCounts, visible.size(), nullptr);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        mStats.shadowDrawCalls = d;
+        mStats.drawCalls += d;
+    }
+    glBindTextureUnit(11, I.shadowMap ? I.shadowMap.id() : 0);
+    if (!I.shadowMap) I.ensureShadowMap(256), glBindTextureUnit(11, I.shadowMap.id());  // a valid binding when off
+
+    glBindFramebuffer(GL_FRAMEBUFFER, I.target.drawFbo());
+    glViewport(0, 0, w, h);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
     glm::vec4 clear = o.view == DebugView::Shaded ? glm::vec4(scene.sky.background, 1.f) : glm::vec4(0.f, 0.f, 0.f, 0.f);
     glClearNamedFramebufferfv(I.target.drawFbo(), GL_COLOR, 0, glm::value_ptr(clear));
     float one = 1.f;
     glClearNamedFramebufferfv(I.target.drawFbo(), GL_DEPTH, 0, &one);
 
-    glUseProgram(*prog);
-    glBindBufferBase(GL_UNIFORM_BUFFER, 0, I.frameUbo.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, I.instanceSsbo.id());
-    GLint baseLoc = glGetUniformLocation(*prog, "uInstanceBase");
-    mStats = {};
     if (I.hasTerrain) {
         I.bindMaterial(I.terrainMaps);
-        glUniform1i(baseLoc, GLint(I.instanceCount));
-        glBindVertexArray(I.terrain.vao.id());
-        glDrawElements(GL_TRIANGLES, I.terrain.indexCount, GL_UNSIGNED_INT, nullptr);
-        mStats.drawCalls++;
-        mStats.triangles += size_t(I.terrain.indexCount / 3);
+        mStats.drawCalls += drawTerrain(*terrainProg, chunkCounts, 0);
+        for (int l = 0; l < kTerrainLodCount; ++l) {
+            mStats.terrainChunks += chunkCounts[l];
+            mStats.triangles += chunkCounts[l] * size_t(I.patches[l].indexCount / 3);
+        }
     }
-    if (I.instanceCount > 0) {
+    if (!visible.empty()) {
         I.bindMaterial(I.rockMaps);
-        glUniform1i(baseLoc, 0);
-        glBindVertexArray(I.rock.vao.id());
-        glDrawElementsInstanced(GL_TRIANGLES, I.rock.indexCount, GL_UNSIGNED_INT, nullptr, GLsizei(I.instanceCount));
-        mStats.drawCalls++;
-        mStats.instances = I.instanceCount;
-        mStats.triangles += size_t(I.rock.indexCount / 3) * I.instanceCount;
+        mStats.drawCalls += drawRocks(*prog, lodCounts, 0, &mStats.triangles);
     }
+    mStats.instances = visible.size();
+    mStats.culled = I.instanceCount - visible.size();
+    for (int l = 0; l < 3; ++l) mStats.lodInstances[l] = lodCounts[l];
     glBindVertexArray(0);
     I.target.resolve();
 
@@ -358,6 +730,10 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
     InstanceGpu inst = packInstance(glm::mat4(1.f), p);
     I.instanceSsbo = gl::createBuffer();
     glNamedBufferStorage(I.instanceSsbo.id(), sizeof inst, &inst, 0);
+    const uint32_t zero = 0;
+    uploadDynamic(I.visibleSsbo, I.visibleCapacity, &zero, sizeof zero);
+    I.ensureShadowMap(256);
+    glBindTextureUnit(11, I.shadowMap.id());
     FrameGpu f{};
     f.view = f.proj = f.viewProj = glm::mat4(1.f);
     f.cameraPos = {0, 0, 5, 1};
@@ -377,6 +753,7 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
     glDisable(GL_CULL_FACE);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, I.frameUbo.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, I.instanceSsbo.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, I.visibleSsbo.id());
     I.bindMaterial(mat);
     glBindVertexArray(mesh.vao.id());
 
@@ -387,7 +764,7 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
     std::vector<std::vector<double>> samples(std::size(variants));
     auto drawBatch = [&](GLuint prog, int draws) {
         glUseProgram(prog);
-        glUniform1i(glGetUniformLocation(prog, "uInstanceBase"), 0);
+        glUniform1i(glGetUniformLocation(prog, "uVisibleBase"), 0);
         for (int k = 0; k < draws; ++k) {
             glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_INT, nullptr);
             glFlush();

@@ -1,6 +1,14 @@
 // The scene renderer: uploads a scene's assets once, then draws frames into an offscreen
 // multisampled linear (RGBA16F) framebuffer with depth and reads them back. The terrain and every
-// rock instance use the deposit shader; all instances of the rock are one instanced draw.
+// rock instance use the deposit shader.
+//
+// Per frame: rock instances are frustum-culled on the CPU (bounding spheres) and sorted into
+// LODs by projected size (the OpenSubdiv levels L, L-1, L-2); each LOD is one instanced draw
+// reading its range of a Visible index buffer. The terrain is chunked (64² quads per chunk at
+// LOD 0) over a height texture; chunks are culled and given a LOD by distance, one instanced draw
+// per LOD. A sun shadow map (orthographic, fitted to the view, texel-snapped) is drawn first with
+// the same scheme. Draw calls per frame are bounded by 2 x (terrain LODs + rock LODs), whatever
+// the instance count.
 //
 //   auto r = Renderer::create();                       // needs a current GL 4.5 context
 //   (*r)->upload(scene, assets);
@@ -27,12 +35,24 @@ struct RenderOptions {
     DebugView view = DebugView::Shaded;
     ShadingModel shading = ShadingModel::Deposit;
     bool dropShadow = true;
+    bool shadows = true;        // sun shadow map
+    int shadowMapSize = 2048;
+    float shadowDistance = 0.f; // metres of view covered by the shadow map; 0: the camera's far plane, at most 400 m
+    float lodScale = 1.f;       // >1 keeps finer LODs further away
+    bool cull = true;           // frustum culling (off: every instance at LOD 0, for tests)
 };
 
+constexpr int kTerrainLodCount = 4;
+constexpr int kTerrainChunkQuads = 64;  // per chunk side at LOD 0
+
 struct FrameStats {
-    int drawCalls = 0;
-    size_t instances = 0;
-    size_t triangles = 0;
+    int drawCalls = 0;          // all passes
+    int shadowDrawCalls = 0;    // of which in the shadow pass
+    size_t instances = 0;       // rock instances drawn in the main pass
+    size_t culled = 0;          // rock instances outside the view
+    size_t lodInstances[3] = {0, 0, 0};
+    size_t terrainChunks = 0;   // drawn in the main pass
+    size_t triangles = 0;       // main pass
 };
 
 class Renderer {
@@ -46,6 +66,7 @@ public:
     // Renders and reads back linear RGBA (alpha 1 where geometry or sky).
     Result<Image> render(const Scene& scene, const Camera& camera, const RenderOptions& opts);
     const FrameStats& lastStats() const { return mStats; }
+    size_t instanceCount() const;
 
     // Builds (and caches) every shader program the renderer uses; error names file and line.
     Status compileShaders();

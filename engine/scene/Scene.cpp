@@ -29,6 +29,20 @@ DepositParams Scene::instanceDeposit(const Instance& inst) const {
     return p;
 }
 
+DepositParams Scene::scatteredDeposit(const ScatterInstance& inst) const {
+    DepositParams p = deposit;
+    const ScatterLayer& L = layers[inst.layer];
+    L.deposit.applyTo(p);
+    if (inst.overrideIndex >= 0) L.overrides[size_t(inst.overrideIndex)].deposit.applyTo(p);
+    return p;
+}
+
+ScatterLayer* Scene::findLayer(const std::string& name) {
+    for (ScatterLayer& l : layers)
+        if (l.name == name) return &l;
+    return nullptr;
+}
+
 DepositParams Scene::terrainDepositParams() const {
     DepositParams p = deposit;
     terrainDeposit.applyTo(p);
@@ -66,6 +80,59 @@ void readTextures(JsonObject& o, SurfaceTextures& t, JsonErrors& errs) {
     readPath(o, "cavity", t.cavity, errs);
     readPath(o, "detail_diffuse", t.detailDiffuse, errs);
     readPath(o, "detail_normal", t.detailNormal, errs);
+    o.finish();
+}
+
+void readRange(JsonObject& o, const char* key, glm::vec2& out, float lo, float hi, JsonErrors& errs) {
+    if (o.vec2(key, out, lo, hi) && out.x > out.y) errs.fail(o.pathOf(key), "minimum is above maximum");
+}
+
+void readLayer(JsonObject& o, ScatterLayer& L, JsonErrors& errs) {
+    o.string("name", L.name, true);
+    o.string("asset", L.asset);
+    o.uinteger("seed", L.seed);
+    if (o.has("density") && o.has("count")) errs.fail(o.pathOf("count"), "give either \"count\" or \"density\", not both");
+    o.number("density", L.density, 0.f, 1e6f);
+    o.integer("count", L.count, 0, int(kMaxScatterInstances));
+    if (o.has("density_mask")) readPath(o, "density_mask", L.densityMask, errs);
+    o.number("spacing", L.spacing, 1e-3f, 1e4f);
+    readRange(o, "slope", L.slope, 0.f, 90.f, errs);
+    readRange(o, "altitude", L.altitude, -1e6f, 1e6f, errs);
+    readRange(o, "scale", L.scale, 1e-3f, 1e3f, errs);
+    o.scalarOrVec3("scale_jitter", L.scaleJitter, 0.f, 0.95f);
+    o.number("align", L.align, 0.f, 1.f);
+    std::string rot = "yaw";
+    if (o.string("rotation", rot)) {
+        if (rot == "yaw") L.rotation = RotationMode::Yaw;
+        else if (rot == "random") L.rotation = RotationMode::Random;
+        else errs.fail(o.pathOf("rotation"), "expected \"yaw\" or \"random\", got \"" + rot.substr(0, 64) + "\"");
+    }
+    o.number("sink", L.sink, 0.f, 1.f);
+    o.boolean("avoid_overlap", L.avoidOverlap);
+    readDepositOverride(o, "deposit", L.deposit);
+    if (!errs.failed() && L.deposit.isSet(5)) checkDirection(errs, o.pathOf("deposit") + ".direction", L.deposit.values.direction);
+    if (const Json* arr = o.array("overrides")) {
+        if (arr->size() > kMaxLayerOverrides)
+            errs.fail(o.pathOf("overrides"), std::to_string(arr->size()) + " overrides, over the limit of " + std::to_string(kMaxLayerOverrides));
+        std::set<uint32_t> ids;
+        for (size_t i = 0; i < arr->size() && !errs.failed(); ++i) {
+            std::string op = o.pathOf("overrides") + "[" + std::to_string(i) + "]";
+            JsonObject v((*arr)[i], op, errs);
+            if (!v.valid()) break;
+            InstanceOverride ov;
+            v.uinteger("id", ov.id, true);
+            if (!errs.failed() && !ids.insert(ov.id).second) errs.fail(op + ".id", "duplicate id " + std::to_string(ov.id));
+            v.boolean("deleted", ov.deleted);
+            glm::vec3 t;
+            if (v.vec3("position", t, -kBig, kBig)) ov.position = t;
+            if (v.vec3("rotation", t, -36000.f, 36000.f)) ov.rotation = t;
+            if (v.scalarOrVec3("scale", t, 1e-4f, 1e4f)) ov.scale = t;
+            readDepositOverride(v, "deposit", ov.deposit);
+            if (!errs.failed() && ov.deposit.isSet(5)) checkDirection(errs, op + ".deposit.direction", ov.deposit.values.direction);
+            v.finish();
+            L.overrides.push_back(ov);
+        }
+    }
     o.finish();
 }
 
@@ -164,6 +231,36 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
             t->number("ridged", td.ridged, 0.f, 1.f);
             t->number("warp", td.warp, 0.f, 10000.f);
             t->number("texture_tiling", td.textureTiling, 1e-4f, 1000.f);
+            if (auto e = t->object("erosion")) {
+                ErosionDesc& ed = td.erosion;
+                e->integer("droplets", ed.droplets, 0, 20000000);
+                e->integer("max_steps", ed.maxSteps, 1, 4096);
+                e->number("inertia", ed.inertia, 0.f, 1.f);
+                e->number("capacity", ed.capacity, 0.f, 1000.f);
+                e->number("min_slope", ed.minSlope, 0.f, 10.f);
+                e->number("erode_rate", ed.erodeRate, 0.f, 1.f);
+                e->number("deposit_rate", ed.depositRate, 0.f, 1.f);
+                e->number("evaporation", ed.evaporation, 0.f, 1.f);
+                e->number("gravity", ed.gravity, 0.f, 1000.f);
+                e->integer("radius", ed.radius, 1, 16);
+                e->integer("thermal_iterations", ed.thermalIterations, 0, 10000);
+                e->number("talus", ed.talusDegrees, 0.f, 89.f);
+                e->number("thermal_rate", ed.thermalRate, 0.f, 1.f);
+                e->uinteger("seed", ed.seed);
+                e->finish();
+            }
+            if (auto hm = t->object("heightmap")) {
+                readPath(*hm, "path", s.terrainHeightmap, errs);
+                HeightmapImport& hi = s.heightmapImport;
+                hm->number("metres_per_pixel", hi.metresPerPixel, 1e-4f, 1e5f, true);
+                hm->number("min_height", hi.minHeight, -1e5f, 1e5f, true);
+                hm->number("max_height", hi.maxHeight, -1e5f, 1e5f, true);
+                hm->finish();
+                if (!errs.failed() && hi.maxHeight <= hi.minHeight) errs.fail(hm->pathOf("max_height"), "must be above min_height");
+                for (const char* k : {"size", "resolution"})
+                    if (!errs.failed() && t->has(k))
+                        errs.fail(t->pathOf(k), "comes from the heightmap; remove it or the heightmap");
+            }
             if (auto tx = t->object("textures")) readTextures(*tx, s.terrainTextures, errs);
             readDepositOverride(*t, "deposit", s.terrainDeposit);
             if (!errs.failed() && s.terrainDeposit.isSet(5))
@@ -175,6 +272,7 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
     }
 
     if (auto a = root.object("asset", true)) {
+        a->string("name", s.asset.name);
         readPath(*a, "mesh", s.asset.mesh, errs);
         a->integer("subdivision", s.asset.subdivision, 0, 6);
         if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures, errs);
@@ -211,6 +309,25 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
             o.finish();
             s.instances.push_back(inst);
         }
+    }
+
+    if (const Json* arr = root.array("layers")) {
+        if (arr->size() > kMaxScatterLayers)
+            errs.fail("$.layers", std::to_string(arr->size()) + " layers, over the limit of " + std::to_string(kMaxScatterLayers));
+        std::set<std::string> names;
+        for (size_t i = 0; i < arr->size() && !errs.failed(); ++i) {
+            std::string lp = "$.layers[" + std::to_string(i) + "]";
+            JsonObject o((*arr)[i], lp, errs);
+            if (!o.valid()) break;
+            ScatterLayer L;
+            readLayer(o, L, errs);
+            if (!errs.failed() && L.name.empty()) errs.fail(lp + ".name", "must not be empty");
+            if (!errs.failed() && !names.insert(L.name).second) errs.fail(lp + ".name", "duplicate layer name \"" + L.name + "\"");
+            if (!errs.failed() && L.asset != s.asset.name)
+                errs.fail(lp + ".asset", "no asset named \"" + L.asset + "\" (this scene has \"" + s.asset.name + "\")");
+            s.layers.push_back(std::move(L));
+        }
+        if (!errs.failed() && !s.layers.empty() && !s.hasTerrain) errs.fail("$.layers", "scatter layers need a terrain");
     }
 
     if (auto o = root.object("sun")) {
@@ -287,6 +404,19 @@ std::string serializeScene(const Scene& s) {
         OrderedJson tj = {{"size", t.size}, {"resolution", t.resolution}, {"height", t.height},
                           {"seed", t.seed}, {"octaves", t.octaves}, {"frequency", t.frequency},
                           {"ridged", t.ridged}, {"warp", t.warp}, {"texture_tiling", t.textureTiling}};
+        if (!s.terrainHeightmap.empty()) {
+            tj.erase("size");
+            tj.erase("resolution");
+            tj["heightmap"] = {{"path", s.terrainHeightmap}, {"metres_per_pixel", s.heightmapImport.metresPerPixel},
+                               {"min_height", s.heightmapImport.minHeight}, {"max_height", s.heightmapImport.maxHeight}};
+        }
+        const ErosionDesc& e = t.erosion;
+        if (e.droplets > 0 || e.thermalIterations > 0)
+            tj["erosion"] = {{"droplets", e.droplets}, {"max_steps", e.maxSteps}, {"inertia", e.inertia},
+                             {"capacity", e.capacity}, {"min_slope", e.minSlope}, {"erode_rate", e.erodeRate},
+                             {"deposit_rate", e.depositRate}, {"evaporation", e.evaporation}, {"gravity", e.gravity},
+                             {"radius", e.radius}, {"thermal_iterations", e.thermalIterations},
+                             {"talus", e.talusDegrees}, {"thermal_rate", e.thermalRate}, {"seed", e.seed}};
         if (!s.terrainTextures.diffuse.empty()) {
             const SurfaceTextures& x = s.terrainTextures;
             tj["textures"] = {{"diffuse", x.diffuse}, {"specular", x.specular}, {"normal", x.normal},
@@ -296,7 +426,8 @@ std::string serializeScene(const Scene& s) {
         j["terrain"] = tj;
     }
     const SurfaceTextures& tx = s.asset.textures;
-    j["asset"] = {{"mesh", s.asset.mesh},
+    j["asset"] = {{"name", s.asset.name},
+                  {"mesh", s.asset.mesh},
                   {"subdivision", s.asset.subdivision},
                   {"textures", {{"diffuse", tx.diffuse}, {"specular", tx.specular}, {"normal", tx.normal},
                                 {"cavity", tx.cavity}, {"detail_diffuse", tx.detailDiffuse}, {"detail_normal", tx.detailNormal}}}};
@@ -313,6 +444,40 @@ std::string serializeScene(const Scene& s) {
         insts.push_back(ij);
     }
     j["instances"] = insts;
+    if (!s.layers.empty()) {
+        OrderedJson layers = OrderedJson::array();
+        for (const ScatterLayer& L : s.layers) {
+            OrderedJson lj = {{"name", L.name}, {"asset", L.asset}, {"seed", L.seed}};
+            if (L.count >= 0) lj["count"] = L.count;
+            else lj["density"] = L.density;
+            if (!L.densityMask.empty()) lj["density_mask"] = L.densityMask;
+            lj["spacing"] = L.spacing;
+            lj["slope"] = {L.slope.x, L.slope.y};
+            lj["altitude"] = {L.altitude.x, L.altitude.y};
+            lj["scale"] = {L.scale.x, L.scale.y};
+            lj["scale_jitter"] = vec(L.scaleJitter);
+            lj["align"] = L.align;
+            lj["rotation"] = L.rotation == RotationMode::Random ? "random" : "yaw";
+            lj["sink"] = L.sink;
+            lj["avoid_overlap"] = L.avoidOverlap;
+            if (!L.deposit.empty()) lj["deposit"] = writeDepositParams(L.deposit.values, L.deposit.mask);
+            if (!L.overrides.empty()) {
+                OrderedJson ovs = OrderedJson::array();
+                for (const InstanceOverride& o : L.overrides) {
+                    OrderedJson oj = {{"id", o.id}};
+                    if (o.deleted) oj["deleted"] = true;
+                    if (o.position) oj["position"] = vec(*o.position);
+                    if (o.rotation) oj["rotation"] = vec(*o.rotation);
+                    if (o.scale) oj["scale"] = vec(*o.scale);
+                    if (!o.deposit.empty()) oj["deposit"] = writeDepositParams(o.deposit.values, o.deposit.mask);
+                    ovs.push_back(oj);
+                }
+                lj["overrides"] = ovs;
+            }
+            layers.push_back(lj);
+        }
+        j["layers"] = layers;
+    }
     j["sun"] = {{"direction", vec(s.sun.direction)}, {"color", vec(s.sun.color)}, {"intensity", s.sun.intensity}};
     j["sky"] = {{"color", vec(s.sky.color)}, {"ground_color", vec(s.sky.groundColor)}, {"intensity", s.sky.intensity},
                 {"background", vec(s.sky.background)}};
@@ -345,6 +510,8 @@ Status saveScene(const Scene& scene, const std::string& path) {
                            &t.detailNormal, &copy.depositTextures.diffuse, &copy.depositTextures.normal,
                            &copy.depositTextures.specular})
         rebase(*p);
+    for (ScatterLayer& L : copy.layers) rebase(L.densityMask);
+    rebase(copy.terrainHeightmap);
     return writeFileAtomic(path, serializeScene(copy));
 }
 

@@ -15,12 +15,14 @@
 
 #include "core/Result.h"
 #include "deposit/DepositParams.h"
+#include "scatter/Scatter.h"
 #include "terrain/Heightfield.h"
+#include "terrain/HeightmapIO.h"
 
 namespace scree {
 
 constexpr const char* kSceneFormat = "scree-scene";
-constexpr int kSceneVersion = 1;
+constexpr int kSceneVersion = 2;  // 2: scatter layers, erosion, heightmaps (1 is still read)
 constexpr size_t kMaxSceneFileBytes = 32u << 20;
 constexpr size_t kMaxSceneInstances = 100000;  // explicit instances; scatter layers will generate more
 constexpr int kMaxRenderDimension = 8192;
@@ -36,6 +38,7 @@ struct DepositTextures {
 };
 
 struct AssetDesc {
+    std::string name = "rock";  // what scatter layers name in "asset"
     std::string mesh;     // OBJ cage
     int subdivision = 2;  // Catmull-Clark level
     SurfaceTextures textures;
@@ -86,12 +89,15 @@ struct Scene {
     int version = kSceneVersion;
     TerrainDesc terrain;
     bool hasTerrain = true;
+    std::string terrainHeightmap;     // "terrain.heightmap.path": imported instead of generated
+    HeightmapImport heightmapImport;  // its metres per pixel and height range
     SurfaceTextures terrainTextures;  // "terrain.textures"; empty: the asset's maps
     DepositOverride terrainDeposit;  // what "terrain.deposit" changes from the scene defaults
     AssetDesc asset;
     DepositTextures depositTextures;
     DepositParams deposit;         // scene-wide defaults every instance starts from
-    std::vector<Instance> instances;
+    std::vector<Instance> instances;  // placed by hand
+    std::vector<ScatterLayer> layers; // placed by rules (engine/scatter)
     Sun sun;
     Sky sky;
     std::vector<Camera> cameras;
@@ -103,6 +109,9 @@ struct Scene {
     const Camera* findCamera(const std::string& name) const;  // empty name: the first camera
     DepositParams instanceDeposit(const Instance& inst) const;
     DepositParams terrainDepositParams() const;
+    // scene defaults <- layer's deposit <- the instance's override
+    DepositParams scatteredDeposit(const ScatterInstance& inst) const;
+    ScatterLayer* findLayer(const std::string& name);
 };
 
 Result<Scene> parseScene(const std::string& text, const std::string& path);

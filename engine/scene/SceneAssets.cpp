@@ -5,6 +5,9 @@
 
 #include "asset/ObjImport.h"
 #include "asset/Subdivision.h"
+#include "core/Rng.h"
+#include "terrain/Erosion.h"
+#include "terrain/HeightmapIO.h"
 
 namespace scree {
 
@@ -67,15 +70,36 @@ Result<SceneAssets> loadSceneAssets(const Scene& scene) {
     std::string meshPath = scene.resolve(scene.asset.mesh);
     Result<PolyMesh> cage = importObj(meshPath);
     if (!cage) return makeError(scene.path + ": asset.mesh: " + cage.error());
-    Result<TriMesh> rock = subdivide(*cage, {.level = scene.asset.subdivision}, meshPath);
-    if (!rock) return makeError(scene.path + ": asset.mesh: " + rock.error());
-    a.rock = std::move(*rock);
+    for (int lod = 0; lod < kRockLodCount && scene.asset.subdivision - lod >= 0; ++lod) {
+        Result<TriMesh> rock = subdivide(*cage, {.level = scene.asset.subdivision - lod}, meshPath);
+        if (!rock) return makeError(scene.path + ": asset.mesh: " + rock.error());
+        a.rockLods.push_back(std::move(*rock));
+    }
+    a.rock = a.rockLods.front();
+    std::vector<glm::vec3> positions;
+    positions.reserve(a.rock.vertices.size());
+    for (const Vertex& v : a.rock.vertices) positions.push_back(v.position);
+    a.rockRadius = boundingRadiusOf(positions);
 
     ImageCache cache(scene);
     if (Status s = loadMaterial(cache, scene.asset.textures, a.rockMaps); !s) return s.takeError();
     if (scene.hasTerrain) {
-        a.terrain = Heightfield::generate(scene.terrain);
-        a.terrainMesh = a.terrain->buildMesh(scene.terrain.textureTiling);
+        if (scene.terrainHeightmap.empty()) {
+            a.terrain = Heightfield::generate(scene.terrain);
+        } else {
+            Result<Heightfield> hf = loadHeightmap(scene.resolve(scene.terrainHeightmap), scene.heightmapImport);
+            if (!hf) return makeError(scene.path + ": terrain.heightmap: " + hf.error());
+            const ErosionDesc& e = scene.terrain.erosion;
+            if (e.droplets > 0 || e.thermalIterations > 0) {
+                std::vector<float> posts = hf->posts();
+                ErosionDesc ed = e;
+                ed.seed = uint32_t(splitmix64(uint64_t(scene.terrain.seed) << 32 | e.seed) >> 32);  // as Heightfield::generate
+                if (ed.droplets > 0) erodeHydraulic(posts, hf->resolution(), hf->spacing(), ed);
+                if (ed.thermalIterations > 0) erodeThermal(posts, hf->resolution(), hf->spacing(), ed);
+                *hf = Heightfield::fromPosts(hf->resolution(), hf->size(), std::move(posts));
+            }
+            a.terrain = std::move(*hf);
+        }
         const SurfaceTextures& tt = scene.terrainTextures.diffuse.empty() ? scene.asset.textures : scene.terrainTextures;
         if (Status s = loadMaterial(cache, tt, a.terrainMaps); !s) return s.takeError();
     }
@@ -90,7 +114,47 @@ Result<SceneAssets> loadSceneAssets(const Scene& scene) {
     a.instanceMatrices.reserve(scene.instances.size());
     for (const Instance& inst : scene.instances)
         a.instanceMatrices.push_back(instanceMatrix(inst, a.terrain ? &*a.terrain : nullptr));
+    a.layerMasks.resize(scene.layers.size());
+    for (size_t i = 0; i < scene.layers.size(); ++i) {
+        if (scene.layers[i].densityMask.empty()) continue;
+        Result<Image> img = cache.get(scene.layers[i].densityMask, 1);
+        if (!img) return img.takeError();
+        a.layerMasks[i] = std::move(*img);
+    }
+    if (Status s = rescatter(scene, a); !s) return s.takeError();
     return a;
+}
+
+Status rescatter(const Scene& scene, SceneAssets& a) {
+    ScatterInput in;
+    in.terrain = a.terrain ? &*a.terrain : nullptr;
+    in.assetRadius = a.rockRadius;
+    std::vector<glm::vec3> positions;
+    positions.reserve(a.rock.vertices.size());
+    for (const Vertex& v : a.rock.vertices) positions.push_back(v.position);
+    in.supportPoints = supportPointsOf(positions);
+    for (size_t i = 0; i < scene.layers.size(); ++i)
+        in.masks.push_back(i < a.layerMasks.size() && !a.layerMasks[i].empty() ? &a.layerMasks[i] : nullptr);
+    Result<ScatterResult> r = scatterLayers(scene.layers, in);
+    if (!r) return makeError(scene.path + ": " + r.error());
+    a.scatter = std::move(*r);
+    return okStatus();
+}
+
+void collectRenderInstances(const Scene& scene, const SceneAssets& a, std::vector<RenderInstance>& out) {
+    out.clear();
+    out.reserve(scene.instances.size() + a.scatter.instances.size());
+    for (size_t i = 0; i < scene.instances.size(); ++i)
+        out.push_back({a.instanceMatrices[i], scene.instanceDeposit(scene.instances[i])});
+    // Instances of a layer without their own override share one parameter block.
+    std::vector<DepositParams> layerParams;
+    for (const ScatterLayer& L : scene.layers) {
+        DepositParams p = scene.deposit;
+        L.deposit.applyTo(p);
+        layerParams.push_back(p);
+    }
+    for (const ScatterInstance& s : a.scatter.instances)
+        out.push_back({s.matrix(), s.overrideIndex < 0 ? layerParams[s.layer] : scene.scatteredDeposit(s)});
 }
 
 }  // namespace scree

@@ -19,14 +19,29 @@ struct MaterialImages {
     Image diffuse, specular, normal, cavity, detailDiffuse, detailNormal;
 };
 
+constexpr int kRockLodCount = 3;  // subdivision levels L, L-1, L-2 (not below the cage, level 0)
+
 struct SceneAssets {
-    TriMesh rock;
+    TriMesh rock;                 // LOD 0: the asset's subdivision level
+    std::vector<TriMesh> rockLods;// LOD 0 (== rock), 1, 2, ...: one subdivision level less each
+    float rockRadius = 1.f;       // bounding sphere about the mesh origin
     std::optional<Heightfield> terrain;
-    TriMesh terrainMesh;
     MaterialImages rockMaps, terrainMaps;
     Image depositDiffuse, depositNormal, depositSpecular;
     std::vector<glm::mat4> instanceMatrices;  // parallel to scene.instances
+    std::vector<Image> layerMasks;            // parallel to scene.layers (empty image: no mask)
+    ScatterResult scatter;                    // what the layers placed
 };
+
+// Every instance the renderer draws: the hand-placed ones, then the scattered ones.
+struct RenderInstance {
+    glm::mat4 model;
+    DepositParams deposit;
+};
+void collectRenderInstances(const Scene& scene, const SceneAssets& assets, std::vector<RenderInstance>& out);
+
+// Re-runs the scatter layers (after an edit) with the assets already loaded.
+Status rescatter(const Scene& scene, SceneAssets& assets);
 
 Result<SceneAssets> loadSceneAssets(const Scene& scene);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "core/Log.h"
 #include "core/Noise.h"
 
 namespace scree {
@@ -28,7 +29,39 @@ Heightfield Heightfield::generate(const TerrainDesc& d) {
             float v = (1.f - d.ridged) * base + d.ridged * ridge;
             h.mHeights[size_t(j) * size_t(h.mRes) + size_t(i)] = (v - 0.5f) * d.height;
         }
+    if (d.erosion.droplets > 0 || d.erosion.thermalIterations > 0) {
+        ErosionDesc e = d.erosion;
+        e.seed = mixedErosionSeed(d.seed, d.erosion.seed);
+        erodeHydraulic(h.mHeights, h.mRes, step, e);
+        erodeThermal(h.mHeights, h.mRes, step, e);
+    }
+    h.updateRange();
     return h;
+}
+
+Heightfield Heightfield::fromPosts(int res, float size, std::vector<float> heights) {
+    Heightfield h;
+    bool finite = std::all_of(heights.begin(), heights.end(), [](float v) { return std::isfinite(v); });
+    if (res < 2 || res > kMaxTerrainResolution || heights.size() != size_t(res) * size_t(res) || !(size > 0.f) ||
+        !std::isfinite(size) || !finite) {
+        SCREE_LOG_ERROR("Heightfield::fromPosts: bad input (res %d, %zu heights, size %g%s); using a flat field", res,
+                        heights.size(), double(size), finite ? "" : ", non-finite heights");
+        h.mRes = 2;
+        h.mSize = size > 0.f && std::isfinite(size) ? size : 1.f;
+        h.mHeights.assign(4, 0.f);
+    } else {
+        h.mRes = res;
+        h.mSize = size;
+        h.mHeights = std::move(heights);
+    }
+    h.updateRange();
+    return h;
+}
+
+void Heightfield::updateRange() {
+    auto [lo, hi] = std::minmax_element(mHeights.begin(), mHeights.end());
+    mMin = lo == mHeights.end() ? 0.f : *lo;
+    mMax = hi == mHeights.end() ? 0.f : *hi;
 }
 
 float Heightfield::height(float x, float z) const {
@@ -41,10 +74,13 @@ float Heightfield::height(float x, float z) const {
 }
 
 glm::vec3 Heightfield::normal(float x, float z) const {
-    float e = spacing();
-    float dx = height(x + e, z) - height(x - e, z);
-    float dz = height(x, z + e) - height(x, z - e);
-    return glm::normalize(glm::vec3(-dx, 2.f * e, -dz));
+    // Central differences one post apart, one-sided at the borders (height() clamps there).
+    const float e = spacing(), half = 0.5f * mSize;
+    float x0 = std::max(x - e, -half), x1 = std::min(x + e, half);
+    float z0 = std::max(z - e, -half), z1 = std::min(z + e, half);
+    float gx = x1 > x0 ? (height(x1, z) - height(x0, z)) / (x1 - x0) : 0.f;
+    float gz = z1 > z0 ? (height(x, z1) - height(x, z0)) / (z1 - z0) : 0.f;
+    return glm::normalize(glm::vec3(-gx, 1.f, -gz));
 }
 
 float Heightfield::slopeDegrees(float x, float z) const {

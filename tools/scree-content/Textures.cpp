@@ -181,3 +181,19 @@ TileMaps makeGround(int size, uint32_t seed) {
 }
 
 }  // namespace scree
+
+namespace scree {
+// Clustered boulder fields: low-frequency noise through a soft threshold, so about a third of the
+// square has full density, a third none, with soft borders.
+Image makeClusterMask(int size, uint32_t seed) {
+    Image img(size, size, 1);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            glm::vec2 p(float(x) / float(size) * 4.f, float(y) / float(size) * 4.f);
+            float n = fbm2(p, {.octaves = 3, .seed = seed});
+            float t = std::clamp((n + 0.08f) / 0.25f, 0.f, 1.f);
+            img.at(x, y)[0] = t * t * (3.f - 2.f * t);
+        }
+    return img;
+}
+}  // namespace scree

@@ -19,5 +19,7 @@ Image makeDetailDiffuse(int size, uint32_t seed);
 Image makeDetailNormal(int size, uint32_t seed);
 TileMaps makeSnow(int size, uint32_t seed);
 TileMaps makeGround(int size, uint32_t seed);
+// A grey density mask for scatter layers (not periodic).
+Image makeClusterMask(int size, uint32_t seed);
 
 }  // namespace scree

@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
     TileMaps ground = makeGround(512, seed + 300);
     ok = ok && save("ground_diffuse.png", ground.diffuse) && save("ground_normal.png", ground.normal) &&
          save("ground_specular.png", ground.specular) && save("ground_cavity.png", ground.cavity);
+    ok = ok && save("boulder_mask.png", makeClusterMask(256, seed + 400));
     stage.done("tiling maps + writing");
     return ok ? 0 : 1;
 }

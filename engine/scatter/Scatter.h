@@ -1,0 +1,120 @@
+// Scatter layers: rule-based placement of many instances of an asset on the terrain.
+//
+// Each layer first draws a Poisson-disk candidate set over the terrain square (Bridson's
+// algorithm with Roberts' annulus sampling) that depends only on the layer's seed and spacing.
+// Candidate k is instance id k. The rules then *thin* that set: slope range, altitude range,
+// density (instances per 100 m², or an exact count) times an optional density mask, and no
+// overlap with instances already placed (earlier layers first, bounding radius x scale, on the
+// ground plane). Every random attribute of instance k (acceptance, scale, yaw, orientation) comes
+// from its own generator seeded with (layer seed, k), so changing a rule, a density or another
+// layer never moves an instance: it can only add or remove instances. Overrides (moved, deleted,
+// re-tuned) are stored by id in the layer and re-applied after every regeneration.
+//
+//   ScatterInput in{.terrain = &field, .assetRadius = 0.8f, .supportPoints = pts};
+//   Result<ScatterResult> r = scatterLayers(scene.layers, in);
+//   for (const ScatterInstance& s : r->instances) draw(s.matrix());
+#pragma once
+#include <cstdint>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "asset/Image.h"
+#include "core/Result.h"
+#include "deposit/DepositParams.h"
+#include "terrain/Heightfield.h"
+
+namespace scree {
+
+constexpr size_t kMaxScatterCandidates = size_t(8) << 20;  // per layer: ~8.4 M Poisson points
+constexpr size_t kMaxScatterInstances = size_t(4) << 20;   // all layers together
+constexpr size_t kMaxScatterLayers = 64;
+constexpr size_t kMaxLayerOverrides = 32767;  // per layer (the index is stored in 16 bits)
+
+enum class RotationMode { Yaw, Random };  // Yaw: about the (aligned) up axis; Random: any orientation
+
+// A per-instance edit, kept by id and re-applied after each regeneration of its layer.
+struct InstanceOverride {
+    uint32_t id = 0;
+    bool deleted = false;
+    std::optional<glm::vec3> position;  // world position (replaces the generated one)
+    std::optional<glm::vec3> rotation;  // degrees, about X then Y then Z (like explicit instances)
+    std::optional<glm::vec3> scale;
+    DepositOverride deposit;            // on top of the layer's parameters
+    bool operator==(const InstanceOverride&) const = default;
+};
+
+struct ScatterLayer {
+    std::string name;               // unique in the scene
+    std::string asset = "rock";     // the asset it places (one asset per scene in this version)
+    uint32_t seed = 1;
+    float density = 1.f;            // instances per 100 m² where the mask is 1 (when count < 0)
+    int count = -1;                 // exact number of instances instead of a density (>= 0)
+    std::string densityMask;        // grey image over the terrain square (row 0 at -Z); empty: 1
+    float spacing = 1.f;            // minimum distance between instance centres of this layer, m
+    glm::vec2 slope{0.f, 90.f};     // allowed terrain slope, degrees
+    glm::vec2 altitude{-1e6f, 1e6f};// allowed terrain height, m
+    glm::vec2 scale{1.f, 1.f};      // uniform scale range
+    glm::vec3 scaleJitter{0.f};     // extra per-axis relative jitter: x *= 1 + j.x * u, u in [-1, 1]
+    float align = 0.f;              // 0: up is world +Y, 1: up is the terrain normal
+    RotationMode rotation = RotationMode::Yaw;
+    float sink = 0.f;               // fraction of the instance's height pushed below the ground
+    bool avoidOverlap = true;       // refuse instances whose footprint overlaps an earlier one
+    DepositOverride deposit;        // on top of the scene's deposit defaults
+    std::vector<InstanceOverride> overrides;
+
+    const InstanceOverride* findOverride(uint32_t id) const;
+    InstanceOverride& overrideFor(uint32_t id);  // finds or appends
+};
+
+// One placed instance. 48 bytes; the world matrix is rebuilt on demand.
+struct ScatterInstance {
+    glm::vec3 position{0.f};
+    glm::quat rotation{1.f, 0.f, 0.f, 0.f};
+    glm::vec3 scale{1.f};
+    uint32_t id = 0;         // candidate index in its layer: stable across regenerations
+    uint16_t layer = 0;      // index into the scene's layers
+    int16_t overrideIndex = -1;  // into the layer's overrides, -1 when none
+    glm::mat4 matrix() const;
+};
+static_assert(sizeof(ScatterInstance) == 48);
+
+struct ScatterLayerStats {
+    size_t candidates = 0, rejectedSlope = 0, rejectedAltitude = 0, rejectedDensity = 0, rejectedOverlap = 0;
+    size_t placed = 0, deleted = 0;
+    bool saturated = false;  // the density asked for more than the spacing allows
+};
+
+struct ScatterResult {
+    std::vector<ScatterInstance> instances;  // layer by layer, each in id order
+    std::vector<ScatterLayerStats> stats;    // per layer
+};
+
+struct ScatterInput {
+    const Heightfield* terrain = nullptr;
+    float assetRadius = 1.f;                // bounding-sphere radius of the asset about its origin
+    std::vector<glm::vec3> supportPoints;   // a few extreme points of the asset (see supportPointsOf)
+    std::vector<const Image*> masks;        // per layer; null: no mask
+};
+
+// A few dozen points of the mesh that are extreme along fixed directions: enough to find how far
+// a rotated, scaled instance reaches below its origin, cheaply.
+std::vector<glm::vec3> supportPointsOf(const std::vector<glm::vec3>& positions, int directions = 64);
+float boundingRadiusOf(const std::vector<glm::vec3>& positions);
+
+// The Poisson-disk candidates of a square [-size/2, size/2]² (Bridson 2007, with Roberts' 2019
+// annulus sampling: k candidates at distance r(1+eps), evenly spaced from a random start angle).
+// Deterministic in (seed, spacing, size).
+Result<std::vector<glm::vec2>> poissonDisk(float size, float spacing, uint32_t seed, int k = 12);
+
+// Validates the layers (ranges, masks present) and places every layer in order.
+Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, const ScatterInput& in);
+
+// Bilinear lookup of a density mask at world (x, z) over a terrain square of side `size`.
+float sampleMask(const Image& mask, float size, float x, float z);
+
+}  // namespace scree

@@ -1,0 +1,2 @@
+// The sun shadow pass writes depth only.
+void main() {}
