@@ -72,14 +72,23 @@ TEST(Scene, SaveThenLoadFromDiskRoundTrips) {
     fs::path dir = tempDir("save");
     Result<Scene> a = loadScene(kDefault);
     ASSERT_TRUE(a) << a.error();
-    a->instances[0].deposit.set("coverage", 0.91f);
-    a->instances[0].deposit.set("direction", glm::vec3(0.3f, 1.f, 0.f));
+    ASSERT_FALSE(a->layers.empty());
+    ScatterLayer& L = a->layers[0];
+    L.overrideFor(5).deposit.set("coverage", 0.91f);
+    L.overrideFor(5).deposit.set("direction", glm::vec3(0.3f, 1.f, 0.f));
     std::string out = (dir / "copy.json").string();
     ASSERT_TRUE(saveScene(*a, out));
     Result<Scene> b = loadScene(out);
     ASSERT_TRUE(b) << b.error();
-    EXPECT_FLOAT_EQ(b->instanceDeposit(b->instances[0]).coverage, 0.91f);
-    EXPECT_FLOAT_EQ(b->instanceDeposit(b->instances[0]).direction.x, 0.3f);
+    ScatterInstance si;
+    si.id = 5;
+    si.overrideIndex = 0;
+    EXPECT_FLOAT_EQ(b->scatteredDeposit(si).coverage, 0.91f);
+    EXPECT_FLOAT_EQ(b->scatteredDeposit(si).direction.x, 0.3f);
+    for (size_t i = 0; i < a->layers.size(); ++i) {
+        if (a->layers[i].densityMask.empty()) continue;
+        EXPECT_EQ(fs::weakly_canonical(b->resolve(b->layers[i].densityMask)), fs::weakly_canonical(a->resolve(a->layers[i].densityMask)));
+    }
     // Saved elsewhere, relative paths were rebased: they still name the same files.
     EXPECT_EQ(fs::weakly_canonical(b->resolve(b->asset.mesh)), fs::weakly_canonical(a->resolve(a->asset.mesh)));
     EXPECT_TRUE(fs::exists(b->resolve(b->asset.textures.diffuse)));

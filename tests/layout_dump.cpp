@@ -16,6 +16,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: %s\n", a.error().c_str());
         return 2;
     }
+    for (const scree::ScatterInstance& si : a->scatter.instances) {
+        std::printf("%s:%u", s->layers[si.layer].name.c_str(), si.id);
+        glm::mat4 m4 = si.matrix();
+        const float* m = &m4[0][0];
+        for (int k = 0; k < 16; ++k) std::printf(" %a", double(m[k]));
+        std::printf("\n");
+    }
     for (size_t i = 0; i < s->instances.size(); ++i) {
         std::printf("%u", s->instances[i].id);
         const float* m = &a->instanceMatrices[i][0][0];

@@ -24,9 +24,15 @@ def absolutise(doc):
     for k in d["asset"]["textures"]: d["asset"]["textures"][k] = fix(d["asset"]["textures"][k])
     for k in d["terrain"]["textures"]: d["terrain"]["textures"][k] = fix(d["terrain"]["textures"][k])
     for k in d["deposit_textures"]: d["deposit_textures"][k] = fix(d["deposit_textures"][k])
+    for layer in d.get("layers", []):
+        if "density_mask" in layer: layer["density_mask"] = fix(layer["density_mask"])
     return d
 
 good = absolutise(base)
+# Keep each case quick: little erosion. Hand-placed instances give the instance cases a target.
+good["terrain"].setdefault("erosion", {})["droplets"] = 2000
+good["instances"] = [{"id": i + 1, "position": [i * 3.0, 0, 0], "rotation": [0, 0, 0], "scale": 1, "anchor": "terrain",
+                      "deposit": {"coverage": 0.5}} for i in range(4)]
 
 def write(name, data):
     path = os.path.join(out, name)
@@ -92,6 +98,38 @@ def many(d):
 variant("too_many_instances.json", "over the limit", many)
 variant("huge_id.json", "$.instances[0].id", lambda d: d["instances"][0].update(id=10**12))
 
+# Scatter layers, erosion and heightmaps.
+variant("layer_count_and_density.json", "$.layers[0].count: give either", lambda d: d["layers"][0].update(count=10))
+variant("layer_slope_inverted.json", "$.layers[1].slope: minimum is above maximum", lambda d: d["layers"][1].update(slope=[60, 10]))
+variant("layer_unknown_asset.json", "no asset named", lambda d: d["layers"][0].update(asset="tree"))
+variant("layer_tiny_spacing.json", "raise the spacing", lambda d: d["layers"][0].update(spacing=0.002))
+variant("layer_duplicate_name.json", "duplicate layer name", lambda d: d["layers"][1].update(name=d["layers"][0]["name"]))
+variant("layer_rotation.json", "$.layers[0].rotation", lambda d: d["layers"][0].update(rotation="spin"))
+variant("layer_override_type.json", "$.layers[0].overrides[0].position", lambda d: d["layers"][0].update(overrides=[{"id": 1, "position": "here"}]))
+variant("layer_unknown_field.json", "$.layers[2].densty: unknown field", lambda d: d["layers"][2].update(densty=3))
+def many_overrides(d):
+    d["layers"][0]["overrides"] = [{"id": i, "deleted": True} for i in range(40000)]
+variant("layer_too_many_overrides.json", "over the limit", many_overrides)
+variant("layers_without_terrain.json", "scatter layers need a terrain", lambda d: d.pop("terrain"))
+variant("erosion_negative.json", "$.terrain.erosion.droplets", lambda d: d["terrain"]["erosion"].update(droplets=-5))
+variant("erosion_huge.json", "$.terrain.erosion.droplets", lambda d: d["terrain"]["erosion"].update(droplets=10**12))
+variant("missing_mask.json", "file not found", lambda d: d["layers"][0].update(density_mask=os.path.join(out, "no_such_mask.png")), "no_such_mask.png")
+def heightmap(path, extra=None):
+    def edit(d):
+        t = d["terrain"]
+        t.pop("size"); t.pop("resolution")
+        t["heightmap"] = {"path": path, "metres_per_pixel": 0.5, "min_height": 0, "max_height": 20}
+        if extra: t["heightmap"].update(extra)
+    return edit
+variant("heightmap_missing.json", "file not found", heightmap(os.path.join(out, "no_such_height.png")), "no_such_height.png")
+variant("heightmap_range.json", "$.terrain.heightmap.max_height: must be above", heightmap(os.path.join(content, "textures", "boulder_mask.png"), {"max_height": -1}))
+variant("heightmap_with_size.json", "$.terrain.size: comes from the heightmap",
+        lambda d: (heightmap(os.path.join(content, "textures", "boulder_mask.png"))(d), d["terrain"].update(size=10)))
+# Not square: the ground diffuse map is square, so write a 3x2 grey PNG.
+def tiny_png(w, h):
+    raw = b"".join(b"\0" + bytes([128] * w) for _ in range(h))
+    return b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0)) + png_chunk(b"IDAT", zlib.compress(raw)) + png_chunk(b"IEND", b"")
+
 # Missing and unreadable referenced files.
 variant("missing_mesh.json", "file not found", lambda d: d["asset"].update(mesh=os.path.join(out, "no_such_rock.obj")), "no_such_rock.obj")
 variant("missing_texture.json", "file not found",
@@ -118,6 +156,8 @@ images = {
     "truncated.exr": b"v/1\x01\x02\x00\x00\x00channels\x00chlist\x00" + bytes(40),
     "garbage.exr": bytes(rng.randrange(256) for _ in range(3000)),
 }
+write("not_square.png", tiny_png(3, 2))
+variant("heightmap_not_square.json", "must be square", heightmap(os.path.join(out, "not_square.png")), "not_square.png")
 for name, data in images.items():
     path = write(name, data)
     variant(f"image_{name.replace('.', '_')}.json", name, lambda d, p=path: d["asset"]["textures"].update(diffuse=p), name)
