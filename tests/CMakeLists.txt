@@ -1,6 +1,7 @@
 # Tests are named by what they need (Magnum's convention): *Test needs nothing, *GLTest needs an
 # EGL context (llvmpipe in CI), cli_* runs the built tools.
 include(GoogleTest)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Sanitizer settings travel with the tests, so a plain `ctest` in the sanitizer build behaves
 # like CI. Leaks inside the GL driver stack and OpenImageIO are listed in lsan.supp.
@@ -50,6 +51,10 @@ add_test(NAME cli_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_render PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 
+add_test(NAME cli_terrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_terrain_test.sh
+  $<TARGET_FILE:scree-terrain> $<TARGET_FILE:scree-render> ${Python3_EXECUTABLE} ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_terrain)
+set_tests_properties(cli_terrain PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
+
 add_executable(scree_layout_dump layout_dump.cpp)
 target_link_libraries(scree_layout_dump PRIVATE scree_engine)
 add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
@@ -58,6 +63,5 @@ add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.s
 set_tests_properties(determinism PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 
 # The bad-input corpus: generated into the build tree, every file fed through scree-render.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME bad_input_corpus COMMAND sh -c "\"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/generate.py\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\" \"${SCREE_CONTENT_DIR}\" && \"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py\" \"$<TARGET_FILE:scree-render>\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\"")
 set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900 ENVIRONMENT "${SAN_ENV}")

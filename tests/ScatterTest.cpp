@@ -302,16 +302,21 @@ TEST(ScatterTest, EditingOneLayerNeverMovesAnotherLayersInstances) {
         EXPECT_GT(kept, 10u);
         EXPECT_NE(after2->stats[1].placed, before->stats[1].placed);
     }
-    // Tightening a rule of a layer only removes its own instances.
+    // Tightening a rule of a layer removes its instances there (and may let one through that
+    // a removed neighbour's footprint had blocked); nothing that stays moves.
     ScatterLayer b3 = b;
     b3.slope = {0.f, 15.f};
     auto after3 = scatterLayers({a, b3}, inputFor(f, 2));
     ASSERT_TRUE(after3);
     EXPECT_LT(after3->stats[1].placed, before->stats[1].placed);
+    size_t kept = 0;
     for (const ScatterInstance& s : after3->instances) {
-        const ScatterInstance* t = findById(*before, s.layer, s.id);
-        ASSERT_TRUE(t && sameInstance(s, *t)) << s.id;
+        if (const ScatterInstance* t = findById(*before, s.layer, s.id)) {
+            ASSERT_TRUE(sameInstance(s, *t)) << s.id;
+            ++kept;
+        }
     }
+    EXPECT_GT(kept, after3->instances.size() * 9 / 10);
 }
 
 namespace {

@@ -23,6 +23,9 @@ add_custom_command(
   VERBATIM)
 add_custom_target(content ALL DEPENDS ${SCREE_TEXTURES})
 
+add_executable(scree-terrain scree-terrain/main.cpp)
+target_link_libraries(scree-terrain PRIVATE scree_engine CLI11::CLI11)
+
 add_executable(scree-render scree-render/main.cpp)
 target_link_libraries(scree-render PRIVATE scree_engine CLI11::CLI11)
 add_dependencies(scree-render content)

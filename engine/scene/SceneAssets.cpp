@@ -65,6 +65,22 @@ Status loadMaterial(ImageCache& cache, const SurfaceTextures& t, MaterialImages&
 }
 }  // namespace
 
+Result<Heightfield> buildTerrain(const Scene& scene) {
+    if (scene.terrainHeightmap.empty()) return Heightfield::generate(scene.terrain);
+    Result<Heightfield> hf = loadHeightmap(scene.resolve(scene.terrainHeightmap), scene.heightmapImport);
+    if (!hf) return makeError(scene.path + ": terrain.heightmap: " + hf.error());
+    const ErosionDesc& e = scene.terrain.erosion;
+    if (e.droplets > 0 || e.thermalIterations > 0) {
+        std::vector<float> posts = hf->posts();
+        ErosionDesc ed = e;
+        ed.seed = mixedErosionSeed(scene.terrain.seed, e.seed);  // as Heightfield::generate
+        if (ed.droplets > 0) erodeHydraulic(posts, hf->resolution(), hf->spacing(), ed);
+        if (ed.thermalIterations > 0) erodeThermal(posts, hf->resolution(), hf->spacing(), ed);
+        *hf = Heightfield::fromPosts(hf->resolution(), hf->size(), std::move(posts));
+    }
+    return hf;
+}
+
 Result<SceneAssets> loadSceneAssets(const Scene& scene) {
     SceneAssets a;
     std::string meshPath = scene.resolve(scene.asset.mesh);
@@ -84,22 +100,9 @@ Result<SceneAssets> loadSceneAssets(const Scene& scene) {
     ImageCache cache(scene);
     if (Status s = loadMaterial(cache, scene.asset.textures, a.rockMaps); !s) return s.takeError();
     if (scene.hasTerrain) {
-        if (scene.terrainHeightmap.empty()) {
-            a.terrain = Heightfield::generate(scene.terrain);
-        } else {
-            Result<Heightfield> hf = loadHeightmap(scene.resolve(scene.terrainHeightmap), scene.heightmapImport);
-            if (!hf) return makeError(scene.path + ": terrain.heightmap: " + hf.error());
-            const ErosionDesc& e = scene.terrain.erosion;
-            if (e.droplets > 0 || e.thermalIterations > 0) {
-                std::vector<float> posts = hf->posts();
-                ErosionDesc ed = e;
-                ed.seed = uint32_t(splitmix64(uint64_t(scene.terrain.seed) << 32 | e.seed) >> 32);  // as Heightfield::generate
-                if (ed.droplets > 0) erodeHydraulic(posts, hf->resolution(), hf->spacing(), ed);
-                if (ed.thermalIterations > 0) erodeThermal(posts, hf->resolution(), hf->spacing(), ed);
-                *hf = Heightfield::fromPosts(hf->resolution(), hf->size(), std::move(posts));
-            }
-            a.terrain = std::move(*hf);
-        }
+        Result<Heightfield> field = buildTerrain(scene);
+        if (!field) return field.takeError();
+        a.terrain = std::move(*field);
         const SurfaceTextures& tt = scene.terrainTextures.diffuse.empty() ? scene.asset.textures : scene.terrainTextures;
         if (Status s = loadMaterial(cache, tt, a.terrainMaps); !s) return s.takeError();
     }

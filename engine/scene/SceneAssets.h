@@ -45,6 +45,9 @@ Status rescatter(const Scene& scene, SceneAssets& assets);
 
 Result<SceneAssets> loadSceneAssets(const Scene& scene);
 
+// The scene's terrain: generated from noise, or imported from its heightmap; then eroded.
+Result<Heightfield> buildTerrain(const Scene& scene);
+
 // The world matrix of an instance: translate * Rz * Ry * Rx * scale; with Anchor::Terrain the
 // position's y is taken above the terrain height at (x, z).
 glm::mat4 instanceMatrix(const Instance& inst, const Heightfield* terrain);

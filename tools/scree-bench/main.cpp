@@ -8,7 +8,11 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "asset/ObjImport.h"
+#include "core/Noise.h"
+#include "scatter/Scatter.h"
 #include "asset/Subdivision.h"
 #include "render/FillBench.h"
 #include "render/GlContext.h"
@@ -44,6 +48,45 @@ public:
 
 bool matches(const std::string& name, const std::string& filter) {
     return filter.empty() || name.find(filter) != std::string::npos;
+}
+
+template <class F>
+double medianMs(int reps, F&& f) {
+    std::vector<double> t;
+    for (int i = 0; i < reps; ++i) {
+        auto t0 = std::chrono::steady_clock::now();
+        f();
+        t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+}
+
+// A scatter layer with every rule active: slope and altitude ranges, a density mask, no overlap,
+// alignment, random orientation, scale jitter and sink.
+ScatterLayer benchLayer() {
+    ScatterLayer L;
+    L.name = "bench";
+    L.seed = 5;
+    L.density = 100.f;  // per 100 m²: 1 per m², a dense field of stones
+    L.spacing = 0.8f;   // the candidates (~1.3 per m²) are thinned to the density and the mask
+    L.slope = {0.f, 35.f};
+    L.scale = {0.15f, 0.22f};
+    L.scaleJitter = glm::vec3(0.1f);
+    L.align = 0.7f;
+    L.rotation = RotationMode::Random;
+    L.sink = 0.15f;
+    return L;
+}
+
+Image benchMask() {
+    Image m(256, 256, 1);
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            float v = fbm2(glm::vec2(float(x), float(y)) / 64.f, {.octaves = 3, .seed = 9});
+            m.at(x, y)[0] = std::clamp(0.8f + 2.f * v, 0.f, 1.f);  // mostly full density, with bare patches
+        }
+    return m;
 }
 
 }  // namespace
@@ -107,12 +150,69 @@ int main(int argc, char** argv) {
         benchmark::Shutdown();
     }
 
-    // [GL rows]
     Result<SceneAssets> assets = loadSceneAssets(*scene);
     if (!assets) {
         std::fprintf(stderr, "error: %s\n", assets.error().c_str());
         return 2;
     }
+
+    // [Scatter rows] one layer, every rule on, on one core (scatter is single-threaded). The
+    // terrain grows with the count so the density stays that of a real level: 10^6 instances
+    // cover about a square kilometre.
+    std::vector<glm::vec3> rockPositions;
+    for (const Vertex& v : assets->rock.vertices) rockPositions.push_back(v.position);
+    const Image mask = benchMask();
+    for (int exp = 4; exp <= 6; ++exp) {
+        std::string name = "scatter 10^" + std::to_string(exp) + " instances";
+        if (!matches(name, filter)) continue;
+        const double target = std::pow(10.0, exp);
+        float size = float(std::sqrt(target / 0.6));
+        ScatterLayer L = benchLayer();
+        ScatterInput in;
+        in.assetRadius = assets->rockRadius;
+        in.supportPoints = supportPointsOf(rockPositions);
+        in.masks = {&mask};
+        Result<ScatterResult> r = makeError("");
+        Heightfield field;
+        for (int calibrate = 0; calibrate < 3; ++calibrate) {  // size the terrain for the target count
+            field = Heightfield::generate({.size = size, .resolution = 1025, .height = size * 0.15f, .seed = 3, .octaves = 6,
+                                           .frequency = 4.f / size, .ridged = 0.3f, .warp = size * 0.02f});
+            L.altitude = {field.minHeight() + 0.05f * (field.maxHeight() - field.minHeight()),
+                          field.maxHeight() - 0.05f * (field.maxHeight() - field.minHeight())};
+            in.terrain = &field;
+            r = scatterLayers({L}, in);
+            if (!r) {
+                std::fprintf(stderr, "error: %s\n", r.error().c_str());
+                return 1;
+            }
+            size *= float(std::sqrt(target / double(std::max<size_t>(r->instances.size(), 1))));
+        }
+        size_t placed = 0;
+        const ScatterLayerStats* st = nullptr;
+        double ms = medianMs(3, [&] {
+            r = scatterLayers({L}, in);
+            placed = r->instances.size();
+        });
+        st = &r->stats[0];
+        char note[200];
+        std::snprintf(note, sizeof note, "%zu placed, %.2f M/s; %.0f m square, %zu candidates, rejected: slope %zu, altitude %zu, density+mask %zu, overlap %zu",
+                      placed, double(placed) / ms * 1e-3, double(field.size()), st->candidates, st->rejectedSlope,
+                      st->rejectedAltitude, st->rejectedDensity, st->rejectedOverlap);
+        rows.push_back({name, ms, "ms", note});
+        if (exp == 6 && matches("memory per instance", filter)) {
+            rows.push_back({"memory per instance, CPU", double(r->instances.capacity() * sizeof(ScatterInstance)) / double(placed), "bytes",
+                            "the scatter result (position, rotation, scale, id, layer, override)"});
+            // Transient while scattering: the candidate list and both grids, per placed instance.
+            double cell = L.spacing / std::sqrt(2.0);
+            double poissonGrid = std::pow(std::ceil(field.size() / cell), 2) * 4.0;
+            rows.push_back({"memory per instance, scatter working set", (double(st->candidates) * 8.0 + poissonGrid) / double(placed) + 16.0 * 4.0, "bytes",
+                            "transient: candidates, Poisson grid, footprint grid entries (about 4 cells each)"});
+            rows.push_back({"memory per instance, GPU", double(sizeof(glm::mat4) * 2 + 7 * 16 + 4), "bytes",
+                            "instance block (transform, normal matrix, deposit parameters) + visible index"});
+        }
+    }
+
+    // [GL rows]
     Result<std::unique_ptr<GlContext>> ctx = GlContext::createHeadless();
     if (!ctx) {
         std::fprintf(stderr, "error: %s\n", ctx.error().c_str());
@@ -134,6 +234,42 @@ int main(int argc, char** argv) {
         std::snprintf(note, sizeof note, "%dx%d, %d samples, compile+upload+draw+readback", scene->render.width,
                       scene->render.height, scene->render.samples);
         rows.push_back({"first frame", ms, "ms", note});
+    }
+    // Frame time against instance count: the default terrain and one layer of N rocks.
+    for (int n : {1000, 10000, 100000}) {
+        std::string name = "frame 1280x720, " + std::to_string(n) + " rocks";
+        if (!matches(name, filter)) continue;
+        Scene s = *scene;
+        ScatterLayer L;
+        L.name = "bench";
+        L.seed = 8;
+        L.count = n;
+        L.spacing = 0.3f;
+        L.scale = {0.12f, 0.25f};
+        L.rotation = RotationMode::Random;
+        L.avoidOverlap = false;
+        s.layers = {L};
+        SceneAssets a = *assets;
+        a.layerMasks.assign(1, Image());
+        if (Status st = rescatter(s, a); !st) {
+            std::fprintf(stderr, "error: %s\n", st.error().c_str());
+            return 1;
+        }
+        auto r = Renderer::create();
+        if (!r) {
+            std::fprintf(stderr, "error: %s\n", r.error().c_str());
+            return 1;
+        }
+        (void)(*r)->upload(s, a);
+        RenderOptions o{.width = 1280, .height = 720};
+        (void)(*r)->render(s, *s.findCamera(""), o);  // warm-up: programs, buffers
+        double ms = medianMs(3, [&] { (void)(*r)->render(s, *s.findCamera(""), o); });
+        const FrameStats& st = (*r)->lastStats();
+        char note[200];
+        std::snprintf(note, sizeof note, "%d draw calls (%d shadow), %zu drawn / %zu culled, LOD %zu/%zu/%zu, %.1f M triangles, %d samples",
+                      st.drawCalls, st.shadowDrawCalls, st.instances, st.culled, st.lodInstances[0], st.lodInstances[1],
+                      st.lodInstances[2], double(st.triangles) * 1e-6, s.render.samples);
+        rows.push_back({name, ms, "ms", note});
     }
     if (matches("fill", filter)) {
         Result<std::vector<FillResult>> fill = runFillBenchmark(*assets, {.width = 1920, .height = 1080, .rounds = rounds, .drawsPerRound = 4, .shaderDir = ""});
