@@ -11,7 +11,7 @@ layout(std140, binding = 0) uniform Frame {
     vec4 sunColor;      // rgb * intensity
     vec4 skyColor;      // rgb * intensity
     vec4 groundColor;   // rgb * intensity
-    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal), y: sun shadows on
+    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal), y: sun shadows on (programs built with SUN_SHADOWS)
     mat4 shadowViewProj;// world -> sun shadow map clip space
     vec4 shadowParams;  // x: texel size (uv), y: normal offset (m), z: depth bias, w: PCF radius (texels)
 } frame;

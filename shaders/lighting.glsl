@@ -6,8 +6,11 @@ layout(binding = 11) uniform sampler2DShadow SunShadowMap;
 
 // Sun visibility in [0,1] from the shadow map: the lookup point is pushed along the geometric
 // normal (normal-offset shadows) and filtered with four bilinear compare taps (a 3x3-texel PCF).
+// Variant SUN_SHADOWS (a compile-time switch: a uniform branch still costs llvmpipe the taps).
 float sunShadow(vec3 worldPos, vec3 geometricNormal) {
-    if (frame.options.y == 0) return 1.0;
+#ifndef SUN_SHADOWS
+    return 1.0;
+#else
     vec3 Ng = normalize(geometricNormal);
     float ndl = dot(Ng, frame.sunDirection.xyz);
     vec3 p = worldPos + Ng * frame.shadowParams.y * (1.0 - 0.5 * sat(ndl));
@@ -21,6 +24,7 @@ float sunShadow(vec3 worldPos, vec3 geometricNormal) {
     v += texture(SunShadowMap, vec3(s.xy + vec2(-r, r), z));
     v += texture(SunShadowMap, vec3(s.xy + vec2(r, r), z));
     return v * 0.25;
+#endif
 }
 
 // shadow: the sun's visibility (sunShadow), scales the sun's diffuse and specular terms.

@@ -287,9 +287,10 @@ struct Renderer::Impl {
         for (GLuint i = 0; i < 3; ++i) glBindTextureUnit(6 + i, deposit[i].id());
     }
 
-    Result<GLuint> program(ShadingModel model, bool dropShadow, bool terrain = false) {
+    Result<GLuint> program(ShadingModel model, bool dropShadow, bool terrain = false, bool sunShadows = false) {
         std::vector<std::string> defs;
         if (dropShadow) defs.push_back("DROP_SHADOW");
+        if (sunShadows) defs.push_back("SUN_SHADOWS");
         const char* vs = terrain ? "terrain.vert" : "mesh.vert";
         Result<unsigned> p = model == ShadingModel::BasicPhong ? shaders.program(vs, "basic_phong.frag", defs)
                                                                : shaders.program(vs, "deposit.frag", defs);
@@ -367,13 +368,14 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const std::string& shaderDir)
     return r;
 }
 
+// The programs of a default frame (deposit shading, drop shadow, sun shadows) are built up front,
+// so a broken shader fails here with its file and line; other variants are built on first use
+// (each costs llvmpipe ~0.15 s to compile).
 Status Renderer::compileShaders() {
-    for (ShadingModel m : {ShadingModel::Deposit, ShadingModel::BasicPhong})
-        for (bool shadow : {true, false})
-            for (bool terrain : {false, true})
-                if (Result<GLuint> p = mImpl->program(m, shadow, terrain); !p) return p.takeError();
-    for (bool terrain : {false, true})
+    for (bool terrain : {false, true}) {
+        if (Result<GLuint> p = mImpl->program(ShadingModel::Deposit, true, terrain, true); !p) return p.takeError();
         if (Result<GLuint> p = mImpl->depthProgram(terrain); !p) return p.takeError();
+    }
     return okStatus();
 }
 
@@ -477,9 +479,11 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
     samples = std::clamp(samples, 1, int(maxSamples));
     I.target.ensure(w, h, samples);
 
-    Result<GLuint> prog = I.program(o.shading, o.dropShadow);
+    const glm::vec3 sunDir = glm::normalize(scene.sun.direction);
+    const bool shadows = o.shadows && sunDir.y > 0.f;
+    Result<GLuint> prog = I.program(o.shading, o.dropShadow, false, shadows);
     if (!prog) return prog.takeError();
-    Result<GLuint> terrainProg = I.program(o.shading, o.dropShadow, true);
+    Result<GLuint> terrainProg = I.program(o.shading, o.dropShadow, true, shadows);
     if (!terrainProg) return terrainProg.takeError();
 
     FrameGpu f{};
@@ -490,12 +494,10 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
     f.proj = glm::perspective(glm::radians(cam.fov), aspect, cam.nearPlane, cam.farPlane);
     f.viewProj = f.proj * f.view;
     f.cameraPos = glm::vec4(cam.position, 1.f);
-    const glm::vec3 sunDir = glm::normalize(scene.sun.direction);
     f.sunDirection = glm::vec4(sunDir, 0.f);
     f.sunColor = glm::vec4(scene.sun.color * scene.sun.intensity, 0.f);
     f.skyColor = glm::vec4(scene.sky.color * scene.sky.intensity, 0.f);
     f.groundColor = glm::vec4(scene.sky.groundColor * scene.sky.intensity, 0.f);
-    const bool shadows = o.shadows && sunDir.y > 0.f;
     f.options = glm::ivec4(int(o.view), shadows ? 1 : 0, 0, 0);
 
     // The shadow map covers a sphere around the view frustum up to the shadow distance; its

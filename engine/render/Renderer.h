@@ -3,7 +3,7 @@
 // rock instance use the deposit shader.
 //
 // Per frame: rock instances are frustum-culled on the CPU (bounding spheres) and sorted into
-// LODs by projected size (the OpenSubdiv levels L, L-1, L-2); each LOD is one instanced draw
+// LODs by projected size (the OpenSubdiv levels L, L-1 and 0); each LOD is one instanced draw
 // reading its range of a Visible index buffer. The terrain is chunked (64² quads per chunk at
 // LOD 0) over a height texture; chunks are culled and given a LOD by distance, one instanced draw
 // per LOD. A sun shadow map (orthographic, fitted to the view, texel-snapped) is drawn first with

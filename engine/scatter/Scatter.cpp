@@ -450,6 +450,7 @@ Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, con
             return makeError(layerPath(li) + ": the layers place " + std::to_string(out.instances.size()) +
                              " instances, over the limit of " + std::to_string(kMaxScatterInstances));
     }
+    out.instances.shrink_to_fit();
     return out;
 }
 

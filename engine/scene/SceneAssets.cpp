@@ -86,8 +86,13 @@ Result<SceneAssets> loadSceneAssets(const Scene& scene) {
     std::string meshPath = scene.resolve(scene.asset.mesh);
     Result<PolyMesh> cage = importObj(meshPath);
     if (!cage) return makeError(scene.path + ": asset.mesh: " + cage.error());
-    for (int lod = 0; lod < kRockLodCount && scene.asset.subdivision - lod >= 0; ++lod) {
-        Result<TriMesh> rock = subdivide(*cage, {.level = scene.asset.subdivision - lod}, meshPath);
+    // LODs: the asset's level L, L-1, and the cage's own limit surface (level 0, one quad per
+    // cage face) for rocks under 20 px, where triangle count is all that matters.
+    std::vector<int> levels{scene.asset.subdivision};
+    if (scene.asset.subdivision >= 2) levels.push_back(scene.asset.subdivision - 1);
+    if (scene.asset.subdivision >= 1) levels.push_back(0);
+    for (int level : levels) {
+        Result<TriMesh> rock = subdivide(*cage, {.level = level}, meshPath);
         if (!rock) return makeError(scene.path + ": asset.mesh: " + rock.error());
         a.rockLods.push_back(std::move(*rock));
     }

@@ -19,11 +19,11 @@ struct MaterialImages {
     Image diffuse, specular, normal, cavity, detailDiffuse, detailNormal;
 };
 
-constexpr int kRockLodCount = 3;  // subdivision levels L, L-1, L-2 (not below the cage, level 0)
+constexpr int kRockLodCount = 3;  // subdivision levels L, L-1 and 0 (the cage's limit surface)
 
 struct SceneAssets {
     TriMesh rock;                 // LOD 0: the asset's subdivision level
-    std::vector<TriMesh> rockLods;// LOD 0 (== rock), 1, 2, ...: one subdivision level less each
+    std::vector<TriMesh> rockLods;// LOD 0 (== rock): level L; LOD 1: L-1; LOD 2: level 0
     float rockRadius = 1.f;       // bounding sphere about the mesh origin
     std::optional<Heightfield> terrain;
     MaterialImages rockMaps, terrainMaps;
