@@ -103,17 +103,15 @@ Counts count(const Views& v, float coveredAbove) {
         }
     return c;
 }
-// The default scene loaded, its assets prepared and uploaded to a fresh renderer.
+// A scene's assets prepared and uploaded to a fresh renderer.
 struct Uploaded {
     Scene scene;
     SceneAssets assets;
     std::unique_ptr<Renderer> renderer;
 };
-Uploaded uploadDefault() {
+Uploaded prepare(Scene scene) {
     Uploaded u;
-    Result<Scene> s = loadScene(kDefault);
-    EXPECT_TRUE(s) << s.error();
-    u.scene = *s;
+    u.scene = std::move(scene);
     Result<SceneAssets> a = loadSceneAssets(u.scene);
     EXPECT_TRUE(a) << a.error();
     u.assets = std::move(*a);
@@ -122,6 +120,11 @@ Uploaded uploadDefault() {
     u.renderer = std::move(*r);
     EXPECT_TRUE(u.renderer->upload(u.scene, u.assets));
     return u;
+}
+Uploaded uploadDefault() {
+    Result<Scene> s = loadScene(kDefault);
+    EXPECT_TRUE(s) << s.error();
+    return prepare(*s);
 }
 }  // namespace
 
@@ -219,30 +222,21 @@ Scene scatteredScene(int count, float scaleMax = 0.6f) {
     return scene;
 }
 
-struct Prepared {
-    Scene scene;
-    SceneAssets assets;
-    std::unique_ptr<Renderer> renderer;
-};
-Prepared prepare(Scene scene) {
-    Prepared p;
-    p.scene = std::move(scene);
-    Result<SceneAssets> a = loadSceneAssets(p.scene);
-    EXPECT_TRUE(a) << a.error();
-    p.assets = std::move(*a);
-    auto r = Renderer::create();
-    EXPECT_TRUE(r) << r.error();
-    p.renderer = std::move(*r);
-    EXPECT_TRUE(p.renderer->upload(p.scene, p.assets));
-    return p;
-}
 }  // namespace
 
 TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
     int draws = -1;
     for (int n : {1000, 10000, 40000}) {
         SCOPED_TRACE("instances " + std::to_string(n));
-        Prepared p = prepare(scatteredScene(n));
+        Scene s = scatteredScene(n);
+        // One hand-placed rock right in front of the low camera below: LOD 0 is always in use.
+        Heightfield field = Heightfield::generate(s.terrain);
+        Instance near;
+        near.id = 1;
+        near.position = {-20.f, field.height(-20.f, 20.f) + 0.5f, 20.f};
+        near.scale = glm::vec3(0.5f);
+        s.instances = {near};
+        Uploaded p = prepare(s);
         ASSERT_EQ(p.assets.scatter.instances.size(), size_t(n));
         // Low over the ground; lodScale 10: LOD 0 reaches ten times further, so that a small
         // frame uses every LOD.
@@ -259,7 +253,7 @@ TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
 }
 
 TEST_F(GL, FrustumCullingNeverRemovesAVisibleRock) {
-    Prepared p = prepare(scatteredScene(400, 1.2f));
+    Uploaded p = prepare(scatteredScene(400, 1.2f));
     const Camera& cam = p.scene.cameras[0];
     // Finest LOD everywhere, so only culling differs between the two renders.
     RenderOptions o{.width = 96, .height = 96, .samples = 1, .lodScale = 1e6f};
@@ -288,7 +282,7 @@ TEST_F(GL, LodFollowsProjectedSize) {
         s.instances.push_back(i);
     }
     s.hasTerrain = false;
-    Prepared p = prepare(s);
+    Uploaded p = prepare(s);
     Camera cam{"c", {0.f, 1.f, 4.f}, {0.f, 0.f, -10.f}, 50.f};
     ASSERT_TRUE(p.renderer->render(p.scene, cam, {.width = 256, .height = 256, .samples = 1}));
     const FrameStats& st = p.renderer->lastStats();
@@ -308,7 +302,7 @@ TEST_F(GL, SunShadowDarkensTheGroundBehindARock) {
     rock.scale = glm::vec3(1.f);
     s.instances = {rock};
     s.sun.direction = glm::normalize(glm::vec3(1.f, 1.f, 0.f));  // sun low in +X: shadow towards -X
-    Prepared p = prepare(s);
+    Uploaded p = prepare(s);
     Camera top{"top", {0.f, 14.f, 0.01f}, {0.f, 0.f, 0.f}, 40.f};
     RenderOptions o{.width = 128, .height = 128, .samples = 1};
     Image lit = *p.renderer->render(p.scene, top, (o.shadows = false, o));
@@ -334,7 +328,7 @@ TEST_F(GL, LargeTerrainRendersInChunks) {
     s.terrain.resolution = 1025;
     s.terrain.size = 512.f;
     s.terrain.height = 60.f;
-    Prepared p = prepare(s);
+    Uploaded p = prepare(s);
     Camera cam{"c", {-200.f, 80.f, 200.f}, {0.f, 0.f, 0.f}, 50.f};
     Result<Image> img = p.renderer->render(p.scene, cam, {.width = 128, .height = 96, .samples = 1});
     ASSERT_TRUE(img) << img.error();

@@ -13,11 +13,6 @@
 
 namespace scree {
 namespace {
-std::string lowerExt(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
 // Messages quote file contents (attribute names, library text): control bytes become spaces so
 // an error stays one printable line.
 std::string oneLine(std::string s) {
@@ -154,7 +149,7 @@ Result<Image> loadImage(const std::string& path) {
 
 Status saveImage(const std::string& path, const Image& image, const ImageSaveOptions& opts) {
     if (image.empty()) return makeError(path + ": nothing to write (empty image)");
-    const std::string ext = lowerExt(path);
+    const std::string ext = lowerExtension(path);
     OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
     if (ext == ".exr") type = opts.bits == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
     else if (ext == ".png" || ext == ".tif" || ext == ".tiff") type = opts.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;

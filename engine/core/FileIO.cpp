@@ -164,4 +164,10 @@ std::string resolveRelativeTo(const std::string& baseFile, const std::string& re
     return (fs::path(baseFile).parent_path() / rel).lexically_normal().string();
 }
 
+std::string lowerExtension(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
 }  // namespace scree

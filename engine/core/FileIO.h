@@ -28,4 +28,7 @@ Status writeAtomicWith(const std::string& path, const std::function<Status(const
 // Joins `relative` onto the folder of `baseFile` unless it is absolute.
 std::string resolveRelativeTo(const std::string& baseFile, const std::string& relative);
 
+// The file name's extension, lower-cased, with its dot ("Height.PNG" -> ".png"); "" when none.
+std::string lowerExtension(const std::string& path);
+
 }  // namespace scree

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/FileIO.h"
 #include "render/FillBench.h"
 #include "render/GlObjects.h"
 #include "render/ShaderLibrary.h"
@@ -695,8 +696,7 @@ float tonemap(Tonemap op, float v) {
 }
 
 Status saveRender(const std::string& path, const Image& linear, float exposure, Tonemap op) {
-    std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string ext = lowerExtension(path);
     const bool png = ext == ".png";
     // RGB out: every pixel is opaque (sky or geometry), so alpha would carry nothing.
     Image out(linear.width, linear.height, 3);

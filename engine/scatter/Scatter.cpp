@@ -144,29 +144,22 @@ Result<std::vector<glm::vec2>> poissonDisk(float size, float r, uint32_t seed, i
         pts.push_back(p);
     };
     add({rng.uniform(-half, half), -half + rng.uniform(0.f, cell)});
-    // Seed at the top edge so the sweep goes one way.
+    // Each active point is visited once: all k candidates around it are tried (a candidate is
+    // tested against the ones accepted before it), then the point is retired. This is Roberts'
+    // formulation; k fits per point instead of Bridson's retry rounds.
     while (true) {
         while (minRow < n && buckets[size_t(minRow)].empty()) ++minRow;
         if (minRow >= n) break;
         std::vector<uint32_t>& bucket = buckets[size_t(minRow)];
         const uint32_t current = bucket.back();
-        glm::vec2 p = pts[current];
+        bucket.pop_back();
+        const glm::vec2 p = pts[current];
         float a = rng.uniform(0.f, 6.28318531f);
         glm::vec2 dir(std::cos(a), std::sin(a));
-        bool found = false;
         for (int j = 0; j < k; ++j) {
             glm::vec2 c = p + dir * dist;
-            if (fits(c)) {
-                add(c);
-                found = true;
-                break;
-            }
+            if (fits(c)) add(c);
             dir = glm::vec2(dir.x * cs - dir.y * sn, dir.x * sn + dir.y * cs);
-        }
-        if (!found) {
-            // p is dead; it may no longer be the bucket's last (a child can land in its row).
-            auto it = std::find(bucket.rbegin(), bucket.rend(), current);
-            bucket.erase(std::next(it).base());
         }
     }
     return pts;
@@ -314,7 +307,7 @@ Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, con
             const double expect = L.count >= 0 ? double(L.count)
                                                : std::min(1.0, double(L.density) / 100.0 * double(size) * double(size) / double(std::max<size_t>(cand->size(), 1))) * double(cand->size());
             out.instances.reserve(layerBegin + size_t(expect * 1.05) + L.overrides.size() + 16);
-            grid.reserveEntries(size_t(expect * 4.0));
+            grid.reserveEntries(size_t(expect * 2.0));
         }
 
         // Overrides by id (a sorted index), and pinned (moved) instances placed first so that

@@ -140,7 +140,7 @@ Status rescatter(const Scene& scene, SceneAssets& a) {
     std::vector<glm::vec3> positions;
     positions.reserve(a.rock.vertices.size());
     for (const Vertex& v : a.rock.vertices) positions.push_back(v.position);
-    in.supportPoints = supportPointsOf(positions);
+    in.supportPoints = supportPointsOf(positions, 32);
     for (size_t i = 0; i < scene.layers.size(); ++i)
         in.masks.push_back(i < a.layerMasks.size() && !a.layerMasks[i].empty() ? &a.layerMasks[i] : nullptr);
     Result<ScatterResult> r = scatterLayers(scene.layers, in);

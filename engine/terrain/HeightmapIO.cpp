@@ -7,15 +7,11 @@
 #include <vector>
 
 #include "asset/Image.h"
+#include "core/FileIO.h"
 
 namespace scree {
 namespace {
 
-std::string lowerExt(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e;
-}
 
 std::string num(float v) {
     char buf[32];
@@ -61,7 +57,7 @@ Result<Heightfield> loadHeightmap(const std::string& path, const HeightmapImport
 
 Status saveHeightmap(const std::string& path, const Heightfield& field, const HeightmapExport& exp,
                      HeightmapImport* usedRange) {
-    const std::string ext = lowerExt(path);
+    const std::string ext = lowerExtension(path);
     const bool exr = ext == ".exr";
     if (!exr && ext != ".png" && ext != ".tif" && ext != ".tiff")
         return makeError(path + ": unsupported heightmap extension '" + ext + "' (use .png, .tif or .exr)");

@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
         ScatterLayer L = benchLayer();
         ScatterInput in;
         in.assetRadius = assets->rockRadius;
-        in.supportPoints = supportPointsOf(rockPositions);
+        in.supportPoints = supportPointsOf(rockPositions, 32);  // as loadSceneAssets
         in.masks = {&mask};
         Result<ScatterResult> r = makeError("");
         Heightfield field;

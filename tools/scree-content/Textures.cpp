@@ -157,10 +157,11 @@ TileMaps makeSnow(int size, uint32_t seed) {
 
 TileMaps makeGround(int size, uint32_t seed) {
     TileMaps t{Image(size, size, 3), Image(size, size, 1), Image(), Image(size, size, 1)};
-    // Rounded stones (cellular noise: a dome per cell, gaps where cells meet) in fine soil.
+    // Gravel (cellular noise: a dome per cell, gaps where cells meet) in fine soil, with a few
+    // larger stones: the real stones are scattered as instances, so the map stays fine-grained.
     auto height = [&](float u, float v) {
-        float big = stones(u, v, 10, 0.35f, seed), small = stones(u, v, 32, 0.3f, seed + 9);
-        return 0.035f * big + 0.012f * small + 0.008f * fbm2({u * 12.f, v * 12.f}, {.octaves = 4, .seed = seed + 1}, 12);
+        float big = stones(u, v, 10, 0.1f, seed), small = stones(u, v, 40, 0.35f, seed + 9);
+        return 0.025f * big + 0.014f * small + 0.012f * fbm2({u * 12.f, v * 12.f}, {.octaves = 4, .seed = seed + 1}, 12);
     };
     t.normal = normalFromHeight(size, height, 1.f);
     for (int y = 0; y < size; ++y)

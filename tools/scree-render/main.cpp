@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/FileIO.h"
 #include "render/GlContext.h"
 #include "render/Renderer.h"
 #include "scene/Scene.h"
@@ -41,8 +42,7 @@ int main(int argc, char** argv) {
         return rc == 0 ? 0 : 2;
     }
 
-    std::string ext = std::filesystem::path(outPath).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lowerExtension(outPath);
     if (ext != ".png" && ext != ".exr") return fail(outPath + ": output must end in .png or .exr", 2);
     RenderOptions opts;
     if (!size.empty()) {

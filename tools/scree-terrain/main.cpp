@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/FileIO.h"
 #include "core/Json.h"
 #include "scene/SceneAssets.h"
 #include "terrain/HeightmapIO.h"
@@ -35,8 +36,7 @@ int main(int argc, char** argv) {
         int rc = app.exit(e);
         return rc == 0 ? 0 : 2;
     }
-    std::string ext = std::filesystem::path(outPath).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lowerExtension(outPath);
     if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".exr")
         return fail(outPath + ": output must end in .png, .tif or .exr", 2);
 
