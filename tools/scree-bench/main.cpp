@@ -199,14 +199,16 @@ int main(int argc, char** argv) {
                       placed, double(placed) / ms * 1e-3, double(field.size()), st->candidates, st->rejectedSlope,
                       st->rejectedAltitude, st->rejectedDensity, st->rejectedOverlap);
         rows.push_back({name, ms, "ms", note});
-        if (exp == 6 && matches("memory per instance", filter)) {
+        if (exp == 6) {  // measured on the 10^6 layout, so they come with that row
             rows.push_back({"memory per instance, CPU", double(r->instances.capacity() * sizeof(ScatterInstance)) / double(placed), "bytes",
                             "the scatter result (position, rotation, scale, id, layer, override)"});
-            // Transient while scattering: the candidate list and both grids, per placed instance.
+            // Transient while scattering: the candidate list, the Poisson grid (8 bytes a cell),
+            // the footprint grid (2048² heads) and its entries (16 bytes, ~2 per instance).
             double cell = L.spacing / std::sqrt(2.0);
-            double poissonGrid = std::pow(std::ceil(field.size() / cell), 2) * 4.0;
-            rows.push_back({"memory per instance, scatter working set", (double(st->candidates) * 8.0 + poissonGrid) / double(placed) + 16.0 * 4.0, "bytes",
-                            "transient: candidates, Poisson grid, footprint grid entries (about 4 cells each)"});
+            double poissonGrid = std::pow(std::ceil(field.size() / cell), 2) * 8.0;
+            double footprint = 2048.0 * 2048.0 * 4.0 + double(placed) * 2.0 * 16.0;
+            rows.push_back({"memory per instance, scatter working set", (double(st->candidates) * 8.0 + poissonGrid + footprint) / double(placed), "bytes",
+                            "transient: candidates, Poisson grid, footprint grid and entries"});
             rows.push_back({"memory per instance, GPU", double(sizeof(glm::mat4) * 2 + 7 * 16 + 4), "bytes",
                             "instance block (transform, normal matrix, deposit parameters) + visible index"});
         }
