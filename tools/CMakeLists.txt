@@ -1,4 +1,6 @@
 # Command-line tools. They depend on the engine, never the reverse.
+# tools/ToolCli.h: the error and exit-code conventions every tool shares.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(scree-content
   scree-content/main.cpp

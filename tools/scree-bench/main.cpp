@@ -3,7 +3,7 @@
 // interleave the shading variants over several rounds in one run and report the median.
 #include <benchmark/benchmark.h>
 
-#include <CLI/CLI.hpp>
+#include "ToolCli.h"
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -100,12 +100,7 @@ int main(int argc, char** argv) {
     app.add_option("--filter", filter, "Only rows whose name contains TEXT");
     app.add_option("--scene", scenePath, "Scene for the load, first-frame and fill rows")->capture_default_str();
     app.add_option("--rounds", rounds, "Interleaved rounds of the fill measurement")->check(CLI::Range(1, 100))->capture_default_str();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
-    }
+    if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
 
     std::vector<Row> rows;
     Result<Scene> scene = loadScene(scenePath);

@@ -2,7 +2,7 @@
 //   scree-content --cage content/meshes/rock.obj --out content/textures
 // and by hand to regenerate the committed cage:
 //   scree-content --write-cage content/meshes/rock.obj
-#include <CLI/CLI.hpp>
+#include "ToolCli.h"
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -18,10 +18,6 @@
 using namespace scree;
 
 namespace {
-int fail(const std::string& msg, int code) {
-    std::fprintf(stderr, "error: %s\n", msg.c_str());
-    return code;
-}
 struct Stage {
     std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
     void done(const char* what) {
@@ -42,12 +38,7 @@ int main(int argc, char** argv) {
     app.add_option("--out", outDir, "Folder for the generated textures");
     app.add_option("--seed", seed, "Seed of every generator")->capture_default_str();
     app.add_option("--size", size, "Rock map resolution")->check(CLI::Range(64, 4096))->capture_default_str();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
-    }
+    if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
     if (writeCage.empty() && outDir.empty()) return fail("nothing to do: give --write-cage and/or --cage with --out", 2);
 
     Stage stage;

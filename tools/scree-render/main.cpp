@@ -1,6 +1,6 @@
 // scree-render: renders a scene headlessly (EGL; no X server needed) to PNG (8-bit sRGB) or EXR
 // (linear half float). Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
-#include <CLI/CLI.hpp>
+#include "ToolCli.h"
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,13 +12,6 @@
 #include "scene/SceneAssets.h"
 
 using namespace scree;
-
-namespace {
-int fail(const std::string& msg, int code) {
-    std::fprintf(stderr, "error: %s\n", msg.c_str());
-    return code;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Renders a Scree scene to an image, headlessly.\n"
@@ -34,13 +27,7 @@ int main(int argc, char** argv) {
     app.add_option("--view", view, "shaded | masks (R Mask, G NormalMask, B ShadowMask) | normals | geometric-normals")
         ->check(CLI::IsMember({"shaded", "masks", "normals", "geometric-normals"}));
     app.add_flag("-v,--verbose", verbose, "Print timings and the GL renderer on stderr");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        // CLI11 uses exit codes above 100 for parse errors; our contract says 2.
-        int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
-    }
+    if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
 
     const std::string ext = lowerExtension(outPath);
     if (ext != ".png" && ext != ".exr") return fail(outPath + ": output must end in .png or .exr", 2);

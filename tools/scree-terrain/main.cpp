@@ -4,7 +4,7 @@
 // back into a scene. Exit codes: 0 success, 2 bad input or usage, 1 internal failure.
 //
 //   scree-terrain content/scenes/default.json -o height.png
-#include <CLI/CLI.hpp>
+#include "ToolCli.h"
 #include <cstdio>
 #include <filesystem>
 
@@ -15,13 +15,6 @@
 
 using namespace scree;
 
-namespace {
-int fail(const std::string& msg, int code) {
-    std::fprintf(stderr, "error: %s\n", msg.c_str());
-    return code;
-}
-}  // namespace
-
 int main(int argc, char** argv) {
     CLI::App app{"Exports a Scree scene's terrain as a heightmap image.\n"
                  "  scree-terrain SCENE.json -o OUT.png|OUT.tif|OUT.exr [--bits 8|16]"};
@@ -30,12 +23,7 @@ int main(int argc, char** argv) {
     app.add_option("scene", scenePath, "Scene file (JSON)")->required();
     app.add_option("-o,--output", outPath, "Heightmap: .png/.tif (grey, 8 or 16 bit) or .exr (32-bit float)")->required();
     app.add_option("--bits", bits, "Bits per pixel of PNG/TIFF")->check(CLI::IsMember({8, 16}))->capture_default_str();
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
-    }
+    if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
     const std::string ext = lowerExtension(outPath);
     if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".exr")
         return fail(outPath + ": output must end in .png, .tif or .exr", 2);
