@@ -414,3 +414,30 @@ TEST(ScatterTest, BadLayersAreRefusedWithAPath) {
     ASSERT_FALSE(s);
     EXPECT_NE(s.error().find("$.layers: scatter layers need a terrain"), std::string::npos) << s.error();
 }
+
+TEST(ScatterTest, CachedCandidatesGiveTheSameLayout) {
+    Heightfield f = hillyField();
+    ScatterLayer a = stones(1), b = stones(2);
+    a.name = "a";
+    b.name = "b";
+    auto plain = scatterLayers({a, b}, inputFor(f, 2));
+    ScatterCache cache;
+    ScatterInput in = inputFor(f, 2);
+    in.cache = &cache;
+    auto first = scatterLayers({a, b}, in);
+    auto second = scatterLayers({a, b}, in);  // from the cache
+    ASSERT_TRUE(plain && first && second);
+    EXPECT_EQ(cache.candidates.size(), 2u);
+    ASSERT_EQ(plain->instances.size(), second->instances.size());
+    for (size_t i = 0; i < plain->instances.size(); ++i) {
+        ASSERT_TRUE(sameInstance(plain->instances[i], first->instances[i])) << i;
+        ASSERT_TRUE(sameInstance(plain->instances[i], second->instances[i])) << i;
+    }
+    // A new seed for b: its old candidates are dropped, a's are kept.
+    b.seed = 9;
+    in.masks.assign(2, nullptr);
+    ASSERT_TRUE(scatterLayers({a, b}, in));
+    EXPECT_EQ(cache.candidates.size(), 2u);
+    EXPECT_EQ(cache.candidates.count({2, b.spacing, f.size()}), 0u);
+    EXPECT_EQ(cache.candidates.count({9, b.spacing, f.size()}), 1u);
+}

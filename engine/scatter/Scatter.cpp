@@ -295,12 +295,24 @@ Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, con
     FootprintGrid grid(size, std::max(2.f * minRadius, size / 2048.f));
 
     out.stats.resize(layers.size());
+    std::vector<ScatterCache::Key> used;
     for (size_t li = 0; li < layers.size(); ++li) {
         const ScatterLayer& L = layers[li];
         ScatterLayerStats& st = out.stats[li];
         const Image* mask = li < in.masks.size() ? in.masks[li] : nullptr;
-        Result<std::vector<glm::vec2>> cand = poissonDisk(size, L.spacing, L.seed);
-        if (!cand) return makeError(layerPath(li) + ".spacing: " + cand.error());
+        Result<std::vector<glm::vec2>> fresh = std::vector<glm::vec2>{};
+        const std::vector<glm::vec2>* cand = nullptr;
+        const ScatterCache::Key key{L.seed, L.spacing, size};
+        used.push_back(key);
+        if (in.cache) {
+            auto it = in.cache->candidates.find(key);
+            if (it != in.cache->candidates.end()) cand = &it->second;
+        }
+        if (!cand) {
+            fresh = poissonDisk(size, L.spacing, L.seed);
+            if (!fresh) return makeError(layerPath(li) + ".spacing: " + fresh.error());
+            cand = in.cache ? &(in.cache->candidates[key] = std::move(*fresh)) : &*fresh;
+        }
         st.candidates = cand->size();
         const size_t layerBegin = out.instances.size();
         {
@@ -444,6 +456,8 @@ Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, con
                              " instances, over the limit of " + std::to_string(kMaxScatterInstances));
     }
     out.instances.shrink_to_fit();
+    if (in.cache)  // keep only what the current layers use: memory stays bounded
+        std::erase_if(in.cache->candidates, [&](const auto& e) { return std::find(used.begin(), used.end(), e.first) == used.end(); });
     return out;
 }
 

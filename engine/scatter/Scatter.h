@@ -19,6 +19,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,7 +95,20 @@ struct ScatterResult {
     std::vector<ScatterLayerStats> stats;    // per layer
 };
 
+// Poisson candidates kept between scatter runs: they depend only on (seed, spacing, terrain
+// size), so re-scattering after a rule, density, mask or scale edit skips their generation.
+// A run drops the entries its layers no longer use.
+struct ScatterCache {
+    struct Key {
+        uint32_t seed;
+        float spacing, size;
+        auto operator<=>(const Key&) const = default;
+    };
+    std::map<Key, std::vector<glm::vec2>> candidates;
+};
+
 struct ScatterInput {
+    ScatterCache* cache = nullptr;          // optional
     const Heightfield* terrain = nullptr;
     float assetRadius = 1.f;                // bounding-sphere radius of the asset about its origin
     std::vector<glm::vec3> supportPoints;   // a few extreme points of the asset (see supportPointsOf)

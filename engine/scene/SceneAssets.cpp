@@ -135,6 +135,7 @@ Result<SceneAssets> loadSceneAssets(const Scene& scene) {
 
 Status rescatter(const Scene& scene, SceneAssets& a) {
     ScatterInput in;
+    in.cache = a.scatterCache.get();
     in.terrain = a.terrain ? &*a.terrain : nullptr;
     in.assetRadius = a.rockRadius;
     std::vector<glm::vec3> positions;

@@ -5,6 +5,7 @@
 //   glm::mat4 m = a->instanceMatrices[0];
 #pragma once
 #include <glm/mat4x4.hpp>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct SceneAssets {
     std::vector<glm::mat4> instanceMatrices;  // parallel to scene.instances
     std::vector<Image> layerMasks;            // parallel to scene.layers (empty image: no mask)
     ScatterResult scatter;                    // what the layers placed
+    std::shared_ptr<ScatterCache> scatterCache = std::make_shared<ScatterCache>();  // for rescatter()
 };
 
 // Every instance the renderer draws: the hand-placed ones, then the scattered ones.

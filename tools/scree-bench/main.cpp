@@ -194,6 +194,24 @@ int main(int argc, char** argv) {
                       placed, double(placed) / ms * 1e-3, double(field.size()), st->candidates, st->rejectedSlope,
                       st->rejectedAltitude, st->rejectedDensity, st->rejectedOverlap);
         rows.push_back({name, ms, "ms", note});
+        // Re-scattering after an edit (here: the slope range) with the candidates cached, as the
+        // editor does through SceneAssets::scatterCache.
+        {
+            ScatterCache cache;
+            in.cache = &cache;
+            (void)scatterLayers({L}, in);  // fills the cache
+            size_t placed2 = 0;
+            double ms2 = medianMs(3, [&] {
+                ScatterLayer edited = L;
+                edited.slope.y = 34.f;
+                Result<ScatterResult> e = scatterLayers({edited}, in);
+                placed2 = e->instances.size();
+            });
+            in.cache = nullptr;
+            char note2[96];
+            std::snprintf(note2, sizeof note2, "%zu placed, %.2f M/s; rules only, after an edit", placed2, double(placed2) / ms2 * 1e-3);
+            rows.push_back({name + ", candidates cached", ms2, "ms", note2});
+        }
         if (exp == 6) {  // measured on the 10^6 layout, so they come with that row
             rows.push_back({"memory per instance, CPU", double(r->instances.capacity() * sizeof(ScatterInstance)) / double(placed), "bytes",
                             "the scatter result (position, rotation, scale, id, layer, override)"});
