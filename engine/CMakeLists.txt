@@ -6,6 +6,7 @@ add_library(scree_engine STATIC
   core/FileIO.cpp
   core/Json.cpp
   deposit/DepositParams.cpp
+  deposit/Preset.cpp
   asset/Mesh.cpp
   asset/ObjImport.cpp
   asset/Subdivision.cpp
@@ -25,7 +26,8 @@ add_library(scree_engine STATIC
 target_include_directories(scree_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(scree_engine PRIVATE ${TINYOBJ_INCLUDE_DIR})
 target_compile_definitions(scree_engine PUBLIC
-  SCREE_SHADER_DIR="${SCREE_SHADER_DIR}")
+  SCREE_SHADER_DIR="${SCREE_SHADER_DIR}"
+  SCREE_PRESET_DIR="${SCREE_CONTENT_DIR}/presets")
 target_link_libraries(scree_engine
   PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE Scree::OpenSubdiv Scree::OpenImageIO PkgConfig::EPOXY PkgConfig::EGL OpenVDB::openvdb)

@@ -14,6 +14,8 @@ layout(std140, binding = 0) uniform Frame {
     ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal), y: sun shadows on (programs built with SUN_SHADOWS)
     mat4 shadowViewProj;// world -> sun shadow map clip space
     vec4 shadowParams;  // x: texel size (uv), y: normal offset (m), z: depth bias, w: PCF radius (texels)
+    mat4 shelterViewProj[4]; // world -> shelter map clip space, one per deposit direction in use
+    vec4 shelterParams[4];   // x: texel size (uv), y: normal offset (m), z: depth bias (depth units), w: unused
 } frame;
 
 // One block per instance: its transform and its deposit parameters (DepositParams).
@@ -25,8 +27,12 @@ struct InstanceData {
     vec4 shadowColor;       // rgb, w rim power
     vec4 rimLight;          // rgb, w specular strength
     vec4 rimLightDeposit;   // rgb, w specular deposit strength
-    vec4 gloss;             // x glossiness, y glossiness deposit, z deposit tiling, w normal deposit strength
-    vec4 tiling;            // x detail tiling
+    vec4 gloss;             // x glossiness, y glossiness deposit, z normal deposit strength, w crevice
+    vec4 depositXform;      // deposit texture transform: x,y = DepositTiling * (cos, sin) of the rotation
+    vec4 depositOffset;     // xy offset (tiles), z detail tiling, w preset (texture array layer)
+    vec4 depositColor;      // rgb multiplies DiffuseDeposit (8-texture form), w mapping (0 uv, 1 triplanar)
+    vec4 packedColor;       // rgb colourises the grey deposit (merged form), w unused
+    vec4 shelter;           // x shelter map (-1: none), y shelter strength
 };
 
 layout(std430, binding = 1) readonly buffer Instances {

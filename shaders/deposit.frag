@@ -1,104 +1,231 @@
 // The deposit shader (../shared/reference/deposit-shader-article.txt; formulas in DESIGN.md §4).
-// Every deposit parameter comes per instance from the Instances buffer.
+// Every parameter comes per instance, as flat varyings (varyings.glsl); the deposit textures of
+// every preset are layers of texture arrays, so one draw covers instances of any preset.
 //
 // Our reading where the article is ambiguous (as DESIGN.md §4):
 //   cavity     = mix(1, CavityMap, sat(DepositThickness))   thin layers care less about crevices
 //   NormalMask = sat(Mask * DepositThickness)               no deposit normal where no deposit
-// Variants: DROP_SHADOW (the ShadowColor/ShadowWidth term).
+// Beyond the article:
+//   base      += Crevice * (1 - CavityMap)                  deposit that gathers in crevices (moss)
+//   Mask, ShadowMask *= exposure                            SHELTER: none where the deposit cannot reach
+//   DiffuseDeposit *= DepositColor                          per-instance tint (hue/value variation)
+//
+// Variants (compile-time defines, every combination is built by a test):
+//   DROP_SHADOW   the ShadowColor/ShadowWidth term
+//   MERGED        the article's four-texture packing: DiffuseMap.a = SpecularMap, NormalMap.a =
+//                 CavityMap, NormalDetail.a = DiffuseDetail, NormalDeposit.a = grey DiffuseDeposit
+//                 (colourised by packedColor; it also gives the deposit's specular)
+//   MAPPING       0: UV mapping, 1: world-space triplanar, 2: chosen per instance (a branch)
+//   SHELTER       the shelter maps (depth along each deposit direction)
+//   SUN_SHADOWS   the sun's shadow map
 #include "common.glsl"
+#include "varyings.glsl"
 #include "lighting.glsl"
 
+#ifndef MAPPING
+#define MAPPING 0
+#endif
+
+#ifdef MERGED
+layout(binding = 0) uniform sampler2D DiffuseMap;    // rgb diffuse, a SpecularMap
+layout(binding = 2) uniform sampler2D NormalMap;     // rgb normal, a CavityMap
+layout(binding = 5) uniform sampler2D NormalDetail;  // rgb detail normal, a DiffuseDetail
+layout(binding = 8) uniform sampler2DArray PackedDeposit;  // rgb NormalDeposit, a grey DiffuseDeposit
+#else
 layout(binding = 0) uniform sampler2D DiffuseMap;
 layout(binding = 1) uniform sampler2D SpecularMap;
 layout(binding = 2) uniform sampler2D NormalMap;
 layout(binding = 3) uniform sampler2D CavityMap;
 layout(binding = 4) uniform sampler2D DiffuseDetail;
 layout(binding = 5) uniform sampler2D NormalDetail;
-layout(binding = 6) uniform sampler2D DiffuseDeposit;
-layout(binding = 7) uniform sampler2D NormalDeposit;
-layout(binding = 8) uniform sampler2D SpecularDeposit;
-
-in VsOut {
-    vec3 worldPos;
-    vec3 normal;
-    vec4 tangent;
-    vec2 uv;
-    flat int instance;
-} vi;
+layout(binding = 6) uniform sampler2DArray DiffuseDeposit;  // rgb DiffuseDeposit, a SpecularDeposit
+layout(binding = 7) uniform sampler2DArray NormalDeposit;
+#endif
+#ifdef SHELTER
+layout(binding = 12) uniform sampler2DArrayShadow ShelterMaps;
+#endif
 
 layout(location = 0) out vec4 outColor;
 
-void main() {
-    InstanceData I = instances[vi.instance];
-    float DepositCoverage = I.coverage.x;
-    float DepositTransition = I.coverage.y;
-    float DepositThickness = I.coverage.z;
-    float ShadowWidth = I.coverage.w;
-    vec3 DepositDirection = I.direction.xyz;
-    vec3 ShadowColor = I.shadowColor.rgb;
-    float RimPower = I.shadowColor.w;
-    float SpecularStrength = I.rimLight.w;
-    float SpecularDepositStrength = I.rimLightDeposit.w;
-    float Glossiness = I.gloss.x;
-    float GlossinessDeposit = I.gloss.y;
-    float DepositTiling = I.gloss.z;
-    float NormalDepositStrength = I.gloss.w;
-    float DetailTiling = I.tiling.x;
+// One deposit texel: linear colour, specular (before SpecularDepositStrength), tangent-space normal.
+struct DepositTexel {
+    vec3 color;
+    float specular;
+    vec3 normal;
+};
 
-    mat3 TBN = tangentFrame(vi.normal, vi.tangent);
-    vec2 uv = vi.uv;
-    vec2 detailUv = uv * DetailTiling;
+DepositTexel fetchDeposit(vec2 st, float layer) {
+    DepositTexel d;
+#ifdef MERGED
+    vec4 p = texture(PackedDeposit, vec3(st, layer));
+    d.color = p.a * v.packedColor.rgb;
+    d.specular = p.a;
+    d.normal = unpackNormal(p.rgb);
+#else
+    vec4 c = texture(DiffuseDeposit, vec3(st, layer));
+    d.color = c.rgb * v.depositColor.rgb;
+    d.specular = c.a;
+    d.normal = unpackNormal(texture(NormalDeposit, vec3(st, layer)).rgb);
+#endif
+    d.normal.xy *= v.gloss.z;  // NormalDepositStrength
+    return d;
+}
+
+// The deposit normal's xy turned back by the texture rotation (its texels are rotated).
+vec2 unrotate(vec2 xy) {
+    vec2 cs = normalize(v.depositXform.xy);
+    return vec2(cs.x * xy.x + cs.y * xy.y, -cs.y * xy.x + cs.x * xy.y);
+}
+
+// UV mapping: the article's, through the mesh's tangent frame.
+DepositTexel depositUv(mat3 TBN) {
+    DepositTexel d = fetchDeposit(v.depositUv, v.depositOffset.w);
+    d.normal = TBN * vec3(unrotate(d.normal.xy), d.normal.z);
+    return d;
+}
+
+// World-space triplanar mapping: DepositTiling per metre, so the texel size is the same on a
+// small rock, a huge one and the terrain, with no UV seams. Normals use the "whiteout" blend
+// (Golus, "Normal Mapping for a Triplanar Shader", 2017) on the geometric normal.
+DepositTexel depositTriplanar(vec3 Ng) {
+    vec3 w = pow(abs(Ng), vec3(4.0));
+    w /= w.x + w.y + w.z;
+    vec3 sgn = vec3(Ng.x < 0.0 ? -1.0 : 1.0, Ng.y < 0.0 ? -1.0 : 1.0, Ng.z < 0.0 ? -1.0 : 1.0);
+    float scale = length(v.depositXform.xy);
+    vec2 cs = v.depositXform.xy;
+    vec2 pX = vec2(v.worldPos.z * sgn.x, v.worldPos.y), pY = vec2(v.worldPos.x * sgn.y, v.worldPos.z),
+         pZ = vec2(-v.worldPos.x * sgn.z, v.worldPos.y);
+    mat2 R = mat2(cs.x, cs.y, -cs.y, cs.x);  // rotation * tiling
+    float layer = v.depositOffset.w;
+    DepositTexel x = fetchDeposit(R * pX + v.depositOffset.xy, layer);
+    DepositTexel y = fetchDeposit(R * pY + v.depositOffset.xy, layer);
+    DepositTexel z = fetchDeposit(R * pZ + v.depositOffset.xy, layer);
+    DepositTexel d;
+    d.color = x.color * w.x + y.color * w.y + z.color * w.z;
+    d.specular = x.specular * w.x + y.specular * w.y + z.specular * w.z;
+    vec2 nx = unrotate(x.normal.xy), ny = unrotate(y.normal.xy), nz = unrotate(z.normal.xy);
+    nx.x *= sgn.x; ny.x *= sgn.y; nz.x *= -sgn.z;
+    vec3 tx = vec3(nx + Ng.zy, abs(x.normal.z) * Ng.x);
+    vec3 ty = vec3(ny + Ng.xz, abs(y.normal.z) * Ng.y);
+    vec3 tz = vec3(nz + Ng.xy, abs(z.normal.z) * Ng.z);
+    d.normal = normalize(tx.zyx * w.x + ty.xzy * w.y + tz.xyz * w.z);
+    return d;
+}
+
+#ifdef SHELTER
+// Exposure to the deposit in [0,1]: 0 where the shelter map (depth seen from the deposit
+// direction) has something between the surface and the sky along that direction. Normal offset
+// and a bias keep surfaces from sheltering themselves; four bilinear compare taps give the soft
+// edge (about three shelter-map texels wide).
+float exposure(vec3 Ng) {
+    int map = int(v.shelter.x);
+    if (map < 0) return 1.0;
+    vec4 prm = frame.shelterParams[map];
+    vec3 p = v.worldPos + Ng * prm.y;
+    vec3 s = (frame.shelterViewProj[map] * vec4(p, 1.0)).xyz * 0.5 + 0.5;
+    if (any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0))) || s.z > 1.0) return 1.0;
+    float r = prm.x * 0.75, z = s.z - prm.z;
+    float e = texture(ShelterMaps, vec4(s.xy + vec2(-r, -r), float(map), z));
+    e += texture(ShelterMaps, vec4(s.xy + vec2(r, -r), float(map), z));
+    e += texture(ShelterMaps, vec4(s.xy + vec2(-r, r), float(map), z));
+    e += texture(ShelterMaps, vec4(s.xy + vec2(r, r), float(map), z));
+    return mix(1.0, e * 0.25, v.shelter.y);
+}
+#endif
+
+void main() {
+    float DepositCoverage = v.coverage.x;
+    float DepositTransition = v.coverage.y;
+    float DepositThickness = v.coverage.z;
+    float ShadowWidth = v.coverage.w;
+    vec3 DepositDirection = v.direction.xyz;
+    vec3 ShadowColor = v.shadowColor.rgb;
+    float RimPower = v.shadowColor.w;
+    float SpecularStrength = v.rimLight.w;
+    float SpecularDepositStrength = v.rimLightDeposit.w;
+    float Glossiness = v.gloss.x;
+    float GlossinessDeposit = v.gloss.y;
+    float Crevice = v.gloss.w;
+
+    mat3 TBN = tangentFrame(v.normal, v.tangent);
 
     // Base surface. "Compress" remaps the detail from [0,1] to [0.25,1.75] (overlay-like).
-    float detail = 0.25 + 1.5 * texture(DiffuseDetail, detailUv).r;
-    vec3 diffuse = texture(DiffuseMap, uv).rgb * detail;
-    vec3 nMap = unpackNormal(texture(NormalMap, uv).rgb);
-    vec3 nDetail = unpackNormal(texture(NormalDetail, detailUv).rgb);
+#ifdef MERGED
+    vec4 tDiffuse = texture(DiffuseMap, v.uv);
+    vec4 tNormal = texture(NormalMap, v.uv);
+    vec4 tDetail = texture(NormalDetail, v.detailUv);
+    vec3 baseColor = tDiffuse.rgb;
+    float specularMap = tDiffuse.a;
+    vec3 nMap = unpackNormal(tNormal.rgb);
+    float cavityMap = tNormal.a;
+    vec3 nDetail = unpackNormal(tDetail.rgb);
+    float detailMap = tDetail.a;
+#else
+    vec3 baseColor = texture(DiffuseMap, v.uv).rgb;
+    float specularMap = texture(SpecularMap, v.uv).r;
+    vec3 nMap = unpackNormal(texture(NormalMap, v.uv).rgb);
+    float cavityMap = texture(CavityMap, v.uv).r;
+    vec3 nDetail = unpackNormal(texture(NormalDetail, v.detailUv).rgb);
+    float detailMap = texture(DiffuseDetail, v.detailUv).r;
+#endif
+    vec3 diffuse = baseColor * (0.25 + 1.5 * detailMap);
     // "Whiteout" blend of the two tangent-space normals (detail on top of the base map).
     vec3 nBase = normalize(TBN * normalize(vec3(nMap.xy + nDetail.xy, nMap.z * nDetail.z)));
 
     // The three masks.
     float coverage = 2.0 * DepositCoverage - 1.0;
     float facing;
-    if (I.direction.w < 0.5) {
+    if (v.direction.w < 0.5) {
         facing = dot(nBase, DepositDirection);
     } else {
         // The article's FAQ profile for wind-blown deposit.
         facing = pow(smoothstep(0.0, 1.0, (1.5 - length(nBase - DepositDirection)) / 1.5), 0.5);
     }
-    float cavity = mix(1.0, texture(CavityMap, uv).r, sat(DepositThickness));
-    float base = facing * cavity;
-    float Mask = sat((base + coverage) * DepositTransition);
+    float cavity = mix(1.0, cavityMap, sat(DepositThickness));
+    float base = facing * cavity + Crevice * (1.0 - cavityMap);
+#ifdef SHELTER
+    float exposed = exposure(TBN[2]);
+#else
+    float exposed = 1.0;
+#endif
+    float Mask = sat((base + coverage) * DepositTransition) * exposed;
     float NormalMask = sat(Mask * DepositThickness);
 
+    // The deposit's texel.
+#if MAPPING == 0
+    DepositTexel dep = depositUv(TBN);
+#elif MAPPING == 1
+    DepositTexel dep = depositTriplanar(TBN[2]);
+#else
+    DepositTexel dep;
+    if (v.depositColor.w > 0.5) dep = depositTriplanar(TBN[2]);
+    else dep = depositUv(TBN);
+#endif
+
     // Blending.
-    vec2 dUv = uv * DepositTiling;
 #ifdef DROP_SHADOW
-    float ShadowMask = sat((base + coverage + ShadowWidth) * DepositTransition);
+    float ShadowMask = sat((base + coverage + ShadowWidth) * DepositTransition) * exposed;
     vec3 shadowed = diffuse * mix(vec3(1.0), ShadowColor, ShadowMask);
 #else
     float ShadowMask = 0.0;
     vec3 shadowed = diffuse;
 #endif
-    vec3 FinalDiffuse = mix(shadowed, texture(DiffuseDeposit, dUv).rgb, Mask);
-    float FinalSpecStr = mix(SpecularStrength * texture(SpecularMap, uv).r,
-                             SpecularDepositStrength * texture(SpecularDeposit, dUv).r, Mask);
+    vec3 FinalDiffuse = mix(shadowed, dep.color, Mask);
+    float FinalSpecStr = mix(SpecularStrength * specularMap, SpecularDepositStrength * dep.specular, Mask);
     float FinalGloss = mix(Glossiness, GlossinessDeposit, Mask);
-    vec3 nDep = unpackNormal(texture(NormalDeposit, dUv).rgb);
-    nDep.xy *= NormalDepositStrength;
-    vec3 FinalNormal = normalize(mix(nBase, TBN * nDep, NormalMask));  // as DESIGN.md §4: the scaled deposit normal, unnormalised, in the mix
+    vec3 FinalNormal = normalize(mix(nBase, dep.normal, NormalMask));  // as DESIGN.md §4: the scaled deposit normal, unnormalised, in the mix
 
     // Lighting: Phong with specular colour FinalDiffuse * FinalSpecStr, plus the rim light as
     // an emissive term.
-    vec3 V = normalize(frame.cameraPos.xyz - vi.worldPos);
+    vec3 V = normalize(frame.cameraPos.xyz - v.worldPos);
     vec3 color = phongLighting(FinalNormal, V, FinalDiffuse, FinalDiffuse * FinalSpecStr, FinalGloss,
-                                sunShadow(vi.worldPos, vi.normal));
+                               sunShadow(v.worldPos, v.normal));
     float rim = pow(1.0 - sat(dot(FinalNormal, V)), RimPower);
-    color += rim * FinalDiffuse * mix(I.rimLight.rgb, I.rimLightDeposit.rgb, Mask);
+    color += rim * FinalDiffuse * mix(v.rimLight.rgb, v.rimLightDeposit.rgb, Mask);
 
     int view = frame.options.x;
     if (view == 1) color = vec3(Mask, NormalMask, ShadowMask);
     else if (view == 2) color = nBase * 0.5 + 0.5;
-    else if (view == 3) color = normalize(vi.normal) * 0.5 + 0.5;
+    else if (view == 3) color = normalize(v.normal) * 0.5 + 0.5;
     outColor = vec4(color, 1.0);
 }

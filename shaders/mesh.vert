@@ -1,7 +1,9 @@
 // Instanced mesh vertex shader: one draw per LOD for all visible instances of a mesh; the draw's
 // range of the Visible list names the instances, whose transform and deposit parameters come from
-// the Instances buffer. DEPTH_ONLY: the sun shadow pass.
+// the Instances buffer. DEPTH_ONLY: the sun shadow and shelter passes (uDepthViewProj).
+#define SCREE_VERTEX
 #include "common.glsl"
+#include "varyings.glsl"
 
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
@@ -9,27 +11,19 @@ layout(location = 2) in vec4 aTangent;
 layout(location = 3) in vec2 aUv;
 
 uniform int uVisibleBase;
-
-out VsOut {
-    vec3 worldPos;
-    vec3 normal;
-    vec4 tangent;
-    vec2 uv;
-    flat int instance;
-} vo;
+uniform mat4 uDepthViewProj;
 
 void main() {
     int index = int(visible[uVisibleBase + gl_InstanceID]);
     mat4 model = instances[index].model;
     vec4 world = model * vec4(aPosition, 1.0);
-    vo.worldPos = world.xyz;
-    vo.normal = mat3(instances[index].normalMatrix) * aNormal;
-    vo.tangent = vec4(mat3(model) * aTangent.xyz, aTangent.w);
-    vo.uv = aUv;
-    vo.instance = index;
 #ifdef DEPTH_ONLY
-    gl_Position = frame.shadowViewProj * world;
+    gl_Position = uDepthViewProj * world;
 #else
+    v.worldPos = world.xyz;
+    v.normal = mat3(instances[index].normalMatrix) * aNormal;
+    v.tangent = vec4(mat3(model) * aTangent.xyz, aTangent.w);
+    writeInstanceVaryings(index, aUv);
     gl_Position = frame.viewProj * world;
 #endif
 }

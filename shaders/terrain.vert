@@ -3,8 +3,10 @@
 // chunk's first post and post stride come from the Chunks buffer. Heights are fetched exactly at
 // the posts; the normal and tangent come from the neighbouring posts at full resolution, as
 // Heightfield::buildMesh computes them. Patch-edge "skirt" vertices hang below the edge so that
-// a coarser neighbour never opens a crack. DEPTH_ONLY: the sun shadow pass.
+// a coarser neighbour never opens a crack. DEPTH_ONLY: the sun shadow and shelter passes.
+#define SCREE_VERTEX
 #include "common.glsl"
+#include "varyings.glsl"
 
 layout(location = 0) in vec3 aGrid;  // xy: post offset within the patch (in LOD steps), z: 1 on the skirt
 
@@ -18,13 +20,7 @@ uniform int uTerrainInstance;  // index of the terrain's block in Instances
 uniform int uResolution;       // posts per side
 uniform vec4 uTerrain;         // x: world x (= z) of post 0, y: post spacing, z: skirt depth per stride, w: texture tiling
 
-out VsOut {
-    vec3 worldPos;
-    vec3 normal;
-    vec4 tangent;
-    vec2 uv;
-    flat int instance;
-} vo;
+uniform mat4 uDepthViewProj;  // DEPTH_ONLY
 
 float heightAt(ivec2 p) {
     return texelFetch(uHeights, clamp(p, ivec2(0), ivec2(uResolution - 1)), 0).r;
@@ -41,14 +37,13 @@ void main() {
     vec3 t = vec3(1.0, (hr - hl) / (2.0 * s), 0.0);
     t = normalize(t - n * dot(n, t));
     vec3 world = vec3(uTerrain.x + float(post.x) * s, h - aGrid.z * uTerrain.z * float(c.z), uTerrain.x + float(post.y) * s);
-    vo.worldPos = world;
-    vo.normal = n;
-    vo.tangent = vec4(t, -1.0);  // uv = xz * tiling: see Heightfield::buildMesh for the sign
-    vo.uv = world.xz * uTerrain.w;
-    vo.instance = uTerrainInstance;
 #ifdef DEPTH_ONLY
-    gl_Position = frame.shadowViewProj * vec4(world, 1.0);
+    gl_Position = uDepthViewProj * vec4(world, 1.0);
 #else
+    v.worldPos = world;
+    v.normal = n;
+    v.tangent = vec4(t, -1.0);  // uv = xz * tiling: see Heightfield::buildMesh for the sign
+    writeInstanceVaryings(uTerrainInstance, world.xz * uTerrain.w);
     gl_Position = frame.viewProj * vec4(world, 1.0);
 #endif
 }

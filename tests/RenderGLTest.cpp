@@ -65,7 +65,8 @@ Views renderViews(const Scene& scene, const std::string& camera, int size = 128)
     EXPECT_TRUE(r) << r.error();
     EXPECT_TRUE((*r)->upload(scene, *a));
     const Camera* cam = scene.findCamera(camera);
-    RenderOptions o{.width = size, .height = size, .samples = 1};
+    // The mask formula alone: shelter (tested on its own) would take deposit from overhangs.
+    RenderOptions o{.width = size, .height = size, .samples = 1, .shelter = false};
     Views v;
     o.view = DebugView::Masks;
     v.masks = *(*r)->render(scene, *cam, o);
@@ -339,7 +340,11 @@ TEST_F(GL, LargeTerrainRendersInChunks) {
     EXPECT_LT(st.triangles, size_t(1024) * 1024);
     // The terrain fills the lower part of the frame.
     int sky = 0;
-    for (int x = 0; x < 128; ++x) sky += std::fabs(img->at(x, 90)[2] - s.sky.background.z) < 1e-3f;
+    for (int x = 0; x < 128; ++x) {
+        const float* p = img->at(x, 90);
+        sky += std::fabs(p[0] - s.sky.background.x) < 1e-3f && std::fabs(p[1] - s.sky.background.y) < 1e-3f &&
+               std::fabs(p[2] - s.sky.background.z) < 1e-3f;
+    }
     EXPECT_EQ(sky, 0);
 }
 

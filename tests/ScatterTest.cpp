@@ -360,10 +360,10 @@ TEST(ScatterTest, OverridesSurviveSaveLoadAndRegeneration) {
         EXPECT_NEAR((moved->rotation * glm::vec3(1, 0, 0)).z, -1.f, 1e-5f);
         const ScatterInstance* tuned = findById(r, 0, tuneId);
         ASSERT_NE(tuned, nullptr);
-        EXPECT_FLOAT_EQ(s.scatteredDeposit(*tuned).coverage, 0.1f);
+        EXPECT_FLOAT_EQ(s.scatteredDeposit(*tuned, PresetLibrary{}).params.coverage, 0.1f);
         const ScatterInstance* other = findById(r, 0, first->instances[20].id);
         ASSERT_NE(other, nullptr);
-        EXPECT_FLOAT_EQ(s.scatteredDeposit(*other).coverage, 0.7f);
+        EXPECT_FLOAT_EQ(s.scatteredDeposit(*other, PresetLibrary{}).params.coverage, 0.7f);
         EXPECT_TRUE(sameInstance(*other, first->instances[20]));
     };
     auto again = scatterLayers(loaded->layers, inputFor(f, 1));

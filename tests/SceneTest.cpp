@@ -83,8 +83,8 @@ TEST(Scene, SaveThenLoadFromDiskRoundTrips) {
     ScatterInstance si;
     si.id = 5;
     si.overrideIndex = 0;
-    EXPECT_FLOAT_EQ(b->scatteredDeposit(si).coverage, 0.91f);
-    EXPECT_FLOAT_EQ(b->scatteredDeposit(si).direction.x, 0.3f);
+    EXPECT_FLOAT_EQ(b->scatteredDeposit(si, PresetLibrary{}).params.coverage, 0.91f);
+    EXPECT_FLOAT_EQ(b->scatteredDeposit(si, PresetLibrary{}).params.direction.x, 0.3f);
     for (size_t i = 0; i < a->layers.size(); ++i) {
         if (a->layers[i].densityMask.empty()) continue;
         EXPECT_EQ(fs::weakly_canonical(b->resolve(b->layers[i].densityMask)), fs::weakly_canonical(a->resolve(a->layers[i].densityMask)));
@@ -99,7 +99,7 @@ TEST(Scene, InstanceOverridesOnlyTheFieldsItSets) {
     Result<Scene> s = parseScene(minimalScene(R"(, "deposit": {"coverage": 0.2, "transition": 9},
         "instances": [{"id": 4, "position": [1,2,3], "deposit": {"coverage": 0.8}}])"), "t.json");
     ASSERT_TRUE(s) << s.error();
-    DepositParams p = s->instanceDeposit(s->instances[0]);
+    DepositParams p = s->instanceDeposit(s->instances[0], PresetLibrary{}).params;
     EXPECT_FLOAT_EQ(p.coverage, 0.8f);
     EXPECT_FLOAT_EQ(p.transition, 9.f);
 }

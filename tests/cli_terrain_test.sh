@@ -17,7 +17,7 @@ d = json.load(open(scene)); b = json.load(open(block))
 base = os.path.dirname(os.path.abspath(scene))
 fix = lambda p: os.path.normpath(os.path.join(base, p))
 d["asset"]["mesh"] = fix(d["asset"]["mesh"])
-for group in (d["asset"]["textures"], d["terrain"]["textures"], d["deposit_textures"]):
+for group in (d["asset"]["textures"], d["terrain"]["textures"]):
     for k in group: group[k] = fix(group[k])
 for l in d.get("layers", []):
     if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])

@@ -14,7 +14,10 @@ target_link_libraries(scree-content PRIVATE scree_engine CLI11::CLI11)
 # relative paths they were written with.
 set(SCREE_TEXTURES
   rock_diffuse rock_specular rock_normal rock_cavity detail_diffuse detail_normal
-  snow_diffuse snow_normal snow_specular ground_diffuse ground_normal ground_specular ground_cavity boulder_mask)
+  ground_diffuse ground_normal ground_specular ground_cavity boulder_mask
+  rock_diffuse_specular rock_normal_cavity detail_packed ground_diffuse_specular ground_normal_cavity
+  snow_diffuse snow_normal snow_specular snow_packed moss_diffuse moss_normal moss_specular moss_packed
+  sand_diffuse sand_normal sand_specular sand_packed dust_diffuse dust_normal dust_specular dust_packed)
 list(TRANSFORM SCREE_TEXTURES PREPEND ${SCREE_CONTENT_DIR}/textures/)
 list(TRANSFORM SCREE_TEXTURES APPEND .png)
 add_custom_command(

@@ -1,5 +1,7 @@
 #include "asset/Image.h"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <unistd.h>
@@ -123,7 +125,11 @@ Result<Image> loadImage(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) return makeError(path + ": is a directory, not an image");
     if (std::string why = checkExrHeader(path); !why.empty()) return makeError(path + ": " + why);
     StderrCapture capture;
-    auto in = OIIO::ImageInput::open(path);
+    // Alpha is data here (packed maps keep specular or cavity in it): read it unassociated, or
+    // OpenImageIO would multiply RGB by it on load.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
     if (!in) {
         std::string err = OIIO::geterror();
         return makeError(path + ": cannot read image (" + withDetail(err, capture.restore()) + ")");
@@ -159,6 +165,7 @@ Status saveImage(const std::string& path, const Image& image, const ImageSaveOpt
         auto out = OIIO::ImageOutput::create(tmp);
         if (!out) return makeError(path + ": cannot create image writer (" + oneLine(OIIO::geterror()) + ")");
         OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
+        spec.attribute("oiio:UnassociatedAlpha", 1);  // alpha is data: never divide RGB by it
         if (ext == ".png" || ext == ".tif" || ext == ".tiff") {
             // Quantise ourselves with rounding and clamping; OIIO would clamp but truncation differs.
             spec.attribute("oiio:ColorSpace", "sRGB");
@@ -185,6 +192,43 @@ Status saveImage(const std::string& path, const Image& image, const ImageSaveOpt
         if (!out->close()) return makeError(path + ": write failed on close (" + oneLine(out->geterror()) + ")");
         return okStatus();
     });
+}
+
+namespace {
+OIIO::ImageBuf toBuf(const Image& img) {
+    OIIO::ImageBuf buf(OIIO::ImageSpec(img.width, img.height, img.channels, OIIO::TypeDesc::FLOAT));
+    buf.set_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, img.pixels.data());
+    return buf;
+}
+Image fromBuf(const OIIO::ImageBuf& buf) {
+    const OIIO::ImageSpec& s = buf.spec();
+    Image img(s.width, s.height, s.nchannels);
+    buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, img.pixels.data());
+    return img;
+}
+}  // namespace
+
+Result<Image> appendChannels(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height)
+        return makeError("cannot pack a " + std::to_string(a.width) + "x" + std::to_string(a.height) + " map with a " +
+                         std::to_string(b.width) + "x" + std::to_string(b.height) + " one (sizes differ)");
+    OIIO::ImageBuf out = OIIO::ImageBufAlgo::channel_append(toBuf(a), toBuf(b));
+    if (out.has_error()) return makeError("channel_append: " + oneLine(out.geterror()));
+    return fromBuf(out);
+}
+
+Image resizeImage(const Image& src, int w, int h) {
+    if (src.width == w && src.height == h) return src;
+    OIIO::ImageBuf out = OIIO::ImageBufAlgo::resize(toBuf(src), "", 0.f, OIIO::ROI(0, w, 0, h, 0, 1, 0, src.channels));
+    return fromBuf(out);
+}
+
+Image firstChannels(const Image& src, int channels) {
+    Image out(src.width, src.height, channels);
+    for (int y = 0; y < src.height; ++y)
+        for (int x = 0; x < src.width; ++x)
+            for (int c = 0; c < channels; ++c) out.at(x, y)[c] = src.at(x, y)[std::min(c, src.channels - 1)];
+    return out;
 }
 
 }  // namespace scree

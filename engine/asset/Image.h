@@ -36,6 +36,14 @@ struct ImageSaveOptions {
 Result<Image> loadImage(const std::string& path);
 Status saveImage(const std::string& path, const Image& image, const ImageSaveOptions& opts = {});
 
+// Channel packing and resampling (OpenImageIO's ImageBufAlgo).
+// The channels of `a` then those of `b`; the sizes must match.
+Result<Image> appendChannels(const Image& a, const Image& b);
+// Filtered resample to w x h (a copy when the size matches).
+Image resizeImage(const Image& src, int w, int h);
+// The first `channels` channels (a grey image's one channel is repeated).
+Image firstChannels(const Image& src, int channels);
+
 float linearToSrgb(float v);
 float srgbToLinear(float v);
 

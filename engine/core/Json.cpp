@@ -201,4 +201,68 @@ void JsonObject::finish() {
     }
 }
 
+namespace {
+// Refuses repeated keys in an object: nlohmann would silently keep the last one.
+struct DuplicateKey {
+    std::string key;
+};
+
+// SAX handler that only tracks the keys of each open object. Objects have few keys: a flat
+// list per depth, reused across objects, keeps this linear for 10^5 instances.
+struct DuplicateKeyCheck : nlohmann::json_sax<Json> {
+    std::vector<std::vector<std::string>> keys;
+    size_t depth = 0;
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override {
+        if (keys.size() <= depth) keys.emplace_back();
+        keys[depth++].clear();
+        return true;
+    }
+    bool key(string_t& k) override {
+        std::vector<std::string>& seen = keys[depth - 1];
+        if (std::find(seen.begin(), seen.end(), k) != seen.end()) throw DuplicateKey{k};
+        seen.push_back(k);
+        return true;
+    }
+    bool end_object() override {
+        --depth;
+        return true;
+    }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    // Syntax errors are reported by the DOM parse that follows, with nlohmann's own message.
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+};
+
+
+}  // namespace
+
+Result<Json> parseJsonStrict(const std::string& text, const std::string& path) {
+    Json doc;
+    try {
+        // First a SAX pass that refuses repeated keys (nlohmann's callback parser would do it in
+        // one pass but is quadratic on large arrays of objects), then the DOM parse.
+        DuplicateKeyCheck check;
+        Json::sax_parse(text, &check);
+        doc = Json::parse(text);
+    } catch (const DuplicateKey& d) {
+        JsonErrors dup{path, {}};
+        dup.fail("invalid JSON", "key \"" + d.key.substr(0, 64) + "\" appears twice in one object");
+        return makeError(dup.message());
+    } catch (const Json::exception& e) {
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> drop the tag.
+        // Numbers too large for a double come as out_of_range ("number overflow parsing ...").
+        std::string what = e.what();
+        if (size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+        return makeError(path + ": invalid JSON: " + what);
+    }
+    return doc;
+}
+
 }  // namespace scree

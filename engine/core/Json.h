@@ -16,6 +16,8 @@
 #include <set>
 #include <string>
 
+#include "core/Result.h"
+
 namespace scree {
 
 using Json = nlohmann::json;
@@ -37,6 +39,10 @@ struct JsonErrors {
 };
 
 const char* jsonTypeName(const Json& j);
+
+// Parses a JSON document, refusing repeated keys in an object (nlohmann keeps the last one);
+// errors read "<path>: invalid JSON: ...".
+Result<Json> parseJsonStrict(const std::string& text, const std::string& path);
 
 class JsonObject {
 public:

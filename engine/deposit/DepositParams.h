@@ -8,6 +8,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <span>
 #include <string>
@@ -39,9 +40,15 @@ struct DepositParams {
     glm::vec3 rimLight{0.08f, 0.08f, 0.09f};    // RimLight
     glm::vec3 rimLightDeposit{0.35f, 0.38f, 0.45f};  // RimLightDeposit
     float rimPower = 4.f;                       // RimPower
+    // Beyond the article (DESIGN.md §4, README "Deposit presets"):
+    glm::vec3 depositColor{1.f, 1.f, 1.f};      // multiplies the deposit's diffuse (the merged variant's colouriser)
+    float crevice = 0.f;                        // deposit gathering in crevices (dark CavityMap): moss > 0
+    float shelter = 1.f;                        // how much a sheltered surface loses its deposit, [0,1]
+    glm::vec2 textureOffset{0.f};               // deposit texture offset (tiles)
+    float textureRotation = 0.f;                // deposit texture rotation (degrees)
 };
 
-enum class ParamType { Float, Vec3, Int };
+enum class ParamType { Float, Vec3, Int, Vec2 };
 
 struct ParamInfo {
     const char* name;  // JSON key
@@ -53,15 +60,24 @@ struct ParamInfo {
 std::span<const ParamInfo> depositParamTable();
 const ParamInfo* findDepositParam(const std::string& name);
 
-// A partial set of parameters: the values of the fields whose bit is set in `mask`.
+// Index of a parameter in depositParamTable() (for DepositOverride::isSet).
+size_t depositParamIndex(const char* name);
+
+// A preset name: 1 to 64 characters of [a-z0-9_-] (it names a file).
+bool validPresetName(const std::string& name);
+
+// A partial set of parameters: the values of the fields whose bit is set in `mask`, and
+// optionally a preset (by name) that replaces the one inherited.
 struct DepositOverride {
     DepositParams values;
     uint64_t mask = 0;
+    std::string preset;  // empty: inherited
 
-    bool empty() const { return mask == 0; }
+    bool empty() const { return mask == 0 && preset.empty(); }
     bool isSet(size_t index) const { return (mask >> index) & 1u; }
     void set(const char* name, float v);
     void set(const char* name, glm::vec3 v);
+    void set(const char* name, glm::vec2 v);
     void applyTo(DepositParams& p) const;
     bool operator==(const DepositOverride& o) const;
 };
@@ -70,5 +86,30 @@ struct DepositOverride {
 void readDepositParams(JsonObject& obj, DepositParams& out, uint64_t* setMask);
 // Writes the parameters selected by `mask` (all when ~0) into a JSON object.
 OrderedJson writeDepositParams(const DepositParams& p, uint64_t mask = ~0ull);
+// An override object: "preset" (a name) plus any parameters; finishes `obj` (unknown keys fail).
+void readDepositOverride(JsonObject& obj, DepositOverride& out, JsonErrors& errs);
+OrderedJson writeDepositOverride(const DepositOverride& o);
+
+// Per-layer variation that hides repetition: every instance draws its own offsets, within these
+// ranges, from (layer seed, instance id); the layout does not depend on them.
+struct DepositVariation {
+    float coverage = 0.f;         // +- this much coverage
+    float direction = 0.f;        // degrees: the direction tilts by up to this much, any azimuth
+    float hue = 0.f;              // degrees: the deposit colour's hue turns by +- this much
+    float value = 0.f;            // the deposit colour's brightness scales by 1 +- this much
+    float textureOffset = 0.f;    // tiles: the deposit texture shifts by up to this much on each axis
+    float textureRotation = 0.f;  // degrees: the deposit texture turns by +- this much
+
+    bool any() const { return coverage > 0 || direction > 0 || hue > 0 || value > 0 || textureOffset > 0 || textureRotation > 0; }
+    bool operator==(const DepositVariation&) const = default;
+    // Applies this instance's draw to `p` (deterministic in seed and id).
+    void apply(DepositParams& p, uint32_t layerSeed, uint32_t id) const;
+};
+void readDepositVariation(JsonObject& obj, DepositVariation& out);
+OrderedJson writeDepositVariation(const DepositVariation& v);
+
+// Turns a linear RGB colour's hue by `degrees` about the grey axis (a rotation that keeps its
+// luminance-ish grey level; white stays white).
+glm::vec3 rotateHue(const glm::vec3& rgb, float degrees);
 
 }  // namespace scree

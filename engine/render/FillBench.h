@@ -20,6 +20,7 @@ struct FillBenchDesc {
 struct FillResult {
     std::string name;
     int textures = 0;
+    int fetches = 0;  // texture fetches per pixel
     double mpixPerSecond = 0.0;
 };
 

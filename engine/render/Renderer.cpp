@@ -24,16 +24,21 @@ struct FrameGpu {
     glm::ivec4 options;
     glm::mat4 shadowViewProj;
     glm::vec4 shadowParams;
+    glm::mat4 shelterViewProj[kMaxShelterMaps];
+    glm::vec4 shelterParams[kMaxShelterMaps];
 };
-static_assert(sizeof(FrameGpu) == 4 * 64 + 7 * 16);
+static_assert(sizeof(FrameGpu) == 4 * 64 + 7 * 16 + kMaxShelterMaps * (64 + 16));
 
 struct InstanceGpu {
     glm::mat4 model, normalMatrix;
-    glm::vec4 coverage, direction, shadowColor, rimLight, rimLightDeposit, gloss, tiling;
+    glm::vec4 coverage, direction, shadowColor, rimLight, rimLightDeposit, gloss;
+    glm::vec4 depositXform, depositOffset, depositColor, packedColor, shelter;
 };
-static_assert(sizeof(InstanceGpu) == 2 * 64 + 7 * 16);
+static_assert(sizeof(InstanceGpu) == 2 * 64 + 11 * 16);
 
-InstanceGpu packInstance(const glm::mat4& model, const DepositParams& p) {
+// preset: texture array layer; packedColor: the preset's colouriser for the merged form.
+InstanceGpu packInstance(const glm::mat4& model, const DepositParams& p, int preset, DepositMapping mapping,
+                         const glm::vec3& packedColor, int shelterMap) {
     InstanceGpu g;
     g.model = model;
     g.normalMatrix = glm::mat4(glm::inverseTranspose(glm::mat3(model)));
@@ -43,8 +48,13 @@ InstanceGpu packInstance(const glm::mat4& model, const DepositParams& p) {
     g.shadowColor = {p.shadowColor, p.rimPower};
     g.rimLight = {p.rimLight, p.specularStrength};
     g.rimLightDeposit = {p.rimLightDeposit, p.specularDepositStrength};
-    g.gloss = {p.glossiness, p.glossinessDeposit, p.depositTiling, p.normalDepositStrength};
-    g.tiling = {p.detailTiling, 0.f, 0.f, 0.f};
+    g.gloss = {p.glossiness, p.glossinessDeposit, p.normalDepositStrength, p.crevice};
+    const float a = glm::radians(p.textureRotation);
+    g.depositXform = {p.depositTiling * std::cos(a), p.depositTiling * std::sin(a), 0.f, 0.f};
+    g.depositOffset = {p.textureOffset, p.detailTiling, float(preset)};
+    g.depositColor = {p.depositColor, mapping == DepositMapping::Triplanar ? 1.f : 0.f};
+    g.packedColor = {p.depositColor * packedColor, 0.f};
+    g.shelter = {float(shelterMap), p.shelter, 0.f, 0.f};
     return g;
 }
 
@@ -105,7 +115,8 @@ gl::Texture uploadTexture(const Image& img, bool srgb) {
 }
 
 struct GpuMaterial {
-    gl::Texture maps[6];  // diffuse, specular, normal, cavity, detail diffuse, detail normal
+    gl::Texture maps[6];    // diffuse, specular, normal, cavity, detail diffuse, detail normal
+    gl::Texture packed[3];  // diffuse+specular, normal+cavity, detail normal+detail diffuse
 };
 
 GpuMaterial uploadMaterial(const MaterialImages& m) {
@@ -116,7 +127,53 @@ GpuMaterial uploadMaterial(const MaterialImages& m) {
     g.maps[3] = uploadTexture(m.cavity, false);
     g.maps[4] = uploadTexture(m.detailDiffuse, false);
     g.maps[5] = uploadTexture(m.detailNormal, false);
+    g.packed[0] = uploadTexture(m.diffuseSpecular, true);  // sRGB colour; alpha stays linear
+    g.packed[1] = uploadTexture(m.normalCavity, false);
+    g.packed[2] = uploadTexture(m.detailPacked, false);
     return g;
+}
+
+// One texture array layer per preset (all the same size), mipmapped like uploadTexture.
+gl::Texture uploadArray(const std::vector<const Image*>& layers, bool srgb) {
+    const Image& first = *layers.front();
+    GLenum internal, format;
+    switch (first.channels) {
+        case 1: internal = GL_R8; format = GL_RED; break;
+        case 3: internal = srgb ? GL_SRGB8 : GL_RGB8; format = GL_RGB; break;
+        default: internal = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8; format = GL_RGBA; break;
+    }
+    int levels = 1;
+    for (int s = std::max(first.width, first.height); s > 1; s >>= 1) ++levels;
+    gl::Texture t = gl::createTexture(GL_TEXTURE_2D_ARRAY);
+    glTextureStorage3D(t.id(), levels, internal, first.width, first.height, GLsizei(layers.size()));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    std::vector<uint8_t> bytes;
+    for (size_t l = 0; l < layers.size(); ++l) {
+        const Image& img = *layers[l];
+        bytes.resize(img.pixels.size());
+        for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = uint8_t(std::lround(std::clamp(img.pixels[i], 0.f, 1.f) * 255.f));
+        glTextureSubImage3D(t.id(), 0, 0, 0, GLint(l), img.width, img.height, 1, format, GL_UNSIGNED_BYTE, bytes.data());
+    }
+    glGenerateTextureMipmap(t.id());
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return t;
+}
+
+// A depth texture (array) for the shadow and shelter passes: compare mode, bilinear PCF.
+gl::Texture makeDepthTexture(GLenum target, int size, int layers) {
+    gl::Texture t = gl::createTexture(target);
+    if (target == GL_TEXTURE_2D_ARRAY) glTextureStorage3D(t.id(), 1, GL_DEPTH_COMPONENT32F, size, size, layers);
+    else glTextureStorage2D(t.id(), 1, GL_DEPTH_COMPONENT32F, size, size);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTextureParameteri(t.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    return t;
 }
 
 // An offscreen target: MSAA colour (RGBA16F) + depth, resolved into a single-sample RGBA16F.
@@ -262,11 +319,16 @@ struct Renderer::Impl {
     std::vector<size_t> lodFirstIndex;
     std::vector<GLsizei> lodIndexCount;
     GpuMaterial rockMaps, terrainMaps;
-    gl::Texture deposit[3];  // diffuse, normal, specular
+    gl::Texture depositArrays[3];  // per preset: diffuse+specular, normal, packed (units 6, 7, 8)
+    std::vector<DepositMapping> presetMapping;
+    unsigned mappingsInUse = 0;    // rocks: bit 0, some instance maps by UV; bit 1, triplanar
+    int terrainMapping = 0;
+    bool shelterInUse = false;     // some instance's preset asks for shelter
     gl::Buffer frameUbo, instanceSsbo, visibleSsbo, chunkSsbo;
     size_t visibleCapacity = 0, chunkCapacity = 0;
     size_t instanceCount = 0;        // rock instances; the terrain block sits after them
     std::vector<glm::vec4> spheres;  // world bounding sphere per rock instance
+    uint64_t instanceGeneration = 0; // bumped by every updateInstances()
     // Terrain
     bool hasTerrain = false;
     gl::Texture heights;
@@ -279,22 +341,32 @@ struct Renderer::Impl {
     gl::Texture shadowMap;
     gl::Framebuffer shadowFbo;
     int shadowSize = 0;
+    // Shelter maps: one layer per distinct deposit direction (the instances' shelter index).
+    std::vector<glm::vec3> shelterDirections;
+    gl::Texture shelterMaps;
+    gl::Framebuffer shelterFbo[kMaxShelterMaps];
+    int shelterSize = 0;
+    glm::mat4 shelterCached[kMaxShelterMaps];
+    uint64_t shelterCachedGeneration[kMaxShelterMaps] = {};
+    bool shelterValid[kMaxShelterMaps] = {};
     Target target;
 
     explicit Impl(std::string dir) : shaders(std::move(dir)) {}
 
-    void bindMaterial(const GpuMaterial& m) {
-        for (GLuint i = 0; i < 6; ++i) glBindTextureUnit(i, m.maps[i].id());
-        for (GLuint i = 0; i < 3; ++i) glBindTextureUnit(6 + i, deposit[i].id());
+    void bindMaterial(const GpuMaterial& m, bool merged) {
+        if (merged) {
+            glBindTextureUnit(0, m.packed[0].id());
+            glBindTextureUnit(2, m.packed[1].id());
+            glBindTextureUnit(5, m.packed[2].id());
+        } else {
+            for (GLuint i = 0; i < 6; ++i) glBindTextureUnit(i, m.maps[i].id());
+        }
+        for (GLuint i = 0; i < 3; ++i) glBindTextureUnit(6 + i, depositArrays[i].id());
     }
 
-    Result<GLuint> program(ShadingModel model, bool dropShadow, bool terrain = false, bool sunShadows = false) {
-        std::vector<std::string> defs;
-        if (dropShadow) defs.push_back("DROP_SHADOW");
-        if (sunShadows) defs.push_back("SUN_SHADOWS");
-        const char* vs = terrain ? "terrain.vert" : "mesh.vert";
-        Result<unsigned> p = model == ShadingModel::BasicPhong ? shaders.program(vs, "basic_phong.frag", defs)
-                                                               : shaders.program(vs, "deposit.frag", defs);
+    Result<GLuint> program(const ShaderVariant& v) {
+        const char* vs = v.terrain ? "terrain.vert" : "mesh.vert";
+        Result<unsigned> p = shaders.program(vs, v.model == ShadingModel::BasicPhong ? "basic_phong.frag" : "deposit.frag", v.defines());
         if (!p) return p.takeError();
         return GLuint(*p);
     }
@@ -307,17 +379,21 @@ struct Renderer::Impl {
     void ensureShadowMap(int size) {
         if (size == shadowSize) return;
         shadowSize = size;
-        shadowMap = gl::createTexture(GL_TEXTURE_2D);
-        glTextureStorage2D(shadowMap.id(), 1, GL_DEPTH_COMPONENT32F, size, size);
-        glTextureParameteri(shadowMap.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTextureParameteri(shadowMap.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTextureParameteri(shadowMap.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTextureParameteri(shadowMap.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        glTextureParameteri(shadowMap.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-        glTextureParameteri(shadowMap.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        shadowMap = makeDepthTexture(GL_TEXTURE_2D, size, 1);
         shadowFbo = gl::createFramebuffer();
         glNamedFramebufferTexture(shadowFbo.id(), GL_DEPTH_ATTACHMENT, shadowMap.id(), 0);
         glNamedFramebufferDrawBuffer(shadowFbo.id(), GL_NONE);
+    }
+    void ensureShelterMaps(int size) {
+        if (size == shelterSize) return;
+        shelterSize = size;
+        shelterMaps = makeDepthTexture(GL_TEXTURE_2D_ARRAY, size, kMaxShelterMaps);
+        for (int l = 0; l < kMaxShelterMaps; ++l) {
+            shelterFbo[l] = gl::createFramebuffer();
+            glNamedFramebufferTextureLayer(shelterFbo[l].id(), GL_DEPTH_ATTACHMENT, shelterMaps.id(), 0, l);
+            glNamedFramebufferDrawBuffer(shelterFbo[l].id(), GL_NONE);
+            shelterValid[l] = false;
+        }
     }
 
     // Rock instances inside `frustum`, grouped by LOD (lodOf: sphere -> LOD, or -1 to skip).
@@ -369,14 +445,55 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const std::string& shaderDir)
     return r;
 }
 
-// The programs of a default frame (deposit shading, drop shadow, sun shadows) are built up front,
-// so a broken shader fails here with its file and line; other variants are built on first use
-// (each costs llvmpipe ~0.15 s to compile).
+std::vector<std::string> ShaderVariant::defines() const {
+    std::vector<std::string> d;
+    if (sunShadows) d.push_back("SUN_SHADOWS");
+    if (model == ShadingModel::BasicPhong) return d;
+    if (dropShadow) d.push_back("DROP_SHADOW");
+    if (merged) d.push_back("MERGED");
+    d.push_back("MAPPING " + std::to_string(mapping));
+    if (shelter) d.push_back("SHELTER");
+    return d;
+}
+
+std::string ShaderVariant::name() const {
+    if (model == ShadingModel::BasicPhong) return std::string("BasicPhong") + (sunShadows ? ", sun shadows" : "");
+    std::string n = merged ? "merged (4 textures)" : "8 textures";
+    n += dropShadow ? ", drop shadow" : ", no drop shadow";
+    n += mapping == 0 ? ", UV" : mapping == 1 ? ", triplanar" : ", UV/triplanar per instance";
+    if (shelter) n += ", shelter";
+    if (sunShadows) n += ", sun shadows";
+    return n;
+}
+
+std::vector<ShaderVariant> allShaderVariants() {
+    std::vector<ShaderVariant> out;
+    for (bool terrain : {false, true})
+        for (bool sun : {false, true}) {
+            out.push_back({.model = ShadingModel::BasicPhong, .terrain = terrain, .sunShadows = sun});
+            for (bool drop : {false, true})
+                for (bool merged : {false, true})
+                    for (int mapping : {0, 1, 2})
+                        for (bool shelter : {false, true})
+                            out.push_back({.model = ShadingModel::Deposit, .terrain = terrain, .dropShadow = drop, .merged = merged,
+                                           .mapping = mapping, .shelter = shelter, .sunShadows = sun});
+        }
+    return out;
+}
+
+// The programs of a default frame (merged deposit shading, drop shadow, UV mapping, shelter, sun
+// shadows) are built up front, so a broken shader fails here with its file and line; other
+// variants are built on first use (each costs llvmpipe ~0.15 s to compile).
 Status Renderer::compileShaders() {
     for (bool terrain : {false, true}) {
-        if (Result<GLuint> p = mImpl->program(ShadingModel::Deposit, true, terrain, true); !p) return p.takeError();
+        if (Status s = compileVariant({.terrain = terrain, .shelter = true, .sunShadows = true}); !s) return s;
         if (Result<GLuint> p = mImpl->depthProgram(terrain); !p) return p.takeError();
     }
+    return okStatus();
+}
+
+Status Renderer::compileVariant(const ShaderVariant& v) {
+    if (Result<GLuint> p = mImpl->program(v); !p) return p.takeError();
     return okStatus();
 }
 
@@ -443,9 +560,16 @@ Status Renderer::upload(const Scene& scene, const SceneAssets& a) {
             }
         I.terrainMaps = uploadMaterial(a.terrainMaps);
     }
-    I.deposit[0] = uploadTexture(a.depositDiffuse, true);
-    I.deposit[1] = uploadTexture(a.depositNormal, false);
-    I.deposit[2] = uploadTexture(a.depositSpecular, false);
+    if (a.presetMaps.empty()) return makeError(scene.path + ": no deposit presets loaded");
+    std::vector<const Image*> ds, nm, pk;
+    for (const PresetImages& m : a.presetMaps) {
+        ds.push_back(&m.diffuseSpecular);
+        nm.push_back(&m.normal);
+        pk.push_back(&m.packed);
+    }
+    I.depositArrays[0] = uploadArray(ds, true);
+    I.depositArrays[1] = uploadArray(nm, false);
+    I.depositArrays[2] = uploadArray(pk, false);
     updateInstances(scene, a);
     return okStatus();
 }
@@ -454,20 +578,52 @@ void Renderer::updateInstances(const Scene& scene, const SceneAssets& a) {
     Impl& I = *mImpl;
     std::vector<RenderInstance> list;
     collectRenderInstances(scene, a, list);
+    list.push_back(terrainRenderInstance(scene, a));  // the terrain's block sits after the rocks
+    I.presetMapping.clear();
+    for (const DepositPreset& p : a.presets.presets()) I.presetMapping.push_back(p.mapping);
+
+    // Shelter maps: one per distinct direction (within about 1 degree), at most kMaxShelterMaps;
+    // the directions after that use the closest map.
+    I.shelterDirections.clear();
+    auto shelterIndex = [&](const RenderInstance& r) {
+        if (r.deposit.shelter <= 0.f) return -1;
+        int best = -1;
+        float bestDot = -2.f;
+        for (size_t k = 0; k < I.shelterDirections.size(); ++k) {
+            float d = glm::dot(I.shelterDirections[k], r.shelterDirection);
+            if (d > bestDot) bestDot = d, best = int(k);
+        }
+        if (bestDot > 0.99985f) return best;
+        if (int(I.shelterDirections.size()) < kMaxShelterMaps) {
+            I.shelterDirections.push_back(r.shelterDirection);
+            return int(I.shelterDirections.size()) - 1;
+        }
+        return best;
+    };
     std::vector<InstanceGpu> data;
-    data.reserve(list.size() + 1);
+    data.reserve(list.size());
     I.spheres.clear();
     I.spheres.reserve(list.size());
-    for (const RenderInstance& r : list) {
-        data.push_back(packInstance(r.model, r.deposit));
+    I.mappingsInUse = 0;
+    I.shelterInUse = false;
+    for (size_t i = 0; i < list.size(); ++i) {
+        const RenderInstance& r = list[i];
+        const size_t preset = size_t(std::clamp(r.preset, 0, int(a.presetMaps.size()) - 1));
+        const DepositMapping mapping = I.presetMapping[preset];
+        const int shelter = shelterIndex(r);
+        if (i + 1 < list.size()) I.mappingsInUse |= mapping == DepositMapping::Triplanar ? 2u : 1u;
+        else I.terrainMapping = int(mapping);
+        I.shelterInUse |= shelter >= 0;
+        data.push_back(packInstance(r.model, r.deposit, int(preset), mapping, a.presetMaps[preset].packedColor, shelter));
+        if (i + 1 == list.size()) break;  // the terrain has no bounding sphere
         float s = std::max({glm::length(glm::vec3(r.model[0])), glm::length(glm::vec3(r.model[1])),
                             glm::length(glm::vec3(r.model[2]))});
         I.spheres.push_back(glm::vec4(glm::vec3(r.model[3]), a.rockRadius * s));
     }
-    data.push_back(packInstance(glm::mat4(1.f), scene.terrainDepositParams()));
-    I.instanceCount = list.size();
+    I.instanceCount = list.size() - 1;
     I.instanceSsbo = gl::createBuffer();
     glNamedBufferStorage(I.instanceSsbo.id(), GLsizeiptr(data.size() * sizeof(InstanceGpu)), data.data(), 0);
+    ++I.instanceGeneration;
 }
 
 Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const RenderOptions& o) {
@@ -482,9 +638,15 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
 
     const glm::vec3 sunDir = glm::normalize(scene.sun.direction);
     const bool shadows = o.shadows && sunDir.y > 0.f;
-    Result<GLuint> prog = I.program(o.shading, o.dropShadow, false, shadows);
+    const bool shelter = o.shelter && I.shelterInUse && !I.shelterDirections.empty() && o.shading == ShadingModel::Deposit;
+    ShaderVariant rockVariant{.model = o.shading, .dropShadow = o.dropShadow, .merged = o.merged, .shelter = shelter, .sunShadows = shadows};
+    rockVariant.mapping = o.mapping >= 0 ? std::min(o.mapping, 2) : I.mappingsInUse == 2u ? 1 : I.mappingsInUse == 3u ? 2 : 0;
+    ShaderVariant terrainVariant = rockVariant;
+    terrainVariant.terrain = true;
+    terrainVariant.mapping = o.mapping >= 0 ? std::min(o.mapping, 2) : I.terrainMapping;
+    Result<GLuint> prog = I.program(rockVariant);
     if (!prog) return prog.takeError();
-    Result<GLuint> terrainProg = I.program(o.shading, o.dropShadow, true, shadows);
+    Result<GLuint> terrainProg = I.program(terrainVariant);
     if (!terrainProg) return terrainProg.takeError();
 
     FrameGpu f{};
@@ -501,10 +663,11 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
     f.groundColor = glm::vec4(scene.sky.groundColor * scene.sky.intensity, 0.f);
     f.options = glm::ivec4(int(o.view), shadows ? 1 : 0, 0, 0);
 
-    // The shadow map covers a sphere around the view frustum up to the shadow distance; its
-    // centre is snapped to whole texels so the map does not shimmer when the camera moves.
-    if (shadows) {
-        float dist = o.shadowDistance > 0.f ? o.shadowDistance : std::min(cam.farPlane, 400.f);
+    // Directional depth maps (the sun's shadow map, the shelter maps) cover a sphere around the
+    // view frustum up to a distance, or the whole terrain when that is smaller; the centre is
+    // snapped to whole texels so the map does not shimmer when the camera moves.
+    auto fitDirectional = [&](const glm::vec3& dir, float distance, int size, float* texelOut) {
+        float dist = distance > 0.f ? distance : std::min(cam.farPlane, 400.f);
         glm::mat4 invView = glm::inverse(f.view);
         float ty = std::tan(glm::radians(cam.fov) * 0.5f), tx = ty * aspect;
         glm::vec3 pts[8];
@@ -523,18 +686,31 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
                 centre = glm::vec3(0.f, 0.5f * (I.terrainHeightRange.x + I.terrainHeightRange.y), 0.f);
             }
         }
-        I.ensureShadowMap(std::clamp(o.shadowMapSize, 256, 8192));
-        glm::vec3 up = std::fabs(sunDir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
-        glm::mat4 lightView = glm::lookAt(glm::vec3(0.f), -sunDir, up);
+        glm::vec3 up = std::fabs(dir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+        glm::mat4 lightView = glm::lookAt(glm::vec3(0.f), -dir, up);
         glm::vec3 lc = glm::vec3(lightView * glm::vec4(centre, 1.f));
-        float texel = 2.f * radius / float(I.shadowSize);
+        float texel = 2.f * radius / float(size);
         lc.x = std::floor(lc.x / texel) * texel;
         lc.y = std::floor(lc.y / texel) * texel;
-        // Casters between the sphere and the sun (a hill outside the view) still cast.
-        float extra = I.hasTerrain ? (I.terrainHeightRange.y - I.terrainHeightRange.x) / std::max(sunDir.y, 0.1f) : radius;
-        glm::mat4 lightProj = glm::ortho(lc.x - radius, lc.x + radius, lc.y - radius, lc.y + radius, -lc.z - radius - extra, -lc.z + radius);
-        f.shadowViewProj = lightProj * lightView;
+        // Casters between the sphere and the source (a hill outside the view) still cast.
+        float extra = I.hasTerrain ? (I.terrainHeightRange.y - I.terrainHeightRange.x) / std::max(std::fabs(dir.y), 0.1f) : radius;
+        glm::mat4 proj = glm::ortho(lc.x - radius, lc.x + radius, lc.y - radius, lc.y + radius, -lc.z - radius - extra, -lc.z + radius);
+        *texelOut = texel;
+        return proj * lightView;
+    };
+    if (shadows) {
+        I.ensureShadowMap(std::clamp(o.shadowMapSize, 256, 8192));
+        float texel = 0.f;
+        f.shadowViewProj = fitDirectional(sunDir, o.shadowDistance, I.shadowSize, &texel);
         f.shadowParams = glm::vec4(1.f / float(I.shadowSize), 1.5f * texel, 0.0005f, 0.75f);
+    }
+    if (shelter) {
+        I.ensureShelterMaps(std::clamp(o.shelterMapSize, 64, 8192));
+        for (size_t k = 0; k < I.shelterDirections.size(); ++k) {
+            float texel = 0.f;
+            f.shelterViewProj[k] = fitDirectional(I.shelterDirections[k], o.shelterDistance, I.shelterSize, &texel);
+            f.shelterParams[k] = glm::vec4(1.f / float(I.shelterSize), 1.f * texel, 0.0002f, 0.f);
+        }
     }
     glNamedBufferSubData(I.frameUbo.id(), 0, sizeof f, &f);
 
@@ -555,26 +731,64 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
         while (lod + 1 < kTerrainLodCount && px < 320.f / float(1 << lod)) ++lod;
         return lod;
     };
-    std::vector<uint32_t> visible, shadowVisible;
-    size_t lodCounts[3], shadowLodCounts[3] = {0, 0, 0};
+    std::vector<uint32_t> visible;
+    size_t lodCounts[3];
     I.selectInstances(Frustum(f.viewProj), o.cull, rockLod, visible, lodCounts);
-    std::vector<glm::ivec4> chunkList, shadowChunkList;
-    size_t chunkCounts[kTerrainLodCount], shadowChunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
+    std::vector<glm::ivec4> chunkList;
+    size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
     if (I.hasTerrain) I.selectChunks(Frustum(f.viewProj), o.cull, chunkLod, chunkList, chunkCounts);
-    if (shadows) {
-        // Casters: what the sun sees, one LOD coarser than the view would pick.
-        Frustum lf(f.shadowViewProj);
-        I.selectInstances(lf, true, [&](const glm::vec4& s) { return rockLod(s) + 1; }, shadowVisible, shadowLodCounts);
-        if (I.hasTerrain) I.selectChunks(lf, true, [&](const TerrainChunk& c) { return chunkLod(c) + 1; }, shadowChunkList, shadowChunkCounts);
-    }
-    std::vector<uint32_t> allVisible = visible;
-    allVisible.insert(allVisible.end(), shadowVisible.begin(), shadowVisible.end());
-    std::vector<glm::ivec4> allChunks = chunkList;
-    allChunks.insert(allChunks.end(), shadowChunkList.begin(), shadowChunkList.end());
+
+    // Depth passes: the sun's shadow map, then the shelter maps that changed. Each appends its
+    // casters to the visible and chunk lists.
+    struct DepthPass {
+        glm::mat4 viewProj;
+        GLuint fbo;
+        int size;
+        size_t rockCounts[3] = {0, 0, 0}, rockBase = 0;
+        size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0}, chunkBase = 0;
+        bool shadow = false;
+    };
+    std::vector<DepthPass> passes;
+    std::vector<uint32_t> allVisible = visible, casters;
+    std::vector<glm::ivec4> allChunks = chunkList, casterChunks;
+    auto addPass = [&](DepthPass pass, auto rockLodOf, auto chunkLodOf, bool terrainCasts) {
+        Frustum lf(pass.viewProj);
+        I.selectInstances(lf, true, rockLodOf, casters, pass.rockCounts);
+        pass.rockBase = allVisible.size();
+        allVisible.insert(allVisible.end(), casters.begin(), casters.end());
+        if (I.hasTerrain && terrainCasts) {
+            I.selectChunks(lf, true, chunkLodOf, casterChunks, pass.chunkCounts);
+            pass.chunkBase = allChunks.size();
+            allChunks.insert(allChunks.end(), casterChunks.begin(), casterChunks.end());
+        }
+        passes.push_back(pass);
+    };
+    if (shadows)  // casters: what the sun sees, one LOD coarser than the view would pick
+        addPass({.viewProj = f.shadowViewProj, .fbo = I.shadowFbo.id(), .size = I.shadowSize, .shadow = true},
+                [&](const glm::vec4& s) { return rockLod(s) + 1; }, [&](const TerrainChunk& c) { return chunkLod(c) + 1; }, true);
+    int shelterRefreshed = 0;
+    if (shelter)
+        for (size_t k = 0; k < I.shelterDirections.size(); ++k) {
+            // Cached until the map's placement or the instances change. The casters' LOD does
+            // not follow the camera, so a cached map stays right when only the camera moves.
+            // Only rocks cast: a heightfield has no overhangs, and its view-dependent LOD would
+            // shelter its own crests where a coarse patch lies below the map's.
+            if (I.shelterValid[k] && I.shelterCachedGeneration[k] == I.instanceGeneration && I.shelterCached[k] == f.shelterViewProj[k])
+                continue;
+            I.shelterValid[k] = true;
+            I.shelterCached[k] = f.shelterViewProj[k];
+            I.shelterCachedGeneration[k] = I.instanceGeneration;
+            ++shelterRefreshed;
+            addPass({.viewProj = f.shelterViewProj[k], .fbo = I.shelterFbo[k].id(), .size = I.shelterSize},
+                    [](const glm::vec4&) { return 0; }, [](const TerrainChunk&) { return 0; }, false);
+        }
     uploadDynamic(I.visibleSsbo, I.visibleCapacity, allVisible.data(), allVisible.size() * sizeof(uint32_t));
     uploadDynamic(I.chunkSsbo, I.chunkCapacity, allChunks.data(), allChunks.size() * sizeof(glm::ivec4));
 
     mStats = {};
+    mStats.variant = rockVariant.name();
+    mStats.shelterMaps = shelter ? int(I.shelterDirections.size()) : 0;
+    mStats.shelterRefreshed = shelterRefreshed;
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, I.frameUbo.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, I.instanceSsbo.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, I.visibleSsbo.id());
@@ -625,24 +839,32 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
     glFrontFace(GL_CCW);
     glDisable(GL_FRAMEBUFFER_SRGB);  // linear RGBA16F target: sRGB happens on output
 
-    if (shadows) {
+    if (!passes.empty()) {
         Result<GLuint> dRock = I.depthProgram(false), dTerrain = I.depthProgram(true);
         if (!dRock) return dRock.takeError();
         if (!dTerrain) return dTerrain.takeError();
-        glBindFramebuffer(GL_FRAMEBUFFER, I.shadowFbo.id());
-        glViewport(0, 0, I.shadowSize, I.shadowSize);
-        float one = 1.f;
-        glClearNamedFramebufferfv(I.shadowFbo.id(), GL_DEPTH, 0, &one);
         glDisable(GL_CULL_FACE);  // rocks are closed; both faces keep thin parts casting
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.5f, 2.f);
-        int d = 0;
-        if (I.hasTerrain) d += drawTerrain(*dTerrain, shadowChunkCounts, chunkList.size());
-        d += drawRocks(*dRock, shadowLodCounts, visible.size(), nullptr);
+        for (const DepthPass& pass : passes) {
+            glBindFramebuffer(GL_FRAMEBUFFER, pass.fbo);
+            glViewport(0, 0, pass.size, pass.size);
+            float one = 1.f;
+            glClearNamedFramebufferfv(pass.fbo, GL_DEPTH, 0, &one);
+            for (GLuint p : {*dRock, *dTerrain}) {
+                glUseProgram(p);
+                glUniformMatrix4fv(glGetUniformLocation(p, "uDepthViewProj"), 1, GL_FALSE, glm::value_ptr(pass.viewProj));
+            }
+            int d = 0;
+            if (I.hasTerrain) d += drawTerrain(*dTerrain, pass.chunkCounts, pass.chunkBase);
+            d += drawRocks(*dRock, pass.rockCounts, pass.rockBase, nullptr);
+            if (pass.shadow) mStats.shadowDrawCalls = d;
+            mStats.drawCalls += d;
+        }
         glDisable(GL_POLYGON_OFFSET_FILL);
-        mStats.shadowDrawCalls = d;
-        mStats.drawCalls += d;
     }
+    if (!I.shelterMaps) I.ensureShelterMaps(64);  // a valid binding when off
+    glBindTextureUnit(12, I.shelterMaps.id());
     glBindTextureUnit(11, I.shadowMap ? I.shadowMap.id() : 0);
     if (!I.shadowMap) I.ensureShadowMap(256), glBindTextureUnit(11, I.shadowMap.id());  // a valid binding when off
 
@@ -656,7 +878,7 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
     glClearNamedFramebufferfv(I.target.drawFbo(), GL_DEPTH, 0, &one);
 
     if (I.hasTerrain) {
-        I.bindMaterial(I.terrainMaps);
+        I.bindMaterial(I.terrainMaps, o.merged);
         mStats.drawCalls += drawTerrain(*terrainProg, chunkCounts, 0);
         for (int l = 0; l < kTerrainLodCount; ++l) {
             mStats.terrainChunks += chunkCounts[l];
@@ -664,7 +886,7 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
         }
     }
     if (!visible.empty()) {
-        I.bindMaterial(I.rockMaps);
+        I.bindMaterial(I.rockMaps, o.merged);
         mStats.drawCalls += drawRocks(*prog, lodCounts, 0, &mStats.triangles);
     }
     mStats.instances = visible.size();
@@ -725,17 +947,35 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
     quad.indices = {0, 1, 2, 0, 2, 3};
     GpuMesh mesh = uploadMesh(quad);
     GpuMaterial mat = uploadMaterial(a.rockMaps);
-    I.deposit[0] = uploadTexture(a.depositDiffuse, true);
-    I.deposit[1] = uploadTexture(a.depositNormal, false);
-    I.deposit[2] = uploadTexture(a.depositSpecular, false);
-    DepositParams p;
-    InstanceGpu inst = packInstance(glm::mat4(1.f), p);
+    if (a.presetMaps.empty()) return makeError("the fill benchmark needs the deposit presets");
+    std::vector<const Image*> ds, nm, pk;
+    for (const PresetImages& m : a.presetMaps) {
+        ds.push_back(&m.diffuseSpecular);
+        nm.push_back(&m.normal);
+        pk.push_back(&m.packed);
+    }
+    I.depositArrays[0] = uploadArray(ds, true);
+    I.depositArrays[1] = uploadArray(nm, false);
+    I.depositArrays[2] = uploadArray(pk, false);
+    // The snow preset's parameters (the article's look), on layer 0 of the shelter maps.
+    const int snow = std::max(0, a.presets.indexOf("snow"));
+    const DepositParams p = a.presets.size() ? a.presets.presets()[size_t(snow)].params : DepositParams{};
+    auto instanceFor = [&](DepositMapping mapping) {
+        return packInstance(glm::mat4(1.f), p, snow, mapping, a.presetMaps[size_t(snow)].packedColor, 0);
+    };
+    InstanceGpu insts[2] = {instanceFor(DepositMapping::Uv), instanceFor(DepositMapping::Triplanar)};
     I.instanceSsbo = gl::createBuffer();
-    glNamedBufferStorage(I.instanceSsbo.id(), sizeof inst, &inst, 0);
-    const uint32_t zero = 0;
-    uploadDynamic(I.visibleSsbo, I.visibleCapacity, &zero, sizeof zero);
+    glNamedBufferStorage(I.instanceSsbo.id(), sizeof insts, insts, 0);
+    const uint32_t visibleIds[2] = {0, 1};
+    uploadDynamic(I.visibleSsbo, I.visibleCapacity, visibleIds, sizeof visibleIds);
     I.ensureShadowMap(256);
     glBindTextureUnit(11, I.shadowMap.id());
+    I.ensureShelterMaps(1024);
+    for (int l = 0; l < kMaxShelterMaps; ++l) {
+        float one = 1.f;
+        glClearNamedFramebufferfv(I.shelterFbo[l].id(), GL_DEPTH, 0, &one);
+    }
+    glBindTextureUnit(12, I.shelterMaps.id());
     FrameGpu f{};
     f.view = f.proj = f.viewProj = glm::mat4(1.f);
     f.cameraPos = {0, 0, 5, 1};
@@ -743,6 +983,10 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
     f.sunColor = {2, 2, 2, 0};
     f.skyColor = {0.3f, 0.35f, 0.4f, 0};
     f.groundColor = {0.1f, 0.1f, 0.1f, 0};
+    for (int l = 0; l < kMaxShelterMaps; ++l) {
+        f.shelterViewProj[l] = glm::mat4(1.f);  // the quad lies inside the map: every lookup is taken
+        f.shelterParams[l] = glm::vec4(1.f / 1024.f, 0.01f, 0.0005f, 0.f);
+    }
     glNamedBufferSubData(I.frameUbo.id(), 0, sizeof f, &f);
 
     // Single-sample target with depth attached (DESIGN.md §8: without depth llvmpipe skips draws
@@ -756,17 +1000,26 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, I.frameUbo.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, I.instanceSsbo.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, I.visibleSsbo.id());
-    I.bindMaterial(mat);
     glBindVertexArray(mesh.vao.id());
 
-    struct Variant { const char* name; ShadingModel model; bool shadow; int textures; };
-    const Variant variants[] = {{"BasicPhong", ShadingModel::BasicPhong, false, 3},
-                                {"Deposit", ShadingModel::Deposit, true, 9},
-                                {"Deposit, no drop shadow", ShadingModel::Deposit, false, 9}};
+    struct Variant { ShaderVariant v; int textures, fetches; };
+    const ShadingModel D = ShadingModel::Deposit;
+    const Variant variants[] = {
+        {{.model = ShadingModel::BasicPhong}, 3, 3},
+        {{.model = D, .dropShadow = true, .merged = false}, 8, 8},
+        {{.model = D, .dropShadow = false, .merged = false}, 8, 8},
+        {{.model = D, .dropShadow = true, .merged = true}, 4, 4},
+        {{.model = D, .dropShadow = false, .merged = true}, 4, 4},
+        {{.model = D, .dropShadow = true, .merged = true, .mapping = 1}, 4, 6},
+        {{.model = D, .dropShadow = true, .merged = true, .shelter = true}, 5, 8},
+        {{.model = D, .dropShadow = true, .merged = false, .mapping = 1}, 8, 12},
+    };
     std::vector<std::vector<double>> samples(std::size(variants));
-    auto drawBatch = [&](GLuint prog, int draws) {
+    auto drawBatch = [&](const Variant& v, GLuint prog, int draws) {
+        I.bindMaterial(mat, v.v.merged);
         glUseProgram(prog);
-        glUniform1i(glGetUniformLocation(prog, "uVisibleBase"), 0);
+        // The triplanar rows read instance 1 (its mapping flag set), the others instance 0.
+        glUniform1i(glGetUniformLocation(prog, "uVisibleBase"), v.v.mapping == 1 ? 1 : 0);
         for (int k = 0; k < draws; ++k) {
             glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_INT, nullptr);
             glFlush();
@@ -774,16 +1027,17 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
         glFinish();
     };
     // Warm-up: compile, JIT and page in every variant once.
+    std::vector<GLuint> progs;
     for (const Variant& v : variants) {
-        Result<GLuint> prog = I.program(v.model, v.shadow);
+        Result<GLuint> prog = I.program(v.v);
         if (!prog) return prog.takeError();
-        drawBatch(*prog, 1);
+        progs.push_back(*prog);
+        drawBatch(v, *prog, 1);
     }
     for (int round = 0; round < d.rounds; ++round)
         for (size_t vi = 0; vi < std::size(variants); ++vi) {
-            GLuint prog = *I.program(variants[vi].model, variants[vi].shadow);
             auto t0 = std::chrono::steady_clock::now();
-            drawBatch(prog, d.drawsPerRound);
+            drawBatch(variants[vi], progs[vi], d.drawsPerRound);
             double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             samples[vi].push_back(double(d.width) * d.height * d.drawsPerRound / s / 1e6);
         }
@@ -795,7 +1049,9 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
         std::vector<double> v = samples[vi];
         std::sort(v.begin(), v.end());
         double median = v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-        out.push_back({variants[vi].name, variants[vi].textures, median});
+        const ShaderVariant& sv = variants[vi].v;
+        std::string name = sv.model == ShadingModel::BasicPhong ? "BasicPhong" : "Deposit, " + sv.name();
+        out.push_back({name, variants[vi].textures, variants[vi].fetches, median});
     }
     return out;
 }

@@ -29,12 +29,34 @@ namespace scree {
 enum class DebugView : int { Shaded = 0, Masks = 1, BaseNormal = 2, GeometricNormal = 3 };
 enum class ShadingModel { Deposit, BasicPhong };
 
+constexpr int kMaxShelterMaps = 4;  // distinct deposit directions with their own shelter map
+
+// One compiled form of the surface shaders (deposit.frag's defines; see its header).
+struct ShaderVariant {
+    ShadingModel model = ShadingModel::Deposit;
+    bool terrain = false;     // terrain.vert instead of mesh.vert
+    bool dropShadow = true;
+    bool merged = true;       // the four packed textures instead of eight
+    int mapping = 0;          // 0 UV, 1 triplanar, 2 per instance
+    bool shelter = false;
+    bool sunShadows = false;
+    std::vector<std::string> defines() const;
+    std::string name() const;  // "merged, drop shadow, triplanar, ..." for messages and the bench
+};
+// Every combination of the flags (BasicPhong takes only sunShadows and terrain).
+std::vector<ShaderVariant> allShaderVariants();
+
 struct RenderOptions {
     int width = 0, height = 0;  // 0 -> the scene's render settings
     int samples = 0;            // 0 -> the scene's
     DebugView view = DebugView::Shaded;
     ShadingModel shading = ShadingModel::Deposit;
     bool dropShadow = true;
+    bool merged = true;         // the article's four-texture packing (default); false: eight textures
+    int mapping = -1;           // -1: from the presets in use (UV, triplanar, or per instance if mixed); 0-2 forces
+    bool shelter = true;        // shelter maps along the deposit directions (when a preset asks for shelter)
+    int shelterMapSize = 2048;
+    float shelterDistance = 0.f;// metres of view the shelter maps cover; 0: as the sun's shadow map
     bool shadows = true;        // sun shadow map
     int shadowMapSize = 2048;
     float shadowDistance = 0.f; // metres of view covered by the shadow map; 0: the camera's far plane, at most 400 m
@@ -53,6 +75,9 @@ struct FrameStats {
     size_t lodInstances[3] = {0, 0, 0};
     size_t terrainChunks = 0;   // drawn in the main pass
     size_t triangles = 0;       // main pass
+    int shelterMaps = 0;        // shelter maps in use this frame
+    int shelterRefreshed = 0;   // of which re-rendered (direction, view or instances changed)
+    std::string variant;        // the rock program's ShaderVariant::name()
 };
 
 class Renderer {
@@ -68,8 +93,10 @@ public:
     const FrameStats& lastStats() const { return mStats; }
     size_t instanceCount() const;
 
-    // Builds (and caches) every shader program the renderer uses; error names file and line.
+    // Builds (and caches) the default frame's programs; error names file and line.
     Status compileShaders();
+    // Builds (and caches) one variant's program.
+    Status compileVariant(const ShaderVariant& v);
 
     struct Impl;
     Impl& impl() { return *mImpl; }  // for render/ internals (the fill benchmark)

@@ -65,7 +65,8 @@ struct ScatterLayer {
     RotationMode rotation = RotationMode::Yaw;
     float sink = 0.f;               // fraction of the instance's height pushed below the ground
     bool avoidOverlap = true;       // refuse instances whose footprint overlaps an earlier one
-    DepositOverride deposit;        // on top of the scene's deposit defaults
+    DepositOverride deposit;        // on top of the scene's deposit defaults (and its preset)
+    DepositVariation variation;     // per-instance jitter of the deposit, from (seed, id)
     std::vector<InstanceOverride> overrides;
 
     const InstanceOverride* findOverride(uint32_t id) const;

@@ -23,18 +23,57 @@ const Camera* Scene::findCamera(const std::string& name) const {
     return nullptr;
 }
 
-DepositParams Scene::instanceDeposit(const Instance& inst) const {
-    DepositParams p = deposit;
-    inst.deposit.applyTo(p);
-    return p;
+std::string Scene::defaultPreset() const {
+    return depositTextures.diffuse.empty() ? std::string(kDefaultPreset) : std::string(kScenePreset);
 }
 
-DepositParams Scene::scatteredDeposit(const ScatterInstance& inst) const {
-    DepositParams p = deposit;
+ResolvedDeposit Scene::resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
+                                      const ScatterLayer* varied, uint32_t id) const {
+    std::string name = deposit.preset.empty() ? defaultPreset() : deposit.preset;
+    for (const DepositOverride* o : chain)
+        if (o && !o->preset.empty()) name = o->preset;
+    ResolvedDeposit r;
+    r.preset = lib.indexOf(name);
+    if (r.preset >= 0) r.params = lib.presets()[size_t(r.preset)].params;
+    deposit.applyTo(r.params);
+    // The layer's override, then its variation, then the instance's own override: an explicit
+    // per-instance value wins over the jitter.
+    size_t k = 0;
+    for (const DepositOverride* o : chain) {
+        if (o) o->applyTo(r.params);
+        if (++k == 1 && varied) varied->variation.apply(r.params, varied->seed, id);
+    }
+    return r;
+}
+
+ResolvedDeposit Scene::instanceDeposit(const Instance& inst, const PresetLibrary& lib) const {
+    return resolveDeposit(lib, {&inst.deposit});
+}
+
+ResolvedDeposit Scene::scatteredDeposit(const ScatterInstance& inst, const PresetLibrary& lib) const {
     const ScatterLayer& L = layers[inst.layer];
-    L.deposit.applyTo(p);
-    if (inst.overrideIndex >= 0) L.overrides[size_t(inst.overrideIndex)].deposit.applyTo(p);
-    return p;
+    const DepositOverride* own = inst.overrideIndex >= 0 ? &L.overrides[size_t(inst.overrideIndex)].deposit : nullptr;
+    return resolveDeposit(lib, {&L.deposit, own}, &L, inst.id);
+}
+
+ResolvedDeposit Scene::terrainDepositParams(const PresetLibrary& lib) const { return resolveDeposit(lib, {&terrainDeposit}); }
+
+Status Scene::checkPresets(const PresetLibrary& lib) const {
+    auto check = [&](const std::string& name, const std::string& where) -> Status {
+        if (name.empty() || lib.find(name)) return okStatus();
+        return makeError(path + ": " + where + ": unknown preset \"" + name + "\" (known: " + lib.names() + ")");
+    };
+    if (Status s = check(deposit.preset.empty() ? defaultPreset() : deposit.preset, "$.deposit.preset"); !s) return s;
+    if (Status s = check(terrainDeposit.preset, "$.terrain.deposit.preset"); !s) return s;
+    for (size_t i = 0; i < instances.size(); ++i)
+        if (Status s = check(instances[i].deposit.preset, "$.instances[" + std::to_string(i) + "].deposit.preset"); !s) return s;
+    for (size_t l = 0; l < layers.size(); ++l) {
+        const std::string lp = "$.layers[" + std::to_string(l) + "]";
+        if (Status s = check(layers[l].deposit.preset, lp + ".deposit.preset"); !s) return s;
+        for (size_t o = 0; o < layers[l].overrides.size(); ++o)
+            if (Status s = check(layers[l].overrides[o].deposit.preset, lp + ".overrides[" + std::to_string(o) + "].deposit.preset"); !s) return s;
+    }
+    return okStatus();
 }
 
 ScatterLayer* Scene::findLayer(const std::string& name) {
@@ -43,21 +82,12 @@ ScatterLayer* Scene::findLayer(const std::string& name) {
     return nullptr;
 }
 
-DepositParams Scene::terrainDepositParams() const {
-    DepositParams p = deposit;
-    terrainDeposit.applyTo(p);
-    return p;
-}
-
 namespace {
 
 constexpr float kBig = 1e6f;
 
-void readDepositOverride(JsonObject& parent, const char* key, DepositOverride& out) {
-    if (auto o = parent.object(key)) {
-        readDepositParams(*o, out.values, &out.mask);
-        o->finish();
-    }
+void readDepositOverride(JsonObject& parent, const char* key, DepositOverride& out, JsonErrors& errs) {
+    if (auto o = parent.object(key)) readDepositOverride(*o, out, errs);
 }
 
 bool checkDirection(JsonErrors& errs, const std::string& path, const glm::vec3& d) {
@@ -80,6 +110,9 @@ void readTextures(JsonObject& o, SurfaceTextures& t, JsonErrors& errs) {
     readPath(o, "cavity", t.cavity, errs);
     readPath(o, "detail_diffuse", t.detailDiffuse, errs);
     readPath(o, "detail_normal", t.detailNormal, errs);
+    if (o.has("diffuse_specular")) readPath(o, "diffuse_specular", t.diffuseSpecular, errs);
+    if (o.has("normal_cavity")) readPath(o, "normal_cavity", t.normalCavity, errs);
+    if (o.has("detail_packed")) readPath(o, "detail_packed", t.detailPacked, errs);
     o.finish();
 }
 
@@ -109,8 +142,8 @@ void readLayer(JsonObject& o, ScatterLayer& L, JsonErrors& errs) {
     }
     o.number("sink", L.sink, 0.f, 1.f);
     o.boolean("avoid_overlap", L.avoidOverlap);
-    readDepositOverride(o, "deposit", L.deposit);
-    if (!errs.failed() && L.deposit.isSet(5)) checkDirection(errs, o.pathOf("deposit") + ".direction", L.deposit.values.direction);
+    readDepositOverride(o, "deposit", L.deposit, errs);
+    if (auto v = o.object("variation")) readDepositVariation(*v, L.variation);
     if (const Json* arr = o.array("overrides")) {
         if (arr->size() > kMaxLayerOverrides)
             errs.fail(o.pathOf("overrides"), std::to_string(arr->size()) + " overrides, over the limit of " + std::to_string(kMaxLayerOverrides));
@@ -127,8 +160,7 @@ void readLayer(JsonObject& o, ScatterLayer& L, JsonErrors& errs) {
             if (v.vec3("position", t, -kBig, kBig)) ov.position = t;
             if (v.vec3("rotation", t, -36000.f, 36000.f)) ov.rotation = t;
             if (v.scalarOrVec3("scale", t, 1e-4f, 1e4f)) ov.scale = t;
-            readDepositOverride(v, "deposit", ov.deposit);
-            if (!errs.failed() && ov.deposit.isSet(5)) checkDirection(errs, op + ".deposit.direction", ov.deposit.values.direction);
+            readDepositOverride(v, "deposit", ov.deposit, errs);
             v.finish();
             L.overrides.push_back(ov);
         }
@@ -136,66 +168,12 @@ void readLayer(JsonObject& o, ScatterLayer& L, JsonErrors& errs) {
     o.finish();
 }
 
-// Refuses repeated keys in an object: nlohmann would silently keep the last one.
-struct DuplicateKey {
-    std::string key;
-};
-
-// SAX handler that only tracks the keys of each open object. Objects have few keys: a flat
-// list per depth, reused across objects, keeps this linear for 10^5 instances.
-struct DuplicateKeyCheck : nlohmann::json_sax<Json> {
-    std::vector<std::vector<std::string>> keys;
-    size_t depth = 0;
-    bool null() override { return true; }
-    bool boolean(bool) override { return true; }
-    bool number_integer(number_integer_t) override { return true; }
-    bool number_unsigned(number_unsigned_t) override { return true; }
-    bool number_float(number_float_t, const string_t&) override { return true; }
-    bool string(string_t&) override { return true; }
-    bool binary(binary_t&) override { return true; }
-    bool start_object(std::size_t) override {
-        if (keys.size() <= depth) keys.emplace_back();
-        keys[depth++].clear();
-        return true;
-    }
-    bool key(string_t& k) override {
-        std::vector<std::string>& seen = keys[depth - 1];
-        if (std::find(seen.begin(), seen.end(), k) != seen.end()) throw DuplicateKey{k};
-        seen.push_back(k);
-        return true;
-    }
-    bool end_object() override {
-        --depth;
-        return true;
-    }
-    bool start_array(std::size_t) override { return true; }
-    bool end_array() override { return true; }
-    // Syntax errors are reported by the DOM parse that follows, with nlohmann's own message.
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
-};
-
-
 }  // namespace
 
 Result<Scene> parseScene(const std::string& text, const std::string& path) {
-    Json doc;
-    try {
-        // First a SAX pass that refuses repeated keys (nlohmann's callback parser would do it in
-        // one pass but is quadratic on large arrays of objects), then the DOM parse.
-        DuplicateKeyCheck check;
-        Json::sax_parse(text, &check);
-        doc = Json::parse(text);
-    } catch (const DuplicateKey& d) {
-        JsonErrors dup{path, {}};
-        dup.fail("invalid JSON", "key \"" + d.key.substr(0, 64) + "\" appears twice in one object");
-        return makeError(dup.message());
-    } catch (const Json::exception& e) {
-        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> drop the tag.
-        // Numbers too large for a double come as out_of_range ("number overflow parsing ...").
-        std::string what = e.what();
-        if (size_t p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-        return makeError(path + ": invalid JSON: " + what);
-    }
+    Result<Json> parsed = parseJsonStrict(text, path);
+    if (!parsed) return parsed.takeError();
+    const Json& doc = *parsed;
     JsonErrors errs{path, {}};
     JsonObject root(doc, "$", errs);
     if (!root.valid()) return makeError(errs.message());
@@ -213,11 +191,7 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
         return makeError(path + ": scene version " + std::to_string(s.version) + " is newer than this program supports (" +
                          std::to_string(kSceneVersion) + "); update Scree");
 
-    if (auto d = root.object("deposit")) {
-        readDepositParams(*d, s.deposit, nullptr);
-        d->finish();
-        if (!errs.failed()) checkDirection(errs, "$.deposit.direction", s.deposit.direction);
-    }
+    readDepositOverride(root, "deposit", s.deposit, errs);
 
     if (root.has("terrain")) {
         if (auto t = root.object("terrain")) {
@@ -262,9 +236,7 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
                         errs.fail(t->pathOf(k), "comes from the heightmap; remove it or the heightmap");
             }
             if (auto tx = t->object("textures")) readTextures(*tx, s.terrainTextures, errs);
-            readDepositOverride(*t, "deposit", s.terrainDeposit);
-            if (!errs.failed() && s.terrainDeposit.isSet(5))
-                checkDirection(errs, "$.terrain.deposit.direction", s.terrainDeposit.values.direction);
+            readDepositOverride(*t, "deposit", s.terrainDeposit, errs);
             t->finish();
         }
     } else {
@@ -278,7 +250,8 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
         if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures, errs);
         a->finish();
     }
-    if (auto t = root.object("deposit_textures", true)) {
+    // Required up to version 2; since version 3 an optional legacy block (the "scene" preset).
+    if (auto t = root.object("deposit_textures", s.version < 3)) {
         readPath(*t, "diffuse", s.depositTextures.diffuse, errs);
         readPath(*t, "normal", s.depositTextures.normal, errs);
         readPath(*t, "specular", s.depositTextures.specular, errs);
@@ -304,8 +277,7 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
                 if (anchor == "terrain") inst.anchor = Anchor::Terrain;
                 else if (anchor != "world") errs.fail(ip + ".anchor", "expected \"world\" or \"terrain\", got \"" + anchor + "\"");
             }
-            readDepositOverride(o, "deposit", inst.deposit);
-            if (!errs.failed() && inst.deposit.isSet(5)) checkDirection(errs, ip + ".deposit.direction", inst.deposit.values.direction);
+            readDepositOverride(o, "deposit", inst.deposit, errs);
             o.finish();
             s.instances.push_back(inst);
         }
@@ -393,6 +365,14 @@ Result<Scene> loadScene(const std::string& path) {
 
 namespace {
 OrderedJson vec(const glm::vec3& v) { return OrderedJson::array({v.x, v.y, v.z}); }
+OrderedJson texturesJson(const SurfaceTextures& x) {
+    OrderedJson j = {{"diffuse", x.diffuse}, {"specular", x.specular}, {"normal", x.normal},
+                     {"cavity", x.cavity}, {"detail_diffuse", x.detailDiffuse}, {"detail_normal", x.detailNormal}};
+    if (!x.diffuseSpecular.empty()) j["diffuse_specular"] = x.diffuseSpecular;
+    if (!x.normalCavity.empty()) j["normal_cavity"] = x.normalCavity;
+    if (!x.detailPacked.empty()) j["detail_packed"] = x.detailPacked;
+    return j;
+}
 }  // namespace
 
 std::string serializeScene(const Scene& s) {
@@ -417,30 +397,23 @@ std::string serializeScene(const Scene& s) {
                              {"deposit_rate", e.depositRate}, {"evaporation", e.evaporation}, {"gravity", e.gravity},
                              {"radius", e.radius}, {"thermal_iterations", e.thermalIterations},
                              {"talus", e.talusDegrees}, {"thermal_rate", e.thermalRate}, {"seed", e.seed}};
-        if (!s.terrainTextures.diffuse.empty()) {
-            const SurfaceTextures& x = s.terrainTextures;
-            tj["textures"] = {{"diffuse", x.diffuse}, {"specular", x.specular}, {"normal", x.normal},
-                              {"cavity", x.cavity}, {"detail_diffuse", x.detailDiffuse}, {"detail_normal", x.detailNormal}};
-        }
-        if (!s.terrainDeposit.empty()) tj["deposit"] = writeDepositParams(s.terrainDeposit.values, s.terrainDeposit.mask);
+        if (!s.terrainTextures.diffuse.empty()) tj["textures"] = texturesJson(s.terrainTextures);
+        if (!s.terrainDeposit.empty()) tj["deposit"] = writeDepositOverride(s.terrainDeposit);
         j["terrain"] = tj;
     }
-    const SurfaceTextures& tx = s.asset.textures;
-    j["asset"] = {{"name", s.asset.name},
-                  {"mesh", s.asset.mesh},
-                  {"subdivision", s.asset.subdivision},
-                  {"textures", {{"diffuse", tx.diffuse}, {"specular", tx.specular}, {"normal", tx.normal},
-                                {"cavity", tx.cavity}, {"detail_diffuse", tx.detailDiffuse}, {"detail_normal", tx.detailNormal}}}};
-    j["deposit_textures"] = {{"diffuse", s.depositTextures.diffuse}, {"normal", s.depositTextures.normal},
-                             {"specular", s.depositTextures.specular}};
-    j["deposit"] = writeDepositParams(s.deposit);
+    j["asset"] = {{"name", s.asset.name}, {"mesh", s.asset.mesh}, {"subdivision", s.asset.subdivision},
+                  {"textures", texturesJson(s.asset.textures)}};
+    if (!s.depositTextures.diffuse.empty())
+        j["deposit_textures"] = {{"diffuse", s.depositTextures.diffuse}, {"normal", s.depositTextures.normal},
+                                 {"specular", s.depositTextures.specular}};
+    j["deposit"] = writeDepositOverride(s.deposit);
     OrderedJson insts = OrderedJson::array();
     for (const Instance& i : s.instances) {
         OrderedJson ij = {{"id", i.id}, {"position", vec(i.position)}, {"rotation", vec(i.rotation)}};
         if (i.scale.x == i.scale.y && i.scale.y == i.scale.z) ij["scale"] = i.scale.x;
         else ij["scale"] = vec(i.scale);
         if (i.anchor == Anchor::Terrain) ij["anchor"] = "terrain";
-        if (!i.deposit.empty()) ij["deposit"] = writeDepositParams(i.deposit.values, i.deposit.mask);
+        if (!i.deposit.empty()) ij["deposit"] = writeDepositOverride(i.deposit);
         insts.push_back(ij);
     }
     j["instances"] = insts;
@@ -460,7 +433,8 @@ std::string serializeScene(const Scene& s) {
             lj["rotation"] = L.rotation == RotationMode::Random ? "random" : "yaw";
             lj["sink"] = L.sink;
             lj["avoid_overlap"] = L.avoidOverlap;
-            if (!L.deposit.empty()) lj["deposit"] = writeDepositParams(L.deposit.values, L.deposit.mask);
+            if (!L.deposit.empty()) lj["deposit"] = writeDepositOverride(L.deposit);
+            if (L.variation.any()) lj["variation"] = writeDepositVariation(L.variation);
             if (!L.overrides.empty()) {
                 OrderedJson ovs = OrderedJson::array();
                 for (const InstanceOverride& o : L.overrides) {
@@ -469,7 +443,7 @@ std::string serializeScene(const Scene& s) {
                     if (o.position) oj["position"] = vec(*o.position);
                     if (o.rotation) oj["rotation"] = vec(*o.rotation);
                     if (o.scale) oj["scale"] = vec(*o.scale);
-                    if (!o.deposit.empty()) oj["deposit"] = writeDepositParams(o.deposit.values, o.deposit.mask);
+                    if (!o.deposit.empty()) oj["deposit"] = writeDepositOverride(o.deposit);
                     ovs.push_back(oj);
                 }
                 lj["overrides"] = ovs;
@@ -505,10 +479,11 @@ Status saveScene(const Scene& scene, const std::string& path) {
     };
     SurfaceTextures& t = copy.asset.textures;
     SurfaceTextures& g = copy.terrainTextures;
-    for (std::string* p : {&g.diffuse, &g.specular, &g.normal, &g.cavity, &g.detailDiffuse, &g.detailNormal}) rebase(*p);
-    for (std::string* p : {&copy.asset.mesh, &t.diffuse, &t.specular, &t.normal, &t.cavity, &t.detailDiffuse,
-                           &t.detailNormal, &copy.depositTextures.diffuse, &copy.depositTextures.normal,
-                           &copy.depositTextures.specular})
+    for (SurfaceTextures* x : {&t, &g})
+        for (std::string* p : {&x->diffuse, &x->specular, &x->normal, &x->cavity, &x->detailDiffuse, &x->detailNormal,
+                               &x->diffuseSpecular, &x->normalCavity, &x->detailPacked})
+            rebase(*p);
+    for (std::string* p : {&copy.asset.mesh, &copy.depositTextures.diffuse, &copy.depositTextures.normal, &copy.depositTextures.specular})
         rebase(*p);
     for (ScatterLayer& L : copy.layers) rebase(L.densityMask);
     rebase(copy.terrainHeightmap);

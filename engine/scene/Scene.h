@@ -10,11 +10,13 @@
 #pragma once
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "core/Result.h"
 #include "deposit/DepositParams.h"
+#include "deposit/Preset.h"
 #include "scatter/Scatter.h"
 #include "terrain/Heightfield.h"
 #include "terrain/HeightmapIO.h"
@@ -22,7 +24,9 @@
 namespace scree {
 
 constexpr const char* kSceneFormat = "scree-scene";
-constexpr int kSceneVersion = 2;  // 2: scatter layers, erosion, heightmaps (1 is still read)
+constexpr int kSceneVersion = 3;  // 3: deposit presets and variation; 2: scatter layers, erosion, heightmaps (1 and 2 are still read)
+constexpr const char* kDefaultPreset = "snow";  // when the scene names none
+constexpr const char* kScenePreset = "scene";   // the preset a legacy "deposit_textures" block defines
 constexpr size_t kMaxSceneFileBytes = 32u << 20;
 constexpr size_t kMaxSceneInstances = 100000;  // explicit instances; scatter layers will generate more
 constexpr int kMaxRenderDimension = 8192;
@@ -31,8 +35,11 @@ constexpr int kMaxRenderDimension = 8192;
 // Scene::resolve().
 struct SurfaceTextures {
     std::string diffuse, specular, normal, cavity, detailDiffuse, detailNormal;
+    // Optional merged maps (scree-content writes them): packed on load when absent.
+    std::string diffuseSpecular, normalCavity, detailPacked;
 };
-// The deposit's own maps.
+// The deposit's own maps (legacy, versions 1-2: presets carry them now; a scene that still has
+// them gets a preset named "scene" made of them, with the default parameters).
 struct DepositTextures {
     std::string diffuse, normal, specular;
 };
@@ -85,6 +92,11 @@ struct RenderSettings {
     Tonemap tonemap = Tonemap::Aces;  // applied to PNG output only (EXR stays linear)
 };
 
+struct ResolvedDeposit {
+    DepositParams params;
+    int preset = -1;  // index in the PresetLibrary; -1: unknown (the built-in defaults)
+};
+
 struct Scene {
     int version = kSceneVersion;
     TerrainDesc terrain;
@@ -94,8 +106,8 @@ struct Scene {
     SurfaceTextures terrainTextures;  // "terrain.textures"; empty: the asset's maps
     DepositOverride terrainDeposit;  // what "terrain.deposit" changes from the scene defaults
     AssetDesc asset;
-    DepositTextures depositTextures;
-    DepositParams deposit;         // scene-wide defaults every instance starts from
+    DepositTextures depositTextures;  // legacy: the "scene" preset
+    DepositOverride deposit;          // scene-wide: the default preset, and parameters that change it for everything
     std::vector<Instance> instances;  // placed by hand
     std::vector<ScatterLayer> layers; // placed by rules (engine/scatter)
     Sun sun;
@@ -107,10 +119,16 @@ struct Scene {
 
     std::string resolve(const std::string& relative) const;
     const Camera* findCamera(const std::string& name) const;  // empty name: the first camera
-    DepositParams instanceDeposit(const Instance& inst) const;
-    DepositParams terrainDepositParams() const;
-    // scene defaults <- layer's deposit <- the instance's override
-    DepositParams scatteredDeposit(const ScatterInstance& inst) const;
+    // The preset's parameters <- the scene's deposit <- the terrain's / layer's (+ its variation)
+    // <- the instance's override. The last preset named along that chain wins.
+    std::string defaultPreset() const;
+    ResolvedDeposit resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
+                                   const ScatterLayer* varied = nullptr, uint32_t id = 0) const;
+    ResolvedDeposit instanceDeposit(const Instance& inst, const PresetLibrary& lib) const;
+    ResolvedDeposit terrainDepositParams(const PresetLibrary& lib) const;
+    ResolvedDeposit scatteredDeposit(const ScatterInstance& inst, const PresetLibrary& lib) const;
+    // Every preset the scene names exists in `lib`; the error names the JSON path.
+    Status checkPresets(const PresetLibrary& lib) const;
     ScatterLayer* findLayer(const std::string& name);
 };
 

@@ -5,20 +5,41 @@
 //   glm::mat4 m = a->instanceMatrices[0];
 #pragma once
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "asset/Image.h"
 #include "asset/Mesh.h"
+#include "deposit/Preset.h"
 #include "scene/Scene.h"
 #include "terrain/Heightfield.h"
 
 namespace scree {
 
 struct MaterialImages {
-    Image diffuse, specular, normal, cavity, detailDiffuse, detailNormal;
+    Image diffuse, specular, normal, cavity, detailDiffuse, detailNormal;  // the article's 8-texture set
+    // The article's merged set: DiffuseMap.a = SpecularMap, NormalMap.a = CavityMap,
+    // NormalDetail.a = DiffuseDetail (from the scene's packed files, else packed on load).
+    Image diffuseSpecular, normalCavity, detailPacked;
 };
+
+// A preset's deposit maps; every preset's are resampled to one size (texture array layers).
+struct PresetImages {
+    Image diffuseSpecular;  // RGBA: DiffuseDeposit (sRGB) + SpecularDeposit in alpha
+    Image normal;           // NormalDeposit
+    Image packed;           // the merged form: NormalDeposit.rgb + grey DiffuseDeposit in alpha
+    glm::vec3 packedColor{1.f};  // linear colour that the grey is multiplied by (the colouriser)
+};
+
+// The merged deposit texture: normal.rgb, and in alpha the diffuse's linear luminance divided by
+// twice its mean (so the grey uses the 8 bits well); packedDepositColor() gives the colour that
+// brings it back (twice the mean linear colour).
+Result<Image> packDepositTexture(const Image& diffuseSrgb, const Image& normal);
+glm::vec3 packedDepositColor(const Image& diffuseSrgb);
+// The merged surface maps from the unmerged ones.
+Status packSurfaceMaps(MaterialImages& m);
 
 constexpr int kRockLodCount = 3;  // subdivision levels L, L-1 and 0 (the cage's limit surface)
 
@@ -28,7 +49,8 @@ struct SceneAssets {
     float rockRadius = 1.f;       // bounding sphere about the mesh origin
     std::optional<Heightfield> terrain;
     MaterialImages rockMaps, terrainMaps;
-    Image depositDiffuse, depositNormal, depositSpecular;
+    PresetLibrary presets;               // built-in, the user's (next to the scene), the legacy "scene" one
+    std::vector<PresetImages> presetMaps;// parallel to presets.presets()
     std::vector<glm::mat4> instanceMatrices;  // parallel to scene.instances
     std::vector<Image> layerMasks;            // parallel to scene.layers (empty image: no mask)
     ScatterResult scatter;                    // what the layers placed
@@ -39,7 +61,11 @@ struct SceneAssets {
 struct RenderInstance {
     glm::mat4 model;
     DepositParams deposit;
+    int preset = 0;                   // index into assets.presets
+    glm::vec3 shelterDirection{0.f, 1.f, 0.f};  // the direction before variation (selects a shelter map)
 };
+// The terrain's, resolved like an instance's.
+RenderInstance terrainRenderInstance(const Scene& scene, const SceneAssets& assets);
 void collectRenderInstances(const Scene& scene, const SceneAssets& assets, std::vector<RenderInstance>& out);
 
 // Re-runs the scatter layers (after an edit) with the assets already loaded.

@@ -23,7 +23,7 @@ def absolutise(doc):
     d["asset"]["mesh"] = fix(d["asset"]["mesh"])
     for k in d["asset"]["textures"]: d["asset"]["textures"][k] = fix(d["asset"]["textures"][k])
     for k in d["terrain"]["textures"]: d["terrain"]["textures"][k] = fix(d["terrain"]["textures"][k])
-    for k in d["deposit_textures"]: d["deposit_textures"][k] = fix(d["deposit_textures"][k])
+    for k in d.get("deposit_textures", {}): d["deposit_textures"][k] = fix(d["deposit_textures"][k])
     for layer in d.get("layers", []):
         if "density_mask" in layer: layer["density_mask"] = fix(layer["density_mask"])
     return d
@@ -135,7 +135,7 @@ variant("missing_mesh.json", "file not found", lambda d: d["asset"].update(mesh=
 variant("missing_texture.json", "file not found",
         lambda d: d["asset"]["textures"].update(cavity=os.path.join(out, "no_such_cavity.png")), "no_such_cavity.png")
 os.makedirs(os.path.join(out, "a_folder.png"), exist_ok=True)
-variant("texture_is_folder.json", "a_folder.png", lambda d: d["deposit_textures"].update(normal=os.path.join(out, "a_folder.png")), "a_folder.png")
+variant("texture_is_folder.json", "a_folder.png", lambda d: d["terrain"]["textures"].update(normal=os.path.join(out, "a_folder.png")), "a_folder.png")
 os.makedirs(os.path.join(out, "a_folder.obj"), exist_ok=True)
 variant("mesh_is_folder.json", "is a directory", lambda d: d["asset"].update(mesh=os.path.join(out, "a_folder.obj")), "a_folder.obj")
 
@@ -186,6 +186,39 @@ for name, (data, phrase) in objs.items():
 with open(os.path.join(out, "long_line.obj"), "wb") as f:
     f.write(b"v 0 0 0 " + b"1" * (100 * 1024 * 1024) + b"\n")
 variant("obj_long_line.json", "long_line.obj", lambda d: d["asset"].update(mesh=os.path.join(out, "long_line.obj")), "long_line.obj")
+
+# Deposit presets: names the scene gives, variation, and broken preset files in a user folder.
+variant("preset_unknown.json", "$.layers[1].deposit.preset: unknown preset \"mos\"", lambda d: d["layers"][1].setdefault("deposit", {}).update(preset="mos"))
+variant("preset_instance_unknown.json", "$.instances[1].deposit.preset: unknown preset", lambda d: d["instances"][1]["deposit"].update(preset="tar"))
+variant("preset_bad_name.json", "$.deposit.preset", lambda d: d["deposit"].update(preset="Snow!"))
+variant("preset_type.json", "$.deposit.preset", lambda d: d["deposit"].update(preset=3))
+variant("variation_range.json", "$.layers[0].variation.coverage", lambda d: d["layers"][0]["variation"].update(coverage=5))
+variant("variation_unknown.json", "$.layers[0].variation.hue_shift: unknown field", lambda d: d["layers"][0]["variation"].update(hue_shift=2))
+variant("crevice_range.json", "$.deposit.crevice", lambda d: d["deposit"].update(crevice=99))
+snow = json.load(open(os.path.join(content, "presets", "snow.json")))
+for k in snow["textures"]: snow["textures"][k] = os.path.normpath(os.path.join(content, "presets", snow["textures"][k]))
+def user_preset(name, expect, edit, text=None):
+    folder = os.path.join(out, "user_" + name)
+    os.makedirs(os.path.join(folder, "presets"), exist_ok=True)
+    p = json.loads(json.dumps(snow))
+    p["name"] = name
+    edit(p)
+    with open(os.path.join(folder, "presets", name + ".json"), "w") as f:
+        f.write(text if text is not None else json.dumps(p, indent=1))
+    with open(os.path.join(folder, "scene.json"), "w") as f:
+        f.write(good_text)
+    manifest.append({"scene": os.path.join("user_" + name, "scene.json"), "culprit": name + ".json", "expect": expect})
+user_preset("p_json", "invalid JSON", lambda p: None, text='{"format": "scree-preset", "version": 1, "name": ')
+user_preset("p_field", "$.params.shine: unknown field", lambda p: p["params"].update(shine=1))
+user_preset("p_range", "$.params.coverage", lambda p: p["params"].update(coverage=3))
+user_preset("p_name", "does not match the file name", lambda p: p.update(name="other"))
+user_preset("p_texture", "no such file", lambda p: p["textures"].update(normal="missing_normal.png"))
+user_preset("p_format", "$.format", lambda p: p.update(format="scree-scene"))
+user_preset("p_version", "newer than this program", lambda p: p.update(version=9))
+user_preset("p_mapping", "$.mapping", lambda p: p.update(mapping="cubic"))
+user_preset("p_direction", "zero vector", lambda p: p["params"].update(direction=[0, 0, 0]))
+user_preset("p_no_textures", "$.textures", lambda p: p.pop("textures"))
+user_preset("p_image", "p_image.json", lambda p: p["textures"].update(diffuse=os.path.join(out, "garbage.png")))
 
 json.dump(manifest, open(os.path.join(out, "manifest.json"), "w"), indent=1)
 print(f"{len(manifest)} corpus scenes in {out}")

@@ -296,9 +296,9 @@ int main(int argc, char** argv) {
         for (const FillResult& f : *fill)
             if (f.name == "BasicPhong") phong = f.mpixPerSecond;
         for (const FillResult& f : *fill) {
-            char note[96];
-            std::snprintf(note, sizeof note, "%d textures, 1920x1080, ratio to BasicPhong %.3f", f.textures,
-                          phong > 0 ? f.mpixPerSecond / phong : 0.0);
+            char note[128];
+            std::snprintf(note, sizeof note, "ratio to BasicPhong %.3f; %d textures, %d fetches per pixel, 1920x1080",
+                          phong > 0 ? f.mpixPerSecond / phong : 0.0, f.textures, f.fetches);
             rows.push_back({"fill " + f.name, f.mpixPerSecond, "MPix/s", note});
         }
     }
@@ -308,9 +308,12 @@ int main(int argc, char** argv) {
             std::printf("%s\n", nlohmann::json{{"name", r.name}, {"value", r.value}, {"unit", r.unit}, {"device", device}, {"note", r.note}}.dump().c_str());
     } else {
         std::printf("device: %s\n", device.c_str());
-        std::printf("%-36s %12s  %-7s %s\n", "benchmark", "value", "unit", "note");
-        std::printf("%-36s %12s  %-7s %s\n", std::string(36, '-').c_str(), "------------", "-------", "----");
-        for (const Row& r : rows) std::printf("%-36s %12.2f  %-7s %s\n", r.name.c_str(), r.value, r.unit.c_str(), r.note.c_str());
+        size_t width = 36;
+        for (const Row& r : rows) width = std::max(width, r.name.size());
+        const int wi = int(width);
+        std::printf("%-*s %12s  %-7s %s\n", wi, "benchmark", "value", "unit", "note");
+        std::printf("%-*s %12s  %-7s %s\n", wi, std::string(width, '-').c_str(), "------------", "-------", "----");
+        for (const Row& r : rows) std::printf("%-*s %12.2f  %-7s %s\n", wi, r.name.c_str(), r.value, r.unit.c_str(), r.note.c_str());
     }
     return 0;
 }

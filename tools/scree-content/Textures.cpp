@@ -155,6 +155,83 @@ TileMaps makeSnow(int size, uint32_t seed) {
     return t;
 }
 
+TileMaps makeMoss(int size, uint32_t seed) {
+    TileMaps t{Image(size, size, 3), Image(size, size, 1), Image(), Image(size, size, 1)};
+    // Cushions of moss: rounded clumps (cellular domes) with fuzzy fine strands on top.
+    auto height = [&](float u, float v) {
+        float clumps = stones(u, v, 14, 0.9f, seed) + 0.6f * stones(u, v, 28, 0.8f, seed + 1);
+        float fuzz = fbm2({u * 96.f, v * 96.f}, {.octaves = 2, .seed = seed + 2}, 96);
+        return 0.02f * clumps + 0.004f * fuzz;
+    };
+    t.normal = normalFromHeight(size, height, 0.8f);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            float u = (x + 0.5f) / size, v = 1.f - (y + 0.5f) / size;
+            float h = sat(height(u, v) / 0.03f);
+            float patch = 0.5f + 0.5f * fbm2({u * 5.f, v * 5.f}, {.octaves = 3, .seed = seed + 3}, 5);
+            float fuzz = fbm2({u * 96.f, v * 96.f}, {.octaves = 2, .seed = seed + 2}, 96);
+            // Deep green in the hollows between cushions, yellow-green on their sunlit tops, a
+            // few brown dead patches.
+            glm::vec3 c = mix(glm::vec3(0.018f, 0.04f, 0.01f), glm::vec3(0.09f, 0.15f, 0.025f), h);
+            c = mix(c, glm::vec3(0.16f, 0.18f, 0.04f), sat((patch - 0.6f) * 3.f) * 0.6f);
+            c = mix(c, glm::vec3(0.07f, 0.05f, 0.02f), sat((0.3f - patch) * 4.f) * 0.5f);
+            c *= 0.85f + 0.3f * (0.5f + 0.5f * fuzz);
+            putSrgb(t.diffuse, x, y, c);
+            t.specular.at(x, y)[0] = sat(0.08f + 0.1f * h);  // damp but matte
+            t.cavity.at(x, y)[0] = sat(0.3f + 0.7f * h);
+        }
+    return t;
+}
+
+TileMaps makeSand(int size, uint32_t seed) {
+    TileMaps t{Image(size, size, 3), Image(size, size, 1), Image(), Image(size, size, 1)};
+    // Wind ripples (a warped sine across the tile) over fine grain.
+    auto height = [&](float u, float v) {
+        float warp = 0.06f * fbm2({u * 3.f, v * 3.f}, {.octaves = 3, .seed = seed}, 3);
+        float ripple = std::sin((v + warp) * 6.2831853f * 9.f + 1.3f * std::sin(u * 6.2831853f * 2.f));
+        float grain = fbm2({u * 128.f, v * 128.f}, {.octaves = 2, .seed = seed + 1}, 128);
+        return 0.006f * ripple + 0.0015f * grain;
+    };
+    t.normal = normalFromHeight(size, height, 1.f);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            float u = (x + 0.5f) / size, v = 1.f - (y + 0.5f) / size;
+            float h = height(u, v) / 0.0075f;
+            float grain = fbm2({u * 128.f, v * 128.f}, {.octaves = 2, .seed = seed + 1}, 128);
+            float tone = fbm2({u * 4.f, v * 4.f}, {.octaves = 3, .seed = seed + 2}, 4);
+            glm::vec3 c = mix(glm::vec3(0.36f, 0.26f, 0.15f), glm::vec3(0.52f, 0.40f, 0.25f), sat(0.55f + 0.3f * h + 0.3f * tone));
+            c *= 0.9f + 0.2f * (0.5f + 0.5f * grain);
+            float dark = gradientNoise2({u * 200.f, v * 200.f}, seed + 3, 200);
+            if (dark > 0.55f) c *= 0.6f;  // darker mineral grains
+            putSrgb(t.diffuse, x, y, c);
+            t.specular.at(x, y)[0] = sat(0.12f + 0.08f * grain);
+            t.cavity.at(x, y)[0] = sat(0.5f + 0.4f * h);
+        }
+    return t;
+}
+
+TileMaps makeDust(int size, uint32_t seed) {
+    TileMaps t{Image(size, size, 3), Image(size, size, 1), Image(), Image(size, size, 1)};
+    // A powdery film: almost flat, soft blotches of thicker dust, a faint fine speckle.
+    auto height = [&](float u, float v) {
+        return 0.002f * fbm2({u * 6.f, v * 6.f}, {.octaves = 4, .seed = seed}, 6) +
+               0.0005f * fbm2({u * 160.f, v * 160.f}, {.octaves = 1, .seed = seed + 1}, 160);
+    };
+    t.normal = normalFromHeight(size, height, 1.f);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            float u = (x + 0.5f) / size, v = 1.f - (y + 0.5f) / size;
+            float blot = 0.5f + 0.5f * fbm2({u * 6.f, v * 6.f}, {.octaves = 4, .seed = seed}, 6);
+            float speck = fbm2({u * 160.f, v * 160.f}, {.octaves = 1, .seed = seed + 1}, 160);
+            glm::vec3 c = mix(glm::vec3(0.30f, 0.28f, 0.25f), glm::vec3(0.44f, 0.42f, 0.38f), blot);
+            c *= 0.95f + 0.1f * speck;
+            putSrgb(t.diffuse, x, y, c);
+            t.specular.at(x, y)[0] = 0.05f;  // matte
+            t.cavity.at(x, y)[0] = sat(0.4f + 0.6f * blot);
+        }
+    return t;
+}
+
 TileMaps makeGround(int size, uint32_t seed) {
     TileMaps t{Image(size, size, 3), Image(size, size, 1), Image(), Image(size, size, 1)};
     // Gravel (cellular noise: a dome per cell, gaps where cells meet) in fine soil, with a few

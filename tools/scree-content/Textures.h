@@ -18,6 +18,9 @@ struct TileMaps { Image diffuse, specular, normal, cavity; };
 Image makeDetailDiffuse(int size, uint32_t seed);
 Image makeDetailNormal(int size, uint32_t seed);
 TileMaps makeSnow(int size, uint32_t seed);
+TileMaps makeMoss(int size, uint32_t seed);
+TileMaps makeSand(int size, uint32_t seed);
+TileMaps makeDust(int size, uint32_t seed);
 TileMaps makeGround(int size, uint32_t seed);
 // A grey density mask for scatter layers (not periodic).
 Image makeClusterMask(int size, uint32_t seed);

@@ -14,6 +14,7 @@
 #include "asset/UvRaster.h"
 #include "bake/CavityBake.h"
 #include "core/FileIO.h"
+#include "scene/SceneAssets.h"
 
 using namespace scree;
 
@@ -78,12 +79,34 @@ int main(int argc, char** argv) {
               save("rock_normal.png", rm.normal) && save("rock_cavity.png", *cavity);
     ok = ok && save("detail_diffuse.png", makeDetailDiffuse(256, seed + 100)) &&
          save("detail_normal.png", makeDetailNormal(256, seed + 100));
-    TileMaps snow = makeSnow(512, seed + 200);
-    ok = ok && save("snow_diffuse.png", snow.diffuse) && save("snow_normal.png", snow.normal) &&
-         save("snow_specular.png", snow.specular);
+    // The presets' deposit maps, and their merged form (NormalDeposit.rgb + grey DiffuseDeposit).
+    const std::pair<const char*, TileMaps (*)(int, uint32_t)> presets[] = {
+        {"snow", makeSnow}, {"moss", makeMoss}, {"sand", makeSand}, {"dust", makeDust}};
+    uint32_t presetSeed = seed + 200;
+    for (const auto& [name, make] : presets) {
+        TileMaps t = make(512, presetSeed);
+        presetSeed += 10;
+        const std::string n = name;
+        Result<Image> packed = packDepositTexture(t.diffuse, t.normal);
+        if (!packed) return fail(packed.error(), 1);
+        ok = ok && save(n + "_diffuse.png", t.diffuse) && save(n + "_normal.png", t.normal) &&
+             save(n + "_specular.png", t.specular) && save(n + "_packed.png", *packed);
+    }
     TileMaps ground = makeGround(512, seed + 300);
     ok = ok && save("ground_diffuse.png", ground.diffuse) && save("ground_normal.png", ground.normal) &&
          save("ground_specular.png", ground.specular) && save("ground_cavity.png", ground.cavity);
+    // The surfaces' merged maps (the article's packing, OpenImageIO's channel_append).
+    {
+        MaterialImages rockSet{rm.diffuse, rm.specular, rm.normal, *cavity, makeDetailDiffuse(256, seed + 100),
+                               makeDetailNormal(256, seed + 100), {}, {}, {}};
+        MaterialImages groundSet{ground.diffuse, ground.specular, ground.normal, ground.cavity, rockSet.detailDiffuse,
+                                 rockSet.detailNormal, {}, {}, {}};
+        if (Status s = packSurfaceMaps(rockSet); !s) return fail(s.error(), 1);
+        if (Status s = packSurfaceMaps(groundSet); !s) return fail(s.error(), 1);
+        ok = ok && save("rock_diffuse_specular.png", rockSet.diffuseSpecular) && save("rock_normal_cavity.png", rockSet.normalCavity) &&
+             save("detail_packed.png", rockSet.detailPacked) && save("ground_diffuse_specular.png", groundSet.diffuseSpecular) &&
+             save("ground_normal_cavity.png", groundSet.normalCavity);
+    }
     ok = ok && save("boulder_mask.png", makeClusterMask(256, seed + 400));
     stage.done("tiling maps + writing");
     return ok ? 0 : 1;

@@ -15,7 +15,7 @@ using namespace scree;
 
 int main(int argc, char** argv) {
     CLI::App app{"Renders a Scree scene to an image, headlessly.\n"
-                 "  scree-render SCENE.json -o OUT.png|OUT.exr [--size WxH] [--camera NAME]"};
+                 "  scree-render SCENE.json -o OUT.png|OUT.exr [--size WxH] [--camera NAME] [--preset NAME]"};
     std::string scenePath, outPath, size, cameraName, view = "shaded";
     int samples = 0;
     bool verbose = false;
@@ -26,6 +26,14 @@ int main(int argc, char** argv) {
     app.add_option("--samples", samples, "MSAA samples (default: the scene's)")->check(CLI::Range(1, 16));
     app.add_option("--view", view, "shaded | masks (R Mask, G NormalMask, B ShadowMask) | normals | geometric-normals")
         ->check(CLI::IsMember({"shaded", "masks", "normals", "geometric-normals"}));
+    std::string preset, textures = "merged", mapping = "auto";
+    bool noShelter = false;
+    app.add_option("--preset", preset, "Deposit preset for the whole scene (replaces the presets that layers, instances and the terrain name)");
+    app.add_option("--textures", textures, "merged (the article's four packed textures) | separate (eight)")
+        ->check(CLI::IsMember({"merged", "separate"}))->capture_default_str();
+    app.add_option("--mapping", mapping, "auto (from the presets) | uv | triplanar")
+        ->check(CLI::IsMember({"auto", "uv", "triplanar"}))->capture_default_str();
+    app.add_flag("--no-shelter", noShelter, "Render without the shelter maps");
     app.add_flag("-v,--verbose", verbose, "Print timings and the GL renderer on stderr");
     if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
 
@@ -42,6 +50,9 @@ int main(int argc, char** argv) {
         opts.height = h;
     }
     opts.samples = samples;
+    opts.merged = textures == "merged";
+    opts.mapping = mapping == "uv" ? 0 : mapping == "triplanar" ? 1 : -1;
+    opts.shelter = !noShelter;
     opts.view = view == "masks" ? DebugView::Masks : view == "normals" ? DebugView::BaseNormal
               : view == "geometric-normals" ? DebugView::GeometricNormal : DebugView::Shaded;
 
@@ -55,6 +66,17 @@ int main(int argc, char** argv) {
 
     Result<Scene> scene = loadScene(scenePath);
     if (!scene) return fail(scene.error(), 2);
+    if (!preset.empty()) {
+        if (!validPresetName(preset)) return fail("--preset " + preset + ": not a preset name (1-64 of a-z, 0-9, _ and -)", 2);
+        scene->deposit.preset = preset;
+        scene->depositTextures = {};
+        scene->terrainDeposit.preset.clear();
+        for (Instance& i : scene->instances) i.deposit.preset.clear();
+        for (ScatterLayer& L : scene->layers) {
+            L.deposit.preset.clear();
+            for (InstanceOverride& o : L.overrides) o.deposit.preset.clear();
+        }
+    }
     const Camera* cam = scene->findCamera(cameraName);
     if (!cam) return fail(scenePath + ": no camera named \"" + cameraName + "\"", 2);
     Result<SceneAssets> assets = loadSceneAssets(*scene);
@@ -71,6 +93,11 @@ int main(int argc, char** argv) {
     Result<Image> img = (*renderer)->render(*scene, *cam, opts);
     if (!img) return fail(img.error(), 1);
     lap("render");
+    if (verbose) {
+        const FrameStats& st = (*renderer)->lastStats();
+        std::fprintf(stderr, "scree-render: %s; %d draw calls, %zu rocks drawn, %d shelter maps\n", st.variant.c_str(), st.drawCalls,
+                     st.instances, st.shelterMaps);
+    }
 
     std::error_code ec;
     std::filesystem::path parent = std::filesystem::path(outPath).parent_path();
