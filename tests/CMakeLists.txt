@@ -19,7 +19,8 @@ add_executable(scree_tests
   CoreTest.cpp
   AtomicSaveTest.cpp
   TerrainTest.cpp
-  ScatterTest.cpp)
+  ScatterTest.cpp
+  PresetTest.cpp)
 target_link_libraries(scree_tests PRIVATE scree_engine GTest::gtest_main)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)

@@ -60,6 +60,10 @@ Result<DepositPreset> parsePreset(const std::string& text, const std::string& pa
         if (!errs.failed() && glm::length(p.params.direction) < 1e-6f) errs.fail("$.params.direction", "direction must not be the zero vector");
         o->finish();
     }
+    if (auto t = root.object("terrain")) {
+        readDepositOverride(*t, p.terrain, errs);
+        if (!errs.failed() && !p.terrain.preset.empty()) errs.fail("$.terrain.preset", "a preset's terrain block cannot name another preset");
+    }
     root.finish();
     if (errs.failed()) return makeError(errs.message());
     return p;
@@ -96,6 +100,7 @@ std::string serializePreset(const DepositPreset& p) {
     if (!p.textures.packed.empty()) t["packed"] = p.textures.packed;
     j["textures"] = t;
     j["params"] = writeDepositParams(p.params);
+    if (!p.terrain.empty()) j["terrain"] = writeDepositOverride(p.terrain);
     return j.dump(2) + "\n";
 }
 

@@ -4,7 +4,8 @@
 //   {"format": "scree-preset", "version": 1, "name": "moss", "mapping": "uv",
 //    "textures": {"diffuse": "../textures/moss_diffuse.png", "normal": "...", "specular": "...",
 //                 "packed": "../textures/moss_packed.png"},   // packed: optional
-//    "params": {"coverage": 0.45, ...}}
+//    "params": {"coverage": 0.45, ...},
+//    "terrain": {"coverage": 0.3}}                              // optional: the terrain's changes
 //
 // A library holds the built-in presets (content/presets) and the user's (a "presets" folder next
 // to the scene); a user preset with a built-in's name replaces it. Presets are validated on load
@@ -45,6 +46,7 @@ struct DepositPreset {
     std::string description;
     DepositMapping mapping = DepositMapping::Uv;
     DepositParams params;
+    DepositOverride terrain;  // what changes on the terrain (the ground wants less coverage than a rock)
     PresetTextures textures;
     std::string path;  // the file it came from (textures resolve against it); empty when unsaved
     PresetOrigin origin = PresetOrigin::Builtin;

@@ -28,13 +28,16 @@ std::string Scene::defaultPreset() const {
 }
 
 ResolvedDeposit Scene::resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
-                                      const ScatterLayer* varied, uint32_t id) const {
+                                      const ScatterLayer* varied, uint32_t id, bool terrain) const {
     std::string name = deposit.preset.empty() ? defaultPreset() : deposit.preset;
     for (const DepositOverride* o : chain)
         if (o && !o->preset.empty()) name = o->preset;
     ResolvedDeposit r;
     r.preset = lib.indexOf(name);
-    if (r.preset >= 0) r.params = lib.presets()[size_t(r.preset)].params;
+    if (r.preset >= 0) {
+        r.params = lib.presets()[size_t(r.preset)].params;
+        if (terrain) lib.presets()[size_t(r.preset)].terrain.applyTo(r.params);
+    }
     deposit.applyTo(r.params);
     // The layer's override, then its variation, then the instance's own override: an explicit
     // per-instance value wins over the jitter.
@@ -56,7 +59,9 @@ ResolvedDeposit Scene::scatteredDeposit(const ScatterInstance& inst, const Prese
     return resolveDeposit(lib, {&L.deposit, own}, &L, inst.id);
 }
 
-ResolvedDeposit Scene::terrainDepositParams(const PresetLibrary& lib) const { return resolveDeposit(lib, {&terrainDeposit}); }
+ResolvedDeposit Scene::terrainDepositParams(const PresetLibrary& lib) const {
+    return resolveDeposit(lib, {&terrainDeposit}, nullptr, 0, true);
+}
 
 Status Scene::checkPresets(const PresetLibrary& lib) const {
     auto check = [&](const std::string& name, const std::string& where) -> Status {

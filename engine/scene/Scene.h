@@ -119,11 +119,12 @@ struct Scene {
 
     std::string resolve(const std::string& relative) const;
     const Camera* findCamera(const std::string& name) const;  // empty name: the first camera
-    // The preset's parameters <- the scene's deposit <- the terrain's / layer's (+ its variation)
-    // <- the instance's override. The last preset named along that chain wins.
+    // The preset's parameters (+ its terrain block, for the terrain) <- the scene's deposit <- the
+    // terrain's / layer's (+ its variation) <- the instance's override. The last preset named
+    // along that chain wins.
     std::string defaultPreset() const;
     ResolvedDeposit resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
-                                   const ScatterLayer* varied = nullptr, uint32_t id = 0) const;
+                                   const ScatterLayer* varied = nullptr, uint32_t id = 0, bool terrain = false) const;
     ResolvedDeposit instanceDeposit(const Instance& inst, const PresetLibrary& lib) const;
     ResolvedDeposit terrainDepositParams(const PresetLibrary& lib) const;
     ResolvedDeposit scatteredDeposit(const ScatterInstance& inst, const PresetLibrary& lib) const;

@@ -172,9 +172,9 @@ TileMaps makeMoss(int size, uint32_t seed) {
             float fuzz = fbm2({u * 96.f, v * 96.f}, {.octaves = 2, .seed = seed + 2}, 96);
             // Deep green in the hollows between cushions, yellow-green on their sunlit tops, a
             // few brown dead patches.
-            glm::vec3 c = mix(glm::vec3(0.018f, 0.04f, 0.01f), glm::vec3(0.09f, 0.15f, 0.025f), h);
-            c = mix(c, glm::vec3(0.16f, 0.18f, 0.04f), sat((patch - 0.6f) * 3.f) * 0.6f);
-            c = mix(c, glm::vec3(0.07f, 0.05f, 0.02f), sat((0.3f - patch) * 4.f) * 0.5f);
+            glm::vec3 c = mix(glm::vec3(0.012f, 0.02f, 0.006f), glm::vec3(0.055f, 0.075f, 0.02f), h);
+            c = mix(c, glm::vec3(0.10f, 0.10f, 0.03f), sat((patch - 0.6f) * 3.f) * 0.6f);
+            c = mix(c, glm::vec3(0.05f, 0.035f, 0.015f), sat((0.3f - patch) * 4.f) * 0.5f);
             c *= 0.85f + 0.3f * (0.5f + 0.5f * fuzz);
             putSrgb(t.diffuse, x, y, c);
             t.specular.at(x, y)[0] = sat(0.08f + 0.1f * h);  // damp but matte
