@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "GoldenImage.h"
 #include "render/GlContext.h"
@@ -364,6 +365,178 @@ TEST_F(GL, ShaderCompileErrorNamesFileAndLine) {
     EXPECT_NE(r.error().find("lighting.glsl:3:"), std::string::npos) << r.error();
     EXPECT_EQ(r.error().find('\n'), std::string::npos) << r.error();
     fs::remove_all(dir);
+}
+
+// Flat ground (y = 0) under a top-down camera 20 m up: the frame spans 2 * 20 * tan(20°) = 14.56 m.
+Scene flatGround() {
+    Scene s = scatteredScene(10);
+    s.layers.clear();
+    s.terrain.height = 0.f;
+    s.terrain.size = 32.f;
+    s.sun.direction = {0.f, 1.f, 0.f};
+    s.cameras = {Camera{"top", {0.f, 20.f, 0.01f}, {0.f, 0.f, 0.f}, 40.f}};
+    return s;
+}
+constexpr float kTopSpan = 14.56f;  // metres across the 128 px frame of flatGround()'s camera
+
+TEST_F(GL, ShelterLeavesBareGroundUnderASlabThatFollowsTheDirection) {
+    Scene s = flatGround();
+    s.terrainDeposit.set("coverage", 0.9f);
+    s.terrainDeposit.set("transition", 20.f);
+    Instance slab;  // the rock squashed into a slab 2.5 m up
+    slab.id = 1;
+    slab.position = {0.f, 2.5f, 0.f};
+    slab.scale = {1.6f, 0.15f, 1.6f};
+    s.instances = {slab};
+    Uploaded p = prepare(s);
+    const Camera& top = p.scene.cameras[0];
+    RenderOptions o{.width = 128, .height = 128, .samples = 1, .view = DebugView::Masks, .shadows = false};
+    // Ground pixels without deposit: their count and mean x (in metres, +X right).
+    struct Bare { int count = 0; float x = 0.f; };
+    auto bare = [&](const Image& m) {
+        Bare b;
+        for (int y = 0; y < 128; ++y)
+            for (int x = 0; x < 128; ++x)
+                if (m.at(x, y)[0] < 0.1f) {
+                    ++b.count;
+                    b.x += ((x + 0.5f) / 128.f - 0.5f) * kTopSpan;
+                }
+        if (b.count) b.x /= float(b.count);
+        return b;
+    };
+    auto withDirection = [&](glm::vec3 d, bool shelter) {
+        p.scene.deposit.set("direction", d);
+        p.renderer->updateInstances(p.scene, p.assets);
+        o.shelter = shelter;
+        Result<Image> img = p.renderer->render(p.scene, top, o);
+        EXPECT_TRUE(img) << img.error();
+        return bare(*img);
+    };
+    // Without shelter, deposit everywhere: nothing is bare but a few slab rim pixels that face sideways.
+    EXPECT_LE(withDirection({0.6f, 1.f, 0.f}, false).count, 12);
+    // Deposit from above, tilted towards +X: the bare patch falls 2.5 * 0.6 = 1.5 m to the -X side
+    // of the slab (the rest of it is hidden under the slab).
+    Bare east = withDirection({0.6f, 1.f, 0.f}, true);
+    EXPECT_EQ(p.renderer->lastStats().shelterMaps, 1);
+    EXPECT_EQ(p.renderer->lastStats().shelterRefreshed, 1);
+    EXPECT_GT(east.count, 150);
+    EXPECT_LT(east.x, -0.8f);
+    // Tilted the other way, it moves to the +X side: the map follows the direction.
+    Bare west = withDirection({-0.6f, 1.f, 0.f}, true);
+    EXPECT_EQ(p.renderer->lastStats().shelterRefreshed, 1);
+    EXPECT_GT(west.count, 150);
+    EXPECT_GT(west.x, 0.8f);
+    EXPECT_NEAR(west.x - east.x, 2.f * 1.5f + 2.f * 0.5f, 1.5f);  // centroids of the visible crescents
+    // Straight down, the patch lies under the slab: (almost) nothing visible is bare.
+    EXPECT_LT(withDirection({0.f, 1.f, 0.f}, true).count, east.count / 4);
+    // Nothing changed: the cached map is reused.
+    ASSERT_TRUE(p.renderer->render(p.scene, top, o));
+    EXPECT_EQ(p.renderer->lastStats().shelterRefreshed, 0);
+    // The edge is soft: mask values strictly between 0 and 1 around the patch.
+    p.scene.deposit.set("direction", glm::vec3(0.6f, 1.f, 0.f));
+    p.renderer->updateInstances(p.scene, p.assets);
+    Image m = *p.renderer->render(p.scene, top, o);
+    int soft = 0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 64; ++x) soft += m.at(x, y)[0] > 0.1f && m.at(x, y)[0] < 0.8f;
+    EXPECT_GT(soft, 20);
+}
+
+TEST_F(GL, EveryShaderVariantCompilesAndLinks) {
+    auto r = Renderer::create();
+    ASSERT_TRUE(r) << r.error();
+    std::vector<ShaderVariant> all = allShaderVariants();
+    EXPECT_EQ(all.size(), size_t(2 * 2 * (1 + 2 * 2 * 3 * 2)));
+    std::set<std::vector<std::string>> distinct;
+    for (const ShaderVariant& v : all) {
+        Status st = (*r)->compileVariant(v);
+        EXPECT_TRUE(st) << v.name() << (v.terrain ? " (terrain)" : "") << ": " << st.error();
+        std::vector<std::string> key = v.defines();
+        key.push_back(v.terrain ? "terrain" : "mesh");
+        key.push_back(v.model == ShadingModel::BasicPhong ? "phong" : "deposit");
+        distinct.insert(key);
+    }
+    EXPECT_EQ(distinct.size(), all.size());
+}
+
+TEST_F(GL, FourPresetsInOneDrawPerLod) {
+    Scene s = flatGround();
+    s.hasTerrain = false;
+    s.deposit.set("coverage", 1.f);
+    s.deposit.set("transition", 50.f);
+    const char* names[] = {"snow", "moss", "sand", "dust"};
+    s.instances.clear();
+    for (int i = 0; i < 4; ++i) {
+        Instance r;
+        r.id = uint32_t(i + 1);
+        r.position = {-4.8f + 3.2f * float(i), 0.f, 0.f};
+        s.instances.push_back(r);
+    }
+    // Shelter off: its passes (one per distinct direction, and moss has its own) would add draws.
+    RenderOptions o{.width = 128, .height = 128, .samples = 1, .shelter = false, .shadows = false};
+    Uploaded same = prepare(s);
+    Image allSnow = *same.renderer->render(same.scene, same.scene.cameras[0], o);
+    const int snowDraws = same.renderer->lastStats().drawCalls;
+    for (int i = 0; i < 4; ++i) s.instances[size_t(i)].deposit.preset = names[i];
+    Uploaded mixed = prepare(s);
+    Image img = *mixed.renderer->render(mixed.scene, mixed.scene.cameras[0], o);
+    EXPECT_EQ(mixed.renderer->lastStats().drawCalls, snowDraws);
+    EXPECT_EQ(mixed.renderer->lastStats().drawCalls, 1);  // one LOD in use: one draw for four presets
+    EXPECT_NE(mixed.renderer->lastStats().variant.find("per instance"), std::string::npos);  // UV and triplanar presets
+    // Each rock shows its own preset's colour (the mean over its centre).
+    auto colour = [&](const Image& im, int i) {
+        int cx = int(((-4.8f + 3.2f * float(i)) / kTopSpan + 0.5f) * 128.f);
+        glm::dvec3 c(0.0);
+        for (int y = 60; y <= 68; ++y)
+            for (int x = cx - 4; x <= cx + 4; ++x) c += glm::dvec3(im.at(x, y)[0], im.at(x, y)[1], im.at(x, y)[2]);
+        return c / 81.0;
+    };
+    glm::dvec3 snow = colour(img, 0), moss = colour(img, 1), sand = colour(img, 2), dust = colour(img, 3);
+    EXPECT_NEAR(glm::length(snow - colour(allSnow, 0)), 0.0, 1e-3);
+    EXPECT_GT(moss.g, 1.3 * moss.b);       // green
+    EXPECT_LT(moss.g, 0.5 * snow.g);       // and dark
+    EXPECT_GT(sand.r, 1.25 * sand.b);      // warm
+    EXPECT_GT(snow.b, 0.95 * snow.r);      // snow is white to bluish
+    EXPECT_LT(dust.r, 0.8 * snow.r);       // dust is greyer than snow
+    for (int i = 1; i < 4; ++i) EXPECT_GT(glm::length(colour(img, i) - colour(allSnow, i)), 0.05) << names[i];
+}
+
+TEST_F(GL, TriplanarDepositRunsOnFromRockToGroundAtOneTexelSize) {
+    // A big slab lying on flat ground, fully covered: with world-space mapping its top shows the
+    // same deposit texels as the ground around it would; with UV mapping it does not.
+    auto render = [&](const char* preset, bool withSlab) {
+        Scene s = flatGround();
+        s.deposit.preset = preset;
+        s.deposit.set("coverage", 1.f);
+        s.deposit.set("transition", 50.f);
+        s.deposit.set("thickness", 1.f);  // the deposit's own normal everywhere
+        s.deposit.set("deposit_tiling", 0.7f);
+        s.deposit.set("shelter", 0.f);
+        s.deposit.set("texture_rotation", 0.f);
+        s.terrainDeposit = {};
+        s.instances.clear();
+        if (withSlab) {
+            Instance slab;
+            slab.id = 1;
+            slab.position = {0.f, 0.02f, 0.f};
+            slab.scale = {3.5f, 0.02f, 3.5f};  // a huge flat rock, 3.5x the asset
+            s.instances = {slab};
+        }
+        Uploaded p = prepare(s);
+        return *p.renderer->render(p.scene, p.scene.cameras[0], {.width = 128, .height = 128, .samples = 1, .shadows = false});
+    };
+    auto meanDiff = [](const Image& a, const Image& b) {  // over the slab's middle
+        double d = 0, n = 0;
+        for (int y = 52; y < 76; ++y)
+            for (int x = 52; x < 76; ++x)
+                for (int c = 0; c < 3; ++c, ++n) d += std::fabs(a.at(x, y)[c] - b.at(x, y)[c]) / std::max(1e-3f, b.at(x, y)[c]);
+        return d / n;
+    };
+    double triplanar = meanDiff(render("sand", true), render("sand", false));
+    double uv = meanDiff(render("snow", true), render("snow", false));
+    std::printf("relative difference slab vs ground: triplanar %.4f, UV %.4f\n", triplanar, uv);
+    EXPECT_LT(triplanar, 0.05) << "triplanar: relative difference slab vs ground";
+    EXPECT_GT(uv, 2.0 * triplanar) << "UV mapping should not line up (uv " << uv << ", triplanar " << triplanar << ")";
 }
 
 TEST_F(GL, DefaultSceneMatchesGolden) {
