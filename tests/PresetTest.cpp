@@ -213,6 +213,31 @@ TEST(Preset, SceneNamesAreResolvedAndCheckedAgainstTheLibrary) {
     EXPECT_NE(st.error().find("unknown preset \"slush\" (known: dust, moss, sand, snow)"), std::string::npos) << st.error();
 }
 
+TEST(Preset, DirectionPerSceneLayerAndInstance) {
+    Result<Scene> s = loadScene(kDefault);
+    ASSERT_TRUE(s) << s.error();
+    PresetLibrary lib = builtins();
+    for (ScatterLayer& L : s->layers) L.variation = {};
+    s->deposit.set("direction", glm::vec3(1.f, 1.f, 0.f));
+    s->layers[1].deposit.set("direction", glm::vec3(0.f, 1.f, 1.f));
+    s->layers[1].overrideFor(9).deposit.set("direction", glm::vec3(-1.f, 1.f, 0.f));
+    s->layers[1].overrideFor(10).deposit.set("profile", 1.f);  // the FAQ's smoothstep profile
+    ScatterInstance a, b, c, d;
+    a.layer = 0;
+    b.layer = c.layer = d.layer = 1;
+    b.id = 8;
+    c.id = 9;
+    c.overrideIndex = 0;
+    d.id = 10;
+    d.overrideIndex = 1;
+    EXPECT_EQ(s->scatteredDeposit(a, lib).params.direction, glm::vec3(1.f, 1.f, 0.f));   // the scene's
+    EXPECT_EQ(s->scatteredDeposit(b, lib).params.direction, glm::vec3(0.f, 1.f, 1.f));   // the layer's
+    EXPECT_EQ(s->scatteredDeposit(c, lib).params.direction, glm::vec3(-1.f, 1.f, 0.f));  // the instance's
+    EXPECT_EQ(s->scatteredDeposit(d, lib).params.profile, 1);
+    EXPECT_EQ(s->scatteredDeposit(b, lib).params.profile, lib.find("snow")->params.profile);
+    EXPECT_EQ(s->terrainDepositParams(lib).params.direction, glm::vec3(1.f, 1.f, 0.f));
+}
+
 TEST(Variation, NeighboursDifferWhileTheLayoutStaysPut) {
     Result<Scene> s = loadScene(kDefault);
     ASSERT_TRUE(s) << s.error();

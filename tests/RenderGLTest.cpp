@@ -191,6 +191,23 @@ TEST_F(GL, UpsideDownRockKeepsDepositOnItsWorldUpSide) {
         // Surfaces facing down carry none at all, seen from above or below.
         EXPECT_EQ(a.downCovered, 0);
         EXPECT_EQ(b.downCovered, 0);
+        // The FAQ's smoothstep profile: the same orientation rule, a softer slope falloff.
+        s.instances[0].deposit.set("profile", 1.f);
+        Views aboveS = renderViews(s, "above"), belowS = renderViews(s, "below");
+        Counts as = count(aboveS, 0.5f);
+        EXPECT_GE(as.upCovered, int(0.9 * as.up)) << as.upCovered << " of " << as.up;
+        // Its falloff reaches a little past the horizon (|n - dir| < 1.5: about 97 degrees),
+        // nothing beyond.
+        for (const Views* v : {&aboveS, &belowS}) {
+            int under = 0;
+            for (int y = 0; y < v->masks.height; ++y)
+                for (int x = 0; x < v->masks.width; ++x)
+                    under += isRock(v->masks, x, y) && worldUp(v->normals, x, y) < -0.15f && v->masks.at(x, y)[0] > 0.f;
+            EXPECT_EQ(under, 0);
+        }
+        double diff = 0;  // and it is a different mask
+        for (size_t i = 0; i < above.masks.pixels.size(); i += 4) diff += std::fabs(above.masks.pixels[i] - aboveS.masks.pixels[i]);
+        EXPECT_GT(diff, 50.0);
     }
 }
 

@@ -1,13 +1,21 @@
-// Fuzzes the scene reader. Oracle beyond "no crash": whatever parses must serialise, parse again
-// and serialise to the same text (the document round-trips).
+// Fuzzes the scene and preset readers. Oracle beyond "no crash": whatever parses must serialise,
+// parse again and serialise to the same text (the document round-trips).
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "deposit/Preset.h"
 #include "scene/Scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::string text(reinterpret_cast<const char*>(data), size);
+    if (scree::Result<scree::DepositPreset> p = scree::parsePreset(text, "fuzz.json"); p) {
+        std::string once = scree::serializePreset(*p);
+        scree::Result<scree::DepositPreset> again = scree::parsePreset(once, "fuzz.json");
+        if (!again || scree::serializePreset(*again) != once) std::abort();
+    } else if (p.error().find('\n') != std::string::npos) {
+        std::abort();
+    }
     scree::Result<scree::Scene> s = scree::parseScene(text, "fuzz.json");
     if (!s) {
         if (s.error().find('\n') != std::string::npos) std::abort();  // messages are one line
