@@ -28,7 +28,7 @@ struct InstanceData {
     vec4 rimLight;          // rgb, w specular strength
     vec4 rimLightDeposit;   // rgb, w specular deposit strength
     vec4 gloss;             // x glossiness, y glossiness deposit, z normal deposit strength, w crevice
-    vec4 depositXform;      // deposit texture transform: x,y = DepositTiling * (cos, sin) of the rotation
+    vec4 depositXform;      // deposit texture transform: xy = DepositTiling * (cos, sin) of the rotation, zw = (cos, sin)
     vec4 depositOffset;     // xy offset (tiles), z detail tiling, w preset (texture array layer)
     vec4 depositColor;      // rgb multiplies DiffuseDeposit (8-texture form), w mapping (0 uv, 1 triplanar)
     vec4 packedColor;       // rgb colourises the grey deposit (merged form), w unused

@@ -73,7 +73,7 @@ DepositTexel fetchDeposit(vec2 st, float layer) {
 
 // The deposit normal's xy turned back by the texture rotation (its texels are rotated).
 vec2 unrotate(vec2 xy) {
-    vec2 cs = normalize(v.depositXform.xy);
+    vec2 cs = v.depositXform.zw;
     return vec2(cs.x * xy.x + cs.y * xy.y, -cs.y * xy.x + cs.x * xy.y);
 }
 
@@ -179,7 +179,7 @@ void main() {
         facing = dot(nBase, DepositDirection);
     } else {
         // The article's FAQ profile for wind-blown deposit.
-        facing = pow(smoothstep(0.0, 1.0, (1.5 - length(nBase - DepositDirection)) / 1.5), 0.5);
+        facing = sqrt(smoothstep(0.0, 1.0, (1.5 - length(nBase - DepositDirection)) / 1.5));  // pow(x, 0.5)
     }
     float cavity = mix(1.0, cavityMap, sat(DepositThickness));
     float base = facing * cavity + Crevice * (1.0 - cavityMap);

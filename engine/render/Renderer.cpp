@@ -50,7 +50,7 @@ InstanceGpu packInstance(const glm::mat4& model, const DepositParams& p, int pre
     g.rimLightDeposit = {p.rimLightDeposit, p.specularDepositStrength};
     g.gloss = {p.glossiness, p.glossinessDeposit, p.normalDepositStrength, p.crevice};
     const float a = glm::radians(p.textureRotation);
-    g.depositXform = {p.depositTiling * std::cos(a), p.depositTiling * std::sin(a), 0.f, 0.f};
+    g.depositXform = {p.depositTiling * std::cos(a), p.depositTiling * std::sin(a), std::cos(a), std::sin(a)};
     g.depositOffset = {p.textureOffset, p.detailTiling, float(preset)};
     g.depositColor = {p.depositColor, mapping == DepositMapping::Triplanar ? 1.f : 0.f};
     g.packedColor = {p.depositColor * packedColor, 0.f};
