@@ -41,4 +41,33 @@ if command -v oiiotool >/dev/null; then
     info=$(oiiotool --info -v "$out/ok.exr" 2>&1)
     [[ $info == *half* ]] || { echo "FAIL exr is not half float: $info"; fails=$((fails+1)); }
 fi
+# Presets: each renders, and each looks different; an unknown one is refused.
+check bad_preset 2 "error: --preset slush: unknown preset (known: dust, moss, sand, snow)" -- "$render" "$scene" -o "$out/x.png" --preset slush
+sums=""
+for p in snow moss sand dust; do
+    check "preset_$p" 0 "" -- "$render" "$scene" -o "$out/preset_$p.png" --size 64x48 --camera close --preset "$p"
+    sums="$sums $(md5sum < "$out/preset_$p.png" | cut -c1-32)"
+done
+[[ $(tr ' ' '\n' <<<"$sums" | sed '/^$/d' | sort -u | wc -l) -eq 4 ]] && echo "ok   presets differ" || { echo "FAIL presets render alike"; fails=$((fails+1)); }
+check separate_textures 0 "" -- "$render" "$scene" -o "$out/sep.png" --size 64x48 --textures separate --mapping triplanar --no-shelter
+# A version 2 scene (deposit_textures, no presets) still loads and renders: its maps become the
+# "scene" preset.
+python3 - "$scene" "$out/v2.json" <<'PY'
+import json, os, sys
+src, dest = sys.argv[1:]
+d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
+fix = lambda p: os.path.normpath(os.path.join(base, p))
+d["version"] = 2
+d["asset"]["mesh"] = fix(d["asset"]["mesh"])
+for g in (d["asset"]["textures"], d["terrain"]["textures"]):
+    for k in g: g[k] = fix(g[k])
+for l in d["layers"]:
+    if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])
+    l.pop("variation", None)
+d["deposit"] = {"coverage": 0.5}
+d["deposit_textures"] = {k: fix("../textures/snow_%s.png" % k) for k in ("diffuse", "normal", "specular")}
+d["terrain"]["erosion"]["droplets"] = 1000
+json.dump(d, open(dest, "w"))
+PY
+check legacy_v2 0 "" -- "$render" "$out/v2.json" -o "$out/v2.png" --size 64x48
 [[ $fails -eq 0 ]]

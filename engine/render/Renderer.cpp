@@ -34,7 +34,7 @@ struct InstanceGpu {
     glm::vec4 coverage, direction, shadowColor, rimLight, rimLightDeposit, gloss;
     glm::vec4 depositXform, depositOffset, depositColor, packedColor, shelter;
 };
-static_assert(sizeof(InstanceGpu) == 2 * 64 + 11 * 16);
+static_assert(sizeof(InstanceGpu) == 2 * 64 + 11 * 16 && sizeof(InstanceGpu) == kInstanceBlockBytes);
 
 // preset: texture array layer; packedColor: the preset's colouriser for the merged form.
 InstanceGpu packInstance(const glm::mat4& model, const DepositParams& p, int preset, DepositMapping mapping,

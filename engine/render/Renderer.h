@@ -29,7 +29,8 @@ namespace scree {
 enum class DebugView : int { Shaded = 0, Masks = 1, BaseNormal = 2, GeometricNormal = 3 };
 enum class ShadingModel { Deposit, BasicPhong };
 
-constexpr int kMaxShelterMaps = 4;  // distinct deposit directions with their own shelter map
+constexpr int kMaxShelterMaps = 4;
+constexpr size_t kInstanceBlockBytes = 304;  // one rock's block in the Instances buffer (transform + deposit parameters)  // distinct deposit directions with their own shelter map
 
 // One compiled form of the surface shaders (deposit.frag's defines; see its header).
 struct ShaderVariant {

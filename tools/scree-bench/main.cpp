@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
             double footprint = 2048.0 * 2048.0 * 4.0 + double(placed) * 2.0 * 16.0;
             rows.push_back({"memory per instance, scatter working set", (double(st->candidates) * 8.0 + poissonGrid + footprint) / double(placed), "bytes",
                             "transient: candidates, Poisson grid, footprint grid and entries"});
-            rows.push_back({"memory per instance, GPU", double(sizeof(glm::mat4) * 2 + 7 * 16 + 4), "bytes",
+            rows.push_back({"memory per instance, GPU", double(kInstanceBlockBytes + sizeof(uint32_t)), "bytes",
                             "instance block (transform, normal matrix, deposit parameters) + visible index"});
         }
     }

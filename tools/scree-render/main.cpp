@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
     if (!scene) return fail(scene.error(), 2);
     if (!preset.empty()) {
         if (!validPresetName(preset)) return fail("--preset " + preset + ": not a preset name (1-64 of a-z, 0-9, _ and -)", 2);
+        PresetLibrary lib;  // the presets this scene sees: built-in, then the user's beside it
+        if (Status s = lib.addFolder(builtinPresetDirectory(), PresetOrigin::Builtin); !s) return fail(s.error(), 2);
+        if (Status s = lib.addFolder(userPresetDirectory(scenePath), PresetOrigin::User); !s) return fail(s.error(), 2);
+        if (!lib.find(preset)) return fail("--preset " + preset + ": unknown preset (known: " + lib.names() + ")", 2);
         scene->deposit.preset = preset;
         scene->depositTextures = {};
         scene->terrainDeposit.preset.clear();
