@@ -779,8 +779,15 @@ Result<Image> Renderer::render(const Scene& scene, const Camera& cam, const Rend
             I.shelterCached[k] = f.shelterViewProj[k];
             I.shelterCachedGeneration[k] = I.instanceGeneration;
             ++shelterRefreshed;
+            // LOD by the caster's size in the map (as the view does by pixels): a stone a few
+            // texels wide needs no more than the cage's limit surface.
+            const float texel = f.shelterParams[k].y;  // the normal offset is one texel (m)
+            auto lodInMap = [texel](const glm::vec4& sph) {
+                float px = sph.w / std::max(texel, 1e-6f);
+                return px > 60.f ? 0 : px > 20.f ? 1 : 2;
+            };
             addPass({.viewProj = f.shelterViewProj[k], .fbo = I.shelterFbo[k].id(), .size = I.shelterSize},
-                    [](const glm::vec4&) { return 0; }, [](const TerrainChunk&) { return 0; }, false);
+                    lodInMap, [](const TerrainChunk&) { return 0; }, false);
         }
     uploadDynamic(I.visibleSsbo, I.visibleCapacity, allVisible.data(), allVisible.size() * sizeof(uint32_t));
     uploadDynamic(I.chunkSsbo, I.chunkCapacity, allChunks.data(), allChunks.size() * sizeof(glm::ivec4));
