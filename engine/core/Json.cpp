@@ -265,4 +265,19 @@ Result<Json> parseJsonStrict(const std::string& text, const std::string& path) {
     return doc;
 }
 
+Result<int> readDocumentHeader(JsonObject& root, JsonErrors& errs, const char* format, int newest, const char* kind) {
+    std::string f;
+    if (!root.string("format", f, true)) return makeError(errs.message());
+    if (f != format) {
+        errs.fail("$.format", "expected \"" + std::string(format) + "\", got \"" + f.substr(0, 64) + "\"");
+        return makeError(errs.message());
+    }
+    int version = 0;
+    if (!root.integer("version", version, 1, 1 << 30, true)) return makeError(errs.message());
+    if (version > newest)
+        return makeError(errs.file + ": " + kind + " version " + std::to_string(version) + " is newer than this program supports (" +
+                         std::to_string(newest) + "); update Scree");
+    return version;
+}
+
 }  // namespace scree

@@ -84,4 +84,8 @@ private:
     std::set<std::string> mSeen;
 };
 
+// The header every Scree document starts with: "format" must be `format`, "version" an integer
+// from 1 to `newest` (a newer one is refused: "update Scree"). Returns the version.
+Result<int> readDocumentHeader(JsonObject& root, JsonErrors& errs, const char* format, int newest, const char* kind);
+
 }  // namespace scree

@@ -23,17 +23,7 @@ Result<DepositPreset> parsePreset(const std::string& text, const std::string& pa
     JsonErrors errs{path, {}};
     JsonObject root(*parsed, "$", errs);
     if (!root.valid()) return makeError(errs.message());
-    std::string format;
-    if (!root.string("format", format, true)) return makeError(errs.message());
-    if (format != kPresetFormat) {
-        errs.fail("$.format", "expected \"" + std::string(kPresetFormat) + "\", got \"" + format.substr(0, 64) + "\"");
-        return makeError(errs.message());
-    }
-    int version = 0;
-    if (!root.integer("version", version, 1, 1 << 30, true)) return makeError(errs.message());
-    if (version > kPresetVersion)
-        return makeError(path + ": preset version " + std::to_string(version) + " is newer than this program supports (" +
-                         std::to_string(kPresetVersion) + "); update Scree");
+    if (Result<int> v = readDocumentHeader(root, errs, kPresetFormat, kPresetVersion, "preset"); !v) return v.takeError();
     DepositPreset p;
     p.path = path;
     if (root.string("name", p.name, true) && !validPresetName(p.name))

@@ -87,23 +87,33 @@ GpuMesh uploadMesh(const TriMesh& m) {
     return g;
 }
 
-gl::Texture uploadTexture(const Image& img, bool srgb) {
+// A mipmapped, repeating 8-bit texture: GL_TEXTURE_2D from one image, or GL_TEXTURE_2D_ARRAY
+// with one layer per image (all the size and channel count of the first).
+gl::Texture uploadImages(GLenum target, const std::vector<const Image*>& layers, bool srgb) {
+    const Image& first = *layers.front();
     GLenum internal, format;
-    switch (img.channels) {
+    switch (first.channels) {
         case 1: internal = GL_R8; format = GL_RED; break;
         case 2: internal = GL_RG8; format = GL_RG; break;
         case 3: internal = srgb ? GL_SRGB8 : GL_RGB8; format = GL_RGB; break;
         default: internal = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8; format = GL_RGBA; break;
     }
-    std::vector<uint8_t> bytes(img.pixels.size());
-    for (size_t i = 0; i < bytes.size(); ++i)
-        bytes[i] = uint8_t(std::lround(std::clamp(img.pixels[i], 0.f, 1.f) * 255.f));
     int levels = 1;
-    for (int s = std::max(img.width, img.height); s > 1; s >>= 1) ++levels;
-    gl::Texture t = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(t.id(), levels, internal, img.width, img.height);
+    for (int s = std::max(first.width, first.height); s > 1; s >>= 1) ++levels;
+    gl::Texture t = gl::createTexture(target);
+    if (target == GL_TEXTURE_2D_ARRAY) glTextureStorage3D(t.id(), levels, internal, first.width, first.height, GLsizei(layers.size()));
+    else glTextureStorage2D(t.id(), levels, internal, first.width, first.height);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(t.id(), 0, 0, 0, img.width, img.height, format, GL_UNSIGNED_BYTE, bytes.data());
+    std::vector<uint8_t> bytes;
+    for (size_t l = 0; l < layers.size(); ++l) {
+        const Image& img = *layers[l];
+        bytes.resize(img.pixels.size());
+        for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = uint8_t(std::lround(std::clamp(img.pixels[i], 0.f, 1.f) * 255.f));
+        if (target == GL_TEXTURE_2D_ARRAY)
+            glTextureSubImage3D(t.id(), 0, 0, 0, GLint(l), img.width, img.height, 1, format, GL_UNSIGNED_BYTE, bytes.data());
+        else
+            glTextureSubImage2D(t.id(), 0, 0, 0, img.width, img.height, format, GL_UNSIGNED_BYTE, bytes.data());
+    }
     glGenerateTextureMipmap(t.id());
     glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -113,6 +123,7 @@ gl::Texture uploadTexture(const Image& img, bool srgb) {
     // sample (a 64x64 frame took minutes), and goldens must not depend on a GPU's own choice.
     return t;
 }
+gl::Texture uploadTexture(const Image& img, bool srgb) { return uploadImages(GL_TEXTURE_2D, {&img}, srgb); }
 
 struct GpuMaterial {
     gl::Texture maps[6];    // diffuse, specular, normal, cavity, detail diffuse, detail normal
@@ -131,35 +142,6 @@ GpuMaterial uploadMaterial(const MaterialImages& m) {
     g.packed[1] = uploadTexture(m.normalCavity, false);
     g.packed[2] = uploadTexture(m.detailPacked, false);
     return g;
-}
-
-// One texture array layer per preset (all the same size), mipmapped like uploadTexture.
-gl::Texture uploadArray(const std::vector<const Image*>& layers, bool srgb) {
-    const Image& first = *layers.front();
-    GLenum internal, format;
-    switch (first.channels) {
-        case 1: internal = GL_R8; format = GL_RED; break;
-        case 3: internal = srgb ? GL_SRGB8 : GL_RGB8; format = GL_RGB; break;
-        default: internal = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8; format = GL_RGBA; break;
-    }
-    int levels = 1;
-    for (int s = std::max(first.width, first.height); s > 1; s >>= 1) ++levels;
-    gl::Texture t = gl::createTexture(GL_TEXTURE_2D_ARRAY);
-    glTextureStorage3D(t.id(), levels, internal, first.width, first.height, GLsizei(layers.size()));
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    std::vector<uint8_t> bytes;
-    for (size_t l = 0; l < layers.size(); ++l) {
-        const Image& img = *layers[l];
-        bytes.resize(img.pixels.size());
-        for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = uint8_t(std::lround(std::clamp(img.pixels[i], 0.f, 1.f) * 255.f));
-        glTextureSubImage3D(t.id(), 0, 0, 0, GLint(l), img.width, img.height, 1, format, GL_UNSIGNED_BYTE, bytes.data());
-    }
-    glGenerateTextureMipmap(t.id());
-    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
-    return t;
 }
 
 // A depth texture (array) for the shadow and shelter passes: compare mode, bilinear PCF.
@@ -352,6 +334,19 @@ struct Renderer::Impl {
     Target target;
 
     explicit Impl(std::string dir) : shaders(std::move(dir)) {}
+
+    // Every preset's deposit maps as layers of three texture arrays (units 6, 7, 8).
+    void uploadPresetMaps(const std::vector<PresetImages>& maps) {
+        std::vector<const Image*> ds, nm, pk;
+        for (const PresetImages& m : maps) {
+            ds.push_back(&m.diffuseSpecular);
+            nm.push_back(&m.normal);
+            pk.push_back(&m.packed);
+        }
+        depositArrays[0] = uploadImages(GL_TEXTURE_2D_ARRAY, ds, true);
+        depositArrays[1] = uploadImages(GL_TEXTURE_2D_ARRAY, nm, false);
+        depositArrays[2] = uploadImages(GL_TEXTURE_2D_ARRAY, pk, false);
+    }
 
     void bindMaterial(const GpuMaterial& m, bool merged) {
         if (merged) {
@@ -561,15 +556,7 @@ Status Renderer::upload(const Scene& scene, const SceneAssets& a) {
         I.terrainMaps = uploadMaterial(a.terrainMaps);
     }
     if (a.presetMaps.empty()) return makeError(scene.path + ": no deposit presets loaded");
-    std::vector<const Image*> ds, nm, pk;
-    for (const PresetImages& m : a.presetMaps) {
-        ds.push_back(&m.diffuseSpecular);
-        nm.push_back(&m.normal);
-        pk.push_back(&m.packed);
-    }
-    I.depositArrays[0] = uploadArray(ds, true);
-    I.depositArrays[1] = uploadArray(nm, false);
-    I.depositArrays[2] = uploadArray(pk, false);
+    I.uploadPresetMaps(a.presetMaps);
     updateInstances(scene, a);
     return okStatus();
 }
@@ -955,15 +942,7 @@ Result<std::vector<FillResult>> runFillBenchmark(const SceneAssets& a, const Fil
     GpuMesh mesh = uploadMesh(quad);
     GpuMaterial mat = uploadMaterial(a.rockMaps);
     if (a.presetMaps.empty()) return makeError("the fill benchmark needs the deposit presets");
-    std::vector<const Image*> ds, nm, pk;
-    for (const PresetImages& m : a.presetMaps) {
-        ds.push_back(&m.diffuseSpecular);
-        nm.push_back(&m.normal);
-        pk.push_back(&m.packed);
-    }
-    I.depositArrays[0] = uploadArray(ds, true);
-    I.depositArrays[1] = uploadArray(nm, false);
-    I.depositArrays[2] = uploadArray(pk, false);
+    I.uploadPresetMaps(a.presetMaps);
     // The snow preset's parameters (the article's look), on layer 0 of the shelter maps.
     const int snow = std::max(0, a.presets.indexOf("snow"));
     const DepositParams p = a.presets.size() ? a.presets.presets()[size_t(snow)].params : DepositParams{};

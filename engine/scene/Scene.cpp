@@ -183,18 +183,11 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
     JsonObject root(doc, "$", errs);
     if (!root.valid()) return makeError(errs.message());
 
-    std::string format;
-    if (!root.string("format", format, true)) return makeError(errs.message());
-    if (format != kSceneFormat) {
-        errs.fail("$.format", "expected \"" + std::string(kSceneFormat) + "\", got \"" + format.substr(0, 64) + "\"");
-        return makeError(errs.message());
-    }
+    Result<int> version = readDocumentHeader(root, errs, kSceneFormat, kSceneVersion, "scene");
+    if (!version) return version.takeError();
     Scene s;
     s.path = path;
-    if (!root.integer("version", s.version, 1, 1 << 30, true)) return makeError(errs.message());
-    if (s.version > kSceneVersion)
-        return makeError(path + ": scene version " + std::to_string(s.version) + " is newer than this program supports (" +
-                         std::to_string(kSceneVersion) + "); update Scree");
+    s.version = *version;
 
     readDepositOverride(root, "deposit", s.deposit, errs);
 
