@@ -9,9 +9,10 @@ set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover
 set(E ${CMAKE_SOURCE_DIR}/engine)
 add_library(scree_fuzz_engine STATIC
   ${E}/core/Log.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp
-  ${E}/deposit/DepositParams.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
+  ${E}/deposit/DepositParams.cpp ${E}/deposit/Preset.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
   ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/scene/Scene.cpp)
 target_include_directories(scree_fuzz_engine PUBLIC ${E} PRIVATE ${TINYOBJ_INCLUDE_DIR})
+target_compile_definitions(scree_fuzz_engine PRIVATE SCREE_PRESET_DIR="${SCREE_CONTENT_DIR}/presets")
 target_compile_options(scree_fuzz_engine PRIVATE ${FUZZ_FLAGS})
 target_link_libraries(scree_fuzz_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Scree::OpenSubdiv Scree::OpenImageIO)
 
