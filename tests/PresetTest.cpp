@@ -272,6 +272,11 @@ TEST(Variation, NeighboursDifferWhileTheLayoutStaysPut) {
     EXPECT_NE(p.depositColor, q.depositColor);
     EXPECT_NE(p.textureOffset, q.textureOffset);
     EXPECT_NE(p.textureRotation, q.textureRotation);
+    // The renderer's fast path (the layer's block, varied) is what the scene's resolution gives.
+    for (size_t i : {bi, bj, idx.back()}) {
+        DepositParams full = s->scatteredDeposit(a->scatter.instances[i], a->presets).params;
+        EXPECT_EQ(std::memcmp(&full, &withVar[first + i].deposit, sizeof full), 0);
+    }
     // Within the ranges asked for.
     const DepositParams base = s->resolveDeposit(a->presets, {&L.deposit}).params;
     for (size_t i : idx) {

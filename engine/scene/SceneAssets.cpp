@@ -271,14 +271,15 @@ void collectRenderInstances(const Scene& scene, const SceneAssets& a, std::vecto
     for (const ScatterInstance& s : a.scatter.instances) {
         const ScatterLayer& L = scene.layers[s.layer];
         const ResolvedDeposit& base = layerBase[s.layer];
-        if (s.overrideIndex < 0 && !L.variation.any()) {
-            out.push_back(renderInstance(s.matrix(), base, base));
+        if (s.overrideIndex < 0) {  // the common case: the layer's block, varied (no lookups)
+            ResolvedDeposit r = base;
+            L.variation.apply(r.params, L.seed, s.id);
+            out.push_back(renderInstance(s.matrix(), r, base));
             continue;
         }
         ResolvedDeposit r = scene.scatteredDeposit(s, a.presets);
         // The shelter map follows the direction an override names, not the jitter.
-        ResolvedDeposit unvaried = s.overrideIndex < 0 ? base
-                                   : scene.resolveDeposit(a.presets, {&L.deposit, &L.overrides[size_t(s.overrideIndex)].deposit});
+        ResolvedDeposit unvaried = scene.resolveDeposit(a.presets, {&L.deposit, &L.overrides[size_t(s.overrideIndex)].deposit});
         out.push_back(renderInstance(s.matrix(), r, unvaried));
     }
 }
