@@ -210,7 +210,8 @@ Result<SceneAssets> loadSceneAssets(const Scene& scene) {
         size = std::max({size, a.presetMaps[i].diffuseSpecular.width, a.presetMaps[i].diffuseSpecular.height});
     }
     for (PresetImages& m : a.presetMaps)
-        for (Image* img : {&m.diffuseSpecular, &m.normal, &m.packed}) *img = resizeImage(*img, size, size);
+        for (Image* img : {&m.diffuseSpecular, &m.normal, &m.packed})
+            if (img->width != size || img->height != size) *img = resizeImage(*img, size, size);
     a.instanceMatrices.reserve(scene.instances.size());
     for (const Instance& inst : scene.instances)
         a.instanceMatrices.push_back(instanceMatrix(inst, a.terrain ? &*a.terrain : nullptr));
