@@ -16,5 +16,7 @@ void main() {
     vec3 N = normalize(TBN * unpackNormal(texture(NormalMap, v.uv).rgb));
     float specular = v.rimLight.w * texture(SpecularMap, v.uv).r;
     vec3 V = normalize(frame.cameraPos.xyz - v.worldPos);
-    outColor = vec4(phongLighting(N, V, diffuse, diffuse * specular, v.gloss.x, sunShadow(v.worldPos, v.normal)), 1.0);
+    vec3 color = phongLighting(N, V, diffuse, diffuse * specular, v.gloss.x, sunShadow(v.worldPos, v.normal));
+    if (frame.options.x == 4) color = instanceColor(v.instance);
+    outColor = vec4(color, 1.0);
 }

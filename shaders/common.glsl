@@ -11,7 +11,7 @@ layout(std140, binding = 0) uniform Frame {
     vec4 sunColor;      // rgb * intensity
     vec4 skyColor;      // rgb * intensity
     vec4 groundColor;   // rgb * intensity
-    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal), y: sun shadows on (programs built with SUN_SHADOWS)
+    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal, 4 instance id), y: sun shadows on (programs built with SUN_SHADOWS)
     mat4 shadowViewProj;// world -> sun shadow map clip space
     vec4 shadowParams;  // x: texel size (uv), y: normal offset (m), z: depth bias, w: PCF radius (texels)
     mat4 shelterViewProj[4]; // world -> shelter map clip space, one per deposit direction in use
@@ -45,3 +45,9 @@ layout(std430, binding = 2) readonly buffer Visible {
 };
 
 float sat(float x) { return clamp(x, 0.0, 1.0); }
+
+// The id view: instance index + 1 in base 256 over r, g, b (each digit / 255, exact in RGBA16F).
+vec3 instanceColor(int index) {
+    int k = index + 1;
+    return vec3(float(k & 255), float((k >> 8) & 255), float((k >> 16) & 255)) / 255.0;
+}

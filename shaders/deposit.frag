@@ -227,5 +227,6 @@ void main() {
     if (view == 1) color = vec3(Mask, NormalMask, ShadowMask);
     else if (view == 2) color = nBase * 0.5 + 0.5;
     else if (view == 3) color = normalize(v.normal) * 0.5 + 0.5;
+    else if (view == 4) color = instanceColor(v.instance);
     outColor = vec4(color, 1.0);
 }

@@ -29,6 +29,7 @@ SCREE_VARYING VsOut {
     flat vec4 depositColor;
     flat vec4 packedColor;
     flat vec4 shelter;
+    flat int instance;  // index into Instances (the terrain's block for the terrain): the id view
 } v;
 
 #ifdef SCREE_VERTEX
@@ -45,6 +46,7 @@ void writeInstanceVaryings(int index, vec2 uv) {
     v.depositColor = I.depositColor;
     v.packedColor = I.packedColor;
     v.shelter = I.shelter;
+    v.instance = index;
     v.uv = uv;
     v.detailUv = uv * I.depositOffset.z;
     vec2 cs = I.depositXform.xy;

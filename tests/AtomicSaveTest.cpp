@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +13,7 @@
 #include <thread>
 
 #include "core/FileIO.h"
+#include "asset/Image.h"
 #include "core/Rng.h"
 #include "scene/Scene.h"
 
@@ -125,26 +125,78 @@ TEST(AtomicSave, DiskFullLeavesOriginalAndNoTemp) {
     fs::remove_all(dir);
 }
 
-TEST(AtomicSave, FullTmpfsAndReadOnlyFolder) {
-    fs::path dir = freshDir("tmpfs");
-    if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=64k") != 0)
-        GTEST_SKIP() << "mounting a tmpfs needs CAP_SYS_ADMIN; DiskFullLeavesOriginalAndNoTemp covers the failure path";
+namespace {
+// Injects `err` at every `step` of an atomic write (from the `from`-th byte for Write steps),
+// through the file layer's seam; removed when the guard goes.
+struct Fault {
+    Fault(FileStep step, int err, size_t from = 0) {
+        setFileFaultHook([=](FileStep s, const std::string&, size_t offset) { return s == step && offset >= from ? err : 0; });
+    }
+    ~Fault() { setFileFaultHook({}); }
+};
+}  // namespace
+
+TEST(AtomicSave, FullDiskMidFileLeavesOriginalBackupAndNoTemp) {
+    fs::path dir = freshDir("enospc");
     const std::string file = (dir / "scene.json").string();
-    ASSERT_TRUE(writeFileAtomic(file, "original"));
-    Status full = writeFileAtomic(file, std::string(1 << 20, 'x'));
+    ASSERT_TRUE(writeFileAtomic(file, "first"));
+    ASSERT_TRUE(writeFileAtomic(file, "original"));  // .bak now holds "first"
+    Status full = okStatus();
+    {
+        Fault f(FileStep::Write, ENOSPC, 65536);  // the disk fills after the first 64 KiB
+        full = writeFileAtomic(file, std::string(1 << 20, 'x'));
+    }
     ASSERT_FALSE(full);
-    EXPECT_NE(full.error().find("No space left on device"), std::string::npos) << full.error();
+    EXPECT_EQ(full.error(), file + ": write failed (No space left on device)");
+    EXPECT_EQ(*readTextFile(file, 100), "original");
+    EXPECT_EQ(*readTextFile(file + ".bak", 100), "first");
+    EXPECT_EQ(tempFiles(dir), 0);
+    // fsync failing (EIO at the end) is a failed save as well.
+    {
+        Fault f(FileStep::Sync, EIO);
+        Status s = writeFileAtomic(file, "new");
+        ASSERT_FALSE(s);
+        EXPECT_NE(s.error().find("fsync failed (Input/output error)"), std::string::npos) << s.error();
+    }
     EXPECT_EQ(*readTextFile(file, 100), "original");
     EXPECT_EQ(tempFiles(dir), 0);
-    // Read-only: root ignores permission bits, so remount the file system read-only instead.
-    ASSERT_EQ(::mount("tmpfs", dir.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, "size=64k"), 0);
+    fs::remove_all(dir);
+}
+
+TEST(AtomicSave, ReadOnlyFolderRefusesSceneAndImageSaves) {
+    fs::path dir = freshDir("erofs");
+    const std::string file = (dir / "scene.json").string(), png = (dir / "render.png").string();
+    ASSERT_TRUE(writeFileAtomic(file, "original"));
     Result<Scene> scene = loadScene(std::string(SCREE_CONTENT_DIR) + "/scenes/default.json");
-    ASSERT_TRUE(scene);
+    ASSERT_TRUE(scene) << scene.error();
+    Fault f(FileStep::Create, EROFS);
     Status ro = saveScene(*scene, file);
     ASSERT_FALSE(ro);
-    EXPECT_NE(ro.error().find(file), std::string::npos) << ro.error();
-    EXPECT_NE(ro.error().find("Read-only file system"), std::string::npos) << ro.error();
+    EXPECT_EQ(ro.error(), file + ": cannot create a file in its folder (Read-only file system)");
     EXPECT_EQ(*readTextFile(file, 100), "original");
-    ::umount(dir.c_str());
+    // Images go through the same path (OpenImageIO writes the temporary file).
+    Image img(4, 4, 3);
+    Status is = saveImage(png, img);
+    ASSERT_FALSE(is);
+    EXPECT_NE(is.error().find("Read-only file system"), std::string::npos) << is.error();
+    EXPECT_FALSE(fs::exists(png));
+    EXPECT_EQ(tempFiles(dir), 0);
+    fs::remove_all(dir);
+}
+
+TEST(AtomicSave, FailedRenameKeepsOriginalAndBackup) {
+    fs::path dir = freshDir("rename");
+    const std::string file = (dir / "scene.json").string();
+    ASSERT_TRUE(writeFileAtomic(file, "first"));
+    ASSERT_TRUE(writeFileAtomic(file, "original"));
+    {
+        Fault f(FileStep::Rename, EXDEV);
+        Status s = writeFileAtomic(file, "new");
+        ASSERT_FALSE(s);
+        EXPECT_EQ(s.error(), file + ": cannot replace the file (Invalid cross-device link)");
+    }
+    EXPECT_EQ(*readTextFile(file, 100), "original");
+    EXPECT_EQ(*readTextFile(file + ".bak", 100), "first");
+    EXPECT_EQ(tempFiles(dir), 0);
     fs::remove_all(dir);
 }

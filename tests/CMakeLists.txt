@@ -1,7 +1,13 @@
 # Tests are named by what they need (Magnum's convention): *Test needs nothing, *GLTest needs an
 # EGL context (llvmpipe in CI), cli_* runs the built tools.
 include(GoogleTest)
+find_package(TBB REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# A skipped test is a failed test: test_main.cpp (the gtest binaries' main) turns every skip into
+# a failure, and tools/test.sh refuses a ctest run that reports any test as skipped or not run.
+add_library(scree_test_main STATIC test_main.cpp)
+target_link_libraries(scree_test_main PUBLIC GTest::gtest)
 
 # Sanitizer settings travel with the tests, so a plain `ctest` in the sanitizer build behaves
 # like CI. Leaks inside the GL driver stack and OpenImageIO are listed in lsan.supp.
@@ -20,8 +26,9 @@ add_executable(scree_tests
   AtomicSaveTest.cpp
   TerrainTest.cpp
   ScatterTest.cpp
-  PresetTest.cpp)
-target_link_libraries(scree_tests PRIVATE scree_engine GTest::gtest_main)
+  PresetTest.cpp
+  OutputTest.cpp)
+target_link_libraries(scree_tests PRIVATE scree_engine scree_test_main)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)
 add_dependencies(scree_tests scree_save_helper)
@@ -31,8 +38,8 @@ target_compile_definitions(scree_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
 gtest_discover_tests(scree_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SAN_ENV}")
 
-add_executable(scree_gl_tests RenderGLTest.cpp GoldenImage.cpp)
-target_link_libraries(scree_gl_tests PRIVATE scree_engine GTest::gtest_main Scree::OpenImageIO)
+add_executable(scree_gl_tests RenderGLTest.cpp DepositGLTest.cpp GoldenGLTest.cpp GoldenImage.cpp)
+target_link_libraries(scree_gl_tests PRIVATE scree_engine scree_test_main Scree::OpenImageIO)
 target_compile_definitions(scree_gl_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}"
   SCREE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -48,16 +55,22 @@ if(SCREE_SANITIZE)
 endif()
 gtest_discover_tests(scree_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl ENVIRONMENT "${GL_ENV}")
 
+# Looks at the images the command-line tests write (goldens, plausibility, encodings).
+add_executable(scree_image_check image_check.cpp GoldenImage.cpp)
+target_link_libraries(scree_image_check PRIVATE scree_engine)
+target_compile_definitions(scree_image_check PRIVATE SCREE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+
 add_test(NAME cli_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
-  $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli $<TARGET_FILE:scree_image_check>)
 set_tests_properties(cli_render PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 
 add_test(NAME cli_terrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_terrain_test.sh
-  $<TARGET_FILE:scree-terrain> $<TARGET_FILE:scree-render> ${Python3_EXECUTABLE} ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_terrain)
+  $<TARGET_FILE:scree-terrain> $<TARGET_FILE:scree-render> ${Python3_EXECUTABLE} ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_terrain
+  $<TARGET_FILE:scree_image_check>)
 set_tests_properties(cli_terrain PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 
 add_executable(scree_layout_dump layout_dump.cpp)
-target_link_libraries(scree_layout_dump PRIVATE scree_engine)
+target_link_libraries(scree_layout_dump PRIVATE scree_engine TBB::tbb)
 add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
   $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_layout_dump> ${SCREE_CONTENT_DIR}/scenes/default.json
   ${CMAKE_CURRENT_BINARY_DIR}/determinism)

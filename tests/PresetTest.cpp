@@ -94,6 +94,46 @@ TEST(Preset, SaveThenLoadRoundTrips) {
     fs::remove_all(dir);
 }
 
+TEST(Preset, RoundTripKeepsEveryFieldOfAPresetWithNothingAtItsDefault) {
+    static_assert(sizeof(DepositPreset) == 544 && sizeof(DepositParams) == 132, "a field was added: set it here (sizes on x86-64)");
+    fs::path dir = tempDir("full");
+    for (const char* t : {"d.png", "n.png", "s.png", "p.png"}) std::ofstream(dir / t) << "x";  // only their presence is checked
+    DepositPreset p;
+    p.name = "full";
+    p.description = "every field set";
+    p.mapping = DepositMapping::Triplanar;
+    p.textures = {"d.png", "n.png", "s.png", "p.png"};
+    p.path = (dir / "full.json").string();
+    p.origin = PresetOrigin::User;
+    const DepositParams def;
+    for (const ParamInfo& info : depositParamTable()) {
+        const float v = info.lo + (std::min(info.hi, info.lo + 10.f) - info.lo) * 0.37f;
+        DepositOverride o;
+        if (info.type == ParamType::Vec3) o.set(info.name, glm::vec3(v, v * 0.5f + 0.01f, v * 0.25f + 0.02f));
+        else if (info.type == ParamType::Vec2) o.set(info.name, glm::vec2(v, -v));
+        else if (info.type == ParamType::Int) o.set(info.name, info.hi);
+        else o.set(info.name, v);
+        o.applyTo(p.params);
+        o.applyTo(p.terrain.values);
+        p.terrain.mask |= o.mask;
+    }
+    // Nothing at its default: each parameter differs from DepositParams{}'s.
+    const OrderedJson a = writeDepositParams(p.params), b = writeDepositParams(def);
+    for (const auto& [k, v] : a.items()) EXPECT_NE(v, b[k]) << k;
+    ASSERT_TRUE(savePreset(p, p.path));
+    Result<DepositPreset> back = loadPreset(p.path);
+    ASSERT_TRUE(back) << back.error();
+    back->origin = PresetOrigin::User;  // the library sets it, not the file
+    EXPECT_EQ(back->name, p.name);
+    EXPECT_EQ(back->description, p.description);
+    EXPECT_EQ(back->mapping, p.mapping);
+    EXPECT_TRUE(back->params == p.params) << writeDepositParams(back->params).dump();
+    EXPECT_TRUE(back->terrain == p.terrain);
+    EXPECT_TRUE(back->textures == p.textures);
+    EXPECT_TRUE(*back == p);
+    fs::remove_all(dir);
+}
+
 TEST(Preset, DuplicateAndSaveUnderANewName) {
     fs::path dir = tempDir("dup");
     PresetLibrary lib = builtins();

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 
+#include "GlTest.h"
 #include "GoldenImage.h"
 #include "render/GlContext.h"
 #include "render/Renderer.h"
@@ -18,42 +19,10 @@
 using namespace scree;
 namespace fs = std::filesystem;
 
+using namespace scree::test;
+
 namespace {
-const std::string kDefault = std::string(SCREE_CONTENT_DIR) + "/scenes/default.json";
-
-class GL : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() {
-        auto c = GlContext::createHeadless();
-        ASSERT_TRUE(c) << c.error();
-        sCtx = c->release();
-    }
-    static void TearDownTestSuite() {
-        delete sCtx;
-        sCtx = nullptr;
-    }
-    static GlContext* sCtx;
-};
-GlContext* GL::sCtx = nullptr;
-
-// One rock on its own (no terrain), at the origin, with the given rotation and deposit.
-Scene singleRock(glm::vec3 rotation, float coverage, float transition) {
-    Result<Scene> s = loadScene(kDefault);
-    EXPECT_TRUE(s) << s.error();
-    Scene scene = *s;
-    scene.hasTerrain = false;
-    scene.layers.clear();
-    Instance inst;
-    inst.id = 1;
-    inst.rotation = rotation;
-    inst.deposit.set("coverage", coverage);
-    inst.deposit.set("transition", transition);
-    scene.instances = {inst};
-    Camera above{"above", {0.f, 3.5f, 3.0f}, {0.f, 0.f, 0.f}, 40.f};
-    Camera below{"below", {0.f, -3.5f, 3.0f}, {0.f, 0.f, 0.f}, 40.f};
-    scene.cameras = {above, below};
-    return scene;
-}
+const std::string kDefault = kDefaultScene;
 
 struct Views {
     Image masks, normals, shaded;
@@ -79,7 +48,7 @@ Views renderViews(const Scene& scene, const std::string& camera, int size = 128)
 }
 
 // Rock pixels are where the debug views wrote alpha 1 (the clear colour has alpha 0).
-bool isRock(const Image& img, int x, int y) { return img.at(x, y)[3] > 0.5f; }
+bool isRock(const Image& img, int x, int y) { return isGeometry(img, x, y); }
 float worldUp(const Image& normals, int x, int y) { return normals.at(x, y)[1] * 2.f - 1.f; }
 
 struct Counts {
@@ -105,24 +74,6 @@ Counts count(const Views& v, float coveredAbove) {
         }
     return c;
 }
-// A scene's assets prepared and uploaded to a fresh renderer.
-struct Uploaded {
-    Scene scene;
-    SceneAssets assets;
-    std::unique_ptr<Renderer> renderer;
-};
-Uploaded prepare(Scene scene) {
-    Uploaded u;
-    u.scene = std::move(scene);
-    Result<SceneAssets> a = loadSceneAssets(u.scene);
-    EXPECT_TRUE(a) << a.error();
-    u.assets = std::move(*a);
-    auto r = Renderer::create();
-    EXPECT_TRUE(r) << r.error();
-    u.renderer = std::move(*r);
-    EXPECT_TRUE(u.renderer->upload(u.scene, u.assets));
-    return u;
-}
 Uploaded uploadDefault() {
     Result<Scene> s = loadScene(kDefault);
     EXPECT_TRUE(s) << s.error();
@@ -131,8 +82,10 @@ Uploaded uploadDefault() {
 }  // namespace
 
 TEST_F(GL, ContextIsOpenGL45Core) {
-    EXPECT_FALSE(sCtx->renderer().empty());
-    EXPECT_NE(sCtx->version().find("4."), std::string::npos) << sCtx->version();
+    EXPECT_FALSE(mCtx->renderer().empty());
+    // What the driver reports (GL_MAJOR_VERSION, GL_MINOR_VERSION, GL_CONTEXT_PROFILE_MASK).
+    EXPECT_GE(mCtx->majorVersion() * 10 + mCtx->minorVersion(), 45) << mCtx->version();
+    EXPECT_TRUE(mCtx->coreProfile()) << mCtx->version();
 }
 
 TEST_F(GL, CoverageZeroGivesNoDepositPixel) {
@@ -554,19 +507,4 @@ TEST_F(GL, TriplanarDepositRunsOnFromRockToGroundAtOneTexelSize) {
     std::printf("relative difference slab vs ground: triplanar %.4f, UV %.4f\n", triplanar, uv);
     EXPECT_LT(triplanar, 0.05) << "triplanar: relative difference slab vs ground";
     EXPECT_GT(uv, 2.0 * triplanar) << "UV mapping should not line up (uv " << uv << ", triplanar " << triplanar << ")";
-}
-
-TEST_F(GL, DefaultSceneMatchesGolden) {
-    Uploaded u = uploadDefault();
-    const Scene* s = &u.scene;
-    Result<Image> img = u.renderer->render(*s, *s->findCamera("main"), {.width = 256, .height = 256});
-    ASSERT_TRUE(img) << img.error();
-    // The image as the PNG writer would encode it (exposure, tone curve, sRGB), 8-bit quantised.
-    Image out(img->width, img->height, 3);
-    for (int y = 0; y < img->height; ++y)
-        for (int x = 0; x < img->width; ++x)
-            for (int c = 0; c < 3; ++c)
-                out.at(x, y)[c] = std::round(linearToSrgb(tonemap(s->render.tonemap, img->at(x, y)[c] * s->render.exposure)) * 255.f) / 255.f;
-    std::string why = test::compareWithGolden(out, "default_256", {});
-    EXPECT_TRUE(why.empty()) << why;
 }

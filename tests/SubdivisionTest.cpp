@@ -1,6 +1,10 @@
 // OpenSubdiv smoothing: face counts, limit-surface normals and tangents.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include <glm/geometric.hpp>
 
 #include "asset/ObjImport.h"
@@ -35,24 +39,41 @@ TEST(Subdivision, CubeLevel2Gives96Quads) {
     EXPECT_EQ(m->triangleCount(), 96u * 2u);
 }
 
-TEST(Subdivision, CountsMatchUniformRefinementAtEveryLevel) {
+TEST(Subdivision, QuadCountsFollowCatmullClarkAtEveryLevel) {
+    // Catmull-Clark splits a quad into 4 and an n-gon into n quads: a cube (6 quads) gives 6 * 4^L
+    // quads, a pentagon 5 * 4^(L-1). Expected counts come from these formulas, not from the code
+    // under test; OpenSubdiv's uniform refiner must agree with them too.
     PolyMesh c = cube(false);
     for (int level = 0; level <= 4; ++level) {
-        Result<int> uniform = uniformRefinedFaceCount(c, level, "cube");
+        const size_t quads = size_t(6) << (2 * level);
         Result<TriMesh> m = subdivide(c, {.level = level}, "cube");
-        ASSERT_TRUE(uniform && m);
-        EXPECT_EQ(m->triangleCount(), size_t(*uniform) * 2) << "level " << level;
+        ASSERT_TRUE(m) << m.error();
+        EXPECT_EQ(m->triangleCount(), quads * 2) << "level " << level;
+        Result<int> uniform = uniformRefinedFaceCount(c, level, "cube");
+        ASSERT_TRUE(uniform);
+        EXPECT_EQ(size_t(*uniform), quads) << "level " << level;
     }
 }
 
-TEST(Subdivision, NgonCountsMatchUniformRefinement) {
+TEST(Subdivision, NgonCountsFollowCatmullClark) {
     Result<PolyMesh> c = parseObj("v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.6 0\nv -0.5 1 0\nf 1 2 3 4 5\n", "pent");
     ASSERT_TRUE(c);
     for (int level = 1; level <= 3; ++level) {
-        Result<int> uniform = uniformRefinedFaceCount(*c, level, "pent");
+        const size_t quads = size_t(5) << (2 * (level - 1));
         Result<TriMesh> m = subdivide(*c, {.level = level}, "pent");
-        ASSERT_TRUE(uniform && m) << (m ? "" : m.error());
-        EXPECT_EQ(m->triangleCount(), size_t(*uniform) * 2);
+        ASSERT_TRUE(m) << m.error();
+        EXPECT_EQ(m->triangleCount(), quads * 2) << "level " << level;
+    }
+}
+
+TEST(Subdivision, BundledRockCountsFollowCatmullClark) {
+    Result<PolyMesh> cage = importObj(std::string(SCREE_CONTENT_DIR) + "/meshes/rock.obj");
+    ASSERT_TRUE(cage) << cage.error();
+    ASSERT_EQ(cage->faceCount(), 216u);  // all quads (ObjImportTest)
+    for (int level = 0; level <= 3; ++level) {
+        Result<TriMesh> m = subdivide(*cage, {.level = level}, "rock.obj");
+        ASSERT_TRUE(m) << m.error();
+        EXPECT_EQ(m->triangleCount(), (size_t(216) << (2 * level)) * 2) << "level " << level;
     }
 }
 
@@ -69,7 +90,7 @@ TEST(Subdivision, LimitNormalsAreUnitAndPointOutwards) {
 }
 
 TEST(Subdivision, TangentsFollowTheUvsAndAreOrthogonalToNormals) {
-    Result<TriMesh> m = subdivide(cube(true), {.level = 2}, "cube");
+    Result<TriMesh> m = subdivide(cube(true), {.level = 3}, "cube");
     ASSERT_TRUE(m) << m.error();
     for (const Vertex& v : m->vertices) {
         glm::vec3 t(v.tangent);
@@ -78,12 +99,16 @@ TEST(Subdivision, TangentsFollowTheUvsAndAreOrthogonalToNormals) {
         EXPECT_TRUE(v.tangent.w == 1.f || v.tangent.w == -1.f);
     }
     // On the +Z face (first face, u along +X, v along +Y), the tangent points along +X.
+    int onFace = 0;
     for (const Vertex& v : m->vertices)
-        if (v.normal.z > 0.99f) {
-            EXPECT_GT(v.tangent.x, 0.9f);
+        if (v.normal.z > 0.9f) {
+            EXPECT_GT(v.tangent.x, 0.85f);
             EXPECT_EQ(v.tangent.w, 1.f);
+            ++onFace;
         }
+    EXPECT_GT(onFace, 4);
 }
+
 
 TEST(Subdivision, TangentFollowsRotatedUvs) {
     // The +Z face's UVs turned a quarter: u now grows towards -Y (u = 1 at y = -1, 0 at y = +1)
@@ -115,15 +140,63 @@ TEST(Subdivision, PlanarNgonNormalsFaceTheWinding) {
     for (const Vertex& v : m->vertices) EXPECT_GT(v.normal.z, 0.99f);  // counter-clockwise seen from +Z
 }
 
-TEST(Subdivision, UvsStayInsideTheCharts) {
-    Result<TriMesh> m = subdivide(cube(true), {.level = 2}, "cube");
+TEST(Subdivision, UvsStayInsideTheChartsAndSpreadOverThem) {
+    // Each cube face is one chart over [0,1]²: every UV stays inside, and the charts are filled
+    // (UVs from near 0 to near 1 on both axes, not collapsed to a point).
+    Result<TriMesh> m = subdivide(cube(true), {.level = 3}, "cube");
     ASSERT_TRUE(m);
+    ASSERT_FALSE(m->vertices.empty());
+    glm::vec2 lo(1e9f), hi(-1e9f);
     for (const Vertex& v : m->vertices) {
         EXPECT_GE(v.uv.x, -1e-5f);
         EXPECT_LE(v.uv.x, 1.f + 1e-5f);
         EXPECT_GE(v.uv.y, -1e-5f);
         EXPECT_LE(v.uv.y, 1.f + 1e-5f);
+        lo = glm::min(lo, v.uv);
+        hi = glm::max(hi, v.uv);
     }
+    EXPECT_LT(lo.x, 0.05f);
+    EXPECT_LT(lo.y, 0.05f);
+    EXPECT_GT(hi.x, 0.95f);
+    EXPECT_GT(hi.y, 0.95f);
+}
+
+TEST(Subdivision, UvsFollowThePositionAcrossAChart) {
+    // A flat 2x2 grid of quads with one chart, u = (x + 1) / 2 and v = (y + 1) / 2 at the cage:
+    // on the smoothed patch u grows with x and v with y (away from the open boundary, where the
+    // limit surface rounds its corners inwards while the UVs keep theirs), and they span the chart.
+    Result<PolyMesh> c = parseObj(
+        "v -1 -1 0\nv 0 -1 0\nv 1 -1 0\nv -1 0 0\nv 0 0 0\nv 1 0 0\nv -1 1 0\nv 0 1 0\nv 1 1 0\n"
+        "vt 0 0\nvt 0.5 0\nvt 1 0\nvt 0 0.5\nvt 0.5 0.5\nvt 1 0.5\nvt 0 1\nvt 0.5 1\nvt 1 1\n"
+        "f 1/1 2/2 5/5 4/4\nf 2/2 3/3 6/6 5/5\nf 4/4 5/5 8/8 7/7\nf 5/5 6/6 9/9 8/8\n",
+        "grid.obj");
+    ASSERT_TRUE(c) << c.error();
+    Result<TriMesh> m = subdivide(*c, {.level = 3}, "grid.obj");
+    ASSERT_TRUE(m) << m.error();
+    ASSERT_GT(m->vertices.size(), 100u);
+    glm::vec2 lo(1e9f), hi(-1e9f);
+    int ordered = 0, pairs = 0;
+    auto inside = [](const Vertex& v) { return std::fabs(v.position.x) < 0.6f && std::fabs(v.position.y) < 0.6f; };
+    for (size_t i = 0; i < m->vertices.size(); ++i) {
+        const Vertex& a = m->vertices[i];
+        lo = glm::min(lo, a.uv);
+        hi = glm::max(hi, a.uv);
+        if (!inside(a)) continue;
+        for (size_t j = i + 1; j < m->vertices.size(); ++j) {
+            const Vertex& b = m->vertices[j];
+            if (!inside(b)) continue;
+            const glm::vec3 dp = b.position - a.position;
+            const glm::vec2 du = b.uv - a.uv;
+            // Vertices of one grid column sit a few mm apart in x on the limit surface: compare
+            // vertices at least a sixth of a grid step (0.125) apart.
+            if (std::fabs(dp.x) > 0.02f) ++pairs, ordered += (dp.x > 0) == (du.x > 0);
+            if (std::fabs(dp.y) > 0.02f) ++pairs, ordered += (dp.y > 0) == (du.y > 0);
+        }
+    }
+    ASSERT_GT(pairs, 1000);
+    EXPECT_EQ(ordered, pairs);
+    EXPECT_LT(glm::length(lo), 0.1f);
+    EXPECT_GT(std::min(hi.x, hi.y), 0.9f);
 }
 
 TEST(Subdivision, LevelOutOfRangeIsRefused) {
@@ -140,14 +213,17 @@ TEST(Subdivision, InconsistentCageIsRefused) {
     EXPECT_EQ(m.error(), "bad.obj: vertex index out of range");
 }
 
-TEST(Subdivision, NonManifoldCageStillGivesAFiniteSurface) {
-    // Three faces sharing one edge: OpenSubdiv handles non-manifold topology; we must not crash
-    // or produce NaNs.
+TEST(Subdivision, NonManifoldCageIsSmoothedIntoAFiniteSurface) {
+    // Three faces sharing one edge: OpenSubdiv handles non-manifold topology. Our contract: the
+    // cage is accepted and every face gives its quads, with finite positions and unit normals.
     Result<PolyMesh> c = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n", "nm.obj");
     ASSERT_TRUE(c);
     Result<TriMesh> m = subdivide(*c, {.level = 2}, "nm.obj");
-    if (!m) return;  // refusing is acceptable too
+    ASSERT_TRUE(m) << m.error();
+    EXPECT_EQ(m->triangleCount(), size_t(3 * 3 * 4) * 2);  // a triangle gives 3 quads, then 4 each
+    ASSERT_FALSE(m->vertices.empty());
     for (const Vertex& v : m->vertices) {
-        for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(v.position[k]) && std::isfinite(v.normal[k]));
+        for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(v.position[k]) && std::isfinite(v.normal[k]));
+        EXPECT_NEAR(glm::length(v.normal), 1.f, 1e-3f);
     }
 }

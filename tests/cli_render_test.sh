@@ -1,60 +1,90 @@
 #!/usr/bin/env bash
-# scree-render's command-line contract (DESIGN.md §5): exit codes 0/2, one-line errors naming the
-# file, output written.
+# scree-render's command-line contract (DESIGN.md §5): exit codes 0/2, every error one line naming
+# the file and what is wrong; and the pictures it writes are looked at: the PNG against a golden,
+# the EXR against the PNG (the same pixels before the tone curve), presets and legacy scenes by
+# their colours.
 set -u
-render=$1 scene=$2 out=$3
+render=$1 scene=$2 out=$3 check=$4
 mkdir -p "$out"
 fails=0
-check() {  # name expected_rc expected_stderr_substring -- command...
+bad() { echo "FAIL $1"; fails=$((fails+1)); }
+run() {  # name expected_rc expected_stderr (exact line for rc 2, "" to only check rc 0) -- command...
     local name=$1 want=$2 text=$3; shift 4
-    local err rc
+    local err rc lines
     err=$("$@" 2>&1 >/dev/null); rc=$?
-    local lines; lines=$(printf '%s' "$err" | grep -c '' || true)
-    if [[ $rc -ne $want ]]; then echo "FAIL $name: exit $rc, wanted $want ($err)"; fails=$((fails+1)); return; fi
-    if [[ -n $text ]]; then
-        if [[ $err != *"$text"* ]]; then echo "FAIL $name: stderr '$err' lacks '$text'"; fails=$((fails+1)); return; fi
-        if [[ $lines -ne 1 ]]; then echo "FAIL $name: $lines lines on stderr"; fails=$((fails+1)); return; fi
-    fi
+    # Every line counts, a blank one too (printf '%s\n' adds the newline command substitution ate).
+    lines=$( [[ -z $err ]] && echo 0 || printf '%s\n' "$err" | wc -l)
+    if [[ $rc -ne $want ]]; then bad "$name: exit $rc, wanted $want ($err)"; return; fi
+    if [[ $want -ne 0 ]]; then
+        if [[ $lines -ne 1 ]]; then bad "$name: $lines lines on stderr: $err"; return; fi
+        if [[ $err != "$text" ]]; then bad "$name: stderr '$err', wanted '$text'"; return; fi
+    elif [[ -n $text && $err != *"$text"* ]]; then bad "$name: stderr '$err' lacks '$text'"; return; fi
     echo "ok   $name"
 }
+look() {  # name -- scree_image_check arguments...
+    local name=$1; shift 2
+    local msg
+    if msg=$("$check" "$@" 2>&1); then echo "ok   $name"; else bad "$name: $msg"; fi
+}
+command -v oiiotool >/dev/null || bad "oiiotool is not installed (tools/setup.sh installs openimageio-tools)"
+
 printf '{"format": "scree-scene", "version": 1, ' > "$out/truncated.json"
 printf '{"format": "scree-scene", "version": 1, "asset": 5}' > "$out/wrongtype.json"
 
-check help 0 "" -- "$render" --help
-check missing_scene 2 "error: $out/none.json: file not found" -- "$render" "$out/none.json" -o "$out/x.png"
-check malformed 2 "error: $out/truncated.json: invalid JSON" -- "$render" "$out/truncated.json" -o "$out/x.png"
-check wrong_type 2 "error: $out/wrongtype.json: \$.asset: expected an object" -- "$render" "$out/wrongtype.json" -o "$out/x.png"
-check no_output 2 "" -- "$render" "$scene"
-check bad_extension 2 "error: $out/x.jpg: output must end in .png or .exr" -- "$render" "$scene" -o "$out/x.jpg"
-check bad_size 2 "error: --size 0x5" -- "$render" "$scene" -o "$out/x.png" --size 0x5
-check bad_camera 2 "no camera named \"nope\"" -- "$render" "$scene" -o "$out/x.png" --camera nope
-check unknown_flag 2 "" -- "$render" "$scene" -o "$out/x.png" --frobnicate
-rm -f "$out/ok.png" "$out/ok.exr"
-check render_png 0 "" -- "$render" "$scene" -o "$out/ok.png" --size 64x48 --camera close
-check render_exr 0 "" -- "$render" "$scene" -o "$out/ok.exr" --size 64x48
-for f in ok.png ok.exr; do
-    if [[ ! -s "$out/$f" ]]; then echo "FAIL $f not written"; fails=$((fails+1)); fi
-done
+run help 0 "" -- "$render" --help
+[[ $("$render" --help) == *"--output"* ]] && echo "ok   help text" || bad "help does not list --output"
+run missing_scene 2 "error: $out/none.json: file not found" -- "$render" "$out/none.json" -o "$out/x.png"
+run malformed 2 "error: $out/truncated.json: invalid JSON: parse error at line 1, column 41: syntax error while parsing object key - unexpected end of input; expected string literal" -- "$render" "$out/truncated.json" -o "$out/x.png"
+run wrong_type 2 "error: $out/wrongtype.json: \$.asset: expected an object, got an integer" -- "$render" "$out/wrongtype.json" -o "$out/x.png"
+run no_output 2 "error: --output is required (see --help)" -- "$render" "$scene"
+run bad_extension 2 "error: $out/x.jpg: output must end in .png or .exr" -- "$render" "$scene" -o "$out/x.jpg"
+run bad_size 2 "error: --size 0x5: expected WxH with each side in [1, 8192]" -- "$render" "$scene" -o "$out/x.png" --size 0x5
+run bad_size_text 2 "error: --size big: expected WxH with each side in [1, 8192]" -- "$render" "$scene" -o "$out/x.png" --size big
+run bad_camera 2 "error: $scene: no camera named \"nope\"" -- "$render" "$scene" -o "$out/x.png" --camera nope
+run unknown_flag 2 "error: The following argument was not expected: --frobnicate (see --help)" -- "$render" "$scene" -o "$out/x.png" --frobnicate
+run bad_samples 2 "error: --samples: Value 99 not in range 1 to 16 (see --help)" -- "$render" "$scene" -o "$out/x.png" --samples 99
+run bad_view 2 "error: --view: frobnicate not in {shaded,masks,normals,geometric-normals} (see --help)" -- "$render" "$scene" -o "$out/x.png" --view frobnicate
+run bad_preset 2 "error: --preset slush: unknown preset (known: dust, moss, sand, snow)" -- "$render" "$scene" -o "$out/x.png" --preset slush
+run bad_preset_name 2 "error: --preset Snow!: not a preset name (1-64 of a-z, 0-9, _ and -)" -- "$render" "$scene" -o "$out/x.png" --preset 'Snow!'
+
+# The pictures.
+rm -f "$out/ok.png" "$out/ok.exr" "$out/main.png"
+run render_png 0 "" -- "$render" "$scene" -o "$out/ok.png" --size 64x48 --camera close
+look "close view matches its golden" -- golden "$out/ok.png" cli_close_64x48
+run render_exr 0 "" -- "$render" "$scene" -o "$out/ok.exr" --size 64x48
+run render_main_png 0 "" -- "$render" "$scene" -o "$out/main.png" --size 64x48
+look "exr is a plausible picture" -- plausible "$out/ok.exr"
+look "png is the exr through the tone curve" -- encodes "$out/ok.exr" "$out/main.png"
 if command -v oiiotool >/dev/null; then
     info=$(oiiotool --info "$out/ok.png" 2>&1)
-    grep -qE "64 x +48, 3 channel, uint8 png" <<<"$info" || { echo "FAIL png: $info"; fails=$((fails+1)); }
+    grep -qE "64 x +48, 3 channel, uint8 png" <<<"$info" && echo "ok   png is 8-bit RGB" || bad "png: $info"
     info=$(oiiotool --info -v "$out/ok.exr" 2>&1)
-    [[ $info == *half* ]] || { echo "FAIL exr is not half float: $info"; fails=$((fails+1)); }
+    [[ $info == *half* ]] && echo "ok   exr is half float" || bad "exr is not half float: $info"
 fi
-# Presets: each renders, and each looks different; an unknown one is refused.
-check bad_preset 2 "error: --preset slush: unknown preset (known: dust, moss, sand, snow)" -- "$render" "$scene" -o "$out/x.png" --preset slush
+# Written atomically, the previous version kept.
+run render_again 0 "" -- "$render" "$scene" -o "$out/ok.png" --size 64x48 --camera close
+[[ -s "$out/ok.png.bak" ]] && echo "ok   previous render kept as .bak" || bad "no .bak after the second render"
+ls "$out"/.ok.tmp* >/dev/null 2>&1 && bad "temporary files left behind" || echo "ok   no temporary files"
+
+# Presets: each renders a plausible, different picture; snow is the whitest, sand the warmest.
 sums=""
 for p in snow moss sand dust; do
-    check "preset_$p" 0 "" -- "$render" "$scene" -o "$out/preset_$p.png" --size 64x48 --camera close --preset "$p"
+    run "preset_$p" 0 "" -- "$render" "$scene" -o "$out/preset_$p.png" --size 64x48 --camera close --preset "$p"
+    look "preset $p is plausible" -- plausible "$out/preset_$p.png"
     sums="$sums $(md5sum < "$out/preset_$p.png" | cut -c1-32)"
 done
-[[ $(tr ' ' '\n' <<<"$sums" | sed '/^$/d' | sort -u | wc -l) -eq 4 ]] && echo "ok   presets differ" || { echo "FAIL presets render alike"; fails=$((fails+1)); }
-check separate_textures 0 "" -- "$render" "$scene" -o "$out/sep.png" --size 64x48 --textures separate --mapping triplanar --no-shelter
-# A version 2 scene (deposit_textures, no presets) still loads and renders: its maps become the
-# "scene" preset.
-python3 - "$scene" "$out/v2.json" <<'PY'
+[[ $(tr ' ' '\n' <<<"$sums" | sed '/^$/d' | sort -u | wc -l) -eq 4 ]] && echo "ok   presets differ" || bad "presets render alike"
+look "sand is warmer than snow" -- warmer "$out/preset_sand.png" "$out/preset_snow.png"
+look "moss is warmer than snow (green-brown against blue-white)" -- warmer "$out/preset_moss.png" "$out/preset_snow.png"
+run separate_textures 0 "" -- "$render" "$scene" -o "$out/sep.png" --size 64x48 --camera close --textures separate --mapping triplanar --no-shelter
+look "separate textures are plausible" -- plausible "$out/sep.png"
+
+# A version 2 scene (deposit_textures, no presets) still loads and renders, and its maps are the
+# deposit: the "scene" preset. Sand's maps make it warmer than snow's.
+legacy() {  # dest deposit_maps_prefix
+python3 - "$scene" "$1" "$2" <<'PY'
 import json, os, sys
-src, dest = sys.argv[1:]
+src, dest, prefix = sys.argv[1:]
 d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
 fix = lambda p: os.path.normpath(os.path.join(base, p))
 d["version"] = 2
@@ -65,9 +95,15 @@ for l in d["layers"]:
     if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])
     l.pop("variation", None)
 d["deposit"] = {"coverage": 0.5}
-d["deposit_textures"] = {k: fix("../textures/snow_%s.png" % k) for k in ("diffuse", "normal", "specular")}
+d["deposit_textures"] = {k: fix("../textures/%s_%s.png" % (prefix, k)) for k in ("diffuse", "normal", "specular")}
 d["terrain"]["erosion"]["droplets"] = 1000
 json.dump(d, open(dest, "w"))
 PY
-check legacy_v2 0 "" -- "$render" "$out/v2.json" -o "$out/v2.png" --size 64x48
+}
+legacy "$out/v2_snow.json" snow
+legacy "$out/v2_sand.json" sand
+run legacy_v2 0 "" -- "$render" "$out/v2_snow.json" -o "$out/v2_snow.png" --size 64x48 --camera close
+run legacy_v2_sand 0 "" -- "$render" "$out/v2_sand.json" -o "$out/v2_sand.png" --size 64x48 --camera close
+look "legacy scene is plausible" -- plausible "$out/v2_snow.png"
+look "legacy scene uses its own deposit maps" -- warmer "$out/v2_sand.png" "$out/v2_snow.png"
 [[ $fails -eq 0 ]]

@@ -1,11 +1,18 @@
 // Test helper: prints a scene's layout (every instance's id and world matrix, as exact hex
-// floats) so the determinism test can compare runs under different environments.
+// floats) so the determinism test can compare runs with different numbers of threads.
+//   scree_layout_dump SCENE.json [THREADS]     THREADS: TBB's worker limit (default: all cores)
+#include <tbb/global_control.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 
 #include "scene/SceneAssets.h"
 
 int main(int argc, char** argv) {
-    if (argc != 2) return 2;
+    if (argc != 2 && argc != 3) return 2;
+    std::unique_ptr<tbb::global_control> threads;
+    if (argc == 3) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::atoi(argv[2]));
     scree::Result<scree::Scene> s = scree::loadScene(argv[1]);
     if (!s) {
         std::fprintf(stderr, "error: %s\n", s.error().c_str());

@@ -18,12 +18,22 @@ inline int fail(const std::string& msg, int code) {
 
 // Parses the command line; returns the exit code when the tool must stop (--help: 0, a usage
 // error: 2 — CLI11's own codes are above 100).
+// Usage errors keep the one-line contract: "error: <what CLI11 says> (see --help)".
 inline std::optional<int> parseArgs(CLI::App& app, int argc, char** argv) {
     try {
         app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);  // prints the help, exit 0
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
+        std::string what = e.what();
+        for (char& c : what)
+            if (c == '\n' || c == '\r') c = ' ';
+        while (!what.empty() && what.back() == ' ') what.pop_back();
+        return fail(what + " (see --help)", 2);
     }
     return std::nullopt;
 }

@@ -10,17 +10,35 @@ full=0
 if [[ "${1:-}" == "--full" ]]; then full=1; shift; fi
 bash tools/setup.sh --dev
 
+# ctest, refusing a run in which any test was skipped or not run (a test that cannot run is a
+# failed test: no GL context, a missing tool).
+run_ctest() {  # build-dir ctest-args...
+    local dir=$1; shift
+    local log rc; log=$(mktemp)
+    set +e
+    (cd "$dir" && ctest -j2 --output-on-failure "$@") 2>&1 | tee "$log"
+    rc=${PIPESTATUS[0]}
+    set -e
+    if grep -qE '\*\*\*Skipped|Not Run|did not run|\[  SKIPPED \]' "$log"; then
+        echo "test.sh: some tests were skipped or not run; that is a failure here:" >&2
+        grep -E '\*\*\*Skipped|Not Run|\[  SKIPPED \]' "$log" >&2 || true
+        rc=1
+    fi
+    rm -f "$log"
+    return $rc
+}
+
 echo "== normal build" >&2
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j2
-(cd build && ctest -j2 --output-on-failure "$@")
+run_ctest build "$@"
 
 if [[ $full -eq 1 ]]; then
     echo "== AddressSanitizer + UndefinedBehaviorSanitizer build" >&2
     cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_SANITIZE=ON -DSCREE_BUILD_EDITOR=OFF >/dev/null
     cmake --build build-asan -j2
     # The sanitizer options (and tests/lsan.supp) are set per test by tests/CMakeLists.txt.
-    (cd build-asan && ctest -j2 --output-on-failure "$@")
+    run_ctest build-asan "$@"
     echo "== fuzzing" >&2
     bash tools/fuzz.sh "${SCREE_FUZZ_SECONDS:-60}"
 fi

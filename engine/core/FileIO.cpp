@@ -38,7 +38,18 @@ Result<std::string> readTextFile(const std::string& path, size_t maxBytes) {
 }
 
 namespace {
+FileFaultHook& faultHook() {
+    static FileFaultHook hook;
+    return hook;
+}
+// The errno the test seam injects for this step, or 0.
+int injected(FileStep step, const std::string& path, size_t offset = 0) {
+    const FileFaultHook& h = faultHook();
+    return h ? h(step, path, offset) : 0;
+}
+
 Status fsyncPath(const std::string& path, bool directory) {
+    if (int e = directory ? 0 : injected(FileStep::Sync, path); e) return makeError(path + ": fsync failed (" + std::strerror(e) + ")");
     int fd = ::open(path.c_str(), directory ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
     if (fd < 0) return makeError(path + ": cannot open to sync (" + std::strerror(errno) + ")");
     int rc = ::fsync(fd);
@@ -89,6 +100,8 @@ std::string tmpPathFor(const fs::path& target) {
 }
 }  // namespace
 
+void setFileFaultHook(FileFaultHook hook) { faultHook() = std::move(hook); }
+
 Status writeAtomicWith(const std::string& pathStr, const std::function<Status(const std::string&)>& writer) {
     fs::path target(pathStr);
     if (target.filename().empty()) return makeError(pathStr + ": not a file name");
@@ -99,6 +112,9 @@ Status writeAtomicWith(const std::string& pathStr, const std::function<Status(co
     removeStaleTemps(full);
     std::string tmp = tmpPathFor(full);
 
+    // A file system that refuses new files (read-only, no permission) fails here for every writer.
+    if (int e = injected(FileStep::Create, tmp); e)
+        return makeError(pathStr + ": cannot create a file in its folder (" + std::strerror(e) + ")");
     Status written = writer(tmp);
     if (!written) {
         fs::remove(tmp, ec);
@@ -125,8 +141,9 @@ Status writeAtomicWith(const std::string& pathStr, const std::function<Status(co
             else if (Status s = fsyncPath(bakTmp, false); !s) bakTmp.clear();
         }
     }
-    if (::rename(tmp.c_str(), pathStr.c_str()) != 0) {
-        int err = errno;
+    const int renameFault = injected(FileStep::Rename, pathStr);
+    if (renameFault != 0 || ::rename(tmp.c_str(), pathStr.c_str()) != 0) {
+        int err = renameFault ? renameFault : errno;
         fs::remove(tmp, ec);
         if (!bakTmp.empty()) fs::remove(bakTmp, ec);
         return makeError(pathStr + ": cannot replace the file (" + std::strerror(err) + ")");
@@ -141,13 +158,15 @@ Status writeFileAtomic(const std::string& path, const std::string& bytes) {
         if (fd < 0) return makeError(path + ": cannot create a file in its folder (" + std::strerror(errno) + ")");
         size_t done = 0;
         const unsigned delay = testWriteDelay();
-        const size_t chunk = delay ? 4096 : bytes.size();
+        // 64 KiB writes (4 KiB when slowed down for the kill test): a fault can strike mid-file.
+        const size_t chunk = delay ? 4096 : 65536;
         while (done < bytes.size()) {
             if (delay && done) ::usleep(delay);
-            ssize_t n = ::write(fd, bytes.data() + done, std::min(chunk, bytes.size() - done));
+            const int fault = injected(FileStep::Write, tmp, done);
+            ssize_t n = fault ? -1 : ::write(fd, bytes.data() + done, std::min(chunk, bytes.size() - done));
             if (n < 0) {
-                if (errno == EINTR) continue;
-                int err = errno;
+                if (!fault && errno == EINTR) continue;
+                int err = fault ? fault : errno;
                 ::close(fd);
                 return makeError(path + ": write failed (" + std::strerror(err) + ")");
             }

@@ -25,6 +25,14 @@ Status writeFileAtomic(const std::string& path, const std::string& bytes);
 // target is left untouched.
 Status writeAtomicWith(const std::string& path, const std::function<Status(const std::string& tmpPath)>& writer);
 
+// Test seam (no privileges needed to simulate a full disk or a read-only file system): a hook that
+// the file layer asks before each step of an atomic write. It returns 0 to go on, or an errno value
+// that the step then fails with, exactly as if the system call had (ENOSPC, EROFS, EIO, ...).
+// `offset` is the byte offset of a Write step (0 for the others). Process-wide; not for production.
+enum class FileStep { Create, Write, Sync, Rename };
+using FileFaultHook = std::function<int(FileStep step, const std::string& path, size_t offset)>;
+void setFileFaultHook(FileFaultHook hook);  // an empty hook removes it
+
 // Joins `relative` onto the folder of `baseFile` unless it is absolute.
 std::string resolveRelativeTo(const std::string& baseFile, const std::string& relative);
 

@@ -46,6 +46,7 @@ struct DepositParams {
     float shelter = 1.f;                        // how much a sheltered surface loses its deposit, [0,1]
     glm::vec2 textureOffset{0.f};               // deposit texture offset (tiles)
     float textureRotation = 0.f;                // deposit texture rotation (degrees)
+    bool operator==(const DepositParams&) const = default;
 };
 
 enum class ParamType { Float, Vec3, Int, Vec2 };

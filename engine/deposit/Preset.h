@@ -39,6 +39,7 @@ enum class PresetOrigin { Builtin, User, Scene };
 struct PresetTextures {
     std::string diffuse, normal, specular;  // absolute or relative to the preset file
     std::string packed;                     // optional: NormalDeposit.rgb + grey DiffuseDeposit in alpha
+    bool operator==(const PresetTextures&) const = default;
 };
 
 struct DepositPreset {
@@ -52,6 +53,7 @@ struct DepositPreset {
     PresetOrigin origin = PresetOrigin::Builtin;
 
     std::string resolve(const std::string& relative) const;
+    bool operator==(const DepositPreset&) const = default;
 };
 
 Result<DepositPreset> parsePreset(const std::string& text, const std::string& path);

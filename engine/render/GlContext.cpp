@@ -131,7 +131,17 @@ Result<std::unique_ptr<GlContext>> GlContext::createHeadless() {
     ctx->mContext = got.context;
     ctx->mSurface = got.surface;
     ctx->mPlatform = platform;
-    if (epoxy_gl_version() < 45) return makeError("EGL: context is OpenGL " + std::to_string(epoxy_gl_version()) + ", 4.5 needed");
+    // The driver may hand back another version than asked for: check what the context reports.
+    GLint major = 0, minor = 0, profile = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+    ctx->mMajor = major;
+    ctx->mMinor = minor;
+    ctx->mCore = (profile & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+    if (major * 10 + minor < 45 || !ctx->mCore)
+        return makeError("EGL: the context is OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
+                         (ctx->mCore ? " core" : " (not a core profile)") + "; 4.5 core is needed");
     ctx->mRenderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     ctx->mVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
     if (debug && epoxy_has_gl_extension("GL_KHR_debug")) {

@@ -24,6 +24,11 @@ public:
     const std::string& renderer() const { return mRenderer; }  // GL_RENDERER
     const std::string& version() const { return mVersion; }    // GL_VERSION
     const std::string& platform() const { return mPlatform; }  // "EGL device" or "EGL surfaceless"
+    // What the driver reports for the current context (GL_MAJOR_VERSION, GL_MINOR_VERSION, and the
+    // core bit of GL_CONTEXT_PROFILE_MASK): creation fails unless it is 4.5 or newer, core.
+    int majorVersion() const { return mMajor; }
+    int minorVersion() const { return mMinor; }
+    bool coreProfile() const { return mCore; }
 
 private:
     GlContext() = default;
@@ -31,6 +36,8 @@ private:
     void* mContext = nullptr;
     void* mSurface = nullptr;
     std::string mRenderer, mVersion, mPlatform;
+    int mMajor = 0, mMinor = 0;
+    bool mCore = false;
 };
 
 }  // namespace scree

@@ -911,6 +911,12 @@ float tonemap(Tonemap op, float v) {
     return std::clamp((v * (2.51f * v + 0.03f)) / (v * (2.43f * v + 0.59f) + 0.14f), 0.f, 1.f);
 }
 
+int decodeInstanceId(const float* p) {
+    if (p[3] < 0.5f) return -1;
+    const int k = int(std::lround(p[0] * 255.f)) + 256 * int(std::lround(p[1] * 255.f)) + 65536 * int(std::lround(p[2] * 255.f));
+    return k - 1;
+}
+
 Status saveRender(const std::string& path, const Image& linear, float exposure, Tonemap op) {
     const std::string ext = lowerExtension(path);
     const bool png = ext == ".png";

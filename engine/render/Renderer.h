@@ -26,7 +26,11 @@
 
 namespace scree {
 
-enum class DebugView : int { Shaded = 0, Masks = 1, BaseNormal = 2, GeometricNormal = 3 };
+// Masks: R Mask, G NormalMask, B ShadowMask. InstanceId: which instance covers the pixel, as its
+// index in the renderer's instance list (hand-placed instances, then scattered ones; the terrain
+// is instanceCount()) + 1 in base 256 over R, G, B; read it with decodeInstanceId(), from a
+// one-sample render (MSAA would blend the ids at edges).
+enum class DebugView : int { Shaded = 0, Masks = 1, BaseNormal = 2, GeometricNormal = 3, InstanceId = 4 };
 enum class ShadingModel { Deposit, BasicPhong };
 
 constexpr int kMaxShelterMaps = 4;
@@ -112,5 +116,7 @@ private:
 // EXR keeps linear half floats (exposure applied, no tone curve). Atomic.
 Status saveRender(const std::string& path, const Image& linear, float exposure, Tonemap op = Tonemap::Aces);
 float tonemap(Tonemap op, float linear);
+// A pixel of a DebugView::InstanceId render: the instance index, or -1 where nothing was drawn.
+int decodeInstanceId(const float* rgba);
 
 }  // namespace scree

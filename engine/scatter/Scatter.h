@@ -71,6 +71,7 @@ struct ScatterLayer {
 
     const InstanceOverride* findOverride(uint32_t id) const;
     InstanceOverride& overrideFor(uint32_t id);  // finds or appends
+    bool operator==(const ScatterLayer&) const = default;
 };
 
 // One placed instance. 48 bytes; the world matrix is rebuilt on demand.

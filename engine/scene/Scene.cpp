@@ -389,7 +389,7 @@ std::string serializeScene(const Scene& s) {
                                {"min_height", s.heightmapImport.minHeight}, {"max_height", s.heightmapImport.maxHeight}};
         }
         const ErosionDesc& e = t.erosion;
-        if (e.droplets > 0 || e.thermalIterations > 0)
+        if (!(e == ErosionDesc{}))  // written when set, even switched off: its settings are kept
             tj["erosion"] = {{"droplets", e.droplets}, {"max_steps", e.maxSteps}, {"inertia", e.inertia},
                              {"capacity", e.capacity}, {"min_slope", e.minSlope}, {"erode_rate", e.erodeRate},
                              {"deposit_rate", e.depositRate}, {"evaporation", e.evaporation}, {"gravity", e.gravity},

@@ -37,11 +37,13 @@ struct SurfaceTextures {
     std::string diffuse, specular, normal, cavity, detailDiffuse, detailNormal;
     // Optional merged maps (scree-content writes them): packed on load when absent.
     std::string diffuseSpecular, normalCavity, detailPacked;
+    bool operator==(const SurfaceTextures&) const = default;
 };
 // The deposit's own maps (legacy, versions 1-2: presets carry them now; a scene that still has
 // them gets a preset named "scene" made of them, with the default parameters).
 struct DepositTextures {
     std::string diffuse, normal, specular;
+    bool operator==(const DepositTextures&) const = default;
 };
 
 struct AssetDesc {
@@ -49,6 +51,7 @@ struct AssetDesc {
     std::string mesh;     // OBJ cage
     int subdivision = 2;  // Catmull-Clark level
     SurfaceTextures textures;
+    bool operator==(const AssetDesc&) const = default;
 };
 
 enum class Anchor { World, Terrain };  // Terrain: position.y is an offset above the ground
@@ -60,12 +63,14 @@ struct Instance {
     glm::vec3 scale{1.f};
     Anchor anchor = Anchor::World;
     DepositOverride deposit;  // only the parameters this instance changes
+    bool operator==(const Instance&) const = default;
 };
 
 struct Sun {
     glm::vec3 direction{0.4f, 0.8f, 0.3f};  // towards the sun; normalised on use
     glm::vec3 color{1.f, 0.96f, 0.9f};
     float intensity = 3.f;
+    bool operator==(const Sun&) const = default;
 };
 
 struct Sky {
@@ -73,6 +78,7 @@ struct Sky {
     glm::vec3 groundColor{0.25f, 0.22f, 0.2f};// light bounced from below
     float intensity = 0.6f;
     glm::vec3 background{0.62f, 0.72f, 0.86f};
+    bool operator==(const Sky&) const = default;
 };
 
 struct Camera {
@@ -81,6 +87,7 @@ struct Camera {
     glm::vec3 target{0.f};
     float fov = 45.f;  // vertical, degrees
     float nearPlane = 0.1f, farPlane = 500.f;
+    bool operator==(const Camera&) const = default;
 };
 
 enum class Tonemap { None, Aces };
@@ -90,6 +97,7 @@ struct RenderSettings {
     int samples = 4;       // MSAA
     float exposure = 1.f;  // multiplies linear radiance before output
     Tonemap tonemap = Tonemap::Aces;  // applied to PNG output only (EXR stays linear)
+    bool operator==(const RenderSettings&) const = default;
 };
 
 struct ResolvedDeposit {
@@ -131,6 +139,7 @@ struct Scene {
     // Every preset the scene names exists in `lib`; the error names the JSON path.
     Status checkPresets(const PresetLibrary& lib) const;
     ScatterLayer* findLayer(const std::string& name);
+    bool operator==(const Scene&) const = default;
 };
 
 Result<Scene> parseScene(const std::string& text, const std::string& path);

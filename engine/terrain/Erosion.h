@@ -35,6 +35,7 @@ struct ErosionDesc {
     float talusDegrees = 35.f;  // angle of repose
     float thermalRate = 0.5f;   // (0..1]: a post gives rate × half its largest excess per iteration
     uint32_t seed = 1;          // droplet positions; generate() mixes in TerrainDesc::seed
+    bool operator==(const ErosionDesc&) const = default;
 };
 
 // Heights stay within the original [min, max] (to rounding); no NaN/Inf from finite input.

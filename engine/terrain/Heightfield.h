@@ -30,6 +30,7 @@ struct TerrainDesc {
     float textureTiling = 0.25f;  // base texture repeats per metre
     ErosionDesc erosion = {};     // applied after the noise: hydraulic, then thermal; off by default.
                                   // Its seed is mixed with `seed`, so a new terrain seed re-rains too.
+    bool operator==(const TerrainDesc&) const = default;
 };
 
 class Heightfield {

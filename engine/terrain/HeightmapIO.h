@@ -21,6 +21,7 @@ struct HeightmapImport {
     float metresPerPixel = 1.f;  // post spacing
     float minHeight = 0.f;       // metres at grey 0
     float maxHeight = 100.f;     // metres at full scale
+    bool operator==(const HeightmapImport&) const = default;
 };
 
 // Square images from 2×2 to kMaxTerrainResolution² only. An image with colour or alpha

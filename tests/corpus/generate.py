@@ -62,19 +62,19 @@ for i in range(12):
     case(f"flipped_{i}.json", bytes(b), "invalid JSON")
 case("empty.json", "", "invalid JSON")
 case("binary.json", bytes(rng.randrange(256) for _ in range(4096)), "invalid JSON")
-case("top_level_array.json", "[1, 2, 3]", "expected an object")
-case("not_scree.json", '{"format": "gltf", "version": 1}', "$.format")
+case("top_level_array.json", "[1, 2, 3]", "$: expected an object, got an array")
+case("not_scree.json", '{"format": "gltf", "version": 1}', "$.format: expected \"scree-scene\", got \"gltf\"")
 case("newer_version.json", '{"format": "scree-scene", "version": 7}', "newer than this program")
 case("version_string.json", '{"format": "scree-scene", "version": "1"}', "$.version: expected an integer")
 
 # Wrong types.
 variant("type_asset.json", "$.asset: expected an object", lambda d: d.update(asset=5))
 variant("type_instances.json", "$.instances: expected an array", lambda d: d.update(instances={}))
-variant("type_scale.json", "$.instances[0].scale", lambda d: d["instances"][0].update(scale="big"))
-variant("type_position.json", "$.instances[0].position[1]", lambda d: d["instances"][0].update(position=[1, "a", 3]))
-variant("type_fov.json", "$.cameras[0].fov", lambda d: d["cameras"][0].update(fov=True))
-variant("type_coverage.json", "$.instances[2].deposit.coverage", lambda d: d["instances"][2]["deposit"].update(coverage=[0.5]))
-variant("type_mesh.json", "$.asset.mesh", lambda d: d["asset"].update(mesh=None))
+variant("type_scale.json", "$.instances[0].scale: expected an array of 3 numbers, got a string", lambda d: d["instances"][0].update(scale="big"))
+variant("type_position.json", "$.instances[0].position[1]: expected a number, got a string", lambda d: d["instances"][0].update(position=[1, "a", 3]))
+variant("type_fov.json", "$.cameras[0].fov: expected a number, got a boolean", lambda d: d["cameras"][0].update(fov=True))
+variant("type_coverage.json", "$.instances[2].deposit.coverage: expected a number, got an array", lambda d: d["instances"][2]["deposit"].update(coverage=[0.5]))
+variant("type_mesh.json", "$.asset.mesh: expected a string, got null", lambda d: d["asset"].update(mesh=None))
 variant("unknown_field.json", "$.sun.colour: unknown field", lambda d: d["sun"].update(colour=[1, 1, 1]))
 variant("duplicate_id.json", "duplicate id", lambda d: d["instances"][1].update(id=d["instances"][0]["id"]))
 
@@ -85,18 +85,18 @@ case("inf_number.json", good_text.replace('"exposure": 1.0', '"exposure": 1e999'
 case("inf_position.json", good_text.replace('"position": [\n    0,', '"position": [\n    1e400,', 1), "number overflow")
 
 # Absurd values.
-variant("huge_heightfield.json", "$.terrain.resolution", lambda d: d["terrain"].update(resolution=1000000))
-variant("negative_size.json", "$.terrain.size", lambda d: d["terrain"].update(size=-5))
-variant("zero_scale.json", "$.instances[0].scale", lambda d: d["instances"][0].update(scale=0))
-variant("subdivision_20.json", "$.asset.subdivision", lambda d: d["asset"].update(subdivision=20))
-variant("huge_render.json", "$.render.width", lambda d: d["render"].update(width=1000000000))
-variant("samples_1000.json", "$.render.samples", lambda d: d["render"].update(samples=1000))
+variant("huge_heightfield.json", "$.terrain.resolution: value 1000000 is outside the allowed range", lambda d: d["terrain"].update(resolution=1000000))
+variant("negative_size.json", "$.terrain.size: value -5 is outside the allowed range", lambda d: d["terrain"].update(size=-5))
+variant("zero_scale.json", "$.instances[0].scale: value 0 is outside the allowed range", lambda d: d["instances"][0].update(scale=0))
+variant("subdivision_20.json", "$.asset.subdivision: value 20 is outside the allowed range [0, 6]", lambda d: d["asset"].update(subdivision=20))
+variant("huge_render.json", "$.render.width: value 1000000000 is outside the allowed range", lambda d: d["render"].update(width=1000000000))
+variant("samples_1000.json", "$.render.samples: value 1000 is outside the allowed range [1, 16]", lambda d: d["render"].update(samples=1000))
 variant("zero_direction.json", "zero vector", lambda d: d["deposit"].update(direction=[0, 0, 0]))
 variant("near_far.json", "far must be greater", lambda d: d["cameras"][0].update(near=10, far=1))
 def many(d):
     d["instances"] = [{"id": i, "position": [0, 0, 0]} for i in range(100001)]
 variant("too_many_instances.json", "over the limit", many)
-variant("huge_id.json", "$.instances[0].id", lambda d: d["instances"][0].update(id=10**12))
+variant("huge_id.json", "$.instances[0].id: expected an integer in [0, 4294967295]", lambda d: d["instances"][0].update(id=10**12))
 
 # Scatter layers, erosion and heightmaps.
 variant("layer_count_and_density.json", "$.layers[0].count: give either", lambda d: d["layers"][0].update(count=10))
@@ -104,15 +104,15 @@ variant("layer_slope_inverted.json", "$.layers[1].slope: minimum is above maximu
 variant("layer_unknown_asset.json", "no asset named", lambda d: d["layers"][0].update(asset="tree"))
 variant("layer_tiny_spacing.json", "raise the spacing", lambda d: d["layers"][0].update(spacing=0.002))
 variant("layer_duplicate_name.json", "duplicate layer name", lambda d: d["layers"][1].update(name=d["layers"][0]["name"]))
-variant("layer_rotation.json", "$.layers[0].rotation", lambda d: d["layers"][0].update(rotation="spin"))
-variant("layer_override_type.json", "$.layers[0].overrides[0].position", lambda d: d["layers"][0].update(overrides=[{"id": 1, "position": "here"}]))
+variant("layer_rotation.json", "$.layers[0].rotation: expected \"yaw\" or \"random\", got \"spin\"", lambda d: d["layers"][0].update(rotation="spin"))
+variant("layer_override_type.json", "$.layers[0].overrides[0].position: expected an array of 3 numbers, got a string", lambda d: d["layers"][0].update(overrides=[{"id": 1, "position": "here"}]))
 variant("layer_unknown_field.json", "$.layers[2].densty: unknown field", lambda d: d["layers"][2].update(densty=3))
 def many_overrides(d):
     d["layers"][0]["overrides"] = [{"id": i, "deleted": True} for i in range(40000)]
 variant("layer_too_many_overrides.json", "over the limit", many_overrides)
 variant("layers_without_terrain.json", "scatter layers need a terrain", lambda d: d.pop("terrain"))
-variant("erosion_negative.json", "$.terrain.erosion.droplets", lambda d: d["terrain"]["erosion"].update(droplets=-5))
-variant("erosion_huge.json", "$.terrain.erosion.droplets", lambda d: d["terrain"]["erosion"].update(droplets=10**12))
+variant("erosion_negative.json", "$.terrain.erosion.droplets: value -5 is outside the allowed range", lambda d: d["terrain"]["erosion"].update(droplets=-5))
+variant("erosion_huge.json", "$.terrain.erosion.droplets: value 1000000000000 is outside the allowed range", lambda d: d["terrain"]["erosion"].update(droplets=10**12))
 variant("missing_mask.json", "file not found", lambda d: d["layers"][0].update(density_mask=os.path.join(out, "no_such_mask.png")), "no_such_mask.png")
 def heightmap(path, extra=None):
     def edit(d):
@@ -135,7 +135,7 @@ variant("missing_mesh.json", "file not found", lambda d: d["asset"].update(mesh=
 variant("missing_texture.json", "file not found",
         lambda d: d["asset"]["textures"].update(cavity=os.path.join(out, "no_such_cavity.png")), "no_such_cavity.png")
 os.makedirs(os.path.join(out, "a_folder.png"), exist_ok=True)
-variant("texture_is_folder.json", "a_folder.png", lambda d: d["terrain"]["textures"].update(normal=os.path.join(out, "a_folder.png")), "a_folder.png")
+variant("texture_is_folder.json", "is a directory, not an image", lambda d: d["terrain"]["textures"].update(normal=os.path.join(out, "a_folder.png")), "a_folder.png")
 os.makedirs(os.path.join(out, "a_folder.obj"), exist_ok=True)
 variant("mesh_is_folder.json", "is a directory", lambda d: d["asset"].update(mesh=os.path.join(out, "a_folder.obj")), "a_folder.obj")
 
@@ -143,6 +143,7 @@ variant("mesh_is_folder.json", "is a directory", lambda d: d["asset"].update(mes
 png = open(os.path.join(content, "textures", "detail_diffuse.png"), "rb").read()
 def png_chunk(kind, data):
     return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+# name -> (content, what the message must say is wrong)
 images = {
     "truncated.png": png[: len(png) // 3],
     "garbage.png": bytes(rng.randrange(256) for _ in range(2000)),
@@ -158,9 +159,16 @@ images = {
 }
 write("not_square.png", tiny_png(3, 2))
 variant("heightmap_not_square.json", "must be square", heightmap(os.path.join(out, "not_square.png")), "not_square.png")
+image_problems = {
+    "truncated.png": "corrupt image data", "garbage.png": "cannot read image (Not a PNG file)",
+    "header_only.png": "cannot read image", "zero_length.png": "cannot read image (Not a PNG file)",
+    "bad_crc.png": "cannot read image", "claims_huge.png": "cannot read image",
+    "claims_4k_truncated.png": "corrupt image data", "huge_window.exr": "is outside the limit",
+    "truncated.exr": "cannot read image", "garbage.exr": "is not an OpenEXR file",
+}
 for name, data in images.items():
     path = write(name, data)
-    variant(f"image_{name.replace('.', '_')}.json", name, lambda d, p=path: d["asset"]["textures"].update(diffuse=p), name)
+    variant(f"image_{name.replace('.', '_')}.json", image_problems[name], lambda d, p=path: d["asset"]["textures"].update(diffuse=p), name)
 
 # Malformed OBJ.
 # name -> (content, phrase the message must contain)
@@ -172,7 +180,7 @@ objs = {
     "nan_vertex.obj": ("v nan 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", "not a finite number"),
     "huge_coordinate.obj": ("v 1e39 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", "not a finite number"),
     "huge_index.obj": ("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 99999999999999999999999\n", "is out of range"),
-    "binary_garbage.obj": (b"v 0 0 0\n" + bytes(rng.randrange(0, 256) for _ in range(8192)), "binary_garbage.obj:"),
+    "binary_garbage.obj": (b"v 0 0 0\n" + bytes(rng.randrange(0, 256) for _ in range(8192)), "binary data (NUL byte) in a text OBJ"),
     "ngon_too_big.obj": ("".join(f"v {i} {i % 3} 0\n" for i in range(100)) + "f " + " ".join(str(i + 1) for i in range(100)) + "\n",
                          "more than 64 vertices"),
     "vertex_weight.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nvw 0 1e10 1\n", "unsupported statement 'vw'"),
@@ -185,16 +193,16 @@ for name, (data, phrase) in objs.items():
 # A 100 MB single line (generated, never committed).
 with open(os.path.join(out, "long_line.obj"), "wb") as f:
     f.write(b"v 0 0 0 " + b"1" * (100 * 1024 * 1024) + b"\n")
-variant("obj_long_line.json", "long_line.obj", lambda d: d["asset"].update(mesh=os.path.join(out, "long_line.obj")), "long_line.obj")
+variant("obj_long_line.json", "line longer than 65536 bytes", lambda d: d["asset"].update(mesh=os.path.join(out, "long_line.obj")), "long_line.obj")
 
 # Deposit presets: names the scene gives, variation, and broken preset files in a user folder.
 variant("preset_unknown.json", "$.layers[1].deposit.preset: unknown preset \"mos\"", lambda d: d["layers"][1].setdefault("deposit", {}).update(preset="mos"))
 variant("preset_instance_unknown.json", "$.instances[1].deposit.preset: unknown preset", lambda d: d["instances"][1]["deposit"].update(preset="tar"))
-variant("preset_bad_name.json", "$.deposit.preset", lambda d: d["deposit"].update(preset="Snow!"))
-variant("preset_type.json", "$.deposit.preset", lambda d: d["deposit"].update(preset=3))
-variant("variation_range.json", "$.layers[0].variation.coverage", lambda d: d["layers"][0]["variation"].update(coverage=5))
+variant("preset_bad_name.json", "$.deposit.preset: \"Snow!\" is not a preset name", lambda d: d["deposit"].update(preset="Snow!"))
+variant("preset_type.json", "$.deposit.preset: expected a string, got an integer", lambda d: d["deposit"].update(preset=3))
+variant("variation_range.json", "$.layers[0].variation.coverage: value 5 is outside the allowed range [0, 1]", lambda d: d["layers"][0]["variation"].update(coverage=5))
 variant("variation_unknown.json", "$.layers[0].variation.hue_shift: unknown field", lambda d: d["layers"][0]["variation"].update(hue_shift=2))
-variant("crevice_range.json", "$.deposit.crevice", lambda d: d["deposit"].update(crevice=99))
+variant("crevice_range.json", "$.deposit.crevice: value 99 is outside the allowed range [-4, 4]", lambda d: d["deposit"].update(crevice=99))
 snow = json.load(open(os.path.join(content, "presets", "snow.json")))
 for k in snow["textures"]: snow["textures"][k] = os.path.normpath(os.path.join(content, "presets", snow["textures"][k]))
 def user_preset(name, expect, edit, text=None):
@@ -210,15 +218,15 @@ def user_preset(name, expect, edit, text=None):
     manifest.append({"scene": os.path.join("user_" + name, "scene.json"), "culprit": name + ".json", "expect": expect})
 user_preset("p_json", "invalid JSON", lambda p: None, text='{"format": "scree-preset", "version": 1, "name": ')
 user_preset("p_field", "$.params.shine: unknown field", lambda p: p["params"].update(shine=1))
-user_preset("p_range", "$.params.coverage", lambda p: p["params"].update(coverage=3))
+user_preset("p_range", "$.params.coverage: value 3 is outside the allowed range [0, 1]", lambda p: p["params"].update(coverage=3))
 user_preset("p_name", "does not match the file name", lambda p: p.update(name="other"))
 user_preset("p_texture", "no such file", lambda p: p["textures"].update(normal="missing_normal.png"))
-user_preset("p_format", "$.format", lambda p: p.update(format="scree-scene"))
+user_preset("p_format", "$.format: expected \"scree-preset\", got \"scree-scene\"", lambda p: p.update(format="scree-scene"))
 user_preset("p_version", "newer than this program", lambda p: p.update(version=9))
-user_preset("p_mapping", "$.mapping", lambda p: p.update(mapping="cubic"))
+user_preset("p_mapping", "$.mapping: expected \"uv\" or \"triplanar\", got \"cubic\"", lambda p: p.update(mapping="cubic"))
 user_preset("p_direction", "zero vector", lambda p: p["params"].update(direction=[0, 0, 0]))
-user_preset("p_no_textures", "$.textures", lambda p: p.pop("textures"))
-user_preset("p_image", "p_image.json", lambda p: p["textures"].update(diffuse=os.path.join(out, "garbage.png")))
+user_preset("p_no_textures", "$.textures: required field is missing", lambda p: p.pop("textures"))
+user_preset("p_image", "cannot read image (Not a PNG file)", lambda p: p["textures"].update(diffuse=os.path.join(out, "garbage.png")))
 
 json.dump(manifest, open(os.path.join(out, "manifest.json"), "w"), indent=1)
 print(f"{len(manifest)} corpus scenes in {out}")

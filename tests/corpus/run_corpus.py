@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Feeds every corpus scene through scree-render and checks the contract for bad input: exit code 2,
-exactly one line on stderr that starts with "error: ", names the culprit file and says what is
-wrong; no signal; under 10 s; under 2 GB of memory.
+exactly one line on stderr (a blank line counts) that starts with "error: ", names the culprit file
+and says what is wrong (each case's phrase, which must be more than the file's name); no signal;
+under 10 s; under 2 GB of memory.
 
 Usage: run_corpus.py SCREE_RENDER CORPUS_DIR
 """
-import json, os, resource, subprocess, sys, time
+import json, os, re, resource, subprocess, sys, time
 
 render, corpus = sys.argv[1], sys.argv[2]
 manifest = json.load(open(os.path.join(corpus, "manifest.json")))
@@ -27,9 +28,16 @@ for case in manifest:
     # past 2 GB when this run does.
     peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     text = err.decode(errors="replace")
-    lines = [l for l in text.split("\n") if l]
+    # Every line counts, a blank one after the message too: only the final newline is dropped.
+    body = text[:-1] if text.endswith("\n") else text
+    lines = body.split("\n") if body else []
     why = None
-    if proc.returncode < 0: why = f"killed by signal {-proc.returncode}"
+    # A case must say what is wrong, not only which file: its phrase is not just the culprit's name.
+    if (os.path.basename(case["expect"]) in (case["culprit"], os.path.basename(case["culprit"])) or len(case["expect"]) < 6
+            or re.fullmatch(r"\$[\w.\[\]]*", case["expect"])):  # a bare JSON path says where, not what
+        why = f"the case's expected phrase '{case['expect']}' names the file, not what is wrong"
+    if why: pass
+    elif proc.returncode < 0: why = f"killed by signal {-proc.returncode}"
     elif proc.returncode != 2: why = f"exit {proc.returncode}"
     elif len(lines) != 1: why = f"{len(lines)} lines on stderr"
     elif not lines[0].startswith("error: "): why = "message does not start with 'error: '"

@@ -1,5 +1,6 @@
 // Fuzzes OBJ import and, for small cages that import, the OpenSubdiv smoothing of them.
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
@@ -16,8 +17,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (m->faceCount() > 256) return 0;  // keep each run fast
     scree::Result<scree::TriMesh> t = scree::subdivide(*m, {.level = 1}, "fuzz.obj");
     if (t) {
-        for (const scree::Vertex& v : t->vertices)
-            if (!std::isfinite(v.position.x) || !std::isfinite(v.normal.x)) std::abort();
+        // Every component of every attribute is finite, and normals have unit length.
+        for (const scree::Vertex& v : t->vertices) {
+            const float* f = &v.position.x;  // position, normal, tangent, uv: 12 floats in a row
+            for (int k = 0; k < 12; ++k)
+                if (!std::isfinite(f[k])) std::abort();
+            const float n = v.normal.x * v.normal.x + v.normal.y * v.normal.y + v.normal.z * v.normal.z;
+            if (std::fabs(n - 1.f) > 1e-2f) std::abort();
+        }
+        for (uint32_t i : t->indices)
+            if (i >= t->vertices.size()) std::abort();
     }
     return 0;
 }

@@ -1,5 +1,5 @@
-// Fuzzes the scene and preset readers. Oracle beyond "no crash": whatever parses must serialise,
-// parse again and serialise to the same text (the document round-trips).
+// Fuzzes the scene and preset readers. Oracle beyond "no crash": whatever parses must serialise
+// and parse again to the same values, field by field (operator==), and serialise to the same text.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -13,6 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::string once = scree::serializePreset(*p);
         scree::Result<scree::DepositPreset> again = scree::parsePreset(once, "fuzz.json");
         if (!again || scree::serializePreset(*again) != once) std::abort();
+        again->path = p->path;
+        if (!(*again == *p)) std::abort();
     } else if (p.error().find('\n') != std::string::npos) {
         std::abort();
     }
@@ -28,5 +30,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::abort();
     }
     if (scree::serializeScene(*again) != once) std::abort();
+    again->version = s->version;  // the writer writes the newest version
+    if (!(*again == *s)) {
+        std::fprintf(stderr, "a value changed through the round trip\n");
+        std::abort();
+    }
     return 0;
 }

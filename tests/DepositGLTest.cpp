@@ -1,0 +1,346 @@
+// The deposit shader's behaviour, read back from the GPU: the masks match DESIGN.md §4's formulas
+// pixel by pixel at any orientation, direction and profile; every deposit parameter and every
+// light changes the picture; a rock at the frustum's edge is drawn, one just past it is culled.
+#include <cmath>
+#include <map>
+#include <glm/geometric.hpp>
+
+#include "GlTest.h"
+
+using namespace scree;
+using namespace scree::test;
+
+namespace {
+float sat(float x) { return std::clamp(x, 0.f, 1.f); }
+
+// The lone rock of singleRock(), uploaded once; set() changes its rotation and deposit in place.
+struct LoneRock {
+    Uploaded u;
+    explicit LoneRock(Scene s) : u(prepare(std::move(s))) {}
+    void set(glm::vec3 rotation, const DepositOverride& deposit) {
+        Instance& inst = u.scene.instances[0];
+        inst.rotation = rotation;
+        inst.deposit = deposit;
+        u.assets.instanceMatrices[0] = instanceMatrix(inst, nullptr);
+        u.renderer->updateInstances(u.scene, u.assets);
+    }
+    Image render(const std::string& camera, DebugView view, int size = 128) {
+        RenderOptions o{.width = size, .height = size, .samples = 1, .view = view, .shelter = false};
+        Result<Image> img = u.renderer->render(u.scene, *u.scene.findCamera(camera), o);
+        EXPECT_TRUE(img) << img.error();
+        return img ? *img : Image(size, size, 4);
+    }
+};
+
+glm::vec3 normalAt(const Image& normals, int x, int y) {
+    const float* p = normals.at(x, y);
+    return glm::normalize(glm::vec3(p[0], p[1], p[2]) * 2.f - 1.f);
+}
+}  // namespace
+
+TEST_F(GL, MasksMatchTheFormulaPerPixelAtAnyOrientationDirectionAndProfile) {
+    LoneRock rock(singleRock({0, 0, 0}, 0.5f, 4.f));
+    const glm::vec3 rotations[] = {{0, 0, 0}, {180, 0, 0}, {37, -71, 123}, {0, 0, 90}};
+    // Directions need not be unit length in the file: the shader normalises them.
+    const glm::vec3 directions[] = {{0, 1, 0}, {3, 3, 0}, {-0.2f, 0.5f, -1.f}};
+    const float coverage = 0.45f, transition = 4.f, shadowWidth = 0.15f;
+    for (int profile : {0, 1})
+        for (glm::vec3 rot : rotations)
+            for (glm::vec3 dir : directions) {
+                SCOPED_TRACE("profile " + std::to_string(profile) + ", rotation " + std::to_string(rot.x) + " " + std::to_string(rot.y) +
+                             " " + std::to_string(rot.z) + ", direction " + std::to_string(dir.x) + " " + std::to_string(dir.y) + " " +
+                             std::to_string(dir.z));
+                const glm::vec3 d = glm::normalize(dir);
+                // Thickness 0: cavity = mix(1, CavityMap, 0) = 1, so the mask depends on the
+                // normal alone and can be computed here from the base-normal view.
+                DepositOverride o;
+                o.set("coverage", coverage);
+                o.set("transition", transition);
+                o.set("thickness", 0.f);
+                o.set("shadow_width", shadowWidth);
+                o.set("crevice", 0.f);
+                o.set("direction", dir);
+                o.set("profile", float(profile));
+                rock.set(rot, o);
+                int edgePixels = 0;
+                for (const char* cam : {"above", "below"}) {
+                    Image masks = rock.render(cam, DebugView::Masks), normals = rock.render(cam, DebugView::BaseNormal);
+                    int checked = 0, zero = 0, one = 0, between = 0, worst = 0;
+                    float worstErr = 0.f;
+                    for (int y = 0; y < masks.height; ++y)
+                        for (int x = 0; x < masks.width; ++x) {
+                            if (!isGeometry(masks, x, y)) continue;
+                            const glm::vec3 n = normalAt(normals, x, y);
+                            const float facing = profile == 0
+                                                     ? glm::dot(n, d)
+                                                     : std::sqrt(glm::smoothstep(0.f, 1.f, (1.5f - glm::length(n - d)) / 1.5f));
+                            const float base = facing, cov = 2.f * coverage - 1.f;
+                            const float mask = sat((base + cov) * transition), shadow = sat((base + cov + shadowWidth) * transition);
+                            const float* m = masks.at(x, y);
+                            const float err = std::max({std::fabs(m[0] - mask), std::fabs(m[1]), std::fabs(m[2] - shadow)});
+                            if (err > worstErr) worstErr = err, worst = y * masks.width + x;
+                            ++checked;
+                            zero += mask == 0.f;
+                            one += mask == 1.f;
+                            between += mask > 0.f && mask < 1.f;
+                        }
+                    ASSERT_GT(checked, 1500) << cam;
+                    edgePixels += between;
+                    EXPECT_LT(worstErr, 0.02f) << cam << ": worst pixel (" << worst % masks.width << ", " << worst / masks.width << ")";
+                    (void)zero;
+                    (void)one;
+                }
+                EXPECT_GT(edgePixels, 100) << "the edge of the deposit is in view";
+            }
+}
+
+TEST_F(GL, NormalAndShadowMasksFollowTheMaskWhateverTheCavity) {
+    // With thickness > 0 the cavity map enters the mask, but NormalMask = sat(Mask * Thickness)
+    // and, where Mask is strictly between 0 and 1, ShadowMask = sat(Mask + ShadowWidth * Transition).
+    LoneRock rock(singleRock({0, 0, 0}, 0.5f, 4.f));
+    for (float thickness : {0.6f, 1.7f})
+        for (glm::vec3 rot : {glm::vec3(0.f), glm::vec3(20, 150, -40)}) {
+            DepositOverride o;
+            o.set("coverage", 0.45f);
+            o.set("transition", 3.f);
+            o.set("thickness", thickness);
+            o.set("shadow_width", 0.1f);
+            rock.set(rot, o);
+            Image masks = rock.render("above", DebugView::Masks);
+            int checked = 0, edge = 0;
+            for (int y = 0; y < masks.height; ++y)
+                for (int x = 0; x < masks.width; ++x) {
+                    if (!isGeometry(masks, x, y)) continue;
+                    const float* m = masks.at(x, y);
+                    ++checked;
+                    ASSERT_NEAR(m[1], sat(m[0] * thickness), 0.004f) << x << "," << y;
+                    if (m[0] > 0.01f && m[0] < 0.99f) {
+                        ++edge;
+                        ASSERT_NEAR(m[2], sat(m[0] + 0.1f * 3.f), 0.004f) << x << "," << y;
+                    }
+                }
+            EXPECT_GT(checked, 1500);
+            EXPECT_GT(edge, 100);
+        }
+}
+
+namespace {
+// A rock on flat ground at an angle, partly covered, with the shelter maps and sun shadows on:
+// every parameter, set scene-wide (rock and ground), has something to act on.
+Scene parameterStage() {
+    Scene s = defaultScene();
+    s.terrain.resolution = 65;
+    s.terrain.size = 24.f;
+    s.terrain.height = 0.f;
+    s.terrain.erosion = {};
+    s.layers.clear();
+    Instance rock;
+    rock.id = 1;
+    rock.position = {0.f, 0.7f, 0.f};
+    rock.rotation = {15.f, 30.f, -10.f};
+    rock.scale = glm::vec3(1.2f);
+    s.instances = {rock};
+    s.deposit = {};
+    s.deposit.preset = "snow";
+    s.deposit.set("coverage", 0.55f);
+    s.terrainDeposit.set("coverage", 0.12f);  // patches of bare ground
+    // The sun from the camera's side: lit bare rock with highlights, drop-shadow bands in view.
+    s.sun.direction = glm::normalize(glm::vec3(0.5f, 0.75f, 0.9f));
+    s.cameras = {Camera{"view", {2.2f, 1.8f, 2.6f}, {0.f, 0.5f, 0.f}, 45.f}};
+    return s;
+}
+}  // namespace
+
+TEST_F(GL, EveryDepositParameterChangesThePicture) {
+    // The alternative value of each parameter in the table; a parameter missing here fails, so a
+    // new one cannot reach the GPU untested.
+    struct Alt {
+        float f = 0.f;
+        glm::vec3 v{0.f};
+        glm::vec2 v2{0.f};
+    };
+    std::map<std::string, Alt> alt = {
+        {"coverage", {.f = 0.85f}},
+        {"transition", {.f = 1.5f}},
+        {"thickness", {.f = 0.05f}},
+        {"shadow_width", {.f = 0.7f}},
+        {"shadow_color", {.v = {0.1f, 0.1f, 0.35f}}},
+        {"direction", {.v = {1.f, 0.3f, 0.f}}},
+        {"profile", {.f = 1.f}},
+        {"specular_strength", {.f = 30.f}},
+        {"specular_deposit_strength", {.f = 4.f}},
+        {"glossiness", {.f = 1.f}},
+        {"glossiness_deposit", {.f = 2.f}},
+        {"deposit_tiling", {.f = 0.8f}},
+        {"normal_deposit_strength", {.f = 4.f}},
+        {"detail_tiling", {.f = 0.6f}},
+        {"rim_light", {.v = {2.f, 2.f, 2.f}}},
+        {"rim_light_deposit", {.v = {2.f, 0.f, 0.f}}},
+        {"rim_power", {.f = 0.5f}},
+        {"deposit_color", {.v = {1.f, 0.2f, 0.2f}}},
+        {"crevice", {.f = 2.f}},
+        {"shelter", {.f = 0.f}},
+        {"texture_offset", {.v2 = {0.37f, 0.21f}}},
+        {"texture_rotation", {.f = 63.f}},
+    };
+    for (const ParamInfo& p : depositParamTable()) ASSERT_TRUE(alt.count(p.name)) << "no alternative value for \"" << p.name << "\"";
+    struct Form {
+        const char* name;
+        bool merged;
+        int mapping;
+    };
+    for (Form form : {Form{"merged, UV", true, 0}, Form{"8 textures, UV", false, 0}, Form{"merged, triplanar", true, 1}}) {
+        SCOPED_TRACE(form.name);
+        Uploaded u = prepare(parameterStage());
+        RenderOptions o{.width = 96, .height = 96, .samples = 1, .merged = form.merged, .mapping = form.mapping};
+        const Camera cam = u.scene.cameras[0];
+        Image base = *u.renderer->render(u.scene, cam, o);
+        dumpRender(base, std::string("params_base_") + (form.merged ? "m" : "s") + std::to_string(form.mapping));
+        for (const ParamInfo& p : depositParamTable()) {
+            Scene edited = u.scene;
+            const Alt& a = alt[p.name];
+            if (p.type == ParamType::Vec3) edited.deposit.set(p.name, a.v);
+            else if (p.type == ParamType::Vec2) edited.deposit.set(p.name, a.v2);
+            else edited.deposit.set(p.name, a.f);
+            u.renderer->updateInstances(edited, u.assets);
+            Result<Image> img = u.renderer->render(edited, cam, o);
+            ASSERT_TRUE(img) << img.error();
+            dumpRender(*img, std::string("params_") + p.name);
+            int changed = 0;
+            for (int y = 0; y < img->height; ++y)
+                for (int x = 0; x < img->width; ++x)
+                    for (int c = 0; c < 3; ++c)
+                        if (std::fabs(img->at(x, y)[c] - base.at(x, y)[c]) > 0.01f) {
+                            ++changed;
+                            break;
+                        }
+            EXPECT_GT(changed, 20) << p.name << " changes " << changed << " pixels (mean difference " << meanDifference(*img, base) << ")";
+        }
+        u.renderer->updateInstances(u.scene, u.assets);
+    }
+}
+
+namespace {
+double meanLuminance(const Image& img) {
+    double s = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) s += 0.2126 * img.at(x, y)[0] + 0.7152 * img.at(x, y)[1] + 0.0722 * img.at(x, y)[2];
+    return s / (double(img.width) * img.height);
+}
+double meanChannel(const Image& img, int c) {
+    double s = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) s += img.at(x, y)[c];
+    return s / (double(img.width) * img.height);
+}
+}  // namespace
+
+TEST_F(GL, EveryLightChangesThePictureTheWayItShould) {
+    Uploaded u = prepare(parameterStage());
+    const Camera cam = u.scene.cameras[0];
+    RenderOptions o{.width = 96, .height = 96, .samples = 1};
+    auto render = [&](const Scene& s) {
+        Result<Image> img = u.renderer->render(s, cam, o);
+        EXPECT_TRUE(img) << img.error();
+        return img ? *img : Image(96, 96, 4);
+    };
+    const Image base = render(u.scene);
+    const double lum = meanLuminance(base);
+    {
+        Scene s = u.scene;
+        s.sun.intensity *= 2.f;
+        EXPECT_GT(meanLuminance(render(s)), lum * 1.2) << "sun intensity";
+        s.sun.intensity = 0.f;
+        EXPECT_LT(meanLuminance(render(s)), lum * 0.7) << "no sun";
+    }
+    {
+        Scene s = u.scene;
+        s.sun.color = {1.f, 0.2f, 0.2f};
+        Image img = render(s);
+        EXPECT_GT(meanChannel(img, 0) / meanChannel(img, 2), 1.3 * meanChannel(base, 0) / meanChannel(base, 2)) << "sun colour";
+    }
+    {
+        Scene s = u.scene;  // the sun from the other side: the lit faces change
+        s.sun.direction = {-s.sun.direction.x, s.sun.direction.y, -s.sun.direction.z};
+        EXPECT_GT(meanDifference(render(s), base), 0.01) << "sun direction";
+    }
+    {
+        Scene s = u.scene;
+        s.sky.intensity *= 3.f;
+        EXPECT_GT(meanLuminance(render(s)), lum * 1.1) << "sky intensity";
+    }
+    {
+        Scene s = u.scene;
+        s.sky.color = {0.1f, 0.1f, 1.f};
+        Image img = render(s);
+        EXPECT_GT(meanChannel(img, 2) / meanChannel(img, 0), 1.05 * meanChannel(base, 2) / meanChannel(base, 0)) << "sky colour";
+    }
+    {
+        Scene s = u.scene;  // light from below reaches the faces that look down
+        s.sky.groundColor = {2.f, 0.f, 0.f};
+        EXPECT_GT(meanDifference(render(s), base), 0.002) << "ground colour";
+    }
+    {
+        Scene s = u.scene;
+        s.sky.background = {1.f, 0.f, 0.f};
+        Image img = render(s);
+        EXPECT_FLOAT_EQ(img.at(48, 2)[0], 1.f) << "background";  // the top row is sky
+        EXPECT_FLOAT_EQ(img.at(48, 2)[1], 0.f) << "background";
+    }
+}
+
+TEST_F(GL, RockAtTheFrustumEdgeIsDrawnAndOneJustPastItIsCulled) {
+    Scene s = singleRock({0, 0, 0}, 0.5f, 4.f);
+    Uploaded u = prepare(s);
+    const float r = u.assets.rockRadius;
+    // Camera at the origin looking down -Z, 40° vertical fov, square frame: the side planes are
+    // at 20° from the axis. A rock 10 m away whose centre lies just outside a side plane, by less
+    // than its bounding radius, pokes into the view; one a radius and a half out does not.
+    Camera cam{"c", {0.f, 0.f, 0.f}, {0.f, 0.f, -1.f}, 40.f, 0.1f, 100.f};
+    const float dist = 10.f, half = std::tan(glm::radians(20.f));
+    // lodScale: the finest LOD whatever the distance, so culling is the only difference (cull = false
+    // draws everything at LOD 0).
+    RenderOptions o{.width = 64, .height = 64, .samples = 1, .view = DebugView::Masks, .shelter = false, .shadows = false, .lodScale = 1e6f};
+    struct Side {
+        glm::vec3 axis;  // towards the plane
+        const char* name;
+    };
+    for (Side side : {Side{{1, 0, 0}, "right"}, Side{{-1, 0, 0}, "left"}, Side{{0, 1, 0}, "top"}, Side{{0, -1, 0}, "bottom"}}) {
+        for (float outside : {0.2f, 1.5f}) {
+            SCOPED_TRACE(std::string(side.name) + ", centre " + std::to_string(outside) + " radii outside");
+            // Distance from the plane: the plane's normal is tilted by 20° from the side axis.
+            const float cos20 = std::cos(glm::radians(20.f));
+            glm::vec3 centre = glm::vec3(0.f, 0.f, -dist) + side.axis * (dist * half + outside * r / cos20);
+            u.scene.instances[0].position = centre;
+            u.assets.instanceMatrices[0] = instanceMatrix(u.scene.instances[0], nullptr);
+            u.renderer->updateInstances(u.scene, u.assets);
+            o.cull = true;
+            Image culled = *u.renderer->render(u.scene, cam, o);
+            const FrameStats culledStats = u.renderer->lastStats();
+            o.cull = false;
+            Image all = *u.renderer->render(u.scene, cam, o);
+            int pixels = 0;
+            for (int y = 0; y < all.height; ++y)
+                for (int x = 0; x < all.width; ++x) pixels += isGeometry(all, x, y);
+            if (outside < 1.f) {
+                EXPECT_EQ(culledStats.instances, 1u);
+                EXPECT_EQ(culledStats.culled, 0u);
+                EXPECT_GT(pixels, 0) << "the rock reaches into the frame";
+            } else {
+                EXPECT_EQ(culledStats.instances, 0u);
+                EXPECT_EQ(culledStats.culled, 1u);
+                EXPECT_EQ(pixels, 0) << "a culled rock must really be out of view";
+            }
+            EXPECT_EQ(culled.pixels, all.pixels);
+        }
+    }
+    // Half a radius inside the far plane the rock is drawn; a radius and a half past it, culled.
+    for (float past : {-0.5f, 1.5f}) {
+        u.scene.instances[0].position = {0.f, 0.f, -(100.f + past * r)};
+        u.assets.instanceMatrices[0] = instanceMatrix(u.scene.instances[0], nullptr);
+        u.renderer->updateInstances(u.scene, u.assets);
+        o.cull = true;
+        ASSERT_TRUE(u.renderer->render(u.scene, cam, o));
+        EXPECT_EQ(u.renderer->lastStats().instances, past < 0.f ? 1u : 0u) << "far plane, " << past;
+    }
+}
