@@ -28,10 +28,13 @@ find_package(OpenVDB REQUIRED)
 # with our flags and sanitizers); only the header path is taken from the package.
 find_path(TINYOBJ_INCLUDE_DIR tiny_obj_loader.h REQUIRED)
 
-if(SCREE_BUILD_EDITOR)
-  find_package(glfw3 REQUIRED)
+# GLFW: the window context (render/GlfwContext.cpp); Dear ImGui only for the editor.
+find_package(glfw3 REQUIRED)
+if(SCREE_BUILD_EDITOR AND EXISTS ${CMAKE_SOURCE_DIR}/editor/CMakeLists.txt)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 endif()
+# TBB (installed with OpenVDB): the scatter's and the world's parallel loops.
+find_package(TBB REQUIRED)
 
 if(SCREE_BUILD_TESTS)
   find_package(GTest REQUIRED)

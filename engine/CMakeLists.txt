@@ -1,33 +1,58 @@
-# scree_engine: everything the editor and the tools share. No window, no UI.
-# GL calls live only in render/; OpenVDB only in bake/ (its headers are slow to compile).
-add_library(scree_engine STATIC
-  core/Log.cpp
-  core/Noise.cpp
-  core/FileIO.cpp
-  core/Json.cpp
-  deposit/DepositParams.cpp
-  deposit/Preset.cpp
-  asset/Mesh.cpp
-  asset/ObjImport.cpp
-  asset/Subdivision.cpp
-  asset/Image.cpp
-  asset/UvRaster.cpp
-  terrain/Heightfield.cpp
-  terrain/Erosion.cpp
-  terrain/HeightmapIO.cpp
-  scatter/Scatter.cpp
-  scene/Scene.cpp
-  scene/SceneAssets.cpp
-  render/GlContext.cpp
-  render/ShaderLibrary.cpp
-  render/Renderer.cpp
-  bake/CavityBake.cpp
-)
-target_include_directories(scree_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(scree_engine PRIVATE ${TINYOBJ_INCLUDE_DIR})
-target_compile_definitions(scree_engine PUBLIC
-  SCREE_SHADER_DIR="${SCREE_SHADER_DIR}"
-  SCREE_PRESET_DIR="${SCREE_CONTENT_DIR}/presets")
-target_link_libraries(scree_engine
-  PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE Scree::OpenSubdiv Scree::OpenImageIO PkgConfig::EPOXY PkgConfig::EGL OpenVDB::openvdb)
+# The engine: one static library per folder, each linking only the folders below it (DESIGN.md §2).
+# The layering is enforced by the include paths: a folder's headers are reachable only through
+# build/include/<folder>/<folder> (a link to the source folder), and a library sees only its own
+# and its dependencies' include folders. A wrong-way include ("render/Renderer.h" from scene/) is
+# a compile error (the layering_probe test shows it). No window, no UI here.
+#
+#   core   <- asset <- terrain <- scatter <- scene <- world <- render
+#          <- deposit <-------------'                  bake <- asset
+set(SCREE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include)
+
+function(scree_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE" ${ARGN})
+  set(dir ${SCREE_INCLUDE_ROOT}/${name})
+  file(MAKE_DIRECTORY ${dir})
+  if(NOT EXISTS ${dir}/${name})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${dir}/${name} SYMBOLIC)
+  endif()
+  add_library(scree_${name} STATIC ${M_SOURCES})
+  target_include_directories(scree_${name} PUBLIC ${dir})
+  foreach(d IN LISTS M_DEPS)
+    target_link_libraries(scree_${name} PUBLIC scree_${d})
+  endforeach()
+  target_link_libraries(scree_${name} PRIVATE ${M_PRIVATE})
+endfunction()
+
+scree_module(core SOURCES core/Log.cpp core/Noise.cpp core/FileIO.cpp core/Json.cpp core/Property.cpp core/PropertyJson.cpp
+  PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(scree_core PUBLIC glm::glm Threads::Threads)
+
+scree_module(asset SOURCES asset/Mesh.cpp asset/ObjImport.cpp asset/Subdivision.cpp asset/Image.cpp asset/UvRaster.cpp
+  DEPS core PRIVATE Scree::OpenSubdiv Scree::OpenImageIO)
+target_include_directories(scree_asset PRIVATE ${TINYOBJ_INCLUDE_DIR})
+
+scree_module(deposit SOURCES deposit/DepositParams.cpp deposit/DepositJson.cpp deposit/Preset.cpp
+  DEPS core PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(scree_deposit PRIVATE SCREE_PRESET_DIR="${SCREE_CONTENT_DIR}/presets")
+
+scree_module(terrain SOURCES terrain/Heightfield.cpp terrain/Erosion.cpp terrain/HeightmapIO.cpp DEPS core asset)
+
+scree_module(scatter SOURCES scatter/Scatter.cpp DEPS core asset terrain deposit PRIVATE TBB::tbb)
+
+scree_module(scene SOURCES scene/Scene.cpp scene/Address.cpp scene/Edit.cpp
+  DEPS core deposit terrain scatter PRIVATE nlohmann_json::nlohmann_json)
+
+scree_module(world SOURCES world/AssetCache.cpp world/World.cpp DEPS scene asset terrain scatter deposit PRIVATE TBB::tbb)
+
+scree_module(render SOURCES
+  render/GlContext.cpp render/GlfwContext.cpp render/ShaderLibrary.cpp render/ShaderVariants.cpp render/GpuResources.cpp
+  render/InstanceBuffer.cpp render/TerrainPatches.cpp render/Culling.cpp render/DepthPasses.cpp render/RenderTarget.cpp
+  render/Picking.cpp render/Output.cpp render/FillProbe.cpp render/Renderer.cpp
+  DEPS world PRIVATE PkgConfig::EPOXY PkgConfig::EGL glfw)
+target_compile_definitions(scree_render PRIVATE SCREE_SHADER_DIR="${SCREE_SHADER_DIR}")
+
+scree_module(bake SOURCES bake/CavityBake.cpp DEPS asset PRIVATE OpenVDB::openvdb)
+
+# Everything, for the tools and tests that use the whole engine.
+add_library(scree_engine INTERFACE)
+target_link_libraries(scree_engine INTERFACE scree_render scree_bake)

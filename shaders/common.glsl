@@ -1,5 +1,5 @@
-// Shared declarations: the per-frame uniform block and the per-instance data block.
-// Keep in sync with FrameGpu / InstanceGpu in engine/render/Renderer.cpp.
+// Shared declarations: the per-frame uniform block and the per-instance data.
+// Keep in sync with FrameGpu and the instance columns in engine/render/GpuLayout.h.
 #pragma once
 
 layout(std140, binding = 0) uniform Frame {
@@ -11,33 +11,39 @@ layout(std140, binding = 0) uniform Frame {
     vec4 sunColor;      // rgb * intensity
     vec4 skyColor;      // rgb * intensity
     vec4 groundColor;   // rgb * intensity
-    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal, 4 instance id), y: sun shadows on (programs built with SUN_SHADOWS)
+    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal, 4 instance id), y: sun shadows on (programs built with SUN_SHADOWS), z: rows the Instances buffer holds
     mat4 shadowViewProj;// world -> sun shadow map clip space
     vec4 shadowParams;  // x: texel size (uv), y: normal offset (m), z: depth bias, w: PCF radius (texels)
     mat4 shelterViewProj[4]; // world -> shelter map clip space, one per deposit direction in use
     vec4 shelterParams[4];   // x: texel size (uv), y: normal offset (m), z: depth bias (depth units), w: unused
 } frame;
 
-// One block per instance: its transform and its deposit parameters (DepositParams).
-struct InstanceData {
-    mat4 model;
-    mat4 normalMatrix;      // inverse-transpose of the model's 3x3, in a mat4 for alignment
-    vec4 coverage;          // x coverage, y transition, z thickness, w shadow width
-    vec4 direction;         // xyz deposit direction (normalised), w profile (0 dot, 1 smoothstep)
-    vec4 shadowColor;       // rgb, w rim power
-    vec4 rimLight;          // rgb, w specular strength
-    vec4 rimLightDeposit;   // rgb, w specular deposit strength
-    vec4 gloss;             // x glossiness, y glossiness deposit, z normal deposit strength, w crevice
-    vec4 depositXform;      // deposit texture transform: xy = DepositTiling * (cos, sin) of the rotation, zw = (cos, sin)
-    vec4 depositOffset;     // xy offset (tiles), z detail tiling, w preset (texture array layer)
-    vec4 depositColor;      // rgb multiplies DiffuseDeposit (8-texture form), w mapping (0 uv, 1 triplanar)
-    vec4 packedColor;       // rgb colourises the grey deposit (merged form), w unused
-    vec4 shelter;           // x shelter map (-1: none), y shelter strength
-};
-
+// The instances: one row per drawn instance (the world's instance table), stored by columns so
+// that an edit uploads only the columns it changed (a coverage edit: one vec4 per row). The
+// buffer holds `capacity` rows (frame.options.z): rows[i*4 .. i*4+3] the model matrix's
+// columns, then 3 vec4 per row of the normal matrix (the inverse-transpose of the model's 3x3),
+// then one vec4 per row for each group (instanceGroup). Mirrors render/GpuLayout.h.
 layout(std430, binding = 1) readonly buffer Instances {
-    InstanceData instances[];
+    vec4 rows[];
 };
+const int kCoverage = 0;        // x coverage, y transition, z thickness, w shadow width
+const int kDirection = 1;       // xyz deposit direction (normalised), w profile (0 dot, 1 smoothstep)
+const int kShadowColor = 2;     // rgb, w rim power
+const int kRimLight = 3;        // rgb, w specular strength
+const int kRimLightDeposit = 4; // rgb, w specular deposit strength
+const int kGloss = 5;           // x glossiness, y glossiness deposit, z normal deposit strength, w crevice
+const int kDepositXform = 6;    // DepositTiling * (cos, sin) of the texture rotation, then (cos, sin)
+const int kDepositOffset = 7;   // xy offset (tiles), z detail tiling, w preset (texture array layer)
+const int kDepositColor = 8;    // rgb multiplies DiffuseDeposit (8-texture form), w mapping (0 uv, 1 triplanar)
+const int kPackedColor = 9;     // rgb colourises the grey deposit (merged form), w unused
+const int kShelter = 10;        // x shelter map (-1: none), y shelter strength
+
+mat4 instanceModel(int i) { return mat4(rows[i * 4], rows[i * 4 + 1], rows[i * 4 + 2], rows[i * 4 + 3]); }
+mat3 instanceNormalMatrix(int i) {
+    int b = 4 * frame.options.z + 3 * i;
+    return mat3(rows[b].xyz, rows[b + 1].xyz, rows[b + 2].xyz);
+}
+vec4 instanceGroup(int group, int i) { return rows[(7 + group) * frame.options.z + i]; }
 
 // The instances that survived culling this frame, grouped by LOD: each draw reads its range.
 layout(std430, binding = 2) readonly buffer Visible {

@@ -1,6 +1,7 @@
 // Instanced mesh vertex shader: one draw per LOD for all visible instances of a mesh; the draw's
 // range of the Visible list names the instances, whose transform and deposit parameters come from
-// the Instances buffer. DEPTH_ONLY: the sun shadow and shelter passes (uDepthViewProj).
+// the Instances buffer. DEPTH_ONLY: the sun shadow and shelter passes (uDepthViewProj). PICK: the
+// id pass (the instance index, flat, to pick.frag).
 #define SCREE_VERTEX
 #include "common.glsl"
 #include "varyings.glsl"
@@ -15,13 +16,16 @@ uniform mat4 uDepthViewProj;
 
 void main() {
     int index = int(visible[uVisibleBase + gl_InstanceID]);
-    mat4 model = instances[index].model;
+    mat4 model = instanceModel(index);
     vec4 world = model * vec4(aPosition, 1.0);
-#ifdef DEPTH_ONLY
+#if defined(DEPTH_ONLY)
     gl_Position = uDepthViewProj * world;
+#elif defined(PICK)
+    v.instance = index;
+    gl_Position = frame.viewProj * world;
 #else
     v.worldPos = world.xyz;
-    v.normal = mat3(instances[index].normalMatrix) * aNormal;
+    v.normal = instanceNormalMatrix(index) * aNormal;
     v.tangent = vec4(mat3(model) * aTangent.xyz, aTangent.w);
     writeInstanceVaryings(index, aUv);
     gl_Position = frame.viewProj * world;

@@ -37,8 +37,11 @@ void main() {
     vec3 t = vec3(1.0, (hr - hl) / (2.0 * s), 0.0);
     t = normalize(t - n * dot(n, t));
     vec3 world = vec3(uTerrain.x + float(post.x) * s, h - aGrid.z * uTerrain.z * float(c.z), uTerrain.x + float(post.y) * s);
-#ifdef DEPTH_ONLY
+#if defined(DEPTH_ONLY)
     gl_Position = uDepthViewProj * vec4(world, 1.0);
+#elif defined(PICK)
+    v.instance = uTerrainInstance;
+    gl_Position = frame.viewProj * vec4(world, 1.0);
 #else
     v.worldPos = world;
     v.normal = n;

@@ -34,22 +34,21 @@ SCREE_VARYING VsOut {
 
 #ifdef SCREE_VERTEX
 void writeInstanceVaryings(int index, vec2 uv) {
-    InstanceData I = instances[index];
-    v.coverage = I.coverage;
-    v.direction = I.direction;
-    v.shadowColor = I.shadowColor;
-    v.rimLight = I.rimLight;
-    v.rimLightDeposit = I.rimLightDeposit;
-    v.gloss = I.gloss;
-    v.depositXform = I.depositXform;
-    v.depositOffset = I.depositOffset;
-    v.depositColor = I.depositColor;
-    v.packedColor = I.packedColor;
-    v.shelter = I.shelter;
+    v.coverage = instanceGroup(kCoverage, index);
+    v.direction = instanceGroup(kDirection, index);
+    v.shadowColor = instanceGroup(kShadowColor, index);
+    v.rimLight = instanceGroup(kRimLight, index);
+    v.rimLightDeposit = instanceGroup(kRimLightDeposit, index);
+    v.gloss = instanceGroup(kGloss, index);
+    v.depositXform = instanceGroup(kDepositXform, index);
+    v.depositOffset = instanceGroup(kDepositOffset, index);
+    v.depositColor = instanceGroup(kDepositColor, index);
+    v.packedColor = instanceGroup(kPackedColor, index);
+    v.shelter = instanceGroup(kShelter, index);
     v.instance = index;
     v.uv = uv;
-    v.detailUv = uv * I.depositOffset.z;
-    vec2 cs = I.depositXform.xy;
-    v.depositUv = vec2(cs.x * uv.x - cs.y * uv.y, cs.y * uv.x + cs.x * uv.y) + I.depositOffset.xy;
+    v.detailUv = uv * v.depositOffset.z;
+    vec2 cs = v.depositXform.xy;
+    v.depositUv = vec2(cs.x * uv.x - cs.y * uv.y, cs.y * uv.x + cs.x * uv.y) + v.depositOffset.xy;
 }
 #endif

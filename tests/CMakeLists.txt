@@ -1,7 +1,6 @@
 # Tests are named by what they need (Magnum's convention): *Test needs nothing, *GLTest needs an
 # EGL context (llvmpipe in CI), cli_* runs the built tools.
 include(GoogleTest)
-find_package(TBB REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # A skipped test is a failed test: test_main.cpp (the gtest binaries' main) turns every skip into
@@ -27,8 +26,11 @@ add_executable(scree_tests
   TerrainTest.cpp
   ScatterTest.cpp
   PresetTest.cpp
-  OutputTest.cpp)
-target_link_libraries(scree_tests PRIVATE scree_engine scree_test_main)
+  OutputTest.cpp
+  PropertyTest.cpp
+  EditTest.cpp
+  WorldTest.cpp)
+target_link_libraries(scree_tests PRIVATE scree_engine scree_test_main TBB::tbb nlohmann_json::nlohmann_json)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)
 add_dependencies(scree_tests scree_save_helper)
@@ -38,7 +40,7 @@ target_compile_definitions(scree_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
 gtest_discover_tests(scree_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SAN_ENV}")
 
-add_executable(scree_gl_tests RenderGLTest.cpp DepositGLTest.cpp GoldenGLTest.cpp GoldenImage.cpp)
+add_executable(scree_gl_tests RenderGLTest.cpp DepositGLTest.cpp GoldenGLTest.cpp LiveGLTest.cpp GoldenImage.cpp)
 target_link_libraries(scree_gl_tests PRIVATE scree_engine scree_test_main Scree::OpenImageIO)
 target_compile_definitions(scree_gl_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}"
@@ -59,6 +61,19 @@ gtest_discover_tests(scree_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl EN
 add_executable(scree_image_check image_check.cpp GoldenImage.cpp)
 target_link_libraries(scree_image_check PRIVATE scree_engine)
 target_compile_definitions(scree_image_check PRIVATE SCREE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+
+# The layering is a build error: a probe that includes render/ from scene/ must fail to compile.
+add_library(scree_layering_probe STATIC EXCLUDE_FROM_ALL layering_probe.cpp)
+target_link_libraries(scree_layering_probe PRIVATE scree_scene)
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+
+# The window context needs a display: Xvfb, through xvfb-run (tools/setup.sh installs it).
+add_executable(scree_window_test WindowTest.cpp)
+target_link_libraries(scree_window_test PRIVATE scree_engine scree_test_main)
+target_compile_definitions(scree_window_test PRIVATE SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
+add_dependencies(scree_window_test content)
+add_test(NAME window_context COMMAND xvfb-run -a -s "-screen 0 640x480x24" $<TARGET_FILE:scree_window_test>)
+set_tests_properties(window_context PROPERTIES LABELS gl ENVIRONMENT "${GL_ENV}")
 
 add_test(NAME cli_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli $<TARGET_FILE:scree_image_check>)

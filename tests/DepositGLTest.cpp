@@ -13,20 +13,21 @@ using namespace scree::test;
 namespace {
 float sat(float x) { return std::clamp(x, 0.f, 1.f); }
 
-// The lone rock of singleRock(), uploaded once; set() changes its rotation and deposit in place.
+// The lone rock of singleRock(); set() gives it another rotation and deposit (the world is reset
+// to the edited scene: its assets come from the cache).
 struct LoneRock {
     Uploaded u;
     explicit LoneRock(Scene s) : u(prepare(std::move(s))) {}
     void set(glm::vec3 rotation, const DepositOverride& deposit) {
-        Instance& inst = u.scene.instances[0];
-        inst.rotation = rotation;
-        inst.deposit = deposit;
-        u.assets.instanceMatrices[0] = instanceMatrix(inst, nullptr);
-        u.renderer->updateInstances(u.scene, u.assets);
+        Scene s = u.scene();
+        s.instances[0].rotation = rotation;
+        s.instances[0].deposit = deposit;
+        Status r = u.world->reset(std::move(s));
+        ASSERT_TRUE(r) << r.error();
     }
     Image render(const std::string& camera, DebugView view, int size = 128) {
         RenderOptions o{.width = size, .height = size, .samples = 1, .view = view, .shelter = false};
-        Result<Image> img = u.renderer->render(u.scene, *u.scene.findCamera(camera), o);
+        Result<Image> img = u.render(*u.scene().findCamera(camera), o);
         EXPECT_TRUE(img) << img.error();
         return img ? *img : Image(size, size, 4);
     }
@@ -183,7 +184,7 @@ TEST_F(GL, EveryDepositParameterChangesThePicture) {
         {"texture_offset", {.v2 = {0.37f, 0.21f}}},
         {"texture_rotation", {.f = 63.f}},
     };
-    for (const ParamInfo& p : depositParamTable()) ASSERT_TRUE(alt.count(p.name)) << "no alternative value for \"" << p.name << "\"";
+    for (const Property& p : depositProperties().properties) ASSERT_TRUE(alt.count(p.name)) << "no alternative value for \"" << p.name << "\"";
     struct Form {
         const char* name;
         bool merged;
@@ -193,17 +194,17 @@ TEST_F(GL, EveryDepositParameterChangesThePicture) {
         SCOPED_TRACE(form.name);
         Uploaded u = prepare(parameterStage());
         RenderOptions o{.width = 96, .height = 96, .samples = 1, .merged = form.merged, .mapping = form.mapping};
-        const Camera cam = u.scene.cameras[0];
-        Image base = *u.renderer->render(u.scene, cam, o);
+        const Camera cam = u.scene().cameras[0];
+        Image base = *u.render(cam, o);
         dumpRender(base, std::string("params_base_") + (form.merged ? "m" : "s") + std::to_string(form.mapping));
-        for (const ParamInfo& p : depositParamTable()) {
-            Scene edited = u.scene;
+        for (const Property& p : depositProperties().properties) {
             const Alt& a = alt[p.name];
-            if (p.type == ParamType::Vec3) edited.deposit.set(p.name, a.v);
-            else if (p.type == ParamType::Vec2) edited.deposit.set(p.name, a.v2);
-            else edited.deposit.set(p.name, a.f);
-            u.renderer->updateInstances(edited, u.assets);
-            Result<Image> img = u.renderer->render(edited, cam, o);
+            const PropValue before = *readAddress(*parseAddress(std::string("deposit/") + p.name), u.scene(), &u.world->presets());
+            PropValue v = p.type == PropType::Vec2 ? PropValue(a.v2)
+                          : (p.type == PropType::Color || p.type == PropType::Direction) ? PropValue(a.v)
+                          : p.type == PropType::Int ? PropValue(int(a.f)) : PropValue(a.f);
+            u.set(std::string("deposit/") + p.name, v);
+            Result<Image> img = u.render(cam, o);
             ASSERT_TRUE(img) << img.error();
             dumpRender(*img, std::string("params_") + p.name);
             int changed = 0;
@@ -215,8 +216,56 @@ TEST_F(GL, EveryDepositParameterChangesThePicture) {
                             break;
                         }
             EXPECT_GT(changed, 20) << p.name << " changes " << changed << " pixels (mean difference " << meanDifference(*img, base) << ")";
+            u.set(std::string("deposit/") + p.name, before);  // back as it was (unset)
         }
-        u.renderer->updateInstances(u.scene, u.assets);
+        // Undone, the picture is the first one again.
+        EXPECT_EQ(u.render(cam, o)->pixels, base.pixels);
+    }
+}
+
+TEST_F(GL, BareParametersActOnlyOnBareSurfacesDepositParametersOnlyOnDeposit) {
+    // No deposit anywhere (coverage 0, no drop shadow band): a deposit-only parameter changes no
+    // pixel, a bare-surface parameter changes the picture. Then deposit everywhere the other way
+    // round. Catches parameters that reach the wrong term of the shader.
+    const char* bare[] = {"specular_strength", "glossiness", "rim_light"};
+    const char* deposit[] = {"specular_deposit_strength", "glossiness_deposit", "rim_light_deposit", "deposit_color", "deposit_tiling",
+                             "normal_deposit_strength", "texture_offset", "texture_rotation"};
+    std::map<std::string, PropValue> alt = {
+        {"specular_strength", 30.f}, {"glossiness", 1.f}, {"rim_light", glm::vec3(2.f)}, {"specular_deposit_strength", 30.f},
+        {"glossiness_deposit", 1.f}, {"rim_light_deposit", glm::vec3(2.f, 0.f, 0.f)}, {"deposit_color", glm::vec3(1.f, 0.2f, 0.2f)},
+        {"deposit_tiling", 0.8f}, {"normal_deposit_strength", 4.f}, {"texture_offset", glm::vec2(0.37f, 0.21f)}, {"texture_rotation", 63.f}};
+    for (bool covered : {false, true}) {
+        SCOPED_TRACE(covered ? "deposit everywhere" : "no deposit");
+        Scene s = parameterStage();
+        s.terrainDeposit = {};
+        s.deposit.set("coverage", covered ? 1.f : 0.f);
+        s.deposit.set("transition", covered ? 1000.f : 4.f);
+        s.deposit.set("thickness", covered ? 1.f : 0.f);
+        s.deposit.set("shadow_width", 0.f);
+        s.deposit.set("crevice", 0.f);
+        Uploaded u = prepare(s);
+        const Camera cam = u.scene().cameras[0];
+        const RenderOptions o{.width = 96, .height = 96, .samples = 1, .shelter = false};
+        const Image base = *u.render(cam, o);
+        auto changedPixels = [&](const char* name) {
+            const PropValue before = *readAddress(*parseAddress(std::string("deposit/") + name), u.scene(), &u.world->presets());
+            u.set(std::string("deposit/") + name, alt[name]);
+            Image img = *u.render(cam, o);
+            u.set(std::string("deposit/") + name, before);
+            int n = 0;
+            for (size_t i = 0; i < img.pixels.size(); i += 4)
+                n += std::fabs(img.pixels[i] - base.pixels[i]) + std::fabs(img.pixels[i + 1] - base.pixels[i + 1]) +
+                         std::fabs(img.pixels[i + 2] - base.pixels[i + 2]) > 1e-4f;
+            return n;
+        };
+        for (const char* p : bare) {
+            if (covered) EXPECT_LE(changedPixels(p), 3) << p << " acts where the deposit covers everything";
+            else EXPECT_GT(changedPixels(p), 20) << p << " has no effect on bare rock";
+        }
+        for (const char* p : deposit) {
+            if (covered) EXPECT_GT(changedPixels(p), 20) << p << " has no effect on the deposit";
+            else EXPECT_EQ(changedPixels(p), 0) << p << " acts where there is no deposit";
+        }
     }
 }
 
@@ -237,51 +286,55 @@ double meanChannel(const Image& img, int c) {
 
 TEST_F(GL, EveryLightChangesThePictureTheWayItShould) {
     Uploaded u = prepare(parameterStage());
-    const Camera cam = u.scene.cameras[0];
+    const Camera cam = u.scene().cameras[0];
     RenderOptions o{.width = 96, .height = 96, .samples = 1};
+    // Each light edited in the world, rendered, and undone.
     auto render = [&](const Scene& s) {
-        Result<Image> img = u.renderer->render(s, cam, o);
+        Status r = u.world->reset(s);
+        EXPECT_TRUE(r) << r.error();
+        Result<Image> img = u.render(cam, o);
         EXPECT_TRUE(img) << img.error();
         return img ? *img : Image(96, 96, 4);
     };
-    const Image base = render(u.scene);
+    const Scene original = u.scene();
+    const Image base = render(original);
     const double lum = meanLuminance(base);
     {
-        Scene s = u.scene;
+        Scene s = original;
         s.sun.intensity *= 2.f;
         EXPECT_GT(meanLuminance(render(s)), lum * 1.2) << "sun intensity";
         s.sun.intensity = 0.f;
         EXPECT_LT(meanLuminance(render(s)), lum * 0.7) << "no sun";
     }
     {
-        Scene s = u.scene;
+        Scene s = original;
         s.sun.color = {1.f, 0.2f, 0.2f};
         Image img = render(s);
         EXPECT_GT(meanChannel(img, 0) / meanChannel(img, 2), 1.3 * meanChannel(base, 0) / meanChannel(base, 2)) << "sun colour";
     }
     {
-        Scene s = u.scene;  // the sun from the other side: the lit faces change
+        Scene s = original;  // the sun from the other side: the lit faces change
         s.sun.direction = {-s.sun.direction.x, s.sun.direction.y, -s.sun.direction.z};
         EXPECT_GT(meanDifference(render(s), base), 0.01) << "sun direction";
     }
     {
-        Scene s = u.scene;
+        Scene s = original;
         s.sky.intensity *= 3.f;
         EXPECT_GT(meanLuminance(render(s)), lum * 1.1) << "sky intensity";
     }
     {
-        Scene s = u.scene;
+        Scene s = original;
         s.sky.color = {0.1f, 0.1f, 1.f};
         Image img = render(s);
         EXPECT_GT(meanChannel(img, 2) / meanChannel(img, 0), 1.05 * meanChannel(base, 2) / meanChannel(base, 0)) << "sky colour";
     }
     {
-        Scene s = u.scene;  // light from below reaches the faces that look down
+        Scene s = original;  // light from below reaches the faces that look down
         s.sky.groundColor = {2.f, 0.f, 0.f};
         EXPECT_GT(meanDifference(render(s), base), 0.002) << "ground colour";
     }
     {
-        Scene s = u.scene;
+        Scene s = original;
         s.sky.background = {1.f, 0.f, 0.f};
         Image img = render(s);
         EXPECT_FLOAT_EQ(img.at(48, 2)[0], 1.f) << "background";  // the top row is sky
@@ -292,7 +345,7 @@ TEST_F(GL, EveryLightChangesThePictureTheWayItShould) {
 TEST_F(GL, RockAtTheFrustumEdgeIsDrawnAndOneJustPastItIsCulled) {
     Scene s = singleRock({0, 0, 0}, 0.5f, 4.f);
     Uploaded u = prepare(s);
-    const float r = u.assets.rockRadius;
+    const float r = u.world->rock().radius;
     // Camera at the origin looking down -Z, 40° vertical fov, square frame: the side planes are
     // at 20° from the axis. A rock 10 m away whose centre lies just outside a side plane, by less
     // than its bounding radius, pokes into the view; one a radius and a half out does not.
@@ -311,14 +364,12 @@ TEST_F(GL, RockAtTheFrustumEdgeIsDrawnAndOneJustPastItIsCulled) {
             // Distance from the plane: the plane's normal is tilted by 20° from the side axis.
             const float cos20 = std::cos(glm::radians(20.f));
             glm::vec3 centre = glm::vec3(0.f, 0.f, -dist) + side.axis * (dist * half + outside * r / cos20);
-            u.scene.instances[0].position = centre;
-            u.assets.instanceMatrices[0] = instanceMatrix(u.scene.instances[0], nullptr);
-            u.renderer->updateInstances(u.scene, u.assets);
+            u.set("instances/1/position", centre);
             o.cull = true;
-            Image culled = *u.renderer->render(u.scene, cam, o);
+            Image culled = *u.render(cam, o);
             const FrameStats culledStats = u.renderer->lastStats();
             o.cull = false;
-            Image all = *u.renderer->render(u.scene, cam, o);
+            Image all = *u.render(cam, o);
             int pixels = 0;
             for (int y = 0; y < all.height; ++y)
                 for (int x = 0; x < all.width; ++x) pixels += isGeometry(all, x, y);
@@ -336,11 +387,9 @@ TEST_F(GL, RockAtTheFrustumEdgeIsDrawnAndOneJustPastItIsCulled) {
     }
     // Half a radius inside the far plane the rock is drawn; a radius and a half past it, culled.
     for (float past : {-0.5f, 1.5f}) {
-        u.scene.instances[0].position = {0.f, 0.f, -(100.f + past * r)};
-        u.assets.instanceMatrices[0] = instanceMatrix(u.scene.instances[0], nullptr);
-        u.renderer->updateInstances(u.scene, u.assets);
+        u.set("instances/1/position", glm::vec3(0.f, 0.f, -(100.f + past * r)));
         o.cull = true;
-        ASSERT_TRUE(u.renderer->render(u.scene, cam, o));
+        ASSERT_TRUE(u.render(cam, o));
         EXPECT_EQ(u.renderer->lastStats().instances, past < 0.f ? 1u : 0u) << "far plane, " << past;
     }
 }

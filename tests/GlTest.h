@@ -8,9 +8,11 @@
 #include <string>
 
 #include "render/GlContext.h"
+#include "render/Output.h"
 #include "render/Renderer.h"
+#include "scene/Edit.h"
 #include "scene/Scene.h"
-#include "scene/SceneAssets.h"
+#include "world/World.h"
 
 namespace scree::test {
 
@@ -35,24 +37,32 @@ protected:
     GlContext* mCtx = nullptr;
 };
 
-// A scene's assets prepared and uploaded to a fresh renderer.
+// A scene's world and a fresh renderer.
 struct Uploaded {
-    Scene scene;
-    SceneAssets assets;
+    std::unique_ptr<World> world;
     std::unique_ptr<Renderer> renderer;
+    const Scene& scene() const { return world->scene(); }
+    Result<Image> render(const Camera& cam, const RenderOptions& o) { return renderer->renderImage(*world, cam, o); }
+    // An edit through the world, as the editor makes them.
+    void set(const std::string& address, PropValue v) {
+        Result<Address> a = world->resolve(address);
+        ASSERT_TRUE(a) << a.error();
+        Result<Edit> r = world->apply(setProperty(*a, std::move(v)));
+        ASSERT_TRUE(r) << r.error();
+    }
 };
 
 inline Uploaded prepare(Scene scene) {
     Uploaded u;
-    u.scene = std::move(scene);
-    Result<SceneAssets> a = loadSceneAssets(u.scene);
-    EXPECT_TRUE(a) << a.error();
-    if (a) u.assets = std::move(*a);
+    Result<std::unique_ptr<World>> w = World::create(std::move(scene));
+    EXPECT_TRUE(w) << w.error();
+    if (!w) return u;
+    u.world = std::move(*w);
     auto r = Renderer::create();
     EXPECT_TRUE(r) << r.error();
     if (!r) return u;
     u.renderer = std::move(*r);
-    Status s = u.renderer->upload(u.scene, u.assets);
+    Status s = u.renderer->sync(*u.world);
     EXPECT_TRUE(s) << s.error();
     return u;
 }

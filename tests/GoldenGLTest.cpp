@@ -14,7 +14,7 @@ using namespace scree::test;
 namespace {
 Image renderDefault(Uploaded& u, DebugView view, int samples) {
     RenderOptions o{.width = 256, .height = 256, .samples = samples, .view = view};
-    Result<Image> img = u.renderer->render(u.scene, *u.scene.findCamera("main"), o);
+    Result<Image> img = u.render(*u.scene().findCamera("main"), o);
     EXPECT_TRUE(img) << img.error();
     return img ? *img : Image();
 }
@@ -23,7 +23,7 @@ Image renderDefault(Uploaded& u, DebugView view, int samples) {
 TEST_F(GL, DefaultSceneMatchesGolden) {
     Uploaded u = prepare(defaultScene());
     Image linear = renderDefault(u, DebugView::Shaded, 0);
-    Result<Image> png = encodeAsPng(linear, u.scene.render.exposure, u.scene.render.tonemap);
+    Result<Image> png = encodeAsPng(linear, u.scene().render.exposure, u.scene().render.tonemap);
     ASSERT_TRUE(png) << png.error();
     std::string why = compareWithGolden(*png, "default_256");
     EXPECT_TRUE(why.empty()) << why;
@@ -31,7 +31,7 @@ TEST_F(GL, DefaultSceneMatchesGolden) {
 
 TEST_F(GL, GoldenToleranceSeesOneWrongRockAndPassesRoundingNoise) {
     Uploaded u = prepare(defaultScene());
-    Result<Image> png = encodeAsPng(renderDefault(u, DebugView::Shaded, 0), u.scene.render.exposure, u.scene.render.tonemap);
+    Result<Image> png = encodeAsPng(renderDefault(u, DebugView::Shaded, 0), u.scene().render.exposure, u.scene().render.tonemap);
     ASSERT_TRUE(png) << png.error();
     const Image& ref = *png;
     // Which pixels each rock covers, from the id view (one sample: ids do not blend).
@@ -69,7 +69,7 @@ TEST_F(GL, GoldenToleranceSeesOneWrongRockAndPassesRoundingNoise) {
     Comparison n = compareImages(noisy, ref, tol);
     EXPECT_TRUE(n.passed) << n.summary;
     // And a second render of the same scene is identical.
-    Result<Image> again = encodeAsPng(renderDefault(u, DebugView::Shaded, 0), u.scene.render.exposure, u.scene.render.tonemap);
+    Result<Image> again = encodeAsPng(renderDefault(u, DebugView::Shaded, 0), u.scene().render.exposure, u.scene().render.tonemap);
     ASSERT_TRUE(again);
     EXPECT_EQ(again->pixels, ref.pixels);
 }

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "render/Renderer.h"
+#include "render/Output.h"
 
 namespace scree::test {
 

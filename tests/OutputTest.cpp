@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "asset/Image.h"
-#include "render/Renderer.h"
+#include "render/Output.h"
 
 using namespace scree;
 namespace fs = std::filesystem;

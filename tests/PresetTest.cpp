@@ -13,7 +13,8 @@
 #include "deposit/Preset.h"
 #include "scatter/Scatter.h"
 #include "scene/Scene.h"
-#include "scene/SceneAssets.h"
+#include "deposit/DepositJson.h"
+#include "world/World.h"
 
 using namespace scree;
 namespace fs = std::filesystem;
@@ -106,12 +107,12 @@ TEST(Preset, RoundTripKeepsEveryFieldOfAPresetWithNothingAtItsDefault) {
     p.path = (dir / "full.json").string();
     p.origin = PresetOrigin::User;
     const DepositParams def;
-    for (const ParamInfo& info : depositParamTable()) {
+    for (const Property& info : depositProperties().properties) {
         const float v = info.lo + (std::min(info.hi, info.lo + 10.f) - info.lo) * 0.37f;
         DepositOverride o;
-        if (info.type == ParamType::Vec3) o.set(info.name, glm::vec3(v, v * 0.5f + 0.01f, v * 0.25f + 0.02f));
-        else if (info.type == ParamType::Vec2) o.set(info.name, glm::vec2(v, -v));
-        else if (info.type == ParamType::Int) o.set(info.name, info.hi);
+        if (info.type == PropType::Color || info.type == PropType::Direction) o.set(info.name, glm::vec3(v, v * 0.5f + 0.01f, v * 0.25f + 0.02f));
+        else if (info.type == PropType::Vec2) o.set(info.name, glm::vec2(v, -v));
+        else if (info.type == PropType::Int) o.set(info.name, info.hi);
         else o.set(info.name, v);
         o.applyTo(p.params);
         o.applyTo(p.terrain.values);
@@ -281,46 +282,43 @@ TEST(Preset, DirectionPerSceneLayerAndInstance) {
 TEST(Variation, NeighboursDifferWhileTheLayoutStaysPut) {
     Result<Scene> s = loadScene(kDefault);
     ASSERT_TRUE(s) << s.error();
-    Result<SceneAssets> a = loadSceneAssets(*s);
-    ASSERT_TRUE(a) << a.error();
-    std::vector<RenderInstance> withVar, again;
-    collectRenderInstances(*s, *a, withVar);
-    collectRenderInstances(*s, *a, again);
+    Result<std::unique_ptr<World>> w = World::create(*s);
+    ASSERT_TRUE(w) << w.error();
+    const InstanceTable& withVar = (*w)->table();
     // Deterministic: the same scene gives the same values, bit for bit.
-    ASSERT_EQ(withVar.size(), again.size());
-    for (size_t i = 0; i < withVar.size(); ++i) ASSERT_EQ(std::memcmp(&withVar[i].deposit, &again[i].deposit, sizeof(DepositParams)), 0);
+    EXPECT_TRUE(withVar == (*w)->rebuiltTable());
 
     // Two neighbouring instances of one layer: the closest pair of the first layer.
     const ScatterLayer& L = s->layers[0];
     ASSERT_TRUE(L.variation.any());
+    const ScatterResult& sc = (*w)->scatter();
     std::vector<size_t> idx;
-    for (size_t i = 0; i < a->scatter.instances.size(); ++i)
-        if (a->scatter.instances[i].layer == 0) idx.push_back(i);
+    for (size_t i = sc.layerBegin[0]; i < sc.layerBegin[1]; ++i) idx.push_back(i);
     ASSERT_GT(idx.size(), 10u);
     size_t bi = 0, bj = 0;
     float best = 1e30f;
     for (size_t i = 0; i < idx.size(); ++i)
         for (size_t j = i + 1; j < idx.size(); ++j) {
-            float d = glm::length(a->scatter.instances[idx[i]].position - a->scatter.instances[idx[j]].position);
+            float d = glm::length(sc.instances[idx[i]].position - sc.instances[idx[j]].position);
             if (d < best) best = d, bi = idx[i], bj = idx[j];
         }
-    const size_t first = s->instances.size();  // render instances: hand-placed ones first
-    const DepositParams& p = withVar[first + bi].deposit;
-    const DepositParams& q = withVar[first + bj].deposit;
+    const size_t first = withVar.placed;  // table rows: hand-placed ones first
+    const DepositParams& p = withVar.deposit[first + bi];
+    const DepositParams& q = withVar.deposit[first + bj];
     EXPECT_NE(p.coverage, q.coverage);
     EXPECT_GT(std::acos(std::clamp(glm::dot(glm::normalize(p.direction), glm::normalize(q.direction)), -1.f, 1.f)), glm::radians(0.2f));
     EXPECT_NE(p.depositColor, q.depositColor);
     EXPECT_NE(p.textureOffset, q.textureOffset);
     EXPECT_NE(p.textureRotation, q.textureRotation);
-    // The renderer's fast path (the layer's block, varied) is what the scene's resolution gives.
+    // The table's cached layer bases and draws give what the scene's full resolution gives.
     for (size_t i : {bi, bj, idx.back()}) {
-        DepositParams full = s->scatteredDeposit(a->scatter.instances[i], a->presets).params;
-        EXPECT_EQ(std::memcmp(&full, &withVar[first + i].deposit, sizeof full), 0);
+        DepositParams full = s->scatteredDeposit(sc.instances[i], (*w)->presets()).params;
+        EXPECT_EQ(std::memcmp(&full, &withVar.deposit[first + i], sizeof full), 0);
     }
     // Within the ranges asked for.
-    const DepositParams base = s->resolveDeposit(a->presets, {&L.deposit}).params;
+    const DepositParams base = s->resolveDeposit((*w)->presets(), {&L.deposit}).params;
     for (size_t i : idx) {
-        const DepositParams& r = withVar[first + i].deposit;
+        const DepositParams& r = withVar.deposit[first + i];
         EXPECT_LE(std::fabs(r.coverage - base.coverage), L.variation.coverage + 1e-6f);
         float angle = glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(r.direction), glm::normalize(base.direction)), -1.f, 1.f)));
         EXPECT_LE(angle, L.variation.direction + 0.01f);
@@ -329,15 +327,13 @@ TEST(Variation, NeighboursDifferWhileTheLayoutStaysPut) {
     // The variation does not move anything: the layout without it is bit-identical.
     Scene plain = *s;
     for (ScatterLayer& l : plain.layers) l.variation = {};
-    SceneAssets b = *a;
-    ASSERT_TRUE(rescatter(plain, b));
-    ASSERT_EQ(b.scatter.instances.size(), a->scatter.instances.size());
-    for (size_t i = 0; i < b.scatter.instances.size(); ++i)
-        ASSERT_EQ(std::memcmp(&b.scatter.instances[i], &a->scatter.instances[i], sizeof(ScatterInstance)), 0);
-    std::vector<RenderInstance> without;
-    collectRenderInstances(plain, b, without);
-    EXPECT_EQ(without[first + bi].deposit.coverage, base.coverage);
-    EXPECT_EQ(without[first + bi].model, withVar[first + bi].model);
+    Result<std::unique_ptr<World>> b = World::create(plain);
+    ASSERT_TRUE(b) << b.error();
+    ASSERT_EQ((*b)->scatter().instances.size(), sc.instances.size());
+    for (size_t i = 0; i < sc.instances.size(); ++i)
+        ASSERT_EQ(std::memcmp(&(*b)->scatter().instances[i], &sc.instances[i], sizeof(ScatterInstance)), 0);
+    EXPECT_EQ((*b)->table().deposit[first + bi].coverage, base.coverage);
+    EXPECT_EQ((*b)->table().model[first + bi], withVar.model[first + bi]);
 }
 
 TEST(Variation, HueTurnsAColourAndKeepsWhite) {
@@ -348,4 +344,55 @@ TEST(Variation, HueTurnsAColourAndKeepsWhite) {
     EXPECT_NEAR(red.x, 0.f, 1e-5f);
     EXPECT_NEAR(red.y, 1.f, 1e-5f);
     EXPECT_NEAR(red.z, 0.f, 1e-5f);
+}
+
+TEST(Variation, EachJitterActsOnItsOwnFieldWithinItsRange) {
+    DepositParams base;
+    base.depositColor = {0.8f, 0.5f, 0.3f};  // not grey: a hue turn shows (white stays white)
+    base.direction = glm::normalize(glm::vec3(0.2f, 1.f, 0.1f));
+    auto varied = [&](DepositVariation v, uint32_t id) {
+        DepositParams p = base;
+        v.apply(p, 17, id);
+        return p;
+    };
+    auto others = [&](const DepositParams& p, std::initializer_list<const char*> allowed) {
+        for (const Property& q : depositProperties().properties) {
+            bool ok = false;
+            for (const char* a : allowed) ok |= std::string_view(a) == q.name;
+            if (!ok) EXPECT_TRUE(sameValue(getValue(q, &p), getValue(q, &base))) << q.name << " moved";
+        }
+    };
+    int hueMoved = 0, valueMoved = 0, covMoved = 0;
+    for (uint32_t id = 0; id < 64; ++id) {
+        // Hue alone: the colour turns about the grey axis (its grey level stays), nothing else moves.
+        DepositParams h = varied({.hue = 30.f}, id);
+        others(h, {"deposit_color"});
+        EXPECT_NEAR(h.depositColor.r + h.depositColor.g + h.depositColor.b, 1.6f, 2e-3f);
+        const float ratio = h.depositColor.r / h.depositColor.b, baseRatio = 0.8f / 0.3f;
+        hueMoved += std::fabs(ratio - baseRatio) > 0.05f;
+        // Value alone: the colour scales, its hue stays.
+        DepositParams v = varied({.value = 0.2f}, id);
+        others(v, {"deposit_color"});
+        EXPECT_NEAR(v.depositColor.r / v.depositColor.b, baseRatio, 1e-3f);
+        EXPECT_LE(std::fabs(v.depositColor.g / 0.5f - 1.f), 0.2f + 1e-5f);
+        valueMoved += std::fabs(v.depositColor.g - 0.5f) > 1e-3f;
+        // Coverage alone: within +- the amount, both ways.
+        DepositParams c = varied({.coverage = 0.1f}, id);
+        others(c, {"coverage"});
+        EXPECT_LE(std::fabs(c.coverage - base.coverage), 0.1f + 1e-6f);
+        covMoved += c.coverage < base.coverage ? -1 : 1;
+        // Direction alone: a tilt within the cone.
+        DepositParams d = varied({.direction = 10.f}, id);
+        others(d, {"direction"});
+        EXPECT_LE(glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(d.direction), base.direction), -1.f, 1.f))), 10.01f);
+        // Texture offset and rotation alone.
+        DepositParams t = varied({.textureOffset = 1.f, .textureRotation = 90.f}, id);
+        others(t, {"texture_offset", "texture_rotation"});
+        EXPECT_LE(std::fabs(t.textureRotation), 90.f);
+        EXPECT_GE(t.textureOffset.x, 0.f);
+        EXPECT_LE(t.textureOffset.x, 1.f);
+    }
+    EXPECT_GT(hueMoved, 48) << "the hue jitter turns the colour";
+    EXPECT_GT(valueMoved, 48);
+    EXPECT_LT(std::abs(covMoved), 32) << "coverage goes both ways";
 }

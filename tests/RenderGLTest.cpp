@@ -14,7 +14,6 @@
 #include "render/Renderer.h"
 #include "render/ShaderLibrary.h"
 #include "scene/Scene.h"
-#include "scene/SceneAssets.h"
 
 using namespace scree;
 namespace fs = std::filesystem;
@@ -29,21 +28,17 @@ struct Views {
 };
 
 Views renderViews(const Scene& scene, const std::string& camera, int size = 128) {
-    Result<SceneAssets> a = loadSceneAssets(scene);
-    EXPECT_TRUE(a) << a.error();
-    auto r = Renderer::create();
-    EXPECT_TRUE(r) << r.error();
-    EXPECT_TRUE((*r)->upload(scene, *a));
-    const Camera* cam = scene.findCamera(camera);
+    Uploaded u = prepare(scene);
+    const Camera* cam = u.scene().findCamera(camera);
     // The mask formula alone: shelter (tested on its own) would take deposit from overhangs.
     RenderOptions o{.width = size, .height = size, .samples = 1, .shelter = false};
     Views v;
     o.view = DebugView::Masks;
-    v.masks = *(*r)->render(scene, *cam, o);
+    v.masks = *u.render(*cam, o);
     o.view = DebugView::BaseNormal;
-    v.normals = *(*r)->render(scene, *cam, o);
+    v.normals = *u.render(*cam, o);
     o.view = DebugView::Shaded;
-    v.shaded = *(*r)->render(scene, *cam, o);
+    v.shaded = *u.render(*cam, o);
     return v;
 }
 
@@ -167,8 +162,8 @@ TEST_F(GL, UpsideDownRockKeepsDepositOnItsWorldUpSide) {
 TEST_F(GL, RenderIsDeterministic) {
     Uploaded u = uploadDefault();
     RenderOptions o{.width = 96, .height = 64};
-    Image x = *u.renderer->render(u.scene, *u.scene.findCamera(""), o);
-    Image y = *u.renderer->render(u.scene, *u.scene.findCamera(""), o);
+    Image x = *u.render(*u.scene().findCamera(""), o);
+    Image y = *u.render(*u.scene().findCamera(""), o);
     EXPECT_EQ(x.pixels, y.pixels);
 }
 
@@ -209,11 +204,11 @@ TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
         near.scale = glm::vec3(0.5f);
         s.instances = {near};
         Uploaded p = prepare(s);
-        ASSERT_EQ(p.assets.scatter.instances.size(), size_t(n));
+        ASSERT_EQ(p.world->scatter().instances.size(), size_t(n));
         // Low over the ground; lodScale 10: LOD 0 reaches ten times further, so that a small
         // frame uses every LOD.
-        Camera low{"low", {-25.f, p.assets.terrain->height(-25.f, 25.f) + 2.f, 25.f}, {0.f, 0.f, 0.f}, 50.f};
-        ASSERT_TRUE(p.renderer->render(p.scene, low, {.width = 96, .height = 96, .samples = 1, .lodScale = 10.f}));
+        Camera low{"low", {-25.f, p.world->terrain()->height(-25.f, 25.f) + 2.f, 25.f}, {0.f, 0.f, 0.f}, 50.f};
+        ASSERT_TRUE(p.render(low, {.width = 96, .height = 96, .samples = 1, .lodScale = 10.f}));
         const FrameStats& st = p.renderer->lastStats();
         for (size_t lod : st.lodInstances) EXPECT_GT(lod, 0u) << st.lodInstances[0] << " " << st.lodInstances[1] << " " << st.lodInstances[2];
         EXPECT_GT(st.culled, 0u);
@@ -226,20 +221,20 @@ TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
 
 TEST_F(GL, FrustumCullingNeverRemovesAVisibleRock) {
     Uploaded p = prepare(scatteredScene(400, 1.2f));
-    const Camera& cam = p.scene.cameras[0];
+    const Camera& cam = p.scene().cameras[0];
     // Finest LOD everywhere, so only culling differs between the two renders.
     RenderOptions o{.width = 96, .height = 96, .samples = 1, .lodScale = 1e6f};
-    Image culled = *p.renderer->render(p.scene, cam, o);
+    Image culled = *p.render(cam, o);
     size_t drawn = p.renderer->lastStats().instances;
     EXPECT_GT(p.renderer->lastStats().culled, 0u);
     o.cull = false;
-    Image all = *p.renderer->render(p.scene, cam, o);
+    Image all = *p.render(cam, o);
     EXPECT_EQ(p.renderer->lastStats().instances, 400u);
     EXPECT_LT(drawn, 400u);
     EXPECT_EQ(culled.pixels, all.pixels);
     // Looking away from the terrain: nothing drawn.
     Camera away{"away", {0.f, 50.f, 0.f}, {0.f, 100.f, 1.f}, 40.f};
-    ASSERT_TRUE(p.renderer->render(p.scene, away, {.width = 32, .height = 32, .samples = 1}));
+    ASSERT_TRUE(p.render(away, {.width = 32, .height = 32, .samples = 1}));
     EXPECT_EQ(p.renderer->lastStats().instances, 0u);
     EXPECT_EQ(p.renderer->lastStats().terrainChunks, 0u);
 }
@@ -256,7 +251,7 @@ TEST_F(GL, LodFollowsProjectedSize) {
     s.hasTerrain = false;
     Uploaded p = prepare(s);
     Camera cam{"c", {0.f, 1.f, 4.f}, {0.f, 0.f, -10.f}, 50.f};
-    ASSERT_TRUE(p.renderer->render(p.scene, cam, {.width = 256, .height = 256, .samples = 1}));
+    ASSERT_TRUE(p.render(cam, {.width = 256, .height = 256, .samples = 1}));
     const FrameStats& st = p.renderer->lastStats();
     EXPECT_EQ(st.lodInstances[0], 1u);
     EXPECT_EQ(st.lodInstances[2], 1u);
@@ -277,9 +272,9 @@ TEST_F(GL, SunShadowDarkensTheGroundBehindARock) {
     Uploaded p = prepare(s);
     Camera top{"top", {0.f, 14.f, 0.01f}, {0.f, 0.f, 0.f}, 40.f};
     RenderOptions o{.width = 128, .height = 128, .samples = 1};
-    Image lit = *p.renderer->render(p.scene, top, (o.shadows = false, o));
+    Image lit = *p.render(top, (o.shadows = false, o));
     o.shadows = true;
-    Image shadowed = *p.renderer->render(p.scene, top, o);
+    Image shadowed = *p.render(top, o);
     EXPECT_GT(p.renderer->lastStats().shadowDrawCalls, 0);
     // Ground 1.5 m on the -X side (in the shadow) and on the +X side (in the sun) of the rock.
     auto mean = [&](const Image& img, float wx) {
@@ -302,7 +297,7 @@ TEST_F(GL, LargeTerrainRendersInChunks) {
     s.terrain.height = 60.f;
     Uploaded p = prepare(s);
     Camera cam{"c", {-200.f, 80.f, 200.f}, {0.f, 0.f, 0.f}, 50.f};
-    Result<Image> img = p.renderer->render(p.scene, cam, {.width = 128, .height = 96, .samples = 1});
+    Result<Image> img = p.render(cam, {.width = 128, .height = 96, .samples = 1});
     ASSERT_TRUE(img) << img.error();
     const FrameStats& st = p.renderer->lastStats();
     EXPECT_GT(st.terrainChunks, 50u);
@@ -359,7 +354,7 @@ TEST_F(GL, ShelterLeavesBareGroundUnderASlabThatFollowsTheDirection) {
     slab.scale = {1.6f, 0.15f, 1.6f};
     s.instances = {slab};
     Uploaded p = prepare(s);
-    const Camera& top = p.scene.cameras[0];
+    const Camera& top = p.scene().cameras[0];
     RenderOptions o{.width = 128, .height = 128, .samples = 1, .view = DebugView::Masks, .shadows = false};
     // Ground pixels without deposit: their count and mean x (in metres, +X right).
     struct Bare { int count = 0; float x = 0.f; };
@@ -375,10 +370,9 @@ TEST_F(GL, ShelterLeavesBareGroundUnderASlabThatFollowsTheDirection) {
         return b;
     };
     auto withDirection = [&](glm::vec3 d, bool shelter) {
-        p.scene.deposit.set("direction", d);
-        p.renderer->updateInstances(p.scene, p.assets);
+        p.set("deposit/direction", d);
         o.shelter = shelter;
-        Result<Image> img = p.renderer->render(p.scene, top, o);
+        Result<Image> img = p.render(top, o);
         EXPECT_TRUE(img) << img.error();
         return bare(*img);
     };
@@ -400,12 +394,11 @@ TEST_F(GL, ShelterLeavesBareGroundUnderASlabThatFollowsTheDirection) {
     // Straight down, the patch lies under the slab: (almost) nothing visible is bare.
     EXPECT_LT(withDirection({0.f, 1.f, 0.f}, true).count, east.count / 4);
     // Nothing changed: the cached map is reused.
-    ASSERT_TRUE(p.renderer->render(p.scene, top, o));
+    ASSERT_TRUE(p.render(top, o));
     EXPECT_EQ(p.renderer->lastStats().shelterRefreshed, 0);
     // The edge is soft: mask values strictly between 0 and 1 around the patch.
-    p.scene.deposit.set("direction", glm::vec3(0.6f, 1.f, 0.f));
-    p.renderer->updateInstances(p.scene, p.assets);
-    Image m = *p.renderer->render(p.scene, top, o);
+    p.set("deposit/direction", glm::vec3(0.6f, 1.f, 0.f));
+    Image m = *p.render(top, o);
     int soft = 0;
     for (int y = 0; y < 128; ++y)
         for (int x = 0; x < 64; ++x) soft += m.at(x, y)[0] > 0.1f && m.at(x, y)[0] < 0.8f;
@@ -445,11 +438,11 @@ TEST_F(GL, FourPresetsInOneDrawPerLod) {
     // Shelter off: its passes (one per distinct direction, and moss has its own) would add draws.
     RenderOptions o{.width = 128, .height = 128, .samples = 1, .shelter = false, .shadows = false};
     Uploaded same = prepare(s);
-    Image allSnow = *same.renderer->render(same.scene, same.scene.cameras[0], o);
+    Image allSnow = *same.render(same.scene().cameras[0], o);
     const int snowDraws = same.renderer->lastStats().drawCalls;
     for (int i = 0; i < 4; ++i) s.instances[size_t(i)].deposit.preset = names[i];
     Uploaded mixed = prepare(s);
-    Image img = *mixed.renderer->render(mixed.scene, mixed.scene.cameras[0], o);
+    Image img = *mixed.render(mixed.scene().cameras[0], o);
     EXPECT_EQ(mixed.renderer->lastStats().drawCalls, snowDraws);
     EXPECT_EQ(mixed.renderer->lastStats().drawCalls, 1);  // one LOD in use: one draw for four presets
     EXPECT_NE(mixed.renderer->lastStats().variant.find("per instance"), std::string::npos);  // UV and triplanar presets
@@ -493,7 +486,7 @@ TEST_F(GL, TriplanarDepositRunsOnFromRockToGroundAtOneTexelSize) {
             s.instances = {slab};
         }
         Uploaded p = prepare(s);
-        return *p.renderer->render(p.scene, p.scene.cameras[0], {.width = 128, .height = 128, .samples = 1, .shadows = false});
+        return *p.render(p.scene().cameras[0], {.width = 128, .height = 128, .samples = 1, .shadows = false});
     };
     auto meanDiff = [](const Image& a, const Image& b) {  // over the slab's middle
         double d = 0, n = 0;

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
+#include <tbb/global_control.h>
 
+#include "core/Json.h"
 #include "scatter/Scatter.h"
 #include "scene/Scene.h"
 #include "terrain/Heightfield.h"
@@ -122,7 +124,7 @@ TEST(ScatterTest, EveryRuleHoldsOnAGeneratedLayout) {
     ASSERT_GT(r->instances.size(), 100u);
     EXPECT_GT(r->stats[0].rejectedSlope, 0u);
     EXPECT_GT(r->stats[0].rejectedAltitude, 0u);
-    auto cand = poissonDisk(f.size(), L.spacing, L.seed);
+    auto cand = poissonDisk(f.size(), L.spacing, L.seed, L.poisson);
     ASSERT_TRUE(cand);
     std::vector<glm::vec2> ground;
     for (const ScatterInstance& s : r->instances) {
@@ -164,7 +166,7 @@ TEST(ScatterTest, NoOverlapAcrossLayers) {
     EXPECT_GT(r->stats[1].rejectedOverlap, 0u);
     const float assetR = boundingRadiusOf(cubePoints());
     std::vector<std::vector<glm::vec2>> cand;
-    for (const ScatterLayer* L : {&big, &small}) cand.push_back(*poissonDisk(f.size(), L->spacing, L->seed));
+    for (const ScatterLayer* L : {&big, &small}) cand.push_back(*poissonDisk(f.size(), L->spacing, L->seed, L->poisson));
     size_t pairs = 0;
     for (const ScatterInstance& a : r->instances) {
         if (a.layer != 0) continue;
@@ -191,7 +193,7 @@ TEST(ScatterTest, ZeroMaskDensityMeansNoInstance) {
     auto r = scatterLayers({L}, in);
     ASSERT_TRUE(r);
     ASSERT_GT(r->instances.size(), 200u);
-    auto cand = poissonDisk(f.size(), L.spacing, L.seed);
+    auto cand = poissonDisk(f.size(), L.spacing, L.seed, L.poisson);
     const float texel = f.size() / 64.f;
     for (const ScatterInstance& s : r->instances) ASSERT_GE((*cand)[s.id].x, -0.5f * texel) << s.id;
 }
@@ -438,6 +440,110 @@ TEST(ScatterTest, CachedCandidatesGiveTheSameLayout) {
     in.masks.assign(2, nullptr);
     ASSERT_TRUE(scatterLayers({a, b}, in));
     EXPECT_EQ(cache.candidates.size(), 2u);
-    EXPECT_EQ(cache.candidates.count({2, b.spacing, f.size()}), 0u);
-    EXPECT_EQ(cache.candidates.count({9, b.spacing, f.size()}), 1u);
+    EXPECT_EQ(cache.candidates.count({2, b.spacing, f.size(), int(b.poisson)}), 0u);
+    EXPECT_EQ(cache.candidates.count({9, b.spacing, f.size(), int(b.poisson)}), 1u);
+}
+
+TEST(ScatterTest, TiledPoissonKeepsTheSpacingFillsTheSquareWhateverTheThreads) {
+    std::vector<glm::vec2> first;
+    for (int threads : {1, 2, 7}) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+        Result<std::vector<glm::vec2>> pts = poissonDisk(60.f, 1.f, 9, PoissonMode::Tiles);
+        ASSERT_TRUE(pts) << pts.error();
+        if (first.empty()) {
+            first = *pts;
+            continue;
+        }
+        ASSERT_EQ(pts->size(), first.size()) << threads << " threads";
+        EXPECT_EQ(std::memcmp(pts->data(), first.data(), first.size() * sizeof(glm::vec2)), 0) << threads << " threads";
+    }
+    const auto& p = first;
+    ASSERT_GT(p.size(), 2000u);
+    for (size_t i = 0; i < p.size(); ++i) {
+        ASSERT_GE(p[i].x, -30.f);
+        ASSERT_LT(p[i].x, 30.f);
+        for (size_t j = i + 1; j < p.size(); ++j) ASSERT_GE(glm::distance(p[i], p[j]), 1.f) << i << " " << j;
+    }
+    // As dense as the sweep, seams between tiles included, and nowhere room for another point.
+    EXPECT_GT(double(p.size()) / (60.0 * 60.0), 0.6);
+    for (float x = -29.5f; x < 29.5f; x += 0.37f)
+        for (float z = -29.5f; z < 29.5f; z += 0.41f) {
+            float best = 1e9f;
+            for (const glm::vec2& q : p) best = std::min(best, glm::distance(q, glm::vec2(x, z)));
+            ASSERT_LT(best, 2.f) << x << " " << z;
+        }
+}
+
+TEST(ScatterTest, LayoutIsBitIdenticalWithOneTwoAndSevenThreads) {
+    Heightfield f = hillyField();
+    ScatterLayer a = stones(1), b = stones(2);
+    a.name = "a";
+    b.name = "b";
+    b.count = 300;  // the exact-count path too
+    Image mask(32, 32, 1);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) mask.at(x, y)[0] = float((x * 7 + y * 3) % 11) / 10.f;
+    ScatterInput in = inputFor(f, 2);
+    in.masks[0] = &mask;
+    std::vector<ScatterInstance> first;
+    std::vector<ScatterLayerStats> firstStats;
+    for (int threads : {1, 2, 7}) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+        auto r = scatterLayers({a, b}, in);
+        ASSERT_TRUE(r) << r.error();
+        if (first.empty()) {
+            first = r->instances;
+            firstStats = r->stats;
+            ASSERT_GT(first.size(), 300u);
+            continue;
+        }
+        ASSERT_EQ(r->instances.size(), first.size()) << threads << " threads";
+        EXPECT_EQ(std::memcmp(r->instances.data(), first.data(), first.size() * sizeof(ScatterInstance)), 0) << threads << " threads";
+        EXPECT_TRUE(r->stats == firstStats) << threads << " threads";
+    }
+}
+
+TEST(ScatterTest, RescatterFromAnEditedLayerEqualsAScatterFromScratch) {
+    Heightfield f = hillyField();
+    ScatterLayer a = stones(1), b = stones(2), c = stones(3);
+    a.name = "a";
+    b.name = "b";
+    c.name = "c";
+    a.spacing = 2.5f;
+    a.scale = {1.f, 1.6f};
+    c.avoidOverlap = false;
+    ScatterCache cache;
+    ScatterInput in = inputFor(f, 3);
+    in.cache = &cache;
+    std::vector<ScatterLayer> layers{a, b, c};
+    ScatterResult kept;
+    ASSERT_TRUE(rescatterFrom(layers, in, 0, kept));
+    auto same = [](const ScatterResult& x, const ScatterResult& y) {
+        return x.instances.size() == y.instances.size() &&
+               std::memcmp(x.instances.data(), y.instances.data(), x.instances.size() * sizeof(ScatterInstance)) == 0 && x.stats == y.stats &&
+               x.layerBegin == y.layerBegin;
+    };
+    // The first layer's slope: it is re-thinned, b follows (it avoids overlap), c keeps its own.
+    layers[0].slope = {0.f, 20.f};
+    std::vector<bool> changed;
+    ASSERT_TRUE(rescatterFrom(layers, in, 0, kept, &changed));
+    ScatterInput fresh = inputFor(f, 3);
+    auto scratch = scatterLayers(layers, fresh);
+    ASSERT_TRUE(scratch);
+    EXPECT_TRUE(same(kept, *scratch));
+    EXPECT_TRUE(changed[0]);
+    EXPECT_TRUE(changed[1]);
+    EXPECT_FALSE(changed[2]) << "a layer that does not avoid overlap does not depend on the others";
+    // The last layer alone: the others are kept as they were.
+    layers[2].density = 8.f;
+    ASSERT_TRUE(rescatterFrom(layers, in, 2, kept, &changed));
+    scratch = scatterLayers(layers, fresh);
+    EXPECT_TRUE(same(kept, *scratch));
+    EXPECT_FALSE(changed[0]);
+    EXPECT_FALSE(changed[1]);
+    // A layer removed from the middle: the list changed, everything after it is placed again.
+    layers.erase(layers.begin() + 1);
+    ASSERT_TRUE(rescatterFrom(layers, in, 1, kept, &changed, false));
+    scratch = scatterLayers(layers, fresh);
+    EXPECT_TRUE(same(kept, *scratch));
 }

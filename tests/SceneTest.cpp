@@ -6,8 +6,10 @@
 #include <glm/vec2.hpp>
 
 #include "core/FileIO.h"
+#include "scene/Edit.h"
 #include "scene/Scene.h"
-#include "scene/SceneAssets.h"
+#include "core/Json.h"
+#include "world/World.h"
 
 using namespace scree;
 namespace fs = std::filesystem;
@@ -45,11 +47,11 @@ TEST(Scene, DefaultSceneLoadsWithEveryPart) {
     }
     EXPECT_TRUE(tumbled);
     EXPECT_TRUE(yawOnly);
-    Result<SceneAssets> a = loadSceneAssets(*s);
-    ASSERT_TRUE(a) << a.error();
-    EXPECT_GE(a->scatter.instances.size(), 2000u);  // a few thousand rocks
-    EXPECT_LE(a->scatter.instances.size(), 10000u);
-    for (size_t i = 0; i < s->layers.size(); ++i) EXPECT_GT(a->scatter.stats[i].placed, 10u) << s->layers[i].name;
+    Result<std::unique_ptr<World>> w = World::create(*s);
+    ASSERT_TRUE(w) << w.error();
+    EXPECT_GE((*w)->scatter().instances.size(), 2000u);  // a few thousand rocks
+    EXPECT_LE((*w)->scatter().instances.size(), 10000u);
+    for (size_t i = 0; i < s->layers.size(); ++i) EXPECT_GT((*w)->scatter().stats[i].placed, 10u) << s->layers[i].name;
 }
 
 TEST(Scene, RoundTripGivesTheSameDocument) {
@@ -83,11 +85,11 @@ static_assert(sizeof(SurfaceTextures) == 9 * sizeof(std::string) && sizeof(Asset
 DepositOverride everyParameter(float k) {
     // Each parameter of the table set to a value no preset or default has.
     DepositOverride o;
-    for (const ParamInfo& p : depositParamTable()) {
+    for (const Property& p : depositProperties().properties) {
         const float v = p.lo + (std::min(p.hi, p.lo + 10.f) - p.lo) * (0.31f + 0.01f * k);
-        if (p.type == ParamType::Vec3) o.set(p.name, glm::vec3(v, v * 0.5f + 0.01f, v * 0.25f + 0.02f));
-        else if (p.type == ParamType::Vec2) o.set(p.name, glm::vec2(v, -v));
-        else if (p.type == ParamType::Int) o.set(p.name, p.hi);
+        if (p.type == PropType::Color || p.type == PropType::Direction) o.set(p.name, glm::vec3(v, v * 0.5f + 0.01f, v * 0.25f + 0.02f));
+        else if (p.type == PropType::Vec2) o.set(p.name, glm::vec2(v, -v));
+        else if (p.type == PropType::Int) o.set(p.name, p.hi);
         else o.set(p.name, v);
     }
     return o;
@@ -144,6 +146,8 @@ Scene fullDocument(bool heightmap) {
     }
     for (int k = 0; k < 2; ++k) {
         ScatterLayer L;
+        L.id = 21 + uint32_t(k);
+        L.poisson = PoissonMode::Sweep;  // the default is tiles
         L.name = "layer" + std::to_string(k);
         L.asset = "boulder";
         L.seed = 11 + uint32_t(k);
@@ -252,7 +256,7 @@ TEST(Scene, RoundTripKeepsEveryFieldOfADocumentWithNothingAtItsDefault) {
     for (bool heightmap : {false, true}) {
         SCOPED_TRACE(heightmap ? "heightmap terrain" : "generated terrain");
         const Scene original = fullDocument(heightmap);
-        EXPECT_EQ(original.deposit.mask, (1ull << depositParamTable().size()) - 1) << "every deposit parameter is set";
+        EXPECT_EQ(original.deposit.mask, (1ull << depositProperties().size()) - 1) << "every deposit parameter is set";
         const std::string text = serializeScene(original);
         std::vector<std::string> same;
         expectNoDefaults(Json::parse(text), defDoc, "$", same);
@@ -425,24 +429,21 @@ TEST(Scene, ScatterOverrideRotationUsesTheInstanceConvention) {
     L.density = 1.f;
     L.densityMask.clear();
     L.overrides.clear();
-    Result<SceneAssets> a = loadSceneAssets(*s);
-    ASSERT_TRUE(a) << a.error();
-    ASSERT_FALSE(a->scatter.instances.empty());
-    const uint32_t id = a->scatter.instances[0].id;
-    InstanceOverride& o = L.overrideFor(id);
-    o.rotation = glm::vec3(25.f, -60.f, 110.f);
-    o.position = glm::vec3(1.f, 2.f, 3.f);
-    o.scale = glm::vec3(1.5f, 0.5f, 2.f);
-    ASSERT_TRUE(rescatter(*s, *a));
-    const ScatterInstance* si = nullptr;
-    for (const ScatterInstance& x : a->scatter.instances)
-        if (x.layer == 0 && x.id == id) si = &x;
-    ASSERT_NE(si, nullptr);
+    Result<std::unique_ptr<World>> w = World::create(*s);
+    ASSERT_TRUE(w) << w.error();
+    ASSERT_FALSE((*w)->scatter().instances.empty());
+    const uint32_t id = (*w)->scatter().instances[0].id;
+    const Address a = Address::scattered(L.id, id);
     Instance same;
-    same.position = *o.position;
-    same.rotation = *o.rotation;
-    same.scale = *o.scale;
-    const glm::mat4 want = instanceMatrix(same, nullptr), got = si->matrix();
+    same.position = {1.f, 2.f, 3.f};
+    same.rotation = {25.f, -60.f, 110.f};
+    same.scale = {1.5f, 0.5f, 2.f};
+    ASSERT_TRUE((*w)->apply(setProperty(a.with("", "rotation"), same.rotation)));
+    ASSERT_TRUE((*w)->apply(setProperty(a.with("", "position"), same.position)));
+    ASSERT_TRUE((*w)->apply(setProperty(a.with("", "scale"), same.scale)));
+    const long row = (*w)->rowOf(a);
+    ASSERT_GE(row, 0);
+    const glm::mat4 want = instanceMatrix(same, nullptr), got = (*w)->table().model[size_t(row)];
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], want[c][r], 1e-5f) << c << "," << r;
 }

@@ -14,7 +14,7 @@
 
 #include "GoldenImage.h"
 #include "asset/Image.h"
-#include "render/Renderer.h"
+#include "render/Output.h"
 
 using namespace scree;
 

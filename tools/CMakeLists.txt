@@ -7,7 +7,7 @@ add_executable(scree-content
   scree-content/RockCage.cpp
   scree-content/Textures.cpp)
 target_include_directories(scree-content PRIVATE scree-content)
-target_link_libraries(scree-content PRIVATE scree_engine CLI11::CLI11)
+target_link_libraries(scree-content PRIVATE scree_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The generated textures are build outputs (never committed): regenerated when the generator or
 # the cage changes. They land in content/textures/ (git-ignored) so scenes find them by the
@@ -29,13 +29,13 @@ add_custom_command(
 add_custom_target(content ALL DEPENDS ${SCREE_TEXTURES})
 
 add_executable(scree-terrain scree-terrain/main.cpp)
-target_link_libraries(scree-terrain PRIVATE scree_engine CLI11::CLI11)
+target_link_libraries(scree-terrain PRIVATE scree_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(scree-render scree-render/main.cpp)
 target_link_libraries(scree-render PRIVATE scree_engine CLI11::CLI11)
 add_dependencies(scree-render content)
 
-add_executable(scree-bench scree-bench/main.cpp)
-target_link_libraries(scree-bench PRIVATE scree_engine CLI11::CLI11 benchmark::benchmark)
+add_executable(scree-bench scree-bench/main.cpp scree-bench/FillBench.cpp)
+target_link_libraries(scree-bench PRIVATE scree_engine CLI11::CLI11 benchmark::benchmark nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(scree-bench PRIVATE SCREE_CONTENT_DIR_DEFAULT="${SCREE_CONTENT_DIR}")
 add_dependencies(scree-bench content)

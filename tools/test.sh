@@ -34,8 +34,18 @@ cmake --build build -j2
 run_ctest build "$@"
 
 if [[ $full -eq 1 ]]; then
-    echo "== AddressSanitizer + UndefinedBehaviorSanitizer build" >&2
-    cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_SANITIZE=ON -DSCREE_BUILD_EDITOR=OFF >/dev/null
+    # Built from a copy of the tree without editor/: the engine and its tests must not need it.
+    echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (a copy without editor/)" >&2
+    rm -rf build-asan-src
+    mkdir -p build-asan-src
+    if git rev-parse --git-dir >/dev/null 2>&1; then
+        git ls-files -co --exclude-standard | grep -v '^editor/' | tar -cf - -T - | tar -C build-asan-src -xf -
+    else
+        tar --exclude='./build*' --exclude=./editor -cf - . | tar -C build-asan-src -xf -
+    fi
+    [[ ! -e build-asan-src/editor ]] || { echo "test.sh: editor/ was copied" >&2; exit 1; }
+    export CCACHE_BASEDIR=$PWD
+    cmake -S build-asan-src -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_SANITIZE=ON >/dev/null
     cmake --build build-asan -j2
     # The sanitizer options (and tests/lsan.supp) are set per test by tests/CMakeLists.txt.
     run_ctest build-asan "$@"

@@ -49,6 +49,7 @@ public:
     JsonObject(const Json& j, std::string path, JsonErrors& errs);
 
     bool valid() const { return mObj != nullptr; }
+    JsonErrors& errors() { return *mErrs; }
     bool has(const char* key) const;
     const std::string& path() const { return mPath; }
     std::string pathOf(const char* key) const { return mPath + "." + key; }

@@ -5,65 +5,68 @@
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "core/Rng.h"
 
 namespace scree {
 namespace {
-#define SCREE_PARAM(key, type, field, lo, hi) \
-    ParamInfo { key, ParamType::type, offsetof(DepositParams, field), lo, hi }
+#define P(key, type, member, lo, hi, unit, interp, help) \
+    Property { key, PropType::type, SCREE_FIELD(DepositParams, member), lo, hi, unit, Interp::interp, {}, 0, help }
 
-const ParamInfo kParams[] = {
-    SCREE_PARAM("coverage", Float, coverage, 0.f, 1.f),
-    SCREE_PARAM("transition", Float, transition, 0.01f, 1000.f),
-    SCREE_PARAM("thickness", Float, thickness, 0.f, 100.f),
-    SCREE_PARAM("shadow_width", Float, shadowWidth, -2.f, 2.f),
-    SCREE_PARAM("shadow_color", Vec3, shadowColor, 0.f, 1.f),
-    SCREE_PARAM("direction", Vec3, direction, -1e6f, 1e6f),
-    SCREE_PARAM("profile", Int, profile, 0.f, 1.f),
-    SCREE_PARAM("specular_strength", Float, specularStrength, 0.f, 100.f),
-    SCREE_PARAM("specular_deposit_strength", Float, specularDepositStrength, 0.f, 100.f),
-    SCREE_PARAM("glossiness", Float, glossiness, 1.f, 10000.f),
-    SCREE_PARAM("glossiness_deposit", Float, glossinessDeposit, 1.f, 10000.f),
-    SCREE_PARAM("deposit_tiling", Float, depositTiling, 0.001f, 1000.f),
-    SCREE_PARAM("normal_deposit_strength", Float, normalDepositStrength, 0.f, 10.f),
-    SCREE_PARAM("detail_tiling", Float, detailTiling, 0.001f, 1000.f),
-    SCREE_PARAM("rim_light", Vec3, rimLight, 0.f, 100.f),
-    SCREE_PARAM("rim_light_deposit", Vec3, rimLightDeposit, 0.f, 100.f),
-    SCREE_PARAM("rim_power", Float, rimPower, 0.01f, 1000.f),
-    SCREE_PARAM("deposit_color", Vec3, depositColor, 0.f, 10.f),
-    SCREE_PARAM("crevice", Float, crevice, -4.f, 4.f),
-    SCREE_PARAM("shelter", Float, shelter, 0.f, 1.f),
-    SCREE_PARAM("texture_offset", Vec2, textureOffset, -1e6f, 1e6f),
-    SCREE_PARAM("texture_rotation", Float, textureRotation, -3600.f, 3600.f),
+// The article's parameters first, in its order, then ours. The order is the override mask's.
+const Property kDeposit[] = {
+    P("coverage", Float, coverage, 0.f, 1.f, "", Linear, "DepositCoverage: how far the deposit reaches down from the faces that meet it"),
+    P("transition", Float, transition, 0.01f, 1000.f, "", Linear, "DepositTransition: contrast of the deposit's edge"),
+    P("thickness", Float, thickness, 0.f, 100.f, "", Linear, "DepositThickness: how much the deposit hides crevices and bumps"),
+    P("shadow_width", Float, shadowWidth, -2.f, 2.f, "", Linear, "ShadowWidth: the band of drop shadow below the deposit's edge"),
+    P("shadow_color", Color, shadowColor, 0.f, 1.f, "", Color, "ShadowColor: the drop shadow's tint (linear; white hides it)"),
+    P("direction", Direction, direction, -1e6f, 1e6f, "", Slerp, "DepositDirection: where the deposit comes from (world)"),
+    P("profile", Int, profile, 0.f, 1.f, "", Step, "0: facing by dot product; 1: the FAQ's wind-blown smoothstep profile"),
+    P("specular_strength", Float, specularStrength, 0.f, 100.f, "", Linear, "SpecularStrength of the bare surface"),
+    P("specular_deposit_strength", Float, specularDepositStrength, 0.f, 100.f, "", Linear, "SpecularDepositStrength"),
+    P("glossiness", Float, glossiness, 1.f, 10000.f, "", Linear, "Glossiness (Phong exponent) of the bare surface"),
+    P("glossiness_deposit", Float, glossinessDeposit, 1.f, 10000.f, "", Linear, "GlossinessDeposit (Phong exponent)"),
+    P("deposit_tiling", Float, depositTiling, 0.001f, 1000.f, "1/uv", Linear, "DepositTiling: repeats per UV unit (per metre when triplanar)"),
+    P("normal_deposit_strength", Float, normalDepositStrength, 0.f, 10.f, "", Linear, "NormalDepositStrength"),
+    P("detail_tiling", Float, detailTiling, 0.001f, 1000.f, "1/uv", Linear, "DetailTiling of the detail maps"),
+    P("rim_light", Color, rimLight, 0.f, 100.f, "", Color, "RimLight of the bare surface"),
+    P("rim_light_deposit", Color, rimLightDeposit, 0.f, 100.f, "", Color, "RimLightDeposit"),
+    P("rim_power", Float, rimPower, 0.01f, 1000.f, "", Linear, "RimPower: how tight the rim light hugs the silhouette"),
+    P("deposit_color", Color, depositColor, 0.f, 10.f, "", Color, "Multiplies the deposit's colour (linear RGB)"),
+    P("crevice", Float, crevice, -4.f, 4.f, "", Linear, "Deposit that gathers in crevices (dark cavity map): moss"),
+    P("shelter", Float, shelter, 0.f, 1.f, "", Linear, "How much a surface hidden from the direction loses its deposit"),
+    P("texture_offset", Vec2, textureOffset, -1e6f, 1e6f, "tiles", Linear, "Offset of the deposit texture"),
+    P("texture_rotation", Float, textureRotation, -3600.f, 3600.f, "deg", Linear, "Rotation of the deposit texture"),
 };
-#undef SCREE_PARAM
-static_assert(std::size(kParams) <= 64, "override mask is 64 bits");
+#undef P
+static_assert(std::size(kDeposit) == kDepositParamCount && kDepositParamCount <= 64, "override mask is 64 bits");
+const DepositParams kDepositDefaults{};
+const PropertyTable kDepositTable{"deposit", kDeposit, &kDepositDefaults};
 
-template <class T>
-T& at(DepositParams& p, size_t offset) {
-    return *reinterpret_cast<T*>(reinterpret_cast<char*>(&p) + offset);
-}
-template <class T>
-const T& at(const DepositParams& p, size_t offset) {
-    return *reinterpret_cast<const T*>(reinterpret_cast<const char*>(&p) + offset);
+#define V(key, member, hi, unit, help) \
+    Property { key, PropType::Float, SCREE_FIELD(DepositVariation, member), 0.f, hi, unit, Interp::Linear, {}, 0, help }
+const Property kVariation[] = {
+    V("coverage", coverage, 1.f, "", "Each instance's coverage moves by up to this much, either way"),
+    V("direction", direction, 180.f, "deg", "Each instance's direction tilts by up to this angle"),
+    V("hue", hue, 180.f, "deg", "Each instance's deposit colour turns its hue by up to this much"),
+    V("value", value, 1.f, "", "Each instance's deposit colour brightens or darkens by up to this fraction"),
+    V("texture_offset", textureOffset, 1e4f, "tiles", "Each instance's deposit texture shifts by up to this much"),
+    V("texture_rotation", textureRotation, 180.f, "deg", "Each instance's deposit texture turns by up to this much"),
+};
+#undef V
+const DepositVariation kVariationDefaults{};
+const PropertyTable kVariationTable{"variation", kVariation, &kVariationDefaults};
+
+size_t indexOf(const char* name) {
+    const int i = kDepositTable.indexOf(name);
+    assert(i >= 0);
+    return size_t(i);
 }
 }  // namespace
 
-std::span<const ParamInfo> depositParamTable() { return kParams; }
-
-const ParamInfo* findDepositParam(const std::string& name) {
-    for (const ParamInfo& info : kParams)
-        if (name == info.name) return &info;
-    return nullptr;
-}
-
-size_t depositParamIndex(const char* name) {
-    const ParamInfo* info = findDepositParam(name);
-    assert(info);
-    return size_t(info - kParams);
-}
+const PropertyTable& depositProperties() { return kDepositTable; }
+const PropertyTable& variationProperties() { return kVariationTable; }
 
 bool validPresetName(const std::string& name) {
     if (name.empty() || name.size() > 64) return false;
@@ -73,37 +76,55 @@ bool validPresetName(const std::string& name) {
 }
 
 void DepositOverride::set(const char* name, float v) {
-    const ParamInfo* info = findDepositParam(name);
-    assert(info && (info->type == ParamType::Float || info->type == ParamType::Int));
-    if (info->type == ParamType::Int) at<int>(values, info->offset) = static_cast<int>(v);
-    else at<float>(values, info->offset) = v;
-    mask |= 1ull << (info - kParams);
+    const size_t i = indexOf(name);
+    visitField(kDeposit[i], &values, [&](auto& f) {
+        using T = std::remove_cvref_t<decltype(f)>;
+        if constexpr (std::is_same_v<T, float>) f = v;
+        else if constexpr (std::is_same_v<T, int>) f = static_cast<int>(v);
+        else assert(!"not a scalar parameter");
+    });
+    mask |= 1ull << i;
 }
 
 void DepositOverride::set(const char* name, glm::vec3 v) {
-    const ParamInfo* info = findDepositParam(name);
-    assert(info && info->type == ParamType::Vec3);
-    at<glm::vec3>(values, info->offset) = v;
-    mask |= 1ull << (info - kParams);
+    const size_t i = indexOf(name);
+    assert(kDeposit[i].type == PropType::Color || kDeposit[i].type == PropType::Direction);
+    *static_cast<glm::vec3*>(kDeposit[i].field(&values)) = v;
+    mask |= 1ull << i;
 }
 
 void DepositOverride::set(const char* name, glm::vec2 v) {
-    const ParamInfo* info = findDepositParam(name);
-    assert(info && info->type == ParamType::Vec2);
-    at<glm::vec2>(values, info->offset) = v;
-    mask |= 1ull << (info - kParams);
+    const size_t i = indexOf(name);
+    assert(kDeposit[i].type == PropType::Vec2);
+    *static_cast<glm::vec2*>(kDeposit[i].field(&values)) = v;
+    mask |= 1ull << i;
+}
+
+Status DepositOverride::setValue(size_t index, const PropValue& v) {
+    assert(index < kDepositParamCount);
+    if (std::holds_alternative<std::monostate>(v)) {
+        mask &= ~(1ull << index);
+        // The stored value goes back to the default, so an unset field holds no stale data.
+        copyProperties(PropertyTable{"", std::span<const Property>(&kDeposit[index], 1), &kDepositDefaults}, &kDepositDefaults, &values);
+        return okStatus();
+    }
+    if (Status s = scree::setValue(kDeposit[index], &values, v); !s) return s;
+    mask |= 1ull << index;
+    return okStatus();
+}
+
+PropValue DepositOverride::value(size_t index) const {
+    if (!isSet(index)) return std::monostate{};
+    return getValue(kDeposit[index], &values);
 }
 
 void DepositOverride::applyTo(DepositParams& p) const {
-    for (size_t i = 0; i < std::size(kParams); ++i) {
+    for (size_t i = 0; i < kDepositParamCount; ++i) {
         if (!isSet(i)) continue;
-        const ParamInfo& info = kParams[i];
-        switch (info.type) {
-            case ParamType::Float: at<float>(p, info.offset) = at<float>(values, info.offset); break;
-            case ParamType::Int: at<int>(p, info.offset) = at<int>(values, info.offset); break;
-            case ParamType::Vec3: at<glm::vec3>(p, info.offset) = at<glm::vec3>(values, info.offset); break;
-            case ParamType::Vec2: at<glm::vec2>(p, info.offset) = at<glm::vec2>(values, info.offset); break;
-        }
+        visitField(kDeposit[i], &p, [&](auto& dst) {
+            using T = std::remove_cvref_t<decltype(dst)>;
+            dst = *static_cast<const T*>(kDeposit[i].field(const_cast<DepositParams*>(&values)));
+        });
     }
 }
 
@@ -115,62 +136,6 @@ bool DepositOverride::operator==(const DepositOverride& o) const {
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-void readDepositParams(JsonObject& obj, DepositParams& out, uint64_t* setMask) {
-    for (size_t i = 0; i < std::size(kParams); ++i) {
-        const ParamInfo& info = kParams[i];
-        bool got = false;
-        switch (info.type) {
-            case ParamType::Float: got = obj.number(info.name, at<float>(out, info.offset), info.lo, info.hi); break;
-            case ParamType::Int:
-                got = obj.integer(info.name, at<int>(out, info.offset), static_cast<int>(info.lo), static_cast<int>(info.hi));
-                break;
-            case ParamType::Vec3: got = obj.vec3(info.name, at<glm::vec3>(out, info.offset), info.lo, info.hi); break;
-            case ParamType::Vec2: got = obj.vec2(info.name, at<glm::vec2>(out, info.offset), info.lo, info.hi); break;
-        }
-        if (got && setMask) *setMask |= 1ull << i;
-    }
-}
-
-OrderedJson writeDepositParams(const DepositParams& p, uint64_t mask) {
-    OrderedJson j = OrderedJson::object();
-    for (size_t i = 0; i < std::size(kParams); ++i) {
-        if (!((mask >> i) & 1u)) continue;
-        const ParamInfo& info = kParams[i];
-        switch (info.type) {
-            case ParamType::Float: j[info.name] = at<float>(p, info.offset); break;
-            case ParamType::Int: j[info.name] = at<int>(p, info.offset); break;
-            case ParamType::Vec3: {
-                const glm::vec3& v = at<glm::vec3>(p, info.offset);
-                j[info.name] = {v.x, v.y, v.z};
-                break;
-            }
-            case ParamType::Vec2: {
-                const glm::vec2& v = at<glm::vec2>(p, info.offset);
-                j[info.name] = {v.x, v.y};
-                break;
-            }
-        }
-    }
-    return j;
-}
-
-void readDepositOverride(JsonObject& obj, DepositOverride& out, JsonErrors& errs) {
-    if (obj.string("preset", out.preset) && !validPresetName(out.preset))
-        errs.fail(obj.pathOf("preset"), "\"" + out.preset.substr(0, 64) + "\" is not a preset name (1-64 of a-z, 0-9, _ and -)");
-    readDepositParams(obj, out.values, &out.mask);
-    if (!errs.failed() && ((out.mask >> depositParamIndex("direction")) & 1u) && glm::length(out.values.direction) < 1e-6f)
-        errs.fail(obj.pathOf("direction"), "direction must not be the zero vector");
-    obj.finish();
-}
-
-OrderedJson writeDepositOverride(const DepositOverride& o) {
-    OrderedJson j = OrderedJson::object();
-    if (!o.preset.empty()) j["preset"] = o.preset;
-    const OrderedJson params = writeDepositParams(o.values, o.mask);  // items() must not outlive it
-    for (const auto& [k, v] : params.items()) j[k] = v;
-    return j;
-}
-
 glm::vec3 rotateHue(const glm::vec3& rgb, float degrees) {
     // Rodrigues' rotation about the grey axis (1,1,1)/sqrt(3).
     const float a = glm::radians(degrees), c = std::cos(a), s = std::sin(a);
@@ -178,42 +143,60 @@ glm::vec3 rotateHue(const glm::vec3& rgb, float degrees) {
     return rgb * c + glm::cross(k, rgb) * s + k * glm::dot(k, rgb) * (1.f - c);
 }
 
-void DepositVariation::apply(DepositParams& p, uint32_t layerSeed, uint32_t id) const {
-    if (!any()) return;
+VariationDraw drawVariation(const DepositVariation& v, uint32_t layerSeed, uint32_t id) {
+    VariationDraw d;
+    if (!v.any()) return d;
+    d.any = true;
     // Its own stream, so the scatter's draws (same seed and id) are not repeated here.
     Rng r(splitmix64((uint64_t(layerSeed) << 32) ^ id), 0x5EED0FDE905170ull);
     const float u0 = r.uniform(), u1 = r.uniform(), u2 = r.uniform(), u3 = r.uniform(), u4 = r.uniform(),
                 u5 = r.uniform(), u6 = r.uniform(), u7 = r.uniform();
-    p.coverage = std::clamp(p.coverage + coverage * (2.f * u0 - 1.f), 0.f, 1.f);
-    if (direction > 0.f) {
+    d.coverage = v.coverage * (2.f * u0 - 1.f);
+    if (v.direction > 0.f) {
         // Uniform over the cap of half-angle `direction` around the direction.
-        glm::vec3 d = glm::length(p.direction) > 1e-6f ? glm::normalize(p.direction) : glm::vec3(0, 1, 0);
-        const float cosMax = std::cos(glm::radians(std::min(direction, 180.f)));
-        const float cosT = 1.f - u1 * (1.f - cosMax), sinT = std::sqrt(std::max(0.f, 1.f - cosT * cosT));
+        d.tilt = true;
+        const float cosMax = std::cos(glm::radians(std::min(v.direction, 180.f)));
+        d.cosT = 1.f - u1 * (1.f - cosMax);
+        d.sinT = std::sqrt(std::max(0.f, 1.f - d.cosT * d.cosT));
         const float phi = 6.2831853f * u2;
-        glm::vec3 t = glm::normalize(glm::cross(std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), d));
-        glm::vec3 b = glm::cross(d, t);
-        p.direction = d * cosT + (t * std::cos(phi) + b * std::sin(phi)) * sinT;
+        d.cosPhi = std::cos(phi);
+        d.sinPhi = std::sin(phi);
     }
-    if (hue > 0.f) p.depositColor = glm::max(rotateHue(p.depositColor, hue * (2.f * u3 - 1.f)), glm::vec3(0.f));
-    if (value > 0.f) p.depositColor *= std::max(0.f, 1.f + value * (2.f * u4 - 1.f));
-    p.textureOffset += glm::vec2(u5, u6) * textureOffset;
-    p.textureRotation += textureRotation * (2.f * u7 - 1.f);
+    if (v.hue > 0.f) {
+        d.hue = true;
+        const float a = glm::radians(v.hue * (2.f * u3 - 1.f));
+        d.hueCos = std::cos(a);
+        d.hueSin = std::sin(a);
+    }
+    if (v.value > 0.f) {
+        d.value = true;
+        d.valueScale = std::max(0.f, 1.f + v.value * (2.f * u4 - 1.f));
+    }
+    d.textureOffset = glm::vec2(u5, u6) * v.textureOffset;
+    d.textureRotation = v.textureRotation * (2.f * u7 - 1.f);
+    return d;
 }
 
-void readDepositVariation(JsonObject& o, DepositVariation& v) {
-    o.number("coverage", v.coverage, 0.f, 1.f);
-    o.number("direction", v.direction, 0.f, 180.f);
-    o.number("hue", v.hue, 0.f, 180.f);
-    o.number("value", v.value, 0.f, 1.f);
-    o.number("texture_offset", v.textureOffset, 0.f, 1e4f);
-    o.number("texture_rotation", v.textureRotation, 0.f, 180.f);
-    o.finish();
+void applyVariation(DepositParams& p, const VariationDraw& d) {
+    if (!d.any) return;
+    p.coverage = std::clamp(p.coverage + d.coverage, 0.f, 1.f);
+    if (d.tilt) {
+        glm::vec3 dir = glm::length(p.direction) > 1e-6f ? glm::normalize(p.direction) : glm::vec3(0, 1, 0);
+        glm::vec3 t = glm::normalize(glm::cross(std::fabs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), dir));
+        glm::vec3 b = glm::cross(dir, t);
+        p.direction = dir * d.cosT + (t * d.cosPhi + b * d.sinPhi) * d.sinT;
+    }
+    if (d.hue) {
+        const glm::vec3 k(0.57735027f), rgb = p.depositColor;
+        p.depositColor = glm::max(rgb * d.hueCos + glm::cross(k, rgb) * d.hueSin + k * glm::dot(k, rgb) * (1.f - d.hueCos), glm::vec3(0.f));
+    }
+    if (d.value) p.depositColor *= d.valueScale;
+    p.textureOffset += d.textureOffset;
+    p.textureRotation += d.textureRotation;
 }
 
-OrderedJson writeDepositVariation(const DepositVariation& v) {
-    return OrderedJson{{"coverage", v.coverage}, {"direction", v.direction}, {"hue", v.hue}, {"value", v.value},
-                       {"texture_offset", v.textureOffset}, {"texture_rotation", v.textureRotation}};
+void DepositVariation::apply(DepositParams& p, uint32_t layerSeed, uint32_t id) const {
+    applyVariation(p, drawVariation(*this, layerSeed, id));
 }
 
 }  // namespace scree

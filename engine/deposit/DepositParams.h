@@ -1,19 +1,19 @@
-// The deposit shader's scalar parameters (the article's names, DESIGN.md §4), one block per
-// instance. A parameter table describes every field (name, type, range) so that JSON reading and
-// writing, per-instance overrides and, later, animation tracks address parameters by name.
+// The deposit shader's parameters (the article's names, DESIGN.md §4), one block per instance,
+// described by a property table (core/Property.h) that drives reading, writing, overrides,
+// addresses and, later, animation tracks.
 //
 //   DepositParams p;                       // article-like snow defaults
 //   DepositOverride o;  o.set("coverage", 0.8f);
 //   o.applyTo(p);                          // p.coverage == 0.8
+//   const Property* c = depositProperties().find("coverage");   // range [0, 1], linear
 #pragma once
 #include <cstddef>
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-#include <span>
 #include <string>
 
-#include "core/Json.h"
+#include "core/Property.h"
 
 namespace scree {
 
@@ -49,20 +49,9 @@ struct DepositParams {
     bool operator==(const DepositParams&) const = default;
 };
 
-enum class ParamType { Float, Vec3, Int, Vec2 };
-
-struct ParamInfo {
-    const char* name;  // JSON key
-    ParamType type;
-    size_t offset;     // into DepositParams
-    float lo, hi;      // allowed range (per component)
-};
-
-std::span<const ParamInfo> depositParamTable();
-const ParamInfo* findDepositParam(const std::string& name);
-
-// Index of a parameter in depositParamTable() (for DepositOverride::isSet).
-size_t depositParamIndex(const char* name);
+// Every deposit parameter, in a fixed order (an override's mask bit i is property i).
+const PropertyTable& depositProperties();
+constexpr size_t kDepositParamCount = 22;
 
 // A preset name: 1 to 64 characters of [a-z0-9_-] (it names a file).
 bool validPresetName(const std::string& name);
@@ -76,20 +65,16 @@ struct DepositOverride {
 
     bool empty() const { return mask == 0 && preset.empty(); }
     bool isSet(size_t index) const { return (mask >> index) & 1u; }
-    void set(const char* name, float v);
+    // Programmatic setters (no range check; setValue() checks).
+    void set(const char* name, float v);  // Float and Int (profile) parameters
     void set(const char* name, glm::vec3 v);
     void set(const char* name, glm::vec2 v);
+    // By table index: a value checked against the property, or monostate to unset it.
+    Status setValue(size_t index, const PropValue& v);
+    PropValue value(size_t index) const;  // monostate when not set
     void applyTo(DepositParams& p) const;
-    bool operator==(const DepositOverride& o) const;
+    bool operator==(const DepositOverride& o) const;  // same mask, preset and set values
 };
-
-// Reads every parameter present in `obj` (all are optional) into `out`; bits set in `setMask`.
-void readDepositParams(JsonObject& obj, DepositParams& out, uint64_t* setMask);
-// Writes the parameters selected by `mask` (all when ~0) into a JSON object.
-OrderedJson writeDepositParams(const DepositParams& p, uint64_t mask = ~0ull);
-// An override object: "preset" (a name) plus any parameters; finishes `obj` (unknown keys fail).
-void readDepositOverride(JsonObject& obj, DepositOverride& out, JsonErrors& errs);
-OrderedJson writeDepositOverride(const DepositOverride& o);
 
 // Per-layer variation that hides repetition: every instance draws its own offsets, within these
 // ranges, from (layer seed, instance id); the layout does not depend on them.
@@ -103,11 +88,28 @@ struct DepositVariation {
 
     bool any() const { return coverage > 0 || direction > 0 || hue > 0 || value > 0 || textureOffset > 0 || textureRotation > 0; }
     bool operator==(const DepositVariation&) const = default;
-    // Applies this instance's draw to `p` (deterministic in seed and id).
+    // Applies this instance's draw to `p` (deterministic in seed and id): drawVariation + applyVariation.
     void apply(DepositParams& p, uint32_t layerSeed, uint32_t id) const;
 };
-void readDepositVariation(JsonObject& obj, DepositVariation& out);
-OrderedJson writeDepositVariation(const DepositVariation& v);
+const PropertyTable& variationProperties();
+
+// One instance's variation, drawn once from (layer seed, id) and the amounts, and applied to any
+// base parameters: the world caches draws so that an edit of the layer's base re-applies them
+// without drawing again. applyVariation(p, drawVariation(v, seed, id)) == v.apply(p, seed, id).
+struct VariationDraw {
+    bool any = false;
+    float coverage = 0.f;                    // added, then clamped to [0, 1]
+    bool tilt = false;
+    float cosT = 1.f, sinT = 0.f, cosPhi = 1.f, sinPhi = 0.f;  // the direction's cone
+    bool hue = false;
+    float hueCos = 1.f, hueSin = 0.f;        // rotation about the grey axis
+    bool value = false;
+    float valueScale = 1.f;
+    glm::vec2 textureOffset{0.f};
+    float textureRotation = 0.f;
+};
+VariationDraw drawVariation(const DepositVariation& v, uint32_t layerSeed, uint32_t id);
+void applyVariation(DepositParams& p, const VariationDraw& d);
 
 // Turns a linear RGB colour's hue by `degrees` about the grey axis (a rotation that keeps its
 // luminance-ish grey level; white stays white).

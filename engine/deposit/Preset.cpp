@@ -7,10 +7,37 @@
 
 #include "core/FileIO.h"
 #include "core/Json.h"
+#include "core/PropertyJson.h"
+#include "deposit/DepositJson.h"
 
 namespace scree {
 
 namespace fs = std::filesystem;
+
+namespace {
+const EnumName kMappings[] = {{"uv", int(DepositMapping::Uv)}, {"triplanar", int(DepositMapping::Triplanar)}};
+static_assert(sizeof(DepositMapping) == sizeof(int));  // Enum properties store the int
+const Property kPreset[] = {
+    {"description", PropType::String, SCREE_FIELD(DepositPreset, description), 0, 0, "", Interp::None, {}, prop::kSkipIfEmpty,
+     "What the preset is for"},
+    {"mapping", PropType::Enum, SCREE_FIELD(DepositPreset, mapping), 0, 0, "", Interp::None, kMappings, 0,
+     "uv: the mesh's UVs; triplanar: world space, no seams, one texel size everywhere"},
+};
+const DepositPreset kPresetDefaults{};
+const PropertyTable kPresetTable{"preset", kPreset, &kPresetDefaults};
+const Property kTextures[] = {
+    {"diffuse", PropType::Path, SCREE_FIELD(PresetTextures, diffuse), 0, 0, "", Interp::None, {}, prop::kRequired, "DiffuseDeposit (sRGB)"},
+    {"normal", PropType::Path, SCREE_FIELD(PresetTextures, normal), 0, 0, "", Interp::None, {}, prop::kRequired, "NormalDeposit"},
+    {"specular", PropType::Path, SCREE_FIELD(PresetTextures, specular), 0, 0, "", Interp::None, {}, prop::kRequired, "SpecularDeposit"},
+    {"packed", PropType::Path, SCREE_FIELD(PresetTextures, packed), 0, 0, "", Interp::None, {}, prop::kSkipIfEmpty,
+     "The merged form: NormalDeposit.rgb + grey DiffuseDeposit in alpha (packed on load when absent)"},
+};
+const PresetTextures kTextureDefaults{};
+const PropertyTable kTextureTable{"preset textures", kTextures, &kTextureDefaults};
+}  // namespace
+
+const PropertyTable& presetProperties() { return kPresetTable; }
+const PropertyTable& presetTextureProperties() { return kTextureTable; }
 
 std::string DepositPreset::resolve(const std::string& relative) const {
     if (relative.empty()) return relative;
@@ -28,26 +55,13 @@ Result<DepositPreset> parsePreset(const std::string& text, const std::string& pa
     p.path = path;
     if (root.string("name", p.name, true) && !validPresetName(p.name))
         errs.fail("$.name", "\"" + p.name.substr(0, 64) + "\" is not a preset name (1-64 of a-z, 0-9, _ and -)");
-    root.string("description", p.description);
-    std::string mapping = "uv";
-    if (root.string("mapping", mapping)) {
-        if (mapping == "uv") p.mapping = DepositMapping::Uv;
-        else if (mapping == "triplanar") p.mapping = DepositMapping::Triplanar;
-        else errs.fail("$.mapping", "expected \"uv\" or \"triplanar\", got \"" + mapping.substr(0, 64) + "\"");
-    }
+    readProperties(root, kPresetTable, &p);
     if (auto t = root.object("textures", true)) {
-        auto req = [&](const char* key, std::string& out) {
-            if (t->string(key, out, true) && out.empty()) errs.fail(t->pathOf(key), "path must not be empty");
-        };
-        req("diffuse", p.textures.diffuse);
-        req("normal", p.textures.normal);
-        req("specular", p.textures.specular);
-        if (t->has("packed")) req("packed", p.textures.packed);
+        readProperties(*t, kTextureTable, &p.textures);
         t->finish();
     }
     if (auto o = root.object("params", true)) {
         readDepositParams(*o, p.params, nullptr);
-        if (!errs.failed() && glm::length(p.params.direction) < 1e-6f) errs.fail("$.params.direction", "direction must not be the zero vector");
         o->finish();
     }
     if (auto t = root.object("terrain")) {
@@ -84,10 +98,9 @@ std::string serializePreset(const DepositPreset& p) {
     j["format"] = kPresetFormat;
     j["version"] = kPresetVersion;
     j["name"] = p.name;
-    if (!p.description.empty()) j["description"] = p.description;
-    j["mapping"] = p.mapping == DepositMapping::Triplanar ? "triplanar" : "uv";
-    OrderedJson t = {{"diffuse", p.textures.diffuse}, {"normal", p.textures.normal}, {"specular", p.textures.specular}};
-    if (!p.textures.packed.empty()) t["packed"] = p.textures.packed;
+    writeProperties(j, kPresetTable, &p);
+    OrderedJson t = OrderedJson::object();
+    writeProperties(t, kTextureTable, &p.textures);
     j["textures"] = t;
     j["params"] = writeDepositParams(p.params);
     if (!p.terrain.empty()) j["terrain"] = writeDepositOverride(p.terrain);
@@ -135,6 +148,11 @@ void PresetLibrary::add(DepositPreset preset) {
             return;
         }
     mPresets.push_back(std::move(preset));
+}
+
+DepositPreset* PresetLibrary::findMutable(const std::string& name) {
+    int i = indexOf(name);
+    return i < 0 ? nullptr : &mPresets[size_t(i)];
 }
 
 const DepositPreset* PresetLibrary::find(const std::string& name) const {

@@ -56,6 +56,11 @@ struct DepositPreset {
     bool operator==(const DepositPreset&) const = default;
 };
 
+// A preset's own properties (addresses presets/<name>/description, presets/<name>/mapping), its
+// texture slots (presets/<name>/textures/<slot>); its parameters are depositProperties().
+const PropertyTable& presetProperties();
+const PropertyTable& presetTextureProperties();
+
 Result<DepositPreset> parsePreset(const std::string& text, const std::string& path);
 // Reads and validates a preset file; its "name" must match the file name (snow.json -> "snow").
 // Texture files must exist (they are loaded later, by SceneAssets).
@@ -74,6 +79,7 @@ public:
     const DepositPreset* find(const std::string& name) const;
     int indexOf(const std::string& name) const;  // -1 when absent
     const std::vector<DepositPreset>& presets() const { return mPresets; }
+    DepositPreset* findMutable(const std::string& name);
     size_t size() const { return mPresets.size(); }
     std::string names() const;  // "dust, moss, sand, snow" for error messages
 

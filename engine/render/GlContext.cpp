@@ -91,7 +91,54 @@ Attempt tryDisplay(EGLDisplay dpy, bool debug) {
     return a;
 }
 
+class EglContext final : public GlContext {
+public:
+    ~EglContext() override {
+        EGLDisplay dpy = static_cast<EGLDisplay>(mDisplay);
+        if (dpy != EGL_NO_DISPLAY) {
+            eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            if (mSurface) eglDestroySurface(dpy, static_cast<EGLSurface>(mSurface));
+            if (mContext) eglDestroyContext(dpy, static_cast<EGLContext>(mContext));
+            eglTerminate(dpy);
+        }
+    }
+    void makeCurrent() override {
+        eglMakeCurrent(static_cast<EGLDisplay>(mDisplay), static_cast<EGLSurface>(mSurface), static_cast<EGLSurface>(mSurface),
+                       static_cast<EGLContext>(mContext));
+    }
+    void* mDisplay = nullptr;
+    void* mContext = nullptr;
+    void* mSurface = nullptr;
+    using GlContext::queryCurrent;
+};
+
 }  // namespace
+
+GlContext::~GlContext() = default;
+
+Status GlContext::queryCurrent(const std::string& platform, const char* what) {
+    mPlatform = platform;
+    // The driver may hand back another version than asked for: check what the context reports.
+    GLint major = 0, minor = 0, profile = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+    mMajor = major;
+    mMinor = minor;
+    mCore = (profile & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+    if (major * 10 + minor < 45 || !mCore)
+        return makeError(std::string(what) + ": the context is OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
+                         (mCore ? " core" : " (not a core profile)") + "; 4.5 core is needed");
+    mRenderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    mVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    if (wantDebug() && epoxy_has_gl_extension("GL_KHR_debug")) {
+        glEnable(GL_DEBUG_OUTPUT);
+        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+        glDebugMessageCallback(debugCallback, nullptr);
+    }
+    SCREE_LOG_INFO("GL: %s, %s (%s)", mRenderer.c_str(), mVersion.c_str(), platform.c_str());
+    return okStatus();
+}
 
 Result<std::unique_ptr<GlContext>> GlContext::createHeadless() {
     const bool debug = wantDebug();
@@ -126,46 +173,12 @@ Result<std::unique_ptr<GlContext>> GlContext::createHeadless() {
                          (reasons.empty() ? std::string(" no EGL device or surfaceless platform;") : reasons) +
                          " install Mesa: libegl-mesa0 libgl1-mesa-dri)");
 
-    std::unique_ptr<GlContext> ctx(new GlContext());
+    std::unique_ptr<EglContext> ctx(new EglContext());
     ctx->mDisplay = got.display;
     ctx->mContext = got.context;
     ctx->mSurface = got.surface;
-    ctx->mPlatform = platform;
-    // The driver may hand back another version than asked for: check what the context reports.
-    GLint major = 0, minor = 0, profile = 0;
-    glGetIntegerv(GL_MAJOR_VERSION, &major);
-    glGetIntegerv(GL_MINOR_VERSION, &minor);
-    glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
-    ctx->mMajor = major;
-    ctx->mMinor = minor;
-    ctx->mCore = (profile & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
-    if (major * 10 + minor < 45 || !ctx->mCore)
-        return makeError("EGL: the context is OpenGL " + std::to_string(major) + "." + std::to_string(minor) +
-                         (ctx->mCore ? " core" : " (not a core profile)") + "; 4.5 core is needed");
-    ctx->mRenderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    ctx->mVersion = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    if (debug && epoxy_has_gl_extension("GL_KHR_debug")) {
-        glEnable(GL_DEBUG_OUTPUT);
-        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
-        glDebugMessageCallback(debugCallback, nullptr);
-    }
-    SCREE_LOG_INFO("GL: %s, %s (%s)", ctx->mRenderer.c_str(), ctx->mVersion.c_str(), platform.c_str());
-    return ctx;
-}
-
-GlContext::~GlContext() {
-    EGLDisplay dpy = static_cast<EGLDisplay>(mDisplay);
-    if (dpy != EGL_NO_DISPLAY) {
-        eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        if (mSurface) eglDestroySurface(dpy, static_cast<EGLSurface>(mSurface));
-        if (mContext) eglDestroyContext(dpy, static_cast<EGLContext>(mContext));
-        eglTerminate(dpy);
-    }
-}
-
-void GlContext::makeCurrent() {
-    eglMakeCurrent(static_cast<EGLDisplay>(mDisplay), static_cast<EGLSurface>(mSurface), static_cast<EGLSurface>(mSurface),
-                   static_cast<EGLContext>(mContext));
+    if (Status s = ctx->queryCurrent(platform, "EGL"); !s) return s.takeError();
+    return std::unique_ptr<GlContext>(std::move(ctx));
 }
 
 }  // namespace scree

@@ -1,11 +1,16 @@
-// An OpenGL 4.5 core context. createHeadless() needs no X server: it opens the EGL device platform
-// (a GPU, or Mesa's software device) and falls back to Mesa's surfaceless platform; libepoxy
-// loads the GL entry points on either. The context is current on the creating thread.
+// An OpenGL 4.5 core context, from one of two places:
+//  - createHeadless(): no X server needed. It opens the EGL device platform (a GPU, or Mesa's
+//    software device) and falls back to Mesa's surfaceless platform.
+//  - createWindow(): a GLFW window (needs a display: X11, or Xvfb in tests), for the editor.
+// libepoxy loads the GL entry points on either. The context is current on the creating thread.
+// Creation checks what the driver gives (GL_MAJOR_VERSION, GL_MINOR_VERSION and the core bit of
+// GL_CONTEXT_PROFILE_MASK) and fails unless it is 4.5 or newer, core.
 //
 //   auto ctx = GlContext::createHeadless();
 //   if (!ctx) { fprintf(stderr, "error: %s\n", ctx.error().c_str()); return 1; }
 //   printf("%s\n", (*ctx)->renderer().c_str());
 #pragma once
+#include <glm/vec2.hpp>
 #include <memory>
 #include <string>
 
@@ -13,28 +18,40 @@
 
 namespace scree {
 
+struct WindowDesc {
+    int width = 1280, height = 800;
+    std::string title = "Scree";
+    bool visible = true;
+    bool vsync = true;
+};
+
 class GlContext {
 public:
     static Result<std::unique_ptr<GlContext>> createHeadless();
-    ~GlContext();
+    static Result<std::unique_ptr<GlContext>> createWindow(const WindowDesc& desc);
+    virtual ~GlContext();
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;
 
-    void makeCurrent();
+    virtual void makeCurrent() = 0;
+    virtual void swapBuffers() {}
+    virtual glm::ivec2 framebufferSize() const { return {1, 1}; }
+    // The GLFWwindow* of a window context (for input and the UI), nullptr when headless.
+    virtual void* nativeWindow() const { return nullptr; }
+
     const std::string& renderer() const { return mRenderer; }  // GL_RENDERER
     const std::string& version() const { return mVersion; }    // GL_VERSION
-    const std::string& platform() const { return mPlatform; }  // "EGL device" or "EGL surfaceless"
-    // What the driver reports for the current context (GL_MAJOR_VERSION, GL_MINOR_VERSION, and the
-    // core bit of GL_CONTEXT_PROFILE_MASK): creation fails unless it is 4.5 or newer, core.
+    const std::string& platform() const { return mPlatform; }  // "EGL device", "EGL surfaceless", "GLFW"
     int majorVersion() const { return mMajor; }
     int minorVersion() const { return mMinor; }
     bool coreProfile() const { return mCore; }
 
-private:
+protected:
     GlContext() = default;
-    void* mDisplay = nullptr;
-    void* mContext = nullptr;
-    void* mSurface = nullptr;
+    // Reads the version, renderer and profile of the current context; fails unless 4.5 core.
+    // Turns on KHR_debug output in debug builds (or with SCREE_GL_DEBUG=1).
+    Status queryCurrent(const std::string& platform, const char* what);
+
     std::string mRenderer, mVersion, mPlatform;
     int mMajor = 0, mMinor = 0;
     bool mCore = false;

@@ -1,59 +1,49 @@
-// The scene renderer: uploads a scene's assets once, then draws frames into an offscreen
-// multisampled linear (RGBA16F) framebuffer with depth and reads them back. The terrain and every
-// rock instance use the deposit shader.
+// The renderer draws a World (world/World.h) into a target the caller gives (render/RenderTarget.h):
+// an offscreen multisampled linear (RGBA16F) target with depth for files, a texture the editor
+// shows, a window. Reading the pixels back is a separate call. The terrain and every rock
+// instance use the deposit shader.
+//
+// It keeps the world on the GPU and updates only what changed: the instance rows and columns an
+// edit touched (sub-range uploads), the shelter maps when a caster moves, appears or disappears
+// or a deposit direction changes, the sun's shadow map when the sun or the casters change (it is
+// fitted so that a camera orbit keeps it).
 //
 // Per frame: rock instances are frustum-culled on the CPU (bounding spheres) and sorted into
 // LODs by projected size (the OpenSubdiv levels L, L-1 and 0); each LOD is one instanced draw
 // reading its range of a Visible index buffer. The terrain is chunked (64² quads per chunk at
 // LOD 0) over a height texture; chunks are culled and given a LOD by distance, one instanced draw
-// per LOD. A sun shadow map (orthographic, fitted to the view, texel-snapped) is drawn first with
-// the same scheme. Draw calls per frame are bounded by 2 x (terrain LODs + rock LODs), whatever
-// the instance count.
+// per LOD. Draw calls per frame are bounded by 2 x (terrain LODs + rock LODs), whatever the count.
 //
 //   auto r = Renderer::create();                       // needs a current GL 4.5 context
-//   (*r)->upload(scene, assets);
-//   Result<Image> img = (*r)->render(scene, *scene.findCamera(""), {.width = 256, .height = 256});
-//   saveRender("out.png", *img, scene.render.exposure);
+//   auto target = RenderTarget::create(256, 256, 4);
+//   (*r)->render(world, *world.scene().findCamera(""), {}, **target);
+//   Result<Image> img = (*r)->readPixels(**target);     // linear; saveRender() writes PNG/EXR
 #pragma once
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "asset/Image.h"
 #include "core/Result.h"
+#include "render/RenderTarget.h"
+#include "render/ShaderVariant.h"
+#include "scene/Address.h"
 #include "scene/Scene.h"
-#include "scene/SceneAssets.h"
+#include "world/World.h"
 
 namespace scree {
 
-// Masks: R Mask, G NormalMask, B ShadowMask. InstanceId: which instance covers the pixel, as its
-// index in the renderer's instance list (hand-placed instances, then scattered ones; the terrain
-// is instanceCount()) + 1 in base 256 over R, G, B; read it with decodeInstanceId(), from a
-// one-sample render (MSAA would blend the ids at edges).
 enum class DebugView : int { Shaded = 0, Masks = 1, BaseNormal = 2, GeometricNormal = 3, InstanceId = 4 };
-enum class ShadingModel { Deposit, BasicPhong };
+// Masks: R Mask, G NormalMask, B ShadowMask. InstanceId: which instance covers the pixel, as its
+// row in the world's instance table + 1 in base 256 over R, G, B; read it with
+// decodeInstanceId(), from a one-sample render (MSAA would blend the ids at edges).
 
-constexpr int kMaxShelterMaps = 4;
-constexpr size_t kInstanceBlockBytes = 304;  // one rock's block in the Instances buffer (transform + deposit parameters)  // distinct deposit directions with their own shelter map
-
-// One compiled form of the surface shaders (deposit.frag's defines; see its header).
-struct ShaderVariant {
-    ShadingModel model = ShadingModel::Deposit;
-    bool terrain = false;     // terrain.vert instead of mesh.vert
-    bool dropShadow = true;
-    bool merged = true;       // the four packed textures instead of eight
-    int mapping = 0;          // 0 UV, 1 triplanar, 2 per instance
-    bool shelter = false;
-    bool sunShadows = false;
-    std::vector<std::string> defines() const;
-    std::string name() const;  // "merged, drop shadow, triplanar, ..." for messages and the bench
-};
-// Every combination of the flags (BasicPhong takes only sunShadows and terrain).
-std::vector<ShaderVariant> allShaderVariants();
+constexpr int kMaxShelterMaps = 4;  // distinct deposit directions with their own shelter map
 
 struct RenderOptions {
-    int width = 0, height = 0;  // 0 -> the scene's render settings
-    int samples = 0;            // 0 -> the scene's
+    int width = 0, height = 0;  // renderImage(): 0 -> the scene's render settings (render() uses the target's)
+    int samples = 0;            // renderImage(): 0 -> the scene's
     DebugView view = DebugView::Shaded;
     ShadingModel shading = ShadingModel::Deposit;
     bool dropShadow = true;
@@ -81,42 +71,74 @@ struct FrameStats {
     size_t terrainChunks = 0;   // drawn in the main pass
     size_t triangles = 0;       // main pass
     int shelterMaps = 0;        // shelter maps in use this frame
-    int shelterRefreshed = 0;   // of which re-rendered (direction, view or instances changed)
+    int shelterRefreshed = 0;   // of which re-rendered (direction, placement or casters changed)
+    bool shadowRefreshed = false;  // the sun's shadow map was re-rendered this frame
     std::string variant;        // the rock program's ShaderVariant::name()
+};
+
+struct SyncStats {
+    size_t rowsPacked = 0;      // instance rows packed into the GPU columns
+    size_t bytesUploaded = 0;   // instance data sent to the GPU
+    bool bufferRecreated = false;
+    bool assetsUploaded = false;  // meshes, heights or textures
+};
+
+// What is under the cursor.
+struct PickHit {
+    bool hit = false;
+    Address address;       // instances/<id>, layers/<id>/instances/<k> or terrain
+    long row = -1;         // in the world's instance table
+    glm::vec3 position{0.f};  // the world position of the surface
 };
 
 class Renderer {
 public:
     static Result<std::unique_ptr<Renderer>> create(const std::string& shaderDir = "");
     ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
 
-    Status upload(const Scene& scene, const SceneAssets& assets);
-    // Rewrites the per-instance block (transforms and deposit parameters) from the scene.
-    void updateInstances(const Scene& scene, const SceneAssets& assets);
-    // Renders and reads back linear RGBA (alpha 1 where geometry or sky).
-    Result<Image> render(const Scene& scene, const Camera& camera, const RenderOptions& opts);
+    // Uploads what changed in the world since the last sync (everything the first time, or after
+    // the world was reset). render() syncs first.
+    Status sync(const World& world);
+    // Draws into `target` (its size and samples; opts.width/height/samples are ignored). A
+    // window target gets the tone-mapped picture (the scene's exposure and tone curve).
+    Status render(const World& world, const Camera& camera, const RenderOptions& opts, RenderTarget& target);
+    // The target's linear RGBA (alpha 1 where geometry or sky), top row first.
+    Result<Image> readPixels(RenderTarget& target);
+    // The presented picture (after present(), 8-bit sRGB as floats), top row first.
+    Result<Image> readDisplayPixels(RenderTarget& target);
+    // Tone-maps a target's linear picture into its display texture (RenderTarget::displayTexture),
+    // or into `window` when given: what the editor's viewport shows.
+    Status present(RenderTarget& from, float exposure, Tonemap tonemap, RenderTarget* window = nullptr);
+    // Tools and tests: render at opts' size and samples (0: the scene's) and read back.
+    Result<Image> renderImage(const World& world, const Camera& camera, const RenderOptions& opts);
+
+    // Picking: an id pass over a width x height view (one sample, an integer target). (x, y) in
+    // pixels from the top-left.
+    Result<PickHit> pick(const World& world, const Camera& camera, int width, int height, int x, int y);
+    // Every instance with a pixel in the rectangle [x0, x1) x [y0, y1) (the terrain excluded).
+    Result<std::vector<Address>> pickRect(const World& world, const Camera& camera, int width, int height, int x0, int y0, int x1, int y1);
+
+    // Waits until the GPU has finished every command (for timings).
+    void finish();
+
     const FrameStats& lastStats() const { return mStats; }
-    size_t instanceCount() const;
+    const SyncStats& lastSync() const { return mSync; }
+    size_t instanceCount() const;  // rock rows on the GPU
 
     // Builds (and caches) the default frame's programs; error names file and line.
     Status compileShaders();
     // Builds (and caches) one variant's program.
     Status compileVariant(const ShaderVariant& v);
 
-    struct Impl;
-    Impl& impl() { return *mImpl; }  // for render/ internals (the fill benchmark)
+    struct State;  // GL state: render/*.cpp only
 
 private:
     Renderer();
-    std::unique_ptr<Impl> mImpl;
+    std::unique_ptr<State> mState;
     FrameStats mStats;
+    SyncStats mSync;
 };
-
-// Writes a linear render: PNG gets exposure, the tone curve and the sRGB transfer (8 bit);
-// EXR keeps linear half floats (exposure applied, no tone curve). Atomic.
-Status saveRender(const std::string& path, const Image& linear, float exposure, Tonemap op = Tonemap::Aces);
-float tonemap(Tonemap op, float linear);
-// A pixel of a DebugView::InstanceId render: the instance index, or -1 where nothing was drawn.
-int decodeInstanceId(const float* rgba);
 
 }  // namespace scree

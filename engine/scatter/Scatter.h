@@ -1,14 +1,17 @@
 // Scatter layers: rule-based placement of many instances of an asset on the terrain.
 //
-// Each layer first draws a Poisson-disk candidate set over the terrain square (Bridson's
-// algorithm with Roberts' annulus sampling) that depends only on the layer's seed and spacing.
-// Candidate k is instance id k. The rules then *thin* that set: slope range, altitude range,
-// density (instances per 100 m², or an exact count) times an optional density mask, and no
-// overlap with instances already placed (earlier layers first, bounding radius x scale, on the
-// ground plane). Every random attribute of instance k (acceptance, scale, yaw, orientation) comes
-// from its own generator seeded with (layer seed, k), so changing a rule, a density or another
-// layer never moves an instance: it can only add or remove instances. Overrides (moved, deleted,
-// re-tuned) are stored by id in the layer and re-applied after every regeneration.
+// Each layer first draws a Poisson-disk candidate set over the terrain square that depends only
+// on the layer's seed and spacing (and its generator, below). Candidate k is instance id k. The
+// rules then *thin* that set: slope range, altitude range, density (instances per 100 m², or an
+// exact count) times an optional density mask, and no overlap with instances already placed
+// (earlier layers first, bounding radius x scale, on the ground plane). Every random attribute of
+// instance k (acceptance, scale, yaw, orientation) comes from its own generator seeded with
+// (layer seed, k), so changing a rule, a density or another layer never moves an instance: it can
+// only add or remove instances. Overrides (moved, deleted, re-tuned) are stored by id in the layer
+// and re-applied after every regeneration.
+//
+// Work is spread over TBB's threads (candidates per tile, rules per candidate); the result is
+// bit-identical whatever the number of threads.
 //
 //   ScatterInput in{.terrain = &field, .assetRadius = 0.8f, .supportPoints = pts};
 //   Result<ScatterResult> r = scatterLayers(scene.layers, in);
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include "asset/Image.h"
+#include "core/Property.h"
 #include "core/Result.h"
 #include "deposit/DepositParams.h"
 #include "terrain/Heightfield.h"
@@ -36,7 +40,13 @@ constexpr size_t kMaxScatterInstances = size_t(4) << 20;   // all layers togethe
 constexpr size_t kMaxScatterLayers = 64;
 constexpr size_t kMaxLayerOverrides = 32767;  // per layer (the index is stored in 16 bits)
 
-enum class RotationMode { Yaw, Random };  // Yaw: about the (aligned) up axis; Random: any orientation
+enum class RotationMode : int { Yaw, Random };  // Yaw: about the (aligned) up axis; Random: any orientation
+
+// How a layer's Poisson candidates are generated. Sweep: one front over the whole square, one
+// thread (scenes up to version 3 were laid out with it: their candidate ids, and so their
+// overrides, depend on it). Tiles: independent tiles filled in four interleaved passes, in
+// parallel; the default for new layers.
+enum class PoissonMode : int { Sweep, Tiles };
 
 // A per-instance edit, kept by id and re-applied after each regeneration of its layer.
 struct InstanceOverride {
@@ -47,9 +57,11 @@ struct InstanceOverride {
     std::optional<glm::vec3> scale;
     DepositOverride deposit;            // on top of the layer's parameters
     bool operator==(const InstanceOverride&) const = default;
+    bool empty() const { return !deleted && !position && !rotation && !scale && deposit.empty(); }
 };
 
 struct ScatterLayer {
+    uint32_t id = 0;                // stable, unique in the scene: what addresses name (layers/<id>)
     std::string name;               // unique in the scene
     std::string asset = "rock";     // the asset it places (one asset per scene in this version)
     uint32_t seed = 1;
@@ -65,6 +77,7 @@ struct ScatterLayer {
     RotationMode rotation = RotationMode::Yaw;
     float sink = 0.f;               // fraction of the instance's height pushed below the ground
     bool avoidOverlap = true;       // refuse instances whose footprint overlaps an earlier one
+    PoissonMode poisson = PoissonMode::Tiles;
     DepositOverride deposit;        // on top of the scene's deposit defaults (and its preset)
     DepositVariation variation;     // per-instance jitter of the deposit, from (seed, id)
     std::vector<InstanceOverride> overrides;
@@ -73,6 +86,13 @@ struct ScatterLayer {
     InstanceOverride& overrideFor(uint32_t id);  // finds or appends
     bool operator==(const ScatterLayer&) const = default;
 };
+
+// The rules and settings of a layer (addresses layers/<id>/<name>); its deposit and variation
+// blocks have their own tables, and an override's fields are overrideProperties().
+const PropertyTable& layerProperties();
+const PropertyTable& overrideProperties();
+// Whether a property of layerProperties() decides where instances go (a change re-thins the layer).
+bool isPlacementProperty(const Property& p);
 
 // One placed instance. 48 bytes; the world matrix is rebuilt on demand.
 struct ScatterInstance {
@@ -90,20 +110,24 @@ struct ScatterLayerStats {
     size_t candidates = 0, rejectedSlope = 0, rejectedAltitude = 0, rejectedDensity = 0, rejectedOverlap = 0;
     size_t placed = 0, deleted = 0;
     bool saturated = false;  // the density asked for more than the spacing allows
+    bool operator==(const ScatterLayerStats&) const = default;
 };
 
 struct ScatterResult {
     std::vector<ScatterInstance> instances;  // layer by layer, each in id order
     std::vector<ScatterLayerStats> stats;    // per layer
+    std::vector<size_t> layerBegin;          // per layer + 1: layer i is [layerBegin[i], layerBegin[i+1])
+    std::vector<glm::vec3> footprints;       // per instance: (x, z, radius) as the no-overlap rule saw it
 };
 
 // Poisson candidates kept between scatter runs: they depend only on (seed, spacing, terrain
-// size), so re-scattering after a rule, density, mask or scale edit skips their generation.
-// A run drops the entries its layers no longer use.
+// size, generator), so re-scattering after a rule, density, mask or scale edit skips their
+// generation. A run drops the entries its layers no longer use.
 struct ScatterCache {
     struct Key {
         uint32_t seed;
         float spacing, size;
+        int mode;
         auto operator<=>(const Key&) const = default;
     };
     std::map<Key, std::vector<glm::vec2>> candidates;
@@ -125,11 +149,20 @@ float boundingRadiusOf(const std::vector<glm::vec3>& positions);
 // The Poisson-disk candidates of a square [-size/2, size/2]² (Bridson 2007, in Roberts' 2019
 // form: each active point is visited once and tries k candidates at distance r(1+eps), evenly
 // spaced from a random start angle). k = 10 gives ~0.83 points per r² with no hole wider than
-// ~1.03 r; 8 is 12% faster and leaves holes up to 1.07 r. Deterministic in (seed, spacing, size).
-Result<std::vector<glm::vec2>> poissonDisk(float size, float spacing, uint32_t seed, int k = 10);
+// ~1.03 r. Deterministic in (seed, spacing, size, mode), whatever the number of threads.
+Result<std::vector<glm::vec2>> poissonDisk(float size, float spacing, uint32_t seed, PoissonMode mode = PoissonMode::Sweep, int k = 10);
 
 // Validates the layers (ranges, masks present) and places every layer in order.
 Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, const ScatterInput& in);
+
+// After an edit of layer `first`: layers before it keep their instances in `result`; layer `first`
+// is re-thinned (from the cache's candidates), and a later layer only when an earlier layer's
+// footprints changed and it avoids overlap. After a change of the layer list at `first` (added,
+// removed, moved), pass laterUnchanged = false: every layer from `first` on is placed again. The
+// result equals scatterLayers() from scratch. `changed` receives, per layer, whether its instances
+// changed.
+Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput& in, size_t first, ScatterResult& result,
+                     std::vector<bool>* changed = nullptr, bool laterUnchanged = true);
 
 // Bilinear lookup of a density mask at world (x, z) over a terrain square of side `size`.
 float sampleMask(const Image& mask, float size, float x, float z);

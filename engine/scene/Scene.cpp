@@ -4,12 +4,120 @@
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <set>
 
 #include "core/FileIO.h"
+#include "core/PropertyJson.h"
+#include "deposit/DepositJson.h"
+#include "scene/DepositResolution.h"
 
 namespace scree {
 
+// [SECTION] Tables
+namespace {
+constexpr float kBig = 1e6f;
+#define F(T, key, type, member, lo, hi, unit, interp, flags, help) \
+    Property { key, PropType::type, SCREE_FIELD(T, member), lo, hi, unit, Interp::interp, {}, flags, help }
+
+const Property kSun[] = {
+    F(Sun, "direction", Direction, direction, -1.f, 1.f, "", Slerp, 0, "Towards the sun"),
+    F(Sun, "color", Color, color, 0.f, 1000.f, "", Color, 0, "The sun's colour (linear)"),
+    F(Sun, "intensity", Float, intensity, 0.f, 1e5f, "", Linear, 0, "Multiplies the colour"),
+};
+const Property kSky[] = {
+    F(Sky, "color", Color, color, 0.f, 1000.f, "", Color, 0, "Light from above (linear)"),
+    F(Sky, "ground_color", Color, groundColor, 0.f, 1000.f, "", Color, 0, "Light bounced from below (linear)"),
+    F(Sky, "intensity", Float, intensity, 0.f, 1e5f, "", Linear, 0, "Multiplies both"),
+    F(Sky, "background", Color, background, 0.f, 1000.f, "", Color, 0, "What the camera sees where nothing is (linear)"),
+};
+const Property kCamera[] = {
+    F(Camera, "name", String, name, 0.f, 0.f, "", None, prop::kRequired, "Unique in the scene"),
+    F(Camera, "position", Vec3, position, -kBig, kBig, "m", Linear, prop::kRequired, "Where the camera is"),
+    F(Camera, "target", Vec3, target, -kBig, kBig, "m", Linear, prop::kRequired, "What it looks at"),
+    F(Camera, "fov", Float, fov, 1.f, 170.f, "deg", Linear, 0, "Vertical field of view"),
+    F(Camera, "near", Float, nearPlane, 1e-4f, 1e5f, "m", None, 0, "Near clipping plane"),
+    F(Camera, "far", Float, farPlane, 1e-3f, 1e7f, "m", None, 0, "Far clipping plane"),
+};
+const EnumName kTonemaps[] = {{"aces", int(Tonemap::Aces)}, {"none", int(Tonemap::None)}};
+const EnumName kAnchors[] = {{"world", int(Anchor::World)}, {"terrain", int(Anchor::Terrain)}};
+static_assert(sizeof(Tonemap) == sizeof(int) && sizeof(Anchor) == sizeof(int));  // Enum properties store the int
+const Property kRender[] = {
+    F(RenderSettings, "width", Int, width, 1.f, float(kMaxRenderDimension), "px", None, 0, "Image width"),
+    F(RenderSettings, "height", Int, height, 1.f, float(kMaxRenderDimension), "px", None, 0, "Image height"),
+    F(RenderSettings, "samples", Int, samples, 1.f, 16.f, "", None, 0, "MSAA samples per pixel"),
+    F(RenderSettings, "exposure", Float, exposure, 0.f, 1e4f, "", Linear, 0, "Multiplies the linear radiance"),
+    Property{"tonemap", PropType::Enum, SCREE_FIELD(RenderSettings, tonemap), 0.f, 0.f, "", Interp::Step, kTonemaps, 0,
+             "The PNG's tone curve (EXR stays linear)"},
+};
+const Property kInstance[] = {
+    F(Instance, "id", UInt, id, 0.f, 0.f, "", None, prop::kRequired, "Unique, stable"),
+    F(Instance, "position", Vec3, position, -kBig, kBig, "m", Linear, prop::kRequired, "World position (y above the ground when anchored)"),
+    F(Instance, "rotation", Vec3, rotation, -36000.f, 36000.f, "deg", Linear, 0, "Degrees about X, then Y, then Z"),
+    F(Instance, "scale", ScalarOrVec3, scale, 1e-4f, 1e4f, "", Linear, 0, "A number or per axis"),
+    Property{"anchor", PropType::Enum, SCREE_FIELD(Instance, anchor), 0.f, 0.f, "", Interp::None, kAnchors, prop::kSkipIfDefault,
+             "world, or terrain: the position's y is above the ground"},
+};
+const Property kAsset[] = {
+    F(AssetDesc, "name", String, name, 0.f, 0.f, "", None, 0, "What layers name in \"asset\""),
+    F(AssetDesc, "mesh", Path, mesh, 0.f, 0.f, "", None, prop::kRequired, "The OBJ cage"),
+    F(AssetDesc, "subdivision", Int, subdivision, 0.f, 6.f, "", None, 0, "Catmull-Clark level (LODs: this, one below, 0)"),
+};
+#define TX(key, member, flags, help) F(SurfaceTextures, key, Path, member, 0.f, 0.f, "", None, flags, help)
+const Property kTextures[] = {
+    TX("diffuse", diffuse, prop::kRequired, "DiffuseMap (sRGB)"),
+    TX("specular", specular, prop::kRequired, "SpecularMap"),
+    TX("normal", normal, prop::kRequired, "NormalMap"),
+    TX("cavity", cavity, prop::kRequired, "CavityMap"),
+    TX("detail_diffuse", detailDiffuse, prop::kRequired, "DiffuseDetail"),
+    TX("detail_normal", detailNormal, prop::kRequired, "NormalDetail"),
+    TX("diffuse_specular", diffuseSpecular, prop::kSkipIfEmpty, "Merged: DiffuseMap.rgb + SpecularMap in alpha"),
+    TX("normal_cavity", normalCavity, prop::kSkipIfEmpty, "Merged: NormalMap.rgb + CavityMap in alpha"),
+    TX("detail_packed", detailPacked, prop::kSkipIfEmpty, "Merged: NormalDetail.rgb + DiffuseDetail in alpha"),
+};
+#undef TX
+const Property kLegacyTextures[] = {
+    F(DepositTextures, "diffuse", Path, diffuse, 0.f, 0.f, "", None, prop::kRequired, ""),
+    F(DepositTextures, "normal", Path, normal, 0.f, 0.f, "", None, prop::kRequired, ""),
+    F(DepositTextures, "specular", Path, specular, 0.f, 0.f, "", None, prop::kRequired, ""),
+};
+const Property kHeightmap[] = {
+    F(Scene, "path", Path, terrainHeightmap, 0.f, 0.f, "", None, prop::kRequired, "16-bit grey PNG/TIFF or float EXR, square"),
+    F(Scene, "metres_per_pixel", Float, heightmapImport.metresPerPixel, 1e-4f, 1e5f, "m", None, prop::kRequired, "Post spacing"),
+    F(Scene, "min_height", Float, heightmapImport.minHeight, -1e5f, 1e5f, "m", None, prop::kRequired, "Height of grey 0"),
+    F(Scene, "max_height", Float, heightmapImport.maxHeight, -1e5f, 1e5f, "m", None, prop::kRequired, "Height of full scale"),
+};
+#undef F
+const Sun kSunDefaults{};
+const Sky kSkyDefaults{};
+const Camera kCameraDefaults{};
+const RenderSettings kRenderDefaults{};
+const Instance kInstanceDefaults{};
+const AssetDesc kAssetDefaults{};
+const SurfaceTextures kTextureDefaults{};
+const DepositTextures kLegacyDefaults{};
+const Scene kSceneDefaults{};
+const PropertyTable kSunTable{"sun", kSun, &kSunDefaults};
+const PropertyTable kSkyTable{"sky", kSky, &kSkyDefaults};
+const PropertyTable kCameraTable{"camera", kCamera, &kCameraDefaults};
+const PropertyTable kRenderTable{"render", kRender, &kRenderDefaults};
+const PropertyTable kInstanceTable{"instance", kInstance, &kInstanceDefaults};
+const PropertyTable kAssetTable{"asset", kAsset, &kAssetDefaults};
+const PropertyTable kTextureTable{"textures", kTextures, &kTextureDefaults};
+const PropertyTable kLegacyTable{"deposit textures", kLegacyTextures, &kLegacyDefaults};
+const PropertyTable kHeightmapTable{"heightmap", kHeightmap, &kSceneDefaults};
+}  // namespace
+
+const PropertyTable& sunProperties() { return kSunTable; }
+const PropertyTable& skyProperties() { return kSkyTable; }
+const PropertyTable& cameraProperties() { return kCameraTable; }
+const PropertyTable& renderProperties() { return kRenderTable; }
+const PropertyTable& instanceProperties() { return kInstanceTable; }
+const PropertyTable& assetProperties() { return kAssetTable; }
+const PropertyTable& surfaceTextureProperties() { return kTextureTable; }
+const PropertyTable& heightmapProperties() { return kHeightmapTable; }
+
+// [SECTION] Queries
 std::string Scene::resolve(const std::string& relative) const {
     if (relative.empty()) return relative;
     return resolveRelativeTo(path.empty() ? std::string("./scene.json") : path, relative);
@@ -23,34 +131,85 @@ const Camera* Scene::findCamera(const std::string& name) const {
     return nullptr;
 }
 
+Camera* Scene::findCameraMutable(const std::string& name) { return const_cast<Camera*>(findCamera(name)); }
+
+const ScatterLayer* Scene::findLayer(const std::string& name) const {
+    for (const ScatterLayer& l : layers)
+        if (l.name == name) return &l;
+    return nullptr;
+}
+ScatterLayer* Scene::findLayer(const std::string& name) { return const_cast<ScatterLayer*>(std::as_const(*this).findLayer(name)); }
+
+int Scene::layerIndex(uint32_t id) const {
+    for (size_t i = 0; i < layers.size(); ++i)
+        if (layers[i].id == id) return int(i);
+    return -1;
+}
+
+int Scene::instanceIndex(uint32_t id) const {
+    for (size_t i = 0; i < instances.size(); ++i)
+        if (instances[i].id == id) return int(i);
+    return -1;
+}
+
+uint32_t Scene::nextLayerId() const {
+    uint32_t m = 0;
+    for (const ScatterLayer& L : layers) m = std::max(m, L.id);
+    return m + 1;
+}
+
+uint32_t Scene::nextInstanceId() const {
+    uint32_t m = 0;
+    for (const Instance& i : instances) m = std::max(m, i.id);
+    return m + 1;
+}
+
 std::string Scene::defaultPreset() const {
     return depositTextures.diffuse.empty() ? std::string(kDefaultPreset) : std::string(kScenePreset);
 }
 
-ResolvedDeposit Scene::resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
-                                      const ScatterLayer* varied, uint32_t id, bool terrain) const {
-    std::string name = deposit.preset.empty() ? defaultPreset() : deposit.preset;
-    for (const DepositOverride* o : chain)
-        if (o && !o->preset.empty()) name = o->preset;
+// [SECTION] Deposit resolution: the one path (scene/DepositResolution.h)
+std::string presetFor(const Scene& scene, const DepositOverride* block, const DepositOverride* own) {
+    std::string name = scene.deposit.preset.empty() ? scene.defaultPreset() : scene.deposit.preset;
+    if (block && !block->preset.empty()) name = block->preset;
+    if (own && !own->preset.empty()) name = own->preset;
+    return name;
+}
+
+ResolvedDeposit resolveBase(const Scene& scene, const PresetLibrary& lib, const std::string& presetName, const DepositOverride* block,
+                            bool terrain) {
     ResolvedDeposit r;
-    r.preset = lib.indexOf(name);
+    r.preset = lib.indexOf(presetName);
     if (r.preset >= 0) {
         r.params = lib.presets()[size_t(r.preset)].params;
         if (terrain) lib.presets()[size_t(r.preset)].terrain.applyTo(r.params);
     }
-    deposit.applyTo(r.params);
-    // The layer's override, then its variation, then the instance's own override: an explicit
-    // per-instance value wins over the jitter.
-    size_t k = 0;
-    for (const DepositOverride* o : chain) {
-        if (o) o->applyTo(r.params);
-        if (++k == 1 && varied) varied->variation.apply(r.params, varied->seed, id);
-    }
+    scene.deposit.applyTo(r.params);
+    if (block) block->applyTo(r.params);
+    return r;
+}
+
+void finishResolve(ResolvedDeposit& r, const VariationDraw* draw, const DepositOverride* own) {
+    // The layer's variation, then the instance's own override: an explicit per-instance value
+    // wins over the jitter.
+    if (draw) applyVariation(r.params, *draw);
+    if (own) own->applyTo(r.params);
+}
+
+ResolvedDeposit Scene::resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
+                                      const ScatterLayer* varied, uint32_t id, bool terrain) const {
+    const DepositOverride* block = chain.size() > 0 ? *chain.begin() : nullptr;
+    const DepositOverride* own = chain.size() > 1 ? *(chain.begin() + 1) : nullptr;
+    ResolvedDeposit r = resolveBase(*this, lib, presetFor(*this, block, own), block, terrain);
+    const VariationDraw draw = varied ? drawVariation(varied->variation, varied->seed, id) : VariationDraw{};
+    finishResolve(r, varied ? &draw : nullptr, own);
     return r;
 }
 
 ResolvedDeposit Scene::instanceDeposit(const Instance& inst, const PresetLibrary& lib) const {
-    return resolveDeposit(lib, {&inst.deposit});
+    ResolvedDeposit r = resolveBase(*this, lib, presetFor(*this, nullptr, &inst.deposit), nullptr, false);
+    finishResolve(r, nullptr, &inst.deposit);
+    return r;
 }
 
 ResolvedDeposit Scene::scatteredDeposit(const ScatterInstance& inst, const PresetLibrary& lib) const {
@@ -60,7 +219,7 @@ ResolvedDeposit Scene::scatteredDeposit(const ScatterInstance& inst, const Prese
 }
 
 ResolvedDeposit Scene::terrainDepositParams(const PresetLibrary& lib) const {
-    return resolveDeposit(lib, {&terrainDeposit}, nullptr, 0, true);
+    return resolveBase(*this, lib, presetFor(*this, &terrainDeposit, nullptr), &terrainDeposit, true);
 }
 
 Status Scene::checkPresets(const PresetLibrary& lib) const {
@@ -81,73 +240,32 @@ Status Scene::checkPresets(const PresetLibrary& lib) const {
     return okStatus();
 }
 
-ScatterLayer* Scene::findLayer(const std::string& name) {
-    for (ScatterLayer& l : layers)
-        if (l.name == name) return &l;
-    return nullptr;
+glm::mat4 instanceMatrix(const Instance& inst, const Heightfield* terrain) {
+    glm::vec3 p = inst.position;
+    if (inst.anchor == Anchor::Terrain && terrain) p.y += terrain->height(p.x, p.z);
+    glm::mat4 m = glm::translate(glm::mat4(1.f), p);
+    m = glm::rotate(m, glm::radians(inst.rotation.z), glm::vec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(inst.rotation.y), glm::vec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(inst.rotation.x), glm::vec3(1, 0, 0));
+    return glm::scale(m, inst.scale);
 }
 
+// [SECTION] Reading
 namespace {
 
-constexpr float kBig = 1e6f;
-
-void readDepositOverride(JsonObject& parent, const char* key, DepositOverride& out, JsonErrors& errs) {
+void readDepositBlock(JsonObject& parent, const char* key, DepositOverride& out, JsonErrors& errs) {
     if (auto o = parent.object(key)) readDepositOverride(*o, out, errs);
 }
 
-bool checkDirection(JsonErrors& errs, const std::string& path, const glm::vec3& d) {
-    if (glm::length(d) < 1e-6f) {
-        errs.fail(path, "direction must not be the zero vector");
-        return false;
-    }
-    return true;
-}
-
-// A required path: present, a string, not empty.
-void readPath(JsonObject& o, const char* key, std::string& out, JsonErrors& errs) {
-    if (o.string(key, out, true) && out.empty()) errs.fail(o.pathOf(key), "path must not be empty");
-}
-
-void readTextures(JsonObject& o, SurfaceTextures& t, JsonErrors& errs) {
-    readPath(o, "diffuse", t.diffuse, errs);
-    readPath(o, "specular", t.specular, errs);
-    readPath(o, "normal", t.normal, errs);
-    readPath(o, "cavity", t.cavity, errs);
-    readPath(o, "detail_diffuse", t.detailDiffuse, errs);
-    readPath(o, "detail_normal", t.detailNormal, errs);
-    if (o.has("diffuse_specular")) readPath(o, "diffuse_specular", t.diffuseSpecular, errs);
-    if (o.has("normal_cavity")) readPath(o, "normal_cavity", t.normalCavity, errs);
-    if (o.has("detail_packed")) readPath(o, "detail_packed", t.detailPacked, errs);
+void readTextures(JsonObject& o, SurfaceTextures& t) {
+    readProperties(o, kTextureTable, &t);
     o.finish();
 }
 
-void readRange(JsonObject& o, const char* key, glm::vec2& out, float lo, float hi, JsonErrors& errs) {
-    if (o.vec2(key, out, lo, hi) && out.x > out.y) errs.fail(o.pathOf(key), "minimum is above maximum");
-}
-
 void readLayer(JsonObject& o, ScatterLayer& L, JsonErrors& errs) {
-    o.string("name", L.name, true);
-    o.string("asset", L.asset);
-    o.uinteger("seed", L.seed);
     if (o.has("density") && o.has("count")) errs.fail(o.pathOf("count"), "give either \"count\" or \"density\", not both");
-    o.number("density", L.density, 0.f, 1e6f);
-    o.integer("count", L.count, 0, int(kMaxScatterInstances));
-    if (o.has("density_mask")) readPath(o, "density_mask", L.densityMask, errs);
-    o.number("spacing", L.spacing, 1e-3f, 1e4f);
-    readRange(o, "slope", L.slope, 0.f, 90.f, errs);
-    readRange(o, "altitude", L.altitude, -1e6f, 1e6f, errs);
-    readRange(o, "scale", L.scale, 1e-3f, 1e3f, errs);
-    o.scalarOrVec3("scale_jitter", L.scaleJitter, 0.f, 0.95f);
-    o.number("align", L.align, 0.f, 1.f);
-    std::string rot = "yaw";
-    if (o.string("rotation", rot)) {
-        if (rot == "yaw") L.rotation = RotationMode::Yaw;
-        else if (rot == "random") L.rotation = RotationMode::Random;
-        else errs.fail(o.pathOf("rotation"), "expected \"yaw\" or \"random\", got \"" + rot.substr(0, 64) + "\"");
-    }
-    o.number("sink", L.sink, 0.f, 1.f);
-    o.boolean("avoid_overlap", L.avoidOverlap);
-    readDepositOverride(o, "deposit", L.deposit, errs);
+    readProperties(o, layerProperties(), &L);
+    readDepositBlock(o, "deposit", L.deposit, errs);
     if (auto v = o.object("variation")) readDepositVariation(*v, L.variation);
     if (const Json* arr = o.array("overrides")) {
         if (arr->size() > kMaxLayerOverrides)
@@ -158,14 +276,9 @@ void readLayer(JsonObject& o, ScatterLayer& L, JsonErrors& errs) {
             JsonObject v((*arr)[i], op, errs);
             if (!v.valid()) break;
             InstanceOverride ov;
-            v.uinteger("id", ov.id, true);
+            readProperties(v, overrideProperties(), &ov);
             if (!errs.failed() && !ids.insert(ov.id).second) errs.fail(op + ".id", "duplicate id " + std::to_string(ov.id));
-            v.boolean("deleted", ov.deleted);
-            glm::vec3 t;
-            if (v.vec3("position", t, -kBig, kBig)) ov.position = t;
-            if (v.vec3("rotation", t, -36000.f, 36000.f)) ov.rotation = t;
-            if (v.scalarOrVec3("scale", t, 1e-4f, 1e4f)) ov.scale = t;
-            readDepositOverride(v, "deposit", ov.deposit, errs);
+            readDepositBlock(v, "deposit", ov.deposit, errs);
             v.finish();
             L.overrides.push_back(ov);
         }
@@ -189,52 +302,25 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
     s.path = path;
     s.version = *version;
 
-    readDepositOverride(root, "deposit", s.deposit, errs);
+    readDepositBlock(root, "deposit", s.deposit, errs);
 
     if (root.has("terrain")) {
         if (auto t = root.object("terrain")) {
-            TerrainDesc& td = s.terrain;
-            t->number("size", td.size, 1.f, 100000.f);
-            t->integer("resolution", td.resolution, 2, kMaxTerrainResolution);
-            t->number("height", td.height, 0.f, 10000.f);
-            t->uinteger("seed", td.seed);
-            t->integer("octaves", td.octaves, 1, 16);
-            t->number("frequency", td.frequency, 1e-6f, 100.f);
-            t->number("ridged", td.ridged, 0.f, 1.f);
-            t->number("warp", td.warp, 0.f, 10000.f);
-            t->number("texture_tiling", td.textureTiling, 1e-4f, 1000.f);
+            readProperties(*t, terrainProperties(), &s.terrain);
             if (auto e = t->object("erosion")) {
-                ErosionDesc& ed = td.erosion;
-                e->integer("droplets", ed.droplets, 0, 20000000);
-                e->integer("max_steps", ed.maxSteps, 1, 4096);
-                e->number("inertia", ed.inertia, 0.f, 1.f);
-                e->number("capacity", ed.capacity, 0.f, 1000.f);
-                e->number("min_slope", ed.minSlope, 0.f, 10.f);
-                e->number("erode_rate", ed.erodeRate, 0.f, 1.f);
-                e->number("deposit_rate", ed.depositRate, 0.f, 1.f);
-                e->number("evaporation", ed.evaporation, 0.f, 1.f);
-                e->number("gravity", ed.gravity, 0.f, 1000.f);
-                e->integer("radius", ed.radius, 1, 16);
-                e->integer("thermal_iterations", ed.thermalIterations, 0, 10000);
-                e->number("talus", ed.talusDegrees, 0.f, 89.f);
-                e->number("thermal_rate", ed.thermalRate, 0.f, 1.f);
-                e->uinteger("seed", ed.seed);
+                readProperties(*e, erosionProperties(), &s.terrain.erosion);
                 e->finish();
             }
             if (auto hm = t->object("heightmap")) {
-                readPath(*hm, "path", s.terrainHeightmap, errs);
-                HeightmapImport& hi = s.heightmapImport;
-                hm->number("metres_per_pixel", hi.metresPerPixel, 1e-4f, 1e5f, true);
-                hm->number("min_height", hi.minHeight, -1e5f, 1e5f, true);
-                hm->number("max_height", hi.maxHeight, -1e5f, 1e5f, true);
+                readProperties(*hm, kHeightmapTable, &s);
                 hm->finish();
-                if (!errs.failed() && hi.maxHeight <= hi.minHeight) errs.fail(hm->pathOf("max_height"), "must be above min_height");
+                if (!errs.failed() && s.heightmapImport.maxHeight <= s.heightmapImport.minHeight)
+                    errs.fail(hm->pathOf("max_height"), "must be above min_height");
                 for (const char* k : {"size", "resolution"})
-                    if (!errs.failed() && t->has(k))
-                        errs.fail(t->pathOf(k), "comes from the heightmap; remove it or the heightmap");
+                    if (!errs.failed() && t->has(k)) errs.fail(t->pathOf(k), "comes from the heightmap; remove it or the heightmap");
             }
-            if (auto tx = t->object("textures")) readTextures(*tx, s.terrainTextures, errs);
-            readDepositOverride(*t, "deposit", s.terrainDeposit, errs);
+            if (auto tx = t->object("textures")) readTextures(*tx, s.terrainTextures);
+            readDepositBlock(*t, "deposit", s.terrainDeposit, errs);
             t->finish();
         }
     } else {
@@ -242,17 +328,13 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
     }
 
     if (auto a = root.object("asset", true)) {
-        a->string("name", s.asset.name);
-        readPath(*a, "mesh", s.asset.mesh, errs);
-        a->integer("subdivision", s.asset.subdivision, 0, 6);
-        if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures, errs);
+        readProperties(*a, kAssetTable, &s.asset);
+        if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures);
         a->finish();
     }
     // Required up to version 2; since version 3 an optional legacy block (the "scene" preset).
     if (auto t = root.object("deposit_textures", s.version < 3)) {
-        readPath(*t, "diffuse", s.depositTextures.diffuse, errs);
-        readPath(*t, "normal", s.depositTextures.normal, errs);
-        readPath(*t, "specular", s.depositTextures.specular, errs);
+        readProperties(*t, kLegacyTable, &s.depositTextures);
         t->finish();
     }
 
@@ -265,17 +347,9 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
             JsonObject o((*arr)[i], ip, errs);
             if (!o.valid()) break;
             Instance inst;
-            o.uinteger("id", inst.id, true);
+            readProperties(o, kInstanceTable, &inst);
             if (!errs.failed() && !ids.insert(inst.id).second) errs.fail(ip + ".id", "duplicate id " + std::to_string(inst.id));
-            o.vec3("position", inst.position, -kBig, kBig, true);
-            o.vec3("rotation", inst.rotation, -36000.f, 36000.f);
-            o.scalarOrVec3("scale", inst.scale, 1e-4f, 1e4f);
-            std::string anchor = "world";
-            if (o.string("anchor", anchor)) {
-                if (anchor == "terrain") inst.anchor = Anchor::Terrain;
-                else if (anchor != "world") errs.fail(ip + ".anchor", "expected \"world\" or \"terrain\", got \"" + anchor + "\"");
-            }
-            readDepositOverride(o, "deposit", inst.deposit, errs);
+            readDepositBlock(o, "deposit", inst.deposit, errs);
             o.finish();
             s.instances.push_back(inst);
         }
@@ -285,33 +359,38 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
         if (arr->size() > kMaxScatterLayers)
             errs.fail("$.layers", std::to_string(arr->size()) + " layers, over the limit of " + std::to_string(kMaxScatterLayers));
         std::set<std::string> names;
+        std::set<uint32_t> ids;
         for (size_t i = 0; i < arr->size() && !errs.failed(); ++i) {
             std::string lp = "$.layers[" + std::to_string(i) + "]";
             JsonObject o((*arr)[i], lp, errs);
             if (!o.valid()) break;
             ScatterLayer L;
+            // Scenes up to version 3 were laid out by the sweep generator (their overrides name its
+            // candidates); a version 4 layer that does not say uses the parallel tiles.
+            L.poisson = s.version < 4 ? PoissonMode::Sweep : PoissonMode::Tiles;
+            L.id = 0;
             readLayer(o, L, errs);
             if (!errs.failed() && L.name.empty()) errs.fail(lp + ".name", "must not be empty");
             if (!errs.failed() && !names.insert(L.name).second) errs.fail(lp + ".name", "duplicate layer name \"" + L.name + "\"");
+            if (!errs.failed() && L.id != 0 && !ids.insert(L.id).second) errs.fail(lp + ".id", "duplicate id " + std::to_string(L.id));
             if (!errs.failed() && L.asset != s.asset.name)
                 errs.fail(lp + ".asset", "no asset named \"" + L.asset + "\" (this scene has \"" + s.asset.name + "\")");
             s.layers.push_back(std::move(L));
         }
         if (!errs.failed() && !s.layers.empty() && !s.hasTerrain) errs.fail("$.layers", "scatter layers need a terrain");
+        // Layers without an id (older files, or written by hand) get the next free ones, in order.
+        uint32_t next = 1;
+        for (const ScatterLayer& L : s.layers) next = std::max(next, L.id + 1);
+        for (ScatterLayer& L : s.layers)
+            if (L.id == 0) L.id = next++;
     }
 
     if (auto o = root.object("sun")) {
-        o->vec3("direction", s.sun.direction, -1.f, 1.f);
-        o->vec3("color", s.sun.color, 0.f, 1000.f);
-        o->number("intensity", s.sun.intensity, 0.f, 1e5f);
+        readProperties(*o, kSunTable, &s.sun);
         o->finish();
-        if (!errs.failed()) checkDirection(errs, "$.sun.direction", s.sun.direction);
     }
     if (auto o = root.object("sky")) {
-        o->vec3("color", s.sky.color, 0.f, 1000.f);
-        o->vec3("ground_color", s.sky.groundColor, 0.f, 1000.f);
-        o->number("intensity", s.sky.intensity, 0.f, 1e5f);
-        o->vec3("background", s.sky.background, 0.f, 1000.f);
+        readProperties(*o, kSkyTable, &s.sky);
         o->finish();
     }
     if (const Json* arr = root.array("cameras")) {
@@ -321,12 +400,7 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
             JsonObject o((*arr)[i], cp, errs);
             if (!o.valid()) break;
             Camera c;
-            o.string("name", c.name, true);
-            o.vec3("position", c.position, -kBig, kBig, true);
-            o.vec3("target", c.target, -kBig, kBig, true);
-            o.number("fov", c.fov, 1.f, 170.f);
-            o.number("near", c.nearPlane, 1e-4f, 1e5f);
-            o.number("far", c.farPlane, 1e-3f, 1e7f);
+            readProperties(o, kCameraTable, &c);
             o.finish();
             if (errs.failed()) break;
             if (!names.insert(c.name).second) errs.fail(cp + ".name", "duplicate camera name \"" + c.name + "\"");
@@ -336,16 +410,7 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
         }
     }
     if (auto o = root.object("render")) {
-        o->integer("width", s.render.width, 1, kMaxRenderDimension);
-        o->integer("height", s.render.height, 1, kMaxRenderDimension);
-        o->integer("samples", s.render.samples, 1, 16);
-        o->number("exposure", s.render.exposure, 0.f, 1e4f);
-        std::string tm = "aces";
-        if (o->string("tonemap", tm)) {
-            if (tm == "aces") s.render.tonemap = Tonemap::Aces;
-            else if (tm == "none") s.render.tonemap = Tonemap::None;
-            else errs.fail("$.render.tonemap", "expected \"aces\" or \"none\", got \"" + tm + "\"");
-        }
+        readProperties(*o, kRenderTable, &s.render);
         o->finish();
     }
     root.consume("format");
@@ -361,15 +426,17 @@ Result<Scene> loadScene(const std::string& path) {
     return parseScene(*text, path);
 }
 
+// [SECTION] Writing
 namespace {
-OrderedJson vec(const glm::vec3& v) { return OrderedJson::array({v.x, v.y, v.z}); }
-OrderedJson texturesJson(const SurfaceTextures& x) {
-    OrderedJson j = {{"diffuse", x.diffuse}, {"specular", x.specular}, {"normal", x.normal},
-                     {"cavity", x.cavity}, {"detail_diffuse", x.detailDiffuse}, {"detail_normal", x.detailNormal}};
-    if (!x.diffuseSpecular.empty()) j["diffuse_specular"] = x.diffuseSpecular;
-    if (!x.normalCavity.empty()) j["normal_cavity"] = x.normalCavity;
-    if (!x.detailPacked.empty()) j["detail_packed"] = x.detailPacked;
+OrderedJson tableJson(const PropertyTable& t, const void* object, uint64_t mask = ~0ull) {
+    OrderedJson j = OrderedJson::object();
+    writeProperties(j, t, object, mask);
     return j;
+}
+uint64_t without(const PropertyTable& t, std::initializer_list<const char*> names) {
+    uint64_t m = ~0ull;
+    for (const char* n : names) m &= ~(1ull << t.indexOf(n));
+    return m;
 }
 }  // namespace
 
@@ -378,69 +445,39 @@ std::string serializeScene(const Scene& s) {
     j["format"] = kSceneFormat;
     j["version"] = kSceneVersion;
     if (s.hasTerrain) {
-        const TerrainDesc& t = s.terrain;
-        OrderedJson tj = {{"size", t.size}, {"resolution", t.resolution}, {"height", t.height},
-                          {"seed", t.seed}, {"octaves", t.octaves}, {"frequency", t.frequency},
-                          {"ridged", t.ridged}, {"warp", t.warp}, {"texture_tiling", t.textureTiling}};
-        if (!s.terrainHeightmap.empty()) {
-            tj.erase("size");
-            tj.erase("resolution");
-            tj["heightmap"] = {{"path", s.terrainHeightmap}, {"metres_per_pixel", s.heightmapImport.metresPerPixel},
-                               {"min_height", s.heightmapImport.minHeight}, {"max_height", s.heightmapImport.maxHeight}};
-        }
-        const ErosionDesc& e = t.erosion;
-        if (!(e == ErosionDesc{}))  // written when set, even switched off: its settings are kept
-            tj["erosion"] = {{"droplets", e.droplets}, {"max_steps", e.maxSteps}, {"inertia", e.inertia},
-                             {"capacity", e.capacity}, {"min_slope", e.minSlope}, {"erode_rate", e.erodeRate},
-                             {"deposit_rate", e.depositRate}, {"evaporation", e.evaporation}, {"gravity", e.gravity},
-                             {"radius", e.radius}, {"thermal_iterations", e.thermalIterations},
-                             {"talus", e.talusDegrees}, {"thermal_rate", e.thermalRate}, {"seed", e.seed}};
-        if (!s.terrainTextures.diffuse.empty()) tj["textures"] = texturesJson(s.terrainTextures);
+        const bool imported = !s.terrainHeightmap.empty();
+        OrderedJson tj = tableJson(terrainProperties(), &s.terrain,
+                                   imported ? without(terrainProperties(), {"size", "resolution"}) : ~0ull);
+        if (imported) tj["heightmap"] = tableJson(kHeightmapTable, &s);
+        // Written when set, even switched off: its settings are kept.
+        if (!(s.terrain.erosion == ErosionDesc{})) tj["erosion"] = tableJson(erosionProperties(), &s.terrain.erosion);
+        if (!s.terrainTextures.diffuse.empty()) tj["textures"] = tableJson(kTextureTable, &s.terrainTextures);
         if (!s.terrainDeposit.empty()) tj["deposit"] = writeDepositOverride(s.terrainDeposit);
         j["terrain"] = tj;
     }
-    j["asset"] = {{"name", s.asset.name}, {"mesh", s.asset.mesh}, {"subdivision", s.asset.subdivision},
-                  {"textures", texturesJson(s.asset.textures)}};
-    if (!s.depositTextures.diffuse.empty())
-        j["deposit_textures"] = {{"diffuse", s.depositTextures.diffuse}, {"normal", s.depositTextures.normal},
-                                 {"specular", s.depositTextures.specular}};
+    OrderedJson aj = tableJson(kAssetTable, &s.asset);
+    aj["textures"] = tableJson(kTextureTable, &s.asset.textures);
+    j["asset"] = aj;
+    if (!s.depositTextures.diffuse.empty()) j["deposit_textures"] = tableJson(kLegacyTable, &s.depositTextures);
     j["deposit"] = writeDepositOverride(s.deposit);
     OrderedJson insts = OrderedJson::array();
     for (const Instance& i : s.instances) {
-        OrderedJson ij = {{"id", i.id}, {"position", vec(i.position)}, {"rotation", vec(i.rotation)}};
-        if (i.scale.x == i.scale.y && i.scale.y == i.scale.z) ij["scale"] = i.scale.x;
-        else ij["scale"] = vec(i.scale);
-        if (i.anchor == Anchor::Terrain) ij["anchor"] = "terrain";
+        OrderedJson ij = tableJson(kInstanceTable, &i);
         if (!i.deposit.empty()) ij["deposit"] = writeDepositOverride(i.deposit);
         insts.push_back(ij);
     }
     j["instances"] = insts;
     if (!s.layers.empty()) {
         OrderedJson layers = OrderedJson::array();
+        const PropertyTable& lt = layerProperties();
         for (const ScatterLayer& L : s.layers) {
-            OrderedJson lj = {{"name", L.name}, {"asset", L.asset}, {"seed", L.seed}};
-            if (L.count >= 0) lj["count"] = L.count;
-            else lj["density"] = L.density;
-            if (!L.densityMask.empty()) lj["density_mask"] = L.densityMask;
-            lj["spacing"] = L.spacing;
-            lj["slope"] = {L.slope.x, L.slope.y};
-            lj["altitude"] = {L.altitude.x, L.altitude.y};
-            lj["scale"] = {L.scale.x, L.scale.y};
-            lj["scale_jitter"] = vec(L.scaleJitter);
-            lj["align"] = L.align;
-            lj["rotation"] = L.rotation == RotationMode::Random ? "random" : "yaw";
-            lj["sink"] = L.sink;
-            lj["avoid_overlap"] = L.avoidOverlap;
+            OrderedJson lj = tableJson(lt, &L, L.count >= 0 ? without(lt, {"density"}) : without(lt, {"count"}));
             if (!L.deposit.empty()) lj["deposit"] = writeDepositOverride(L.deposit);
             if (L.variation.any()) lj["variation"] = writeDepositVariation(L.variation);
             if (!L.overrides.empty()) {
                 OrderedJson ovs = OrderedJson::array();
                 for (const InstanceOverride& o : L.overrides) {
-                    OrderedJson oj = {{"id", o.id}};
-                    if (o.deleted) oj["deleted"] = true;
-                    if (o.position) oj["position"] = vec(*o.position);
-                    if (o.rotation) oj["rotation"] = vec(*o.rotation);
-                    if (o.scale) oj["scale"] = vec(*o.scale);
+                    OrderedJson oj = tableJson(overrideProperties(), &o);
                     if (!o.deposit.empty()) oj["deposit"] = writeDepositOverride(o.deposit);
                     ovs.push_back(oj);
                 }
@@ -450,17 +487,12 @@ std::string serializeScene(const Scene& s) {
         }
         j["layers"] = layers;
     }
-    j["sun"] = {{"direction", vec(s.sun.direction)}, {"color", vec(s.sun.color)}, {"intensity", s.sun.intensity}};
-    j["sky"] = {{"color", vec(s.sky.color)}, {"ground_color", vec(s.sky.groundColor)}, {"intensity", s.sky.intensity},
-                {"background", vec(s.sky.background)}};
+    j["sun"] = tableJson(kSunTable, &s.sun);
+    j["sky"] = tableJson(kSkyTable, &s.sky);
     OrderedJson cams = OrderedJson::array();
-    for (const Camera& c : s.cameras)
-        cams.push_back({{"name", c.name}, {"position", vec(c.position)}, {"target", vec(c.target)}, {"fov", c.fov},
-                        {"near", c.nearPlane}, {"far", c.farPlane}});
+    for (const Camera& c : s.cameras) cams.push_back(tableJson(kCameraTable, &c));
     j["cameras"] = cams;
-    j["render"] = {{"width", s.render.width}, {"height", s.render.height}, {"samples", s.render.samples},
-                   {"exposure", s.render.exposure},
-                   {"tonemap", s.render.tonemap == Tonemap::Aces ? "aces" : "none"}};
+    j["render"] = tableJson(kRenderTable, &s.render);
     return j.dump(2) + "\n";
 }
 
@@ -475,16 +507,17 @@ Status saveScene(const Scene& scene, const std::string& path) {
         if (p.empty() || fs::path(p).is_absolute()) return;
         p = (from / p).lexically_normal().lexically_proximate(to).string();
     };
-    SurfaceTextures& t = copy.asset.textures;
-    SurfaceTextures& g = copy.terrainTextures;
-    for (SurfaceTextures* x : {&t, &g})
-        for (std::string* p : {&x->diffuse, &x->specular, &x->normal, &x->cavity, &x->detailDiffuse, &x->detailNormal,
-                               &x->diffuseSpecular, &x->normalCavity, &x->detailPacked})
-            rebase(*p);
-    for (std::string* p : {&copy.asset.mesh, &copy.depositTextures.diffuse, &copy.depositTextures.normal, &copy.depositTextures.specular})
-        rebase(*p);
-    for (ScatterLayer& L : copy.layers) rebase(L.densityMask);
-    rebase(copy.terrainHeightmap);
+    // Every Path property of the tables that hold files.
+    auto rebaseAll = [&](const PropertyTable& t, void* object) {
+        for (const Property& p : t.properties)
+            if (p.type == PropType::Path) rebase(*static_cast<std::string*>(p.field(object)));
+    };
+    rebaseAll(kTextureTable, &copy.asset.textures);
+    rebaseAll(kTextureTable, &copy.terrainTextures);
+    rebaseAll(kAssetTable, &copy.asset);
+    rebaseAll(kLegacyTable, &copy.depositTextures);
+    rebaseAll(kHeightmapTable, &copy);
+    for (ScatterLayer& L : copy.layers) rebaseAll(layerProperties(), &L);
     return writeFileAtomic(path, serializeScene(copy));
 }
 

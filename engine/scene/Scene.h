@@ -1,19 +1,23 @@
 // The scene document: plain data that can be loaded, edited and saved without a GL context.
-// JSON on disk ({"format": "scree-scene", "version": 1, ...}); relative paths are resolved against
+// JSON on disk ({"format": "scree-scene", "version": 4, ...}); relative paths are resolved against
 // the scene file's folder; unknown fields, wrong types and out-of-range values are refused with
-// a JSON path; a newer version is refused. Instances carry stable ids so that edits, overrides
-// and animation tracks can address them.
+// a JSON path; a newer version is refused. Everything editable has a stable address
+// (scene/Address.h): instances by id, layers by id, scattered instances by candidate id, cameras
+// and presets by name. Each struct's fields are listed once, in a property table
+// (core/Property.h), and the reader and the writer go through the tables.
 //
 //   Result<Scene> s = loadScene("content/scenes/default.json");
 //   s->instances[0].deposit.set("coverage", 0.9f);
 //   Status ok = saveScene(*s, "my.json");
 #pragma once
 #include <cstdint>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <initializer_list>
 #include <string>
 #include <vector>
 
+#include "core/Property.h"
 #include "core/Result.h"
 #include "deposit/DepositParams.h"
 #include "deposit/Preset.h"
@@ -24,7 +28,10 @@
 namespace scree {
 
 constexpr const char* kSceneFormat = "scree-scene";
-constexpr int kSceneVersion = 3;  // 3: deposit presets and variation; 2: scatter layers, erosion, heightmaps (1 and 2 are still read)
+// 4: layer ids and the Poisson generator per layer; 3: deposit presets and variation;
+// 2: scatter layers, erosion, heightmaps. 1 to 3 are still read (their layers get ids 1, 2, ...
+// in order and keep the sweep generator they were laid out with).
+constexpr int kSceneVersion = 4;
 constexpr const char* kDefaultPreset = "snow";  // when the scene names none
 constexpr const char* kScenePreset = "scene";   // the preset a legacy "deposit_textures" block defines
 constexpr size_t kMaxSceneFileBytes = 32u << 20;
@@ -54,7 +61,7 @@ struct AssetDesc {
     bool operator==(const AssetDesc&) const = default;
 };
 
-enum class Anchor { World, Terrain };  // Terrain: position.y is an offset above the ground
+enum class Anchor : int { World, Terrain };  // Terrain: position.y is an offset above the ground
 
 struct Instance {
     uint32_t id = 0;
@@ -90,7 +97,7 @@ struct Camera {
     bool operator==(const Camera&) const = default;
 };
 
-enum class Tonemap { None, Aces };
+enum class Tonemap : int { None, Aces };
 
 struct RenderSettings {
     int width = 1280, height = 720;
@@ -127,9 +134,19 @@ struct Scene {
 
     std::string resolve(const std::string& relative) const;
     const Camera* findCamera(const std::string& name) const;  // empty name: the first camera
-    // The preset's parameters (+ its terrain block, for the terrain) <- the scene's deposit <- the
-    // terrain's / layer's (+ its variation) <- the instance's override. The last preset named
-    // along that chain wins.
+    Camera* findCameraMutable(const std::string& name);
+    const ScatterLayer* findLayer(const std::string& name) const;
+    ScatterLayer* findLayer(const std::string& name);
+    int layerIndex(uint32_t id) const;     // -1 when no layer has this id
+    int instanceIndex(uint32_t id) const;  // -1 when no hand-placed instance has this id
+    uint32_t nextLayerId() const;          // one past the largest layer id
+    uint32_t nextInstanceId() const;       // one past the largest hand-placed instance id
+
+    // The deposit resolution chain (DESIGN.md §4, README "Deposit presets"): the preset's
+    // parameters (+ its terrain block, for the terrain) <- the scene's deposit <- the terrain's /
+    // layer's (+ its variation) <- the instance's override. The last preset named along that
+    // chain wins. These are the one path: the world's instance table calls the same pieces
+    // (scene/DepositResolution.h) with cached layer bases and variation draws.
     std::string defaultPreset() const;
     ResolvedDeposit resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
                                    const ScatterLayer* varied = nullptr, uint32_t id = 0, bool terrain = false) const;
@@ -138,13 +155,26 @@ struct Scene {
     ResolvedDeposit scatteredDeposit(const ScatterInstance& inst, const PresetLibrary& lib) const;
     // Every preset the scene names exists in `lib`; the error names the JSON path.
     Status checkPresets(const PresetLibrary& lib) const;
-    ScatterLayer* findLayer(const std::string& name);
     bool operator==(const Scene&) const = default;
 };
+
+// The tables of the scene's own structs (the layer's, terrain's and deposit's are in their modules).
+const PropertyTable& sunProperties();
+const PropertyTable& skyProperties();
+const PropertyTable& cameraProperties();
+const PropertyTable& renderProperties();
+const PropertyTable& instanceProperties();      // an Instance (its deposit block: depositProperties())
+const PropertyTable& assetProperties();         // AssetDesc (its textures: surfaceTextureProperties())
+const PropertyTable& surfaceTextureProperties();
+const PropertyTable& heightmapProperties();     // on the Scene: terrain.heightmap's path, scale and range
 
 Result<Scene> parseScene(const std::string& text, const std::string& path);
 Result<Scene> loadScene(const std::string& path);
 std::string serializeScene(const Scene& scene);
 Status saveScene(const Scene& scene, const std::string& path);
+
+// The world matrix of an instance: translate * Rz * Ry * Rx * scale; with Anchor::Terrain the
+// position's y is taken above the terrain height at (x, z).
+glm::mat4 instanceMatrix(const Instance& inst, const Heightfield* terrain);
 
 }  // namespace scree

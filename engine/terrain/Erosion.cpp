@@ -16,6 +16,33 @@
 // iterations 0.23-0.55 s (the time grows with the area steeper than the talus angle).
 
 namespace scree {
+
+namespace {
+#define E(key, type, member, lo, hi, unit, help) \
+    Property { key, PropType::type, SCREE_FIELD(ErosionDesc, member), lo, hi, unit, Interp::None, {}, 0, help }
+const Property kErosion[] = {
+    E("droplets", Int, droplets, 0.f, 20000000.f, "", "Simulated rain droplets (hydraulic erosion; 0: off)"),
+    E("max_steps", Int, maxSteps, 1.f, 4096.f, "posts", "Lifetime of a droplet"),
+    E("inertia", Float, inertia, 0.f, 1.f, "", "0: follows the slope exactly; 1: keeps its direction"),
+    E("capacity", Float, capacity, 0.f, 1000.f, "", "Sediment capacity factor"),
+    E("min_slope", Float, minSlope, 0.f, 10.f, "", "Lower bound of the slope in the capacity"),
+    E("erode_rate", Float, erodeRate, 0.f, 1.f, "", "Share of the free capacity taken per step"),
+    E("deposit_rate", Float, depositRate, 0.f, 1.f, "", "Share of the surplus sediment dropped per step"),
+    E("evaporation", Float, evaporation, 0.f, 1.f, "", "Share of water lost per step"),
+    E("gravity", Float, gravity, 0.f, 1000.f, "", "Acceleration down the slope"),
+    E("radius", Int, radius, 1.f, 16.f, "posts", "Erosion brush radius"),
+    E("thermal_iterations", Int, thermalIterations, 0.f, 10000.f, "", "Thermal erosion passes (0: off)"),
+    E("talus", Float, talusDegrees, 0.f, 89.f, "deg", "Angle of repose"),
+    E("thermal_rate", Float, thermalRate, 0.f, 1.f, "", "Share of the excess that slumps per pass"),
+    E("seed", UInt, seed, 0.f, 0.f, "", "Where the droplets fall (mixed with the terrain's seed)"),
+};
+#undef E
+const ErosionDesc kErosionDefaults{};
+const PropertyTable kErosionTable{"erosion", kErosion, &kErosionDefaults};
+}  // namespace
+
+const PropertyTable& erosionProperties() { return kErosionTable; }
+
 namespace {
 
 struct BrushTap {

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/Property.h"
+
 namespace scree {
 
 struct ErosionDesc {
@@ -37,6 +39,9 @@ struct ErosionDesc {
     uint32_t seed = 1;          // droplet positions; generate() mixes in TerrainDesc::seed
     bool operator==(const ErosionDesc&) const = default;
 };
+
+// Addresses terrain/erosion/<name>.
+const PropertyTable& erosionProperties();
 
 // Heights stay within the original [min, max] (to rounding); no NaN/Inf from finite input.
 // 100k droplets on 513² (defaults) take about 0.35 s on one core at -O2 (see Erosion.cpp).

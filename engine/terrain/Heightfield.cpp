@@ -9,6 +9,27 @@
 
 namespace scree {
 
+namespace {
+#define T(key, type, member, lo, hi, unit, help) \
+    Property { key, PropType::type, SCREE_FIELD(TerrainDesc, member), lo, hi, unit, Interp::None, {}, 0, help }
+const Property kTerrain[] = {
+    T("size", Float, size, 1.f, 100000.f, "m", "Side of the terrain square"),
+    T("resolution", Int, resolution, 2.f, float(kMaxTerrainResolution), "posts", "Height posts along each side"),
+    T("height", Float, height, 0.f, 10000.f, "m", "From the lowest to the highest possible point"),
+    T("seed", UInt, seed, 0.f, 0.f, "", "Another seed, another terrain"),
+    T("octaves", Int, octaves, 1.f, 16.f, "", "Noise octaves"),
+    T("frequency", Float, frequency, 1e-6f, 100.f, "1/m", "Base noise frequency (cycles per metre)"),
+    T("ridged", Float, ridged, 0.f, 1.f, "", "0: fBm hills; 1: ridged multifractal mountains"),
+    T("warp", Float, warp, 0.f, 10000.f, "m", "Domain warp amplitude"),
+    T("texture_tiling", Float, textureTiling, 1e-4f, 1000.f, "1/m", "Ground texture repeats per metre"),
+};
+#undef T
+const TerrainDesc kTerrainDefaults{};
+const PropertyTable kTerrainTable{"terrain", kTerrain, &kTerrainDefaults};
+}  // namespace
+
+const PropertyTable& terrainProperties() { return kTerrainTable; }
+
 Heightfield Heightfield::generate(const TerrainDesc& d) {
     Heightfield h;
     h.mRes = std::max(2, d.resolution);

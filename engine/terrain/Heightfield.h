@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "asset/Mesh.h"
+#include "core/Property.h"
 #include "terrain/Erosion.h"
 
 namespace scree {
@@ -32,6 +33,9 @@ struct TerrainDesc {
                                   // Its seed is mixed with `seed`, so a new terrain seed re-rains too.
     bool operator==(const TerrainDesc&) const = default;
 };
+
+// The noise settings of TerrainDesc (addresses terrain/<name>); erosion has its own table.
+const PropertyTable& terrainProperties();
 
 class Heightfield {
 public:

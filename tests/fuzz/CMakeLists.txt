@@ -8,13 +8,23 @@ endif()
 set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(E ${CMAKE_SOURCE_DIR}/engine)
 add_library(scree_fuzz_engine STATIC
-  ${E}/core/Log.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp
-  ${E}/deposit/DepositParams.cpp ${E}/deposit/Preset.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
-  ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/scene/Scene.cpp)
-target_include_directories(scree_fuzz_engine PUBLIC ${E} PRIVATE ${TINYOBJ_INCLUDE_DIR})
+  ${E}/core/Log.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp ${E}/core/Property.cpp ${E}/core/PropertyJson.cpp
+  ${E}/deposit/DepositParams.cpp ${E}/deposit/DepositJson.cpp ${E}/deposit/Preset.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
+  ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/terrain/Erosion.cpp ${E}/scatter/Scatter.cpp
+  ${E}/scene/Scene.cpp)
+# The engine's headers through the same per-folder include links as the normal build.
+foreach(m core asset deposit terrain scatter scene)
+  set(dir ${CMAKE_BINARY_DIR}/include/${m})
+  file(MAKE_DIRECTORY ${dir})
+  if(NOT EXISTS ${dir}/${m})
+    file(CREATE_LINK ${E}/${m} ${dir}/${m} SYMBOLIC)
+  endif()
+  target_include_directories(scree_fuzz_engine PUBLIC ${dir})
+endforeach()
+target_include_directories(scree_fuzz_engine PRIVATE ${TINYOBJ_INCLUDE_DIR})
 target_compile_definitions(scree_fuzz_engine PRIVATE SCREE_PRESET_DIR="${SCREE_CONTENT_DIR}/presets")
 target_compile_options(scree_fuzz_engine PRIVATE ${FUZZ_FLAGS})
-target_link_libraries(scree_fuzz_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Scree::OpenSubdiv Scree::OpenImageIO)
+target_link_libraries(scree_fuzz_engine PUBLIC glm::glm nlohmann_json::nlohmann_json Scree::OpenSubdiv Scree::OpenImageIO TBB::tbb)
 
 foreach(t scene obj image)
   add_executable(fuzz_${t} fuzz_${t}.cpp)

@@ -1,24 +1,27 @@
 // scree-bench: performance figures for this machine, as a table (or JSON lines with --json).
-// CPU rows use Google Benchmark (repetitions, median of the adjusted real time); the GL fill rows
-// interleave the shading variants over several rounds in one run and report the median.
+// CPU rows use Google Benchmark (repetitions, median of the adjusted real time); the GL rows
+// repeat and take medians; the fill rows interleave the shading variants over several rounds in
+// one run (DESIGN.md §8).
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include "ToolCli.h"
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-
+#include "FillBench.h"
 #include "asset/ObjImport.h"
-#include "core/Noise.h"
-#include "scatter/Scatter.h"
 #include "asset/Subdivision.h"
-#include "render/FillBench.h"
+#include "core/Noise.h"
 #include "render/GlContext.h"
 #include "render/Renderer.h"
+#include "scatter/Scatter.h"
 #include "scene/Scene.h"
-#include "scene/SceneAssets.h"
+#include "world/World.h"
 
 using namespace scree;
 
@@ -46,8 +49,11 @@ public:
     }
 };
 
-bool matches(const std::string& name, const std::string& filter) {
-    return filter.empty() || name.find(filter) != std::string::npos;
+bool matches(const std::string& name, const std::string& filter) { return filter.empty() || name.find(filter) != std::string::npos; }
+
+double median(std::vector<double> t) {
+    std::sort(t.begin(), t.end());
+    return t.empty() ? 0.0 : t[t.size() / 2];
 }
 
 template <class F>
@@ -58,14 +64,18 @@ double medianMs(int reps, F&& f) {
         f();
         t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
+    return median(t);
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // A scatter layer with every rule active: slope and altitude ranges, a density mask, no overlap,
 // alignment, random orientation, scale jitter and sink.
 ScatterLayer benchLayer() {
     ScatterLayer L;
+    L.id = 1;
     L.name = "bench";
     L.seed = 5;
     L.density = 100.f;  // per 100 m²: 1 per m², a dense field of stones
@@ -89,31 +99,45 @@ Image benchMask() {
     return m;
 }
 
+// The default terrain with one layer of n small rocks (the frame rows and the 10^5-row edit).
+Scene withRocks(const Scene& base, int n) {
+    Scene s = base;
+    ScatterLayer L;
+    L.id = 1;
+    L.name = "bench";
+    L.seed = 8;
+    L.count = n;
+    L.spacing = 0.3f;
+    L.scale = {0.12f, 0.25f};
+    L.rotation = RotationMode::Random;
+    L.avoidOverlap = false;
+    L.asset = s.asset.name;
+    s.layers = {L};
+    return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"Scree benchmarks: prints a table of figures for this machine."};
     bool json = false;
     std::string filter, scenePath = std::string(SCREE_CONTENT_DIR_DEFAULT) + "/scenes/default.json";
-    int rounds = 7;
+    int rounds = 7, threads = 0;
     app.add_flag("--json", json, "One JSON object per line instead of a table");
     app.add_option("--filter", filter, "Only rows whose name contains TEXT");
-    app.add_option("--scene", scenePath, "Scene for the load, first-frame and fill rows")->capture_default_str();
+    app.add_option("--scene", scenePath, "Scene for the load, first-frame, edit and fill rows")->capture_default_str();
     app.add_option("--rounds", rounds, "Interleaved rounds of the fill measurement")->check(CLI::Range(1, 100))->capture_default_str();
+    app.add_option("--threads", threads, "Worker threads for the parallel parts (0: all cores)")->check(CLI::Range(0, 256));
     if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
+    std::unique_ptr<tbb::global_control> limit;
+    if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
 
     std::vector<Row> rows;
     Result<Scene> scene = loadScene(scenePath);
-    if (!scene) {
-        std::fprintf(stderr, "error: %s\n", scene.error().c_str());
-        return 2;
-    }
+    if (!scene) return fail(scene.error(), 2);
     std::string meshPath = scene->resolve(scene->asset.mesh);
     Result<PolyMesh> cage = importObj(meshPath);
-    if (!cage) {
-        std::fprintf(stderr, "error: %s\n", cage.error().c_str());
-        return 2;
-    }
+    if (!cage) return fail(cage.error(), 2);
 
     // [CPU rows] through Google Benchmark.
     for (int level = 1; level <= 3; ++level) {
@@ -126,12 +150,11 @@ int main(int argc, char** argv) {
             }
         })->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
     }
-    if (matches("scene load (JSON + assets)", filter))
-        benchmark::RegisterBenchmark("scene load (JSON + assets)", [&](benchmark::State& st) {
+    if (matches("scene load (JSON + world)", filter))
+        benchmark::RegisterBenchmark("scene load (JSON + world)", [&](benchmark::State& st) {
             for (auto _ : st) {
-                Result<Scene> s = loadScene(scenePath);
-                Result<SceneAssets> a = loadSceneAssets(*s);
-                benchmark::DoNotOptimize(a);
+                Result<std::unique_ptr<World>> w = World::load(scenePath);
+                benchmark::DoNotOptimize(w);
             }
         })->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
     {
@@ -145,17 +168,12 @@ int main(int argc, char** argv) {
         benchmark::Shutdown();
     }
 
-    Result<SceneAssets> assets = loadSceneAssets(*scene);
-    if (!assets) {
-        std::fprintf(stderr, "error: %s\n", assets.error().c_str());
-        return 2;
-    }
+    Result<std::unique_ptr<World>> world = World::create(*scene);
+    if (!world) return fail(world.error(), 2);
 
-    // [Scatter rows] one layer, every rule on, on one core (scatter is single-threaded). The
-    // terrain grows with the count so the density stays that of a real level: 10^6 instances
+    // [Scatter rows] one layer, every rule on (the parallel parts on every core unless --threads).
+    // The terrain grows with the count so the density stays that of a real level: 10^6 instances
     // cover about a square kilometre.
-    std::vector<glm::vec3> rockPositions;
-    for (const Vertex& v : assets->rock.vertices) rockPositions.push_back(v.position);
     const Image mask = benchMask();
     for (int exp = 4; exp <= 6; ++exp) {
         std::string name = "scatter 10^" + std::to_string(exp) + " instances";
@@ -164,8 +182,8 @@ int main(int argc, char** argv) {
         float size = float(std::sqrt(target / 0.6));
         ScatterLayer L = benchLayer();
         ScatterInput in;
-        in.assetRadius = assets->rockRadius;
-        in.supportPoints = supportPointsOf(rockPositions, 32);  // as loadSceneAssets
+        in.assetRadius = (*world)->rock().radius;
+        in.supportPoints = (*world)->rock().supportPoints;
         in.masks = {&mask};
         Result<ScatterResult> r = makeError("");
         Heightfield field;
@@ -176,122 +194,196 @@ int main(int argc, char** argv) {
                           field.maxHeight() - 0.05f * (field.maxHeight() - field.minHeight())};
             in.terrain = &field;
             r = scatterLayers({L}, in);
-            if (!r) {
-                std::fprintf(stderr, "error: %s\n", r.error().c_str());
-                return 1;
-            }
+            if (!r) return fail(r.error(), 1);
             size *= float(std::sqrt(target / double(std::max<size_t>(r->instances.size(), 1))));
         }
         size_t placed = 0;
-        const ScatterLayerStats* st = nullptr;
         double ms = medianMs(3, [&] {
             r = scatterLayers({L}, in);
             placed = r->instances.size();
         });
-        st = &r->stats[0];
-        char note[200];
-        std::snprintf(note, sizeof note, "%zu placed, %.2f M/s; %.0f m square, %zu candidates, rejected: slope %zu, altitude %zu, density+mask %zu, overlap %zu",
-                      placed, double(placed) / ms * 1e-3, double(field.size()), st->candidates, st->rejectedSlope,
-                      st->rejectedAltitude, st->rejectedDensity, st->rejectedOverlap);
+        const ScatterLayerStats& st = r->stats[0];
+        char note[240];
+        std::snprintf(note, sizeof note, "%zu placed, %.2f M/s; %.0f m square, %zu candidates (tiles), rejected: slope %zu, altitude %zu, density+mask %zu, overlap %zu",
+                      placed, double(placed) / ms * 1e-3, double(field.size()), st.candidates, st.rejectedSlope, st.rejectedAltitude,
+                      st.rejectedDensity, st.rejectedOverlap);
         rows.push_back({name, ms, "ms", note});
-        // Re-scattering after an edit (here: the slope range) with the candidates cached, as the
-        // editor does through SceneAssets::scatterCache.
+        // After a rule edit (the slope range), the candidates cached: the layer is re-thinned.
         {
             ScatterCache cache;
             in.cache = &cache;
-            (void)scatterLayers({L}, in);  // fills the cache
+            ScatterResult kept;
+            (void)rescatterFrom({L}, in, 0, kept);  // fills the cache
             size_t placed2 = 0;
             double ms2 = medianMs(3, [&] {
                 ScatterLayer edited = L;
                 edited.slope.y = 34.f;
-                Result<ScatterResult> e = scatterLayers({edited}, in);
-                placed2 = e->instances.size();
+                ScatterResult e = kept;
+                (void)rescatterFrom({edited}, in, 0, e);
+                placed2 = e.instances.size();
             });
             in.cache = nullptr;
             char note2[96];
             std::snprintf(note2, sizeof note2, "%zu placed, %.2f M/s; rules only, after an edit", placed2, double(placed2) / ms2 * 1e-3);
-            rows.push_back({name + ", candidates cached", ms2, "ms", note2});
+            rows.push_back({name + ", after a rule edit", ms2, "ms", note2});
         }
-        if (exp == 6) {  // measured on the 10^6 layout, so they come with that row
-            rows.push_back({"memory per instance, CPU", double(r->instances.capacity() * sizeof(ScatterInstance)) / double(placed), "bytes",
-                            "the scatter result (position, rotation, scale, id, layer, override)"});
-            // Transient while scattering: the candidate list, the Poisson grid (8 bytes a cell),
-            // the footprint grid (2048² heads) and its entries (16 bytes, ~2 per instance).
-            double cell = L.spacing / std::sqrt(2.0);
-            double poissonGrid = std::pow(std::ceil(field.size() / cell), 2) * 8.0;
-            double footprint = 2048.0 * 2048.0 * 4.0 + double(placed) * 2.0 * 16.0;
-            rows.push_back({"memory per instance, scatter working set", (double(st->candidates) * 8.0 + poissonGrid + footprint) / double(placed), "bytes",
-                            "transient: candidates, Poisson grid, footprint grid and entries"});
-            rows.push_back({"memory per instance, GPU", double(kInstanceBlockBytes + sizeof(uint32_t)), "bytes",
-                            "instance block (transform, normal matrix, deposit parameters) + visible index"});
+        if (exp == 6) {
+            rows.push_back({"memory per instance, scatter", double(r->instances.capacity() * sizeof(ScatterInstance) + r->footprints.capacity() * sizeof(glm::vec3)) / double(placed),
+                            "bytes", "the scatter result (position, rotation, scale, ids) and its footprints"});
+            rows.push_back({"memory per instance, world row", double(sizeof(RowId) + sizeof(glm::mat4) + sizeof(DepositParams) + sizeof(int32_t) + sizeof(glm::vec3)),
+                            "bytes", "id, matrix, resolved deposit block, preset, shelter direction"});
+            rows.push_back({"memory per instance, GPU", double(18 * 16 + sizeof(uint32_t)), "bytes",
+                            "instance columns (model, normal matrix, 11 deposit vec4) + visible index"});
         }
     }
 
     // [GL rows]
     Result<std::unique_ptr<GlContext>> ctx = GlContext::createHeadless();
-    if (!ctx) {
-        std::fprintf(stderr, "error: %s\n", ctx.error().c_str());
-        return 1;
-    }
+    if (!ctx) return fail(ctx.error(), 1);
     const std::string device = (*ctx)->renderer();
     if (matches("first frame", filter)) {
         // From a fresh renderer: shader compilation, upload, one frame at the scene's size, readback.
         auto t0 = std::chrono::steady_clock::now();
         auto r = Renderer::create();
-        if (!r) {
-            std::fprintf(stderr, "error: %s\n", r.error().c_str());
-            return 1;
-        }
-        (void)(*r)->upload(*scene, *assets);
-        Result<Image> img = (*r)->render(*scene, *scene->findCamera(""), {});
-        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (!r) return fail(r.error(), 1);
+        Result<Image> img = (*r)->renderImage(**world, *scene->findCamera(""), {});
+        if (!img) return fail(img.error(), 1);
         char note[96];
-        std::snprintf(note, sizeof note, "%dx%d, %d samples, compile+upload+draw+readback", scene->render.width,
-                      scene->render.height, scene->render.samples);
-        rows.push_back({"first frame", ms, "ms", note});
+        std::snprintf(note, sizeof note, "%dx%d, %d samples, compile+upload+draw+readback", scene->render.width, scene->render.height,
+                      scene->render.samples);
+        rows.push_back({"first frame", msSince(t0), "ms", note});
     }
     // Frame time against instance count: the default terrain and one layer of N rocks.
     for (int n : {1000, 10000, 100000}) {
         std::string name = "frame 1280x720, " + std::to_string(n) + " rocks";
         if (!matches(name, filter)) continue;
-        Scene s = *scene;
-        ScatterLayer L;
-        L.name = "bench";
-        L.seed = 8;
-        L.count = n;
-        L.spacing = 0.3f;
-        L.scale = {0.12f, 0.25f};
-        L.rotation = RotationMode::Random;
-        L.avoidOverlap = false;
-        s.layers = {L};
-        SceneAssets a = *assets;
-        a.layerMasks.assign(1, Image());
-        if (Status st = rescatter(s, a); !st) {
-            std::fprintf(stderr, "error: %s\n", st.error().c_str());
-            return 1;
-        }
+        Result<std::unique_ptr<World>> w = World::create(withRocks(*scene, n));
+        if (!w) return fail(w.error(), 1);
         auto r = Renderer::create();
-        if (!r) {
-            std::fprintf(stderr, "error: %s\n", r.error().c_str());
-            return 1;
-        }
-        (void)(*r)->upload(s, a);
+        if (!r) return fail(r.error(), 1);
         RenderOptions o{.width = 1280, .height = 720};
-        (void)(*r)->render(s, *s.findCamera(""), o);  // warm-up: programs, buffers
-        double ms = medianMs(3, [&] { (void)(*r)->render(s, *s.findCamera(""), o); });
+        (void)(*r)->renderImage(**w, *scene->findCamera(""), o);  // warm-up: programs, buffers, maps
+        double ms = medianMs(3, [&] { (void)(*r)->renderImage(**w, *scene->findCamera(""), o); });
         const FrameStats& st = (*r)->lastStats();
         char note[200];
         std::snprintf(note, sizeof note, "%d draw calls (%d shadow), %zu drawn / %zu culled, LOD %zu/%zu/%zu, %.1f M triangles, %d samples",
-                      st.drawCalls, st.shadowDrawCalls, st.instances, st.culled, st.lodInstances[0], st.lodInstances[1],
-                      st.lodInstances[2], double(st.triangles) * 1e-6, s.render.samples);
+                      st.drawCalls, st.shadowDrawCalls, st.instances, st.culled, st.lodInstances[0], st.lodInstances[1], st.lodInstances[2],
+                      double(st.triangles) * 1e-6, scene->render.samples);
         rows.push_back({name, ms, "ms", note});
     }
-    if (matches("fill", filter)) {
-        Result<std::vector<FillResult>> fill = runFillBenchmark(*assets, {.width = 1920, .height = 1080, .rounds = rounds, .drawsPerRound = 4, .shaderDir = ""});
-        if (!fill) {
-            std::fprintf(stderr, "error: %s\n", fill.error().c_str());
-            return 1;
+
+    // [Edit rows] an edit to new pixels: apply (document + world), upload (sync), and a 960x540
+    // one-sample frame, on the default level; medians over alternating values.
+    if (matches("edit", filter)) {
+        auto r = Renderer::create();
+        if (!r) return fail(r.error(), 1);
+        Result<std::unique_ptr<RenderTarget>> target = RenderTarget::create(960, 540, 1);
+        if (!target) return fail(target.error(), 1);
+        World& w = **world;
+        const Camera cam = *scene->findCamera("");
+        const RenderOptions o;
+        if (Status s = (*r)->render(w, cam, o, **target); !s) return fail(s.error(), 1);
+        (*r)->finish();
+        struct EditCase {
+            std::string name;
+            Address address;
+            PropValue a, b;
+            World* world;
+        };
+        // One scattered instance of the first layer (its override record made by a first edit).
+        const ScatterLayer& L0 = scene->layers.front();
+        const long firstRow = long(w.table().layerBegin[0]);
+        const Address one = w.addressOf(size_t(firstRow)).with("deposit", "coverage");
+        (void)w.apply(setProperty(one, 0.3f));
+        const Address slope = Address::layer(scene->layers.back().id).with("", "slope");
+        const glm::vec2 s0 = scene->layers.back().slope;
+        std::vector<EditCase> cases = {
+            {"edit: one instance's coverage", one, 0.7f, 0.3f, &w},
+            {"edit: one layer's coverage (" + std::to_string(w.table().layerBegin[1] - w.table().layerBegin[0]) + " rows)",
+             Address::layer(L0.id).with("deposit", "coverage"), 0.62f, 0.38f, &w},
+            {"edit: a layer's slope rule", slope, glm::vec2(s0.x, s0.y - 6.f), s0, &w},
+            {"edit: the sun direction", Address::of(ObjectKind::Sun).with("", "direction"), glm::vec3(0.5f, 0.7f, 0.2f), scene->sun.direction, &w},
+        };
+        for (const EditCase& c : cases) {
+            if (!matches(c.name, filter) && !matches("edit", filter)) continue;
+            std::vector<double> apply, upload, frame;
+            size_t bytes = 0;
+            int shadow = 0, shelter = 0;
+            for (int k = 0; k < 9; ++k) {
+                auto t0 = std::chrono::steady_clock::now();
+                Result<Edit> inv = c.world->apply(setProperty(c.address, k % 2 ? c.b : c.a));
+                if (!inv) return fail(inv.error(), 1);
+                apply.push_back(msSince(t0));
+                t0 = std::chrono::steady_clock::now();
+                (void)(*r)->sync(*c.world);
+                (*r)->finish();
+                upload.push_back(msSince(t0));
+                bytes = (*r)->lastSync().bytesUploaded;
+                t0 = std::chrono::steady_clock::now();
+                (void)(*r)->render(*c.world, cam, o, **target);
+                (*r)->finish();
+                frame.push_back(msSince(t0));
+                shadow += (*r)->lastStats().shadowRefreshed;
+                shelter += (*r)->lastStats().shelterRefreshed;
+            }
+            char note[200];
+            std::snprintf(note, sizeof note, "apply %.3f ms + upload %.3f ms (%zu bytes) + frame %.1f ms; maps re-rendered: shadow %d/9, shelter %d/9",
+                          median(apply), median(upload), bytes, median(frame), shadow, shelter);
+            rows.push_back({c.name, median(apply) + median(upload) + median(frame), "ms", note});
+            rows.push_back({c.name + ", apply + upload", median(apply) + median(upload), "ms", std::to_string(bytes) + " bytes uploaded"});
         }
+        // A 100 000-instance layer's coverage: apply + upload (the target is under 5 ms).
+        {
+            Result<std::unique_ptr<World>> big = World::create(withRocks(*scene, 100000));
+            if (!big) return fail(big.error(), 1);
+            (void)(*r)->render(**big, cam, o, **target);
+            (*r)->finish();
+            std::vector<double> t;
+            size_t bytes = 0;
+            for (int k = 0; k < 9; ++k) {
+                auto t0 = std::chrono::steady_clock::now();
+                (void)(*big)->apply(setProperty(Address::layer(1).with("deposit", "coverage"), k % 2 ? 0.4f : 0.6f));
+                (void)(*r)->sync(**big);
+                (*r)->finish();
+                t.push_back(msSince(t0));
+                bytes = (*r)->lastSync().bytesUploaded;
+            }
+            rows.push_back({"edit: a 100 000-instance layer's coverage, apply + upload", median(t), "ms", std::to_string(bytes) + " bytes uploaded"});
+        }
+    }
+    // [Viewport] the default level at 960x540, one sample, the camera orbiting its target.
+    if (matches("viewport", filter)) {
+        auto r = Renderer::create();
+        if (!r) return fail(r.error(), 1);
+        Result<std::unique_ptr<RenderTarget>> target = RenderTarget::create(960, 540, 1);
+        if (!target) return fail(target.error(), 1);
+        const Camera start = *scene->findCamera("");
+        auto orbit = [&](float degrees) {
+            Camera c = start;
+            const glm::vec3 off = c.position - c.target;
+            c.position = c.target + glm::vec3(glm::rotate(glm::mat4(1.f), glm::radians(degrees), glm::vec3(0, 1, 0)) * glm::vec4(off, 0.f));
+            return c;
+        };
+        (void)(*r)->render(**world, orbit(0.f), {}, **target);
+        (*r)->finish();
+        std::vector<double> t;
+        int refreshed = 0;
+        for (int k = 1; k <= 24; ++k) {
+            auto t0 = std::chrono::steady_clock::now();
+            (void)(*r)->render(**world, orbit(float(k) * 5.f), {}, **target);
+            (*r)->finish();
+            t.push_back(msSince(t0));
+            refreshed += (*r)->lastStats().shadowRefreshed + (*r)->lastStats().shelterRefreshed;
+        }
+        const FrameStats& st = (*r)->lastStats();
+        char note[200];
+        std::snprintf(note, sizeof note, "median of 24 frames orbiting 120 deg; maps re-rendered: %d; %d draw calls, %zu rocks drawn", refreshed,
+                      st.drawCalls, st.instances);
+        rows.push_back({"viewport 960x540, 1 sample, orbiting", median(t), "ms", note});
+    }
+    if (matches("fill", filter)) {
+        Result<std::vector<FillResult>> fill = runFillBenchmark(**world, 1920, 1080, rounds, 4);
+        if (!fill) return fail(fill.error(), 1);
         double phong = 0.0;
         for (const FillResult& f : *fill)
             if (f.name == "BasicPhong") phong = f.mpixPerSecond;

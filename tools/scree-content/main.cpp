@@ -14,7 +14,7 @@
 #include "asset/UvRaster.h"
 #include "bake/CavityBake.h"
 #include "core/FileIO.h"
-#include "scene/SceneAssets.h"
+#include "world/AssetCache.h"
 
 using namespace scree;
 

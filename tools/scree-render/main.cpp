@@ -7,9 +7,10 @@
 
 #include "core/FileIO.h"
 #include "render/GlContext.h"
+#include "render/Output.h"
 #include "render/Renderer.h"
 #include "scene/Scene.h"
-#include "scene/SceneAssets.h"
+#include "world/World.h"
 
 using namespace scree;
 
@@ -83,8 +84,8 @@ int main(int argc, char** argv) {
     }
     const Camera* cam = scene->findCamera(cameraName);
     if (!cam) return fail(scenePath + ": no camera named \"" + cameraName + "\"", 2);
-    Result<SceneAssets> assets = loadSceneAssets(*scene);
-    if (!assets) return fail(assets.error(), 2);
+    Result<std::unique_ptr<World>> world = World::create(*scene);
+    if (!world) return fail(world.error(), 2);
     lap("load scene + assets");
 
     Result<std::unique_ptr<GlContext>> ctx = GlContext::createHeadless();
@@ -92,9 +93,9 @@ int main(int argc, char** argv) {
     if (verbose) std::fprintf(stderr, "scree-render: GL %s (%s)\n", (*ctx)->renderer().c_str(), (*ctx)->platform().c_str());
     Result<std::unique_ptr<Renderer>> renderer = Renderer::create();
     if (!renderer) return fail(renderer.error(), 1);
-    if (Status s = (*renderer)->upload(*scene, *assets); !s) return fail(s.error(), 1);
+    if (Status s = (*renderer)->sync(**world); !s) return fail(s.error(), 1);
     lap("context + upload");
-    Result<Image> img = (*renderer)->render(*scene, *cam, opts);
+    Result<Image> img = (*renderer)->renderImage(**world, *cam, opts);
     if (!img) return fail(img.error(), 1);
     lap("render");
     if (verbose) {

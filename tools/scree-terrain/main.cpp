@@ -10,7 +10,7 @@
 
 #include "core/FileIO.h"
 #include "core/Json.h"
-#include "scene/SceneAssets.h"
+#include "world/AssetCache.h"
 #include "terrain/HeightmapIO.h"
 
 using namespace scree;

@@ -1,0 +1,65 @@
+// Internal to render/: frustum culling and LOD selection, on the CPU. A rock is a bounding sphere
+// (InstanceBuffer::spheres), a terrain chunk a box; both sort into LOD groups for one instanced
+// draw per LOD.
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+#include "render/Renderer.h"
+
+namespace scree::gpu {
+
+struct Frustum {
+    glm::vec4 planes[6];  // inside: dot(plane.xyz, p) + plane.w >= 0
+    explicit Frustum(const glm::mat4& viewProj);
+    bool sphere(const glm::vec3& c, float r) const;  // false only when wholly outside a plane
+    bool box(const glm::vec3& lo, const glm::vec3& hi) const;
+};
+
+struct TerrainChunk {
+    glm::ivec2 firstPost;
+    glm::vec3 lo, hi;  // world bounds (skirts included)
+};
+
+// LOD by projected radius: above 60 px the finest (L), above 20 px L-1, else the cage's.
+int rockLodForPixels(float radiusPixels);
+
+// Rock instances inside `frustum`, grouped by LOD (lodOf: sphere -> LOD). `out` gets the rows,
+// LOD 0 first; counts[l] how many of each.
+template <class LodOf>
+void selectInstances(const std::vector<glm::vec4>& spheres, const Frustum& frustum, bool cull, int lods, LodOf lodOf,
+                     std::vector<uint32_t>& out, size_t counts[3]) {
+    std::vector<uint32_t> byLod[3];
+    for (size_t i = 0; i < spheres.size(); ++i) {
+        const glm::vec4& s = spheres[i];
+        if (cull && !frustum.sphere(glm::vec3(s), s.w)) continue;
+        int lod = cull ? std::clamp(lodOf(s), 0, lods - 1) : 0;
+        byLod[lod].push_back(uint32_t(i));
+    }
+    out.clear();
+    for (int l = 0; l < 3; ++l) {
+        counts[l] = byLod[l].size();
+        out.insert(out.end(), byLod[l].begin(), byLod[l].end());
+    }
+}
+
+// Terrain chunks inside `frustum` by LOD; `out` gets (first post, stride) per chunk.
+template <class LodOf>
+void selectChunks(const std::vector<TerrainChunk>& chunks, const Frustum& frustum, bool cull, LodOf lodOf, std::vector<glm::ivec4>& out,
+                  size_t counts[kTerrainLodCount]) {
+    std::vector<glm::ivec4> byLod[kTerrainLodCount];
+    for (const TerrainChunk& c : chunks) {
+        if (cull && !frustum.box(c.lo, c.hi)) continue;
+        int lod = cull ? std::clamp(lodOf(c), 0, kTerrainLodCount - 1) : 0;
+        byLod[lod].push_back(glm::ivec4(c.firstPost, 1 << lod, 0));
+    }
+    out.clear();
+    for (int l = 0; l < kTerrainLodCount; ++l) {
+        counts[l] = byLod[l].size();
+        out.insert(out.end(), byLod[l].begin(), byLod[l].end());
+    }
+}
+
+}  // namespace scree::gpu

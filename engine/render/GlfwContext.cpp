@@ -1,0 +1,59 @@
+// The window context (the editor): a GLFW window with an OpenGL 4.5 core context.
+#include <epoxy/gl.h>
+// GLFW after epoxy: it must not pull in its own GL header.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "core/Log.h"
+#include "render/GlContext.h"
+
+namespace scree {
+
+namespace {
+int gWindows = 0;
+std::string gGlfwError;
+void onGlfwError(int, const char* what) { gGlfwError = what ? what : "unknown"; }
+
+class GlfwContext final : public GlContext {
+public:
+    ~GlfwContext() override {
+        if (mWindow) glfwDestroyWindow(mWindow);
+        if (--gWindows == 0) glfwTerminate();
+    }
+    void makeCurrent() override { glfwMakeContextCurrent(mWindow); }
+    void swapBuffers() override { glfwSwapBuffers(mWindow); }
+    glm::ivec2 framebufferSize() const override {
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(mWindow, &w, &h);
+        return {w, h};
+    }
+    void* nativeWindow() const override { return mWindow; }
+    GLFWwindow* mWindow = nullptr;
+    using GlContext::queryCurrent;
+};
+}  // namespace
+
+Result<std::unique_ptr<GlContext>> GlContext::createWindow(const WindowDesc& d) {
+    glfwSetErrorCallback(onGlfwError);
+    if (gWindows == 0 && !glfwInit()) return makeError("GLFW: cannot initialise (" + gGlfwError + "); is there a display (DISPLAY, or Xvfb)?");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_VISIBLE, d.visible ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_TRUE);
+    GLFWwindow* w = glfwCreateWindow(d.width, d.height, d.title.c_str(), nullptr, nullptr);
+    if (!w) {
+        if (gWindows == 0) glfwTerminate();
+        return makeError("GLFW: cannot open a window with an OpenGL 4.5 core context (" + gGlfwError + ")");
+    }
+    ++gWindows;
+    std::unique_ptr<GlfwContext> ctx(new GlfwContext());
+    ctx->mWindow = w;
+    glfwMakeContextCurrent(w);
+    glfwSwapInterval(d.vsync ? 1 : 0);
+    if (Status s = ctx->queryCurrent("GLFW", "GLFW"); !s) return s.takeError();
+    return std::unique_ptr<GlContext>(std::move(ctx));
+}
+
+}  // namespace scree

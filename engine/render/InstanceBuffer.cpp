@@ -1,0 +1,227 @@
+#include "render/InstanceBuffer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+namespace scree::gpu {
+
+namespace {
+// Which GPU columns a row field touches: bit g for group g, and kMatrices for the model and normal
+// matrices.
+constexpr uint32_t kMatrices = 1u << 30;
+constexpr uint32_t kAllGroups = (1u << kGroupCount) - 1;
+
+const std::array<uint32_t, kDepositParamCount>& groupsPerParam() {
+    static const std::array<uint32_t, kDepositParamCount> table = [] {
+        std::array<uint32_t, kDepositParamCount> g{};
+        auto set = [&](const char* name, std::initializer_list<int> groups) {
+            uint32_t b = 0;
+            for (int x : groups) b |= 1u << x;
+            g[size_t(depositProperties().indexOf(name))] = b;
+        };
+        set("coverage", {kCoverage});
+        set("transition", {kCoverage});
+        set("thickness", {kCoverage});
+        set("shadow_width", {kCoverage});
+        set("shadow_color", {kShadowColor});
+        set("direction", {kDirection});
+        set("profile", {kDirection});
+        set("specular_strength", {kRimLight});
+        set("specular_deposit_strength", {kRimLightDeposit});
+        set("glossiness", {kGloss});
+        set("glossiness_deposit", {kGloss});
+        set("deposit_tiling", {kDepositXform});
+        set("normal_deposit_strength", {kGloss});
+        set("detail_tiling", {kDepositOffset});
+        set("rim_light", {kRimLight});
+        set("rim_light_deposit", {kRimLightDeposit});
+        set("rim_power", {kShadowColor});
+        set("deposit_color", {kDepositColor, kPackedColor});
+        set("crevice", {kGloss});
+        set("shelter", {kShelter});
+        set("texture_offset", {kDepositOffset});
+        set("texture_rotation", {kDepositXform});
+        return g;
+    }();
+    return table;
+}
+
+uint32_t groupsOf(uint64_t fields) {
+    uint32_t g = 0;
+    const auto& per = groupsPerParam();
+    for (size_t i = 0; i < kDepositParamCount; ++i)
+        if ((fields >> i) & 1u) g |= per[i];
+    if (fields & rowfield::kPreset) g |= (1u << kDepositOffset) | (1u << kDepositColor) | (1u << kPackedColor);
+    if (fields & rowfield::kShelter) g |= 1u << kShelter;
+    if (fields & rowfield::kTransform) g |= kMatrices;
+    return g;
+}
+}  // namespace
+
+void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint64_t fields) {
+    const uint32_t groups = groupsOf(fields);
+    if (groups & kMatrices) {
+        const glm::mat4& m = in.model;
+        for (int c = 0; c < 4; ++c) cpu[modelBase() + row * 4 + size_t(c)] = m[c];
+        const glm::mat3 n = glm::inverseTranspose(glm::mat3(m));
+        for (int c = 0; c < 3; ++c) cpu[normalBase(capacity) + row * 3 + size_t(c)] = glm::vec4(n[c], 0.f);
+    }
+    const DepositParams& p = in.params;
+    auto put = [&](int g, glm::vec4 v) {
+        if (groups & (1u << g)) cpu[groupBase(g, capacity) + row] = v;
+    };
+    put(kCoverage, {p.coverage, p.transition, p.thickness, p.shadowWidth});
+    if (groups & (1u << kDirection)) {
+        const glm::vec3 d = glm::length(p.direction) > 1e-6f ? glm::normalize(p.direction) : glm::vec3(0, 1, 0);
+        put(kDirection, {d, float(p.profile)});
+    }
+    put(kShadowColor, {p.shadowColor, p.rimPower});
+    put(kRimLight, {p.rimLight, p.specularStrength});
+    put(kRimLightDeposit, {p.rimLightDeposit, p.specularDepositStrength});
+    put(kGloss, {p.glossiness, p.glossinessDeposit, p.normalDepositStrength, p.crevice});
+    if (groups & (1u << kDepositXform)) {
+        const float a = glm::radians(p.textureRotation);
+        put(kDepositXform, {p.depositTiling * std::cos(a), p.depositTiling * std::sin(a), std::cos(a), std::sin(a)});
+    }
+    put(kDepositOffset, {p.textureOffset, p.detailTiling, float(in.preset)});
+    put(kDepositColor, {p.depositColor, in.mapping == DepositMapping::Triplanar ? 1.f : 0.f});
+    put(kPackedColor, {p.depositColor * in.packedColor, 0.f});
+    put(kShelter, {float(in.shelterMap), p.shelter, 0.f, 0.f});
+}
+
+void InstanceBuffer::packRow(const World& w, size_t row, uint64_t fields) {
+    const InstanceTable& t = w.table();
+    const std::vector<PresetImages>& maps = w.presetMaps();
+    const size_t preset = size_t(std::clamp(int(t.preset[row]), 0, int(maps.size()) - 1));
+    packInstanceColumns({t.model[row], t.deposit[row], int(preset), w.presets().presets()[preset].mapping, maps[preset].packedColor, mShelterIndex[row]},
+                        mCpu, mCapacity, row, fields);
+    if ((fields & rowfield::kTransform) && row < mRocks) {
+        const glm::mat4& m = t.model[row];
+        const float s = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+        mSpheres[row] = glm::vec4(glm::vec3(m[3]), w.rock().radius * s);
+    }
+}
+
+// Shelter maps: one per distinct direction (within about 1 degree), at most kMaxShelterMaps, in
+// the order rows first use them; the directions after that use the closest map. A row without
+// shelter has none (-1).
+void InstanceBuffer::assignShelterMaps(const World& w, std::vector<int>& index, bool& changed) {
+    const InstanceTable& t = w.table();
+    std::vector<glm::vec3> dirs;
+    index.assign(t.size(), -1);
+    for (size_t row = 0; row < t.size(); ++row) {
+        if (t.deposit[row].shelter <= 0.f) continue;
+        const glm::vec3& d = t.shelterDirection[row];
+        int best = -1;
+        float bestDot = -2.f;
+        for (size_t k = 0; k < dirs.size(); ++k) {
+            float x = glm::dot(dirs[k], d);
+            if (x > bestDot) bestDot = x, best = int(k);
+        }
+        if (bestDot > 0.99985f) {
+            index[row] = best;
+        } else if (int(dirs.size()) < kMaxShelterMaps) {
+            dirs.push_back(d);
+            index[row] = int(dirs.size()) - 1;
+        } else {
+            index[row] = best;
+        }
+    }
+    changed = dirs != mShelterDirections;
+    mShelterDirections = std::move(dirs);
+}
+
+void InstanceBuffer::upload(size_t begin, size_t end, uint64_t fields, SyncResult& r) {
+    if (begin >= end) return;
+    const uint32_t groups = groupsOf(fields);
+    auto sub = [&](size_t base, size_t perRow) {
+        const size_t first = base + begin * perRow, count = (end - begin) * perRow;
+        glNamedBufferSubData(mBuffer.id(), GLintptr(first * sizeof(glm::vec4)), GLsizeiptr(count * sizeof(glm::vec4)), &mCpu[first]);
+        r.bytesUploaded += count * sizeof(glm::vec4);
+    };
+    if (groups & kMatrices) {
+        sub(modelBase(), kModelVec4);
+        sub(normalBase(mCapacity), kNormalVec4);
+    }
+    for (int g = 0; g < kGroupCount; ++g)
+        if (groups & (1u << g)) sub(groupBase(g, mCapacity), 1);
+}
+
+InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChanges& changes) {
+    SyncResult r;
+    const InstanceTable& t = w.table();
+    bool full = changes.everything || !mBuffer;
+    if (!mBuffer || t.size() > mCapacity) {
+        mCapacity = std::max<size_t>(t.size(), 256) * 3 / 2;
+        mBuffer = gl::createBuffer();
+        glNamedBufferData(mBuffer.id(), GLsizeiptr(mCapacity * kVec4PerRow * sizeof(glm::vec4)), nullptr, GL_DYNAMIC_DRAW);
+        mCpu.assign(mCapacity * kVec4PerRow, glm::vec4(0.f));
+        r.recreated = full = true;
+    }
+    mRows = t.size();
+    mRocks = t.hasTerrain ? t.size() - 1 : t.size();
+    mTerrainRow = t.hasTerrain ? int(t.terrainRow()) : -1;
+    mSpheres.resize(mRocks);
+
+    // The rows to pack, and their fields.
+    std::vector<WorldChanges::Rows> dirty;
+    if (full) {
+        dirty.push_back({0, mRows, rowfield::kAll});
+    } else {
+        if (changes.rowsMoved) dirty.push_back({std::min(changes.movedFrom, mRows), mRows, rowfield::kAll});
+        for (const WorldChanges::Rows& d : changes.rows) dirty.push_back({std::min(d.begin, mRows), std::min(d.end, mRows), d.fields});
+        if (changes.presetMaps) dirty.push_back({0, mRows, rowfield::kPreset});
+        if (changes.rock) dirty.push_back({0, mRocks, rowfield::kTransform});
+    }
+    uint64_t any = 0;
+    for (const auto& d : dirty) {
+        any |= d.fields;
+        r.castersChanged |= (d.fields & rowfield::kTransform) && d.begin < std::min(d.end, mRocks);
+    }
+    r.castersChanged |= full || changes.rowsMoved || changes.rock;
+
+    // Shelter maps follow the directions: re-assigned when a direction or shelter amount changed.
+    if (any & (rowfield::kShelter | rowfield::kPreset)) {
+        std::vector<int> index;
+        bool changedSet = false;
+        const std::vector<int> old = mShelterIndex;
+        assignShelterMaps(w, index, changedSet);
+        mShelterIndex = std::move(index);
+        r.directionsChanged = changedSet || full;
+        if (!full && old.size() == mShelterIndex.size()) {
+            // Rows whose map changed (a direction appeared or went) need their shelter column again.
+            size_t b = SIZE_MAX, e = 0;
+            for (size_t row = 0; row < mRows; ++row)
+                if (old[row] != mShelterIndex[row]) b = std::min(b, row), e = row + 1;
+            if (b < e) dirty.push_back({b, e, rowfield::kShelter});
+        } else if (!full) {
+            dirty.push_back({0, mRows, rowfield::kShelter});
+        }
+    } else if (mShelterIndex.size() != mRows) {
+        bool changedSet = false;
+        assignShelterMaps(w, mShelterIndex, changedSet);
+        r.directionsChanged = true;
+    }
+    for (const auto& d : dirty) {
+        for (size_t row = d.begin; row < d.end; ++row) packRow(w, row, d.fields);
+        r.rowsPacked += d.end - d.begin;
+        upload(d.begin, d.end, d.fields, r);
+    }
+    if (full || (any & (rowfield::kPreset | rowfield::kShelter))) {
+        mMappings = 0;
+        mShelterInUse = false;
+        for (size_t row = 0; row < mRows; ++row) {
+            const size_t preset = size_t(std::clamp(int(t.preset[row]), 0, int(w.presetMaps().size()) - 1));
+            const DepositMapping m = w.presets().presets()[preset].mapping;
+            if (int(row) == mTerrainRow) mTerrainMapping = int(m);
+            else mMappings |= m == DepositMapping::Triplanar ? 2u : 1u;
+            mShelterInUse |= mShelterIndex[row] >= 0;
+        }
+    }
+    return r;
+}
+
+}  // namespace scree::gpu

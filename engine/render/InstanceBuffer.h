@@ -1,0 +1,67 @@
+// Internal to render/: the world's instance table on the GPU (columns, render/GpuLayout.h), with a
+// CPU mirror. sync() packs only the rows and columns the world says changed and uploads them as
+// sub-ranges; the buffer is recreated only when the rows outgrow its capacity.
+#pragma once
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+#include "render/GlObjects.h"
+#include "render/GpuLayout.h"
+#include "world/World.h"
+
+namespace scree::gpu {
+
+// One row's inputs, and the packing of the columns that `fields` (rowfield bits) touch.
+struct InstanceColumns {
+    glm::mat4 model;
+    DepositParams params;
+    int preset = 0;                 // texture array layer
+    DepositMapping mapping = DepositMapping::Uv;
+    glm::vec3 packedColor{1.f};     // the preset's colouriser (merged form)
+    int shelterMap = -1;
+};
+void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint64_t fields);
+
+class InstanceBuffer {
+public:
+    struct SyncResult {
+        size_t rowsPacked = 0;
+        size_t bytesUploaded = 0;
+        bool recreated = false;
+        bool castersChanged = false;      // a row moved, appeared or disappeared
+        bool directionsChanged = false;   // the set of shelter directions (or their maps) changed
+    };
+    // Brings the GPU copy up to `world`'s table; `changes` says what changed since the last call
+    // (everything on the first).
+    SyncResult sync(const World& world, const WorldChanges& changes);
+
+    GLuint buffer() const { return mBuffer.id(); }
+    size_t capacity() const { return mCapacity; }
+    size_t rockCount() const { return mRocks; }        // rows before the terrain's
+    int terrainRow() const { return mTerrainRow; }     // -1 without a terrain
+    const std::vector<glm::vec4>& spheres() const { return mSpheres; }  // per rock row: centre, radius
+    const std::vector<glm::vec3>& shelterDirections() const { return mShelterDirections; }
+    unsigned mappingsInUse() const { return mMappings; }  // rocks: bit 0 UV, bit 1 triplanar
+    int terrainMapping() const { return mTerrainMapping; }
+    bool shelterInUse() const { return mShelterInUse; }
+
+private:
+    void packRow(const World& w, size_t row, uint64_t fields);
+    void assignShelterMaps(const World& w, std::vector<int>& index, bool& changed);
+    void upload(size_t begin, size_t end, uint64_t fields, SyncResult& r);
+
+    gl::Buffer mBuffer;
+    size_t mCapacity = 0, mRows = 0, mRocks = 0;
+    int mTerrainRow = -1;
+    std::vector<glm::vec4> mCpu;  // the whole buffer, columns as on the GPU
+    std::vector<glm::vec4> mSpheres;
+    std::vector<glm::vec3> mShelterDirections;
+    std::vector<int> mShelterIndex;  // per row
+    unsigned mMappings = 0;
+    int mTerrainMapping = 0;
+    bool mShelterInUse = false;
+};
+
+}  // namespace scree::gpu

@@ -1,0 +1,109 @@
+// Internal to render/: what the renderer keeps on the GPU, shared by its parts (Renderer.cpp
+// orchestrates; DepthPasses.cpp, Picking.cpp draw with it).
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "render/Culling.h"
+#include "render/GlContext.h"
+#include "render/GlObjects.h"
+#include "render/GpuLayout.h"
+#include "render/GpuResources.h"
+#include "render/InstanceBuffer.h"
+#include "render/RenderTargetImpl.h"
+#include "render/Renderer.h"
+#include "render/ShaderLibrary.h"
+#include "render/TerrainPatches.h"
+
+namespace scree {
+
+// A storage buffer that grows (and only then is recreated).
+struct DynamicBuffer {
+    gl::Buffer buffer;
+    size_t capacity = 0;
+    void upload(const void* data, size_t bytes);
+};
+
+// A directional depth map (the sun's shadow, a shelter map) and what it was rendered from.
+struct DepthMapCache {
+    bool valid = false;
+    glm::mat4 viewProj{0.f};
+    uint64_t casters = 0, terrain = 0;
+    glm::vec3 direction{0.f};
+    bool matches(const glm::mat4& vp, uint64_t c, uint64_t t, const glm::vec3& d) const {
+        return valid && viewProj == vp && casters == c && terrain == t && direction == d;
+    }
+    void set(const glm::mat4& vp, uint64_t c, uint64_t t, const glm::vec3& d) {
+        valid = true, viewProj = vp, casters = c, terrain = t, direction = d;
+    }
+};
+
+struct Renderer::State {
+    explicit State(std::string dir) : shaders(std::move(dir)) {}
+    ShaderLibrary shaders;
+    gl::Buffer frameUbo;
+    // The rock: all LODs in one vertex/index buffer pair.
+    gpu::Mesh rock;
+    std::vector<GLint> lodBaseVertex;
+    std::vector<size_t> lodFirstIndex;
+    std::vector<GLsizei> lodIndexCount;
+    gpu::Material rockMaps, terrainMaps;
+    gl::Texture depositArrays[3];  // per preset: diffuse+specular, normal, packed (units 6, 7, 8)
+    gpu::TerrainPatches terrain;
+    gpu::InstanceBuffer instances;
+    DynamicBuffer visible, chunks, casters, casterChunks;
+    // Depth maps.
+    gl::Texture shadowMap;
+    gl::Framebuffer shadowFbo;
+    int shadowSize = 0;
+    DepthMapCache shadowCache;
+    gl::Texture shelterMaps;
+    gl::Framebuffer shelterFbo[kMaxShelterMaps];
+    int shelterSize = 0;
+    DepthMapCache shelterCache[kMaxShelterMaps];
+    // Picking: an integer id target with a depth texture.
+    gl::Framebuffer pickFbo;
+    gl::Texture pickIds, pickDepth;
+    int pickW = 0, pickH = 0;
+    // Presenting (tone map into a display texture or a window).
+    gl::VertexArray emptyVao;
+    std::unique_ptr<RenderTarget> scratch;  // renderImage()'s target
+    // What the GPU copy was made from.
+    const World* world = nullptr;
+    uint64_t revision = 0;
+    const RockAsset* rockAsset = nullptr;
+    const Heightfield* terrainAsset = nullptr;
+    const MaterialImages* rockMapsAsset = nullptr;
+    const MaterialImages* terrainMapsAsset = nullptr;
+    const std::vector<PresetImages>* presetMapsAsset = nullptr;
+    uint64_t castersGeneration = 1, terrainGeneration = 1;
+
+    Result<GLuint> program(const ShaderVariant& v);
+    Result<GLuint> depthProgram(bool terrain);
+    Result<GLuint> pickProgram(bool terrain);
+    void ensureShadowMap(int size);
+    void ensureShelterMaps(int size);
+    void uploadPresetMaps(const std::vector<PresetImages>& maps);
+    // Draws counts[l] rocks of each LOD from the visible list bound at binding 2, starting at `base`.
+    int drawRocks(GLuint program, const size_t counts[3], size_t base, size_t* triangles) const;
+};
+
+namespace gpu {
+
+// Directional depth maps cover a sphere around what the camera sees, up to a distance, or the
+// whole terrain when that is smaller; the centre is snapped to whole texels so the map does not
+// shimmer. The sphere is centred on the camera's target (the orbit pivot) when it is in view, so
+// orbiting keeps the map where it is.
+struct DirectionalFit {
+    glm::mat4 viewProj;
+    float texel;
+};
+DirectionalFit fitDirectional(const glm::vec3& dir, float distance, int size, const Camera& cam, const glm::mat4& view, float aspect,
+                              const TerrainPatches& terrain);
+
+// Renders depth from `viewProj` into `fbo`: rocks (LOD by their size in the map) and, when
+// `terrainCasts`, terrain chunks (LOD by the map's texel). Returns the draw calls.
+int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, GLuint fbo, int size, bool terrainCasts);
+
+}  // namespace gpu
+}  // namespace scree

@@ -1,0 +1,294 @@
+#include "scene/Edit.h"
+
+#include <algorithm>
+
+namespace scree {
+
+namespace {
+
+std::string where(const Address& a) { return a.str() + ": "; }
+
+Status checkPresetName(const Address& a, const std::string& name, const PresetLibrary* presets) {
+    if (name.empty()) return okStatus();  // inherit
+    if (!validPresetName(name)) return makeError(where(a) + "\"" + name.substr(0, 64) + "\" is not a preset name (1-64 of a-z, 0-9, _ and -)");
+    if (presets && !presets->find(name)) return makeError(where(a) + "unknown preset \"" + name + "\" (known: " + presets->names() + ")");
+    return okStatus();
+}
+
+Result<Edit> applySet(Scene& scene, PresetLibrary* presets, const SetProperty& set, const std::string& label) {
+    const Address& a = set.address;
+    Result<PropertyRef> ref = findProperty(a, scene, presets);
+    if (!ref) return ref.takeError();
+    Edit inverse;
+    inverse.label = label;
+
+    // A scattered instance without an override record: the record is made, and the inverse erases it.
+    if (a.kind == ObjectKind::LayerInstance && !ref->instanceOverride) {
+        if (std::holds_alternative<std::monostate>(set.value)) return Edit{SetProperty{a, std::monostate{}}, label};  // nothing to unset
+        ScatterLayer& L = scene.layers[size_t(scene.layerIndex(a.id))];
+        if (L.overrides.size() >= kMaxLayerOverrides)
+            return makeError(where(a) + "the layer has " + std::to_string(L.overrides.size()) + " overrides, the limit");
+        InstanceOverride rec;
+        rec.id = a.candidate;
+        L.overrides.push_back(rec);
+        Result<Edit> inner = applySet(scene, presets, set, label);
+        if (!inner) {
+            L.overrides.pop_back();
+            return inner.takeError();
+        }
+        return Edit{EraseOverride{a.id, a.candidate}, label};
+    }
+
+    if (ref->presetName) {
+        const std::string* name = std::get_if<std::string>(&set.value);
+        if (!name) return makeError(where(a) + "expected a preset name, got " + formatValue(set.value));
+        if (Status s = checkPresetName(a, *name, presets); !s) return s.takeError();
+        if (a.kind == ObjectKind::Preset) return makeError(where(a) + "a preset's terrain block cannot name another preset");
+        std::string old = ref->override->preset;
+        ref->override->preset = *name;
+        return Edit{SetProperty{a, old}, label};
+    }
+    const Property& p = *ref->property;
+    if (ref->override) {
+        PropValue old = ref->override->value(ref->index);
+        if (Status s = ref->override->setValue(ref->index, set.value); !s) return makeError(where(a) + s.error());
+        return Edit{SetProperty{a, old}, label};
+    }
+    // Plain properties, with the few rules a table row cannot say.
+    const std::string_view name = p.name;
+    PropValue value = set.value;
+    if (a.kind == ObjectKind::Layer && name == "count" && std::holds_alternative<std::monostate>(value))
+        value = int(-1);  // back to the density
+    const PropValue old = getValue(p, ref->object);
+    if (std::holds_alternative<std::monostate>(value) && p.type != PropType::OptVec3)
+        return makeError(where(a) + "this property cannot be unset");
+    if (!(a.kind == ObjectKind::Layer && name == "count" && value == PropValue(int(-1))))
+        if (Status s = checkValue(p, value); !s) return makeError(where(a) + s.error());
+    Address inverseAddress = a;
+    if (a.kind == ObjectKind::Layer && name == "name") {
+        const std::string& n = std::get<std::string>(value);
+        if (n.empty()) return makeError(where(a) + "a layer's name must not be empty");
+        const ScatterLayer* other = scene.findLayer(n);
+        if (other && other->id != a.id) return makeError(where(a) + "a layer named \"" + n + "\" exists already");
+    }
+    if (a.kind == ObjectKind::Layer && name == "asset" && std::get<std::string>(value) != scene.asset.name)
+        return makeError(where(a) + "no asset named \"" + std::get<std::string>(value) + "\" (this scene has \"" + scene.asset.name + "\")");
+    if (a.kind == ObjectKind::Camera && name == "name") {
+        const std::string& n = std::get<std::string>(value);
+        if (n.empty() || n.find('/') != std::string::npos) return makeError(where(a) + "a camera's name must be non-empty, without '/'");
+        if (n != a.name && scene.findCamera(n)) return makeError(where(a) + "a camera named \"" + n + "\" exists already");
+        inverseAddress.name = n;  // the camera is found by its new name from now on
+    }
+    if (a.kind == ObjectKind::Camera && (name == "near" || name == "far")) {
+        Camera c = *static_cast<Camera*>(ref->object);
+        (name == "near" ? c.nearPlane : c.farPlane) = std::get<float>(value);
+        if (c.farPlane <= c.nearPlane) return makeError(where(a) + "far must be greater than near");
+    }
+    if (a.kind == ObjectKind::Terrain && a.block == "heightmap") {
+        HeightmapImport h = scene.heightmapImport;
+        if (name == "min_height") h.minHeight = std::get<float>(value);
+        if (name == "max_height") h.maxHeight = std::get<float>(value);
+        if (h.maxHeight <= h.minHeight) return makeError(where(a) + "max_height must be above min_height");
+    }
+    visitField(p, ref->object, [&](auto& f) {
+        using T = std::remove_cvref_t<decltype(f)>;
+        if constexpr (std::is_same_v<T, std::optional<glm::vec3>>) {
+            if (std::holds_alternative<std::monostate>(value)) f.reset();
+            else f = std::get<glm::vec3>(value);
+        } else {
+            f = std::get<T>(value);
+        }
+    });
+    return Edit{SetProperty{inverseAddress, old}, label};
+}
+
+Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
+    const std::string& label = e.label;
+    if (const auto* set = std::get_if<SetProperty>(&e.op)) return applySet(scene, presets, *set, label);
+    if (const auto* ins = std::get_if<InsertInstance>(&e.op)) {
+        const Address a = Address::instance(ins->instance.id);
+        if (scene.instanceIndex(ins->instance.id) >= 0) return makeError(where(a) + "an instance with this id exists already");
+        if (ins->index > scene.instances.size()) return makeError(where(a) + "index past the end of the instances");
+        if (scene.instances.size() >= kMaxSceneInstances) return makeError(where(a) + "the scene has the most instances it can");
+        if (!ins->instance.deposit.preset.empty())
+            if (Status s = checkPresetName(a, ins->instance.deposit.preset, presets); !s) return s.takeError();
+        scene.instances.insert(scene.instances.begin() + std::ptrdiff_t(ins->index), ins->instance);
+        return Edit{EraseInstance{ins->instance.id}, label};
+    }
+    if (const auto* er = std::get_if<EraseInstance>(&e.op)) {
+        const int i = scene.instanceIndex(er->id);
+        if (i < 0) return makeError("instances/" + std::to_string(er->id) + ": no instance with id " + std::to_string(er->id));
+        InsertInstance back{scene.instances[size_t(i)], size_t(i)};
+        scene.instances.erase(scene.instances.begin() + i);
+        return Edit{back, label};
+    }
+    if (const auto* ins = std::get_if<InsertLayer>(&e.op)) {
+        const ScatterLayer& L = ins->layer;
+        const Address a = Address::layer(L.id);
+        if (L.id == 0) return makeError(where(a) + "a layer needs an id");
+        if (scene.layerIndex(L.id) >= 0) return makeError(where(a) + "a layer with this id exists already");
+        if (L.name.empty() || scene.findLayer(L.name)) return makeError(where(a) + "a layer needs a unique, non-empty name");
+        if (L.asset != scene.asset.name) return makeError(where(a) + "no asset named \"" + L.asset + "\"");
+        if (!scene.hasTerrain) return makeError(where(a) + "scatter layers need a terrain");
+        if (ins->index > scene.layers.size()) return makeError(where(a) + "index past the end of the layers");
+        if (scene.layers.size() >= kMaxScatterLayers) return makeError(where(a) + "the scene has the most layers it can");
+        scene.layers.insert(scene.layers.begin() + std::ptrdiff_t(ins->index), L);
+        return Edit{EraseLayer{L.id}, label};
+    }
+    if (const auto* er = std::get_if<EraseLayer>(&e.op)) {
+        const int i = scene.layerIndex(er->id);
+        if (i < 0) return makeError("layers/" + std::to_string(er->id) + ": no layer with id " + std::to_string(er->id));
+        InsertLayer back{scene.layers[size_t(i)], size_t(i)};
+        scene.layers.erase(scene.layers.begin() + i);
+        return Edit{back, label};
+    }
+    if (const auto* mv = std::get_if<MoveLayer>(&e.op)) {
+        const int i = scene.layerIndex(mv->id);
+        if (i < 0) return makeError("layers/" + std::to_string(mv->id) + ": no layer with id " + std::to_string(mv->id));
+        if (mv->index >= scene.layers.size()) return makeError("layers/" + std::to_string(mv->id) + ": index past the end of the layers");
+        ScatterLayer L = std::move(scene.layers[size_t(i)]);
+        scene.layers.erase(scene.layers.begin() + i);
+        scene.layers.insert(scene.layers.begin() + std::ptrdiff_t(mv->index), std::move(L));
+        return Edit{MoveLayer{mv->id, size_t(i)}, label};
+    }
+    if (const auto* ins = std::get_if<InsertOverride>(&e.op)) {
+        const Address a = Address::scattered(ins->layer, ins->record.id);
+        const int li = scene.layerIndex(ins->layer);
+        if (li < 0) return makeError(where(a) + "no layer with id " + std::to_string(ins->layer));
+        ScatterLayer& L = scene.layers[size_t(li)];
+        if (L.findOverride(ins->record.id)) return makeError(where(a) + "the instance has an override record already");
+        if (ins->index > L.overrides.size()) return makeError(where(a) + "index past the end of the overrides");
+        if (!ins->record.deposit.preset.empty())
+            if (Status s = checkPresetName(a, ins->record.deposit.preset, presets); !s) return s.takeError();
+        L.overrides.insert(L.overrides.begin() + std::ptrdiff_t(ins->index), ins->record);
+        return Edit{EraseOverride{ins->layer, ins->record.id}, label};
+    }
+    if (const auto* er = std::get_if<EraseOverride>(&e.op)) {
+        const Address a = Address::scattered(er->layer, er->candidate);
+        const int li = scene.layerIndex(er->layer);
+        if (li < 0) return makeError(where(a) + "no layer with id " + std::to_string(er->layer));
+        ScatterLayer& L = scene.layers[size_t(li)];
+        for (size_t k = 0; k < L.overrides.size(); ++k)
+            if (L.overrides[k].id == er->candidate) {
+                InsertOverride back{er->layer, L.overrides[k], k};
+                L.overrides.erase(L.overrides.begin() + std::ptrdiff_t(k));
+                return Edit{back, label};
+            }
+        return makeError(where(a) + "the instance has no override record");
+    }
+    const EditBatch& b = std::get<EditBatch>(e.op);
+    EditBatch inverse;
+    for (const Edit& x : b.edits) {
+        Result<Edit> inv = applyOne(scene, presets, x);
+        if (!inv) {
+            // Roll back what was applied: the document is as it was before the batch.
+            for (auto it = inverse.edits.rbegin(); it != inverse.edits.rend(); ++it) (void)applyOne(scene, presets, *it);
+            return inv.takeError();
+        }
+        inverse.edits.push_back(std::move(*inv));
+    }
+    std::reverse(inverse.edits.begin(), inverse.edits.end());
+    return Edit{std::move(inverse), label};
+}
+
+}  // namespace
+
+Result<Edit> applyEdit(Scene& scene, PresetLibrary* presets, const Edit& e) { return applyOne(scene, presets, e); }
+
+Edit setProperty(const Address& a, PropValue v, std::string label) {
+    if (label.empty()) label = a.property;
+    return Edit{SetProperty{a, std::move(v)}, std::move(label)};
+}
+
+Edit addInstance(const Scene& scene, Instance inst) {
+    if (inst.id == 0) inst.id = scene.nextInstanceId();
+    return Edit{InsertInstance{inst, scene.instances.size()}, "Add instance"};
+}
+
+Edit duplicateInstance(const Scene& scene, uint32_t id) {
+    const int i = scene.instanceIndex(id);
+    if (i < 0) return Edit{EditBatch{}, "Duplicate"};
+    Instance copy = scene.instances[size_t(i)];
+    copy.id = scene.nextInstanceId();
+    return Edit{InsertInstance{copy, size_t(i) + 1}, "Duplicate instance"};
+}
+
+Edit addLayer(const Scene& scene, ScatterLayer layer) {
+    if (layer.id == 0) layer.id = scene.nextLayerId();
+    if (layer.name.empty() || scene.findLayer(layer.name)) {
+        const std::string base = layer.name.empty() ? "layer" : layer.name;
+        for (int k = 1;; ++k) {
+            std::string n = base + " " + std::to_string(k);
+            if (!scene.findLayer(n)) {
+                layer.name = n;
+                break;
+            }
+        }
+    }
+    layer.asset = scene.asset.name;
+    return Edit{InsertLayer{layer, scene.layers.size()}, "Add layer"};
+}
+
+Edit batch(std::vector<Edit> edits, std::string label) { return Edit{EditBatch{std::move(edits)}, std::move(label)}; }
+
+void editTargets(const Edit& e, std::vector<Address>& out) {
+    std::visit(
+        [&](const auto& op) {
+            using T = std::decay_t<decltype(op)>;
+            if constexpr (std::is_same_v<T, SetProperty>) out.push_back(op.address);
+            else if constexpr (std::is_same_v<T, InsertInstance>) out.push_back(Address::instance(op.instance.id));
+            else if constexpr (std::is_same_v<T, EraseInstance>) out.push_back(Address::instance(op.id));
+            else if constexpr (std::is_same_v<T, InsertLayer>) out.push_back(Address::layer(op.layer.id));
+            else if constexpr (std::is_same_v<T, EraseLayer> || std::is_same_v<T, MoveLayer>) out.push_back(Address::layer(op.id));
+            else if constexpr (std::is_same_v<T, InsertOverride>) out.push_back(Address::scattered(op.layer, op.record.id));
+            else if constexpr (std::is_same_v<T, EraseOverride>) out.push_back(Address::scattered(op.layer, op.candidate));
+            else
+                for (const Edit& x : op.edits) editTargets(x, out);
+        },
+        e.op);
+}
+
+// [SECTION] History
+void History::push(Edit forward, Edit inverse, bool merge) {
+    mRedo.clear();
+    if (merge && !mUndo.empty() && mUndo.back().mergeable) {
+        const auto* a = std::get_if<SetProperty>(&mUndo.back().forward.op);
+        const auto* b = std::get_if<SetProperty>(&forward.op);
+        if (a && b && a->address == b->address) {
+            mUndo.back().forward = std::move(forward);  // the step keeps its first inverse
+            return;
+        }
+    }
+    mUndo.push_back({std::move(forward), std::move(inverse), merge});
+}
+
+void History::seal() {
+    if (!mUndo.empty()) mUndo.back().mergeable = false;
+}
+
+Status History::undo(const Apply& apply) {
+    if (mUndo.empty()) return makeError("nothing to undo");
+    Step step = mUndo.back();
+    Result<Edit> redo = apply(step.inverse);
+    if (!redo) return redo.takeError();
+    mUndo.pop_back();
+    mRedo.push_back({std::move(*redo), std::move(step.inverse), false});
+    return okStatus();
+}
+
+Status History::redo(const Apply& apply) {
+    if (mRedo.empty()) return makeError("nothing to redo");
+    Step step = mRedo.back();
+    Result<Edit> inverse = apply(step.forward);
+    if (!inverse) return inverse.takeError();
+    mRedo.pop_back();
+    mUndo.push_back({std::move(step.forward), std::move(*inverse), false});
+    return okStatus();
+}
+
+void History::clear() {
+    mUndo.clear();
+    mRedo.clear();
+}
+
+}  // namespace scree

@@ -1,0 +1,109 @@
+// Edits as data: every change to the document is an Edit, and applying one returns its inverse,
+// so undo is applying the inverse (DESIGN.md §9). The kinds are few on purpose: a property set
+// (any address: moving, rotating, scaling an instance, renaming a layer, assigning a preset,
+// overriding a scattered instance's position), and inserting or erasing an instance, a layer or a
+// layer's override record, moving a layer, and batches of those.
+//
+//   Result<Edit> undo = applyEdit(scene, &presets, setProperty(*resolveAddress("sun/intensity", scene, &presets), 2.5f));
+//   applyEdit(scene, &presets, *undo);   // back as it was, bit for bit
+//
+// History keeps the applied edits and their inverses; consecutive sets of one property merge
+// into one step when asked to (a slider drag is one undo step).
+#pragma once
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/Property.h"
+#include "core/Result.h"
+#include "scene/Address.h"
+#include "scene/Scene.h"
+
+namespace scree {
+
+struct Edit;
+
+// Sets the property an address names; monostate unsets it (an override inherits again). Setting a
+// property of a scattered instance that has no override record creates the record; the inverse
+// erases it again.
+struct SetProperty {
+    Address address;
+    PropValue value;
+};
+struct InsertInstance {
+    Instance instance;
+    size_t index = 0;  // position in the scene's instance list
+};
+struct EraseInstance {
+    uint32_t id = 0;
+};
+struct InsertLayer {
+    ScatterLayer layer;
+    size_t index = 0;
+};
+struct EraseLayer {
+    uint32_t id = 0;
+};
+struct MoveLayer {  // reorders: the layer goes to `index`
+    uint32_t id = 0;
+    size_t index = 0;
+};
+struct InsertOverride {  // a whole override record of a scattered instance
+    uint32_t layer = 0;
+    InstanceOverride record;
+    size_t index = 0;  // position in the layer's override list
+};
+struct EraseOverride {  // releases a scattered instance: its overrides go, the rules place it again
+    uint32_t layer = 0;
+    uint32_t candidate = 0;
+};
+struct EditBatch {
+    std::vector<Edit> edits;  // applied in order; the inverse is the inverses in reverse order
+};
+
+struct Edit {
+    std::variant<SetProperty, InsertInstance, EraseInstance, InsertLayer, EraseLayer, MoveLayer, InsertOverride, EraseOverride, EditBatch> op;
+    std::string label;  // for the history panel: "coverage", "Move 3 rocks", ...
+};
+
+// Applies `e` to the document; returns the edit that undoes it. On error nothing changed.
+Result<Edit> applyEdit(Scene& scene, PresetLibrary* presets, const Edit& e);
+
+// Convenience constructors.
+Edit setProperty(const Address& a, PropValue v, std::string label = "");
+Edit addInstance(const Scene& scene, Instance inst);           // appended, with the next free id when inst.id is 0
+Edit duplicateInstance(const Scene& scene, uint32_t id);       // a copy with a new id, after the original
+Edit addLayer(const Scene& scene, ScatterLayer layer);         // appended, next free id and a unique name
+Edit batch(std::vector<Edit> edits, std::string label);
+
+// The addresses an edit touches (what the world must update): for SetProperty its address, for
+// the structural edits the object's address.
+void editTargets(const Edit& e, std::vector<Address>& out);
+
+// Undo and redo stacks of applied edits.
+class History {
+public:
+    using Apply = std::function<Result<Edit>(const Edit&)>;
+    struct Step {
+        Edit forward, inverse;
+        bool mergeable = false;
+    };
+    // Records an edit that was applied (and its inverse). With `merge`, it joins the last step
+    // when that one was a mergeable set of the same address (the step keeps the oldest inverse).
+    void push(Edit forward, Edit inverse, bool merge = false);
+    bool canUndo() const { return !mUndo.empty(); }
+    bool canRedo() const { return !mRedo.empty(); }
+    Status undo(const Apply& apply);
+    Status redo(const Apply& apply);
+    // Closes the open merge: the next push starts a new step (the end of a drag).
+    void seal();
+    const std::vector<Step>& undoSteps() const { return mUndo; }  // oldest first
+    const std::vector<Step>& redoSteps() const { return mRedo; }  // the next redo last
+    void clear();
+
+private:
+    std::vector<Step> mUndo, mRedo;
+};
+
+}  // namespace scree

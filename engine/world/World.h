@@ -1,0 +1,173 @@
+// The world: the scene document as the renderer draws it (DESIGN.md §9). It holds the document
+// (scene and presets), the assets (world/AssetCache.h: cached by their inputs) and one flat
+// instance table, a row per drawn instance — hand-placed ones, then each layer's scattered ones
+// in id order, then the terrain — with its world matrix and its resolved deposit block, built by
+// one resolution path (scene/DepositResolution.h).
+//
+// Edits go through apply(): the document changes (the inverse comes back, for undo) and only
+// what the edit touches is recomputed, and marked changed for the renderer: one instance's
+// coverage, one row; a layer's coverage, its rows; a rule, that layer re-thinned from its cached
+// candidates (later layers only when their overlap changed); the sun or the sky, no rows.
+//
+//   Result<std::unique_ptr<World>> w = World::load("content/scenes/default.json");
+//   Result<Edit> undo = (*w)->apply(setProperty(*parseAddress("layers/1/deposit/coverage"), 0.8f));
+//   (*w)->apply(*undo);                        // as it was, bit for bit
+//   const InstanceTable& t = (*w)->table();    // what the renderer uploads
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <glm/mat4x4.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Result.h"
+#include "scatter/Scatter.h"
+#include "scene/Address.h"
+#include "scene/Edit.h"
+#include "scene/Scene.h"
+#include "world/AssetCache.h"
+
+namespace scree {
+
+enum class RowKind : uint8_t { Placed, Scattered, Terrain };
+
+struct RowId {
+    RowKind kind = RowKind::Placed;
+    uint32_t layer = 0;  // Scattered: the layer's id
+    uint32_t id = 0;     // Placed: the instance's id; Scattered: the candidate id
+    bool operator==(const RowId&) const = default;
+};
+
+// Field bits of a row change: bit i for deposit parameter i (depositProperties() order), and:
+namespace rowfield {
+constexpr uint64_t kDeposit = (1ull << kDepositParamCount) - 1;
+constexpr uint64_t kPreset = 1ull << 40;     // the preset (texture layer, mapping, colouriser)
+constexpr uint64_t kTransform = 1ull << 41;  // the world matrix
+constexpr uint64_t kShelter = 1ull << 42;    // the unvaried direction that picks a shelter map
+constexpr uint64_t kAll = kDeposit | kPreset | kTransform | kShelter;
+}  // namespace rowfield
+
+// One row per drawn instance. Rows [0, placed) are hand-placed (scene order), then the scattered
+// rows of layer i in [layerBegin[i], layerBegin[i + 1]), then the terrain's row (last).
+struct InstanceTable {
+    std::vector<RowId> ids;
+    std::vector<glm::mat4> model;
+    std::vector<DepositParams> deposit;     // resolved, variation included
+    std::vector<int32_t> preset;            // index into the world's presets
+    std::vector<glm::vec3> shelterDirection;// the direction before variation, normalised (selects a shelter map)
+    size_t placed = 0;
+    std::vector<size_t> layerBegin;         // per layer + 1, absolute row indices
+    size_t size() const { return ids.size(); }
+    size_t terrainRow() const { return ids.size() - 1; }  // valid when the scene has a terrain
+    bool hasTerrain = false;
+    bool operator==(const InstanceTable& o) const;  // row for row, bit for bit
+};
+
+// What changed since a revision: rows (by range and fields) and the rest.
+struct WorldChanges {
+    bool everything = false;       // the consumer is too far behind: take it all again
+    bool rowsMoved = false;        // rows were added, removed or reordered from `movedFrom` on
+    size_t movedFrom = SIZE_MAX;
+    struct Rows {
+        size_t begin, end;
+        uint64_t fields;
+    };
+    std::vector<Rows> rows;
+    bool rock = false, terrain = false, rockMaps = false, terrainMaps = false, presetMaps = false;
+    bool sun = false, sky = false, render = false, cameras = false;
+    bool any() const;
+};
+
+struct WorldStats {
+    size_t rowsResolved = 0;   // by the last apply()
+    size_t layersPlaced = 0;   // layers re-thinned by the last apply()
+    double applyMs = 0.0;
+};
+
+class World {
+public:
+    static Result<std::unique_ptr<World>> load(const std::string& scenePath);
+    static Result<std::unique_ptr<World>> create(Scene scene);
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+    ~World();
+
+    const Scene& scene() const { return mScene; }
+    const PresetLibrary& presets() const { return mPresets; }
+    const InstanceTable& table() const { return mTable; }
+    const ScatterResult& scatter() const { return mScatter; }
+    // Assets (shared with the cache; never null once created, but the terrain without one).
+    const RockAsset& rock() const { return *mRock; }
+    const Heightfield* terrain() const { return mTerrain.get(); }
+    const MaterialImages& rockMaps() const { return *mRockMaps; }
+    const MaterialImages& terrainMaps() const { return *mTerrainMaps; }
+    const std::vector<PresetImages>& presetMaps() const { return *mPresetMaps; }
+    const AssetCache& cache() const { return mCache; }
+    const WorldStats& stats() const { return mStats; }
+
+    // Applies an edit to the document and updates the world; returns the inverse. On error
+    // nothing changed.
+    Result<Edit> apply(const Edit& e);
+    // Replaces the whole document (a file opened, a test's scene): assets come from the cache.
+    Status reset(Scene scene);
+
+    // The address of a row's object (instances/<id>, layers/<id>/instances/<k>, terrain).
+    Address addressOf(size_t row) const;
+    // The row of an object address; -1 when it is not drawn (a deleted or rule-rejected instance).
+    long rowOf(const Address& a) const;
+    // Syntax, existence in the document, and for scattered instances the candidate's existence.
+    Result<Address> resolve(std::string_view address) const;
+
+    // Changes since `revision` (0: everything); revision() is the current one.
+    uint64_t revision() const { return mRevision; }
+    WorldChanges changesSince(uint64_t revision) const;
+
+    // The table as it would be built from scratch from the current document (the oracle of the
+    // incremental updates; tests compare the two).
+    InstanceTable rebuiltTable() const;
+
+private:
+    World() = default;
+    Status loadAssets();
+    Status placeLayers(size_t first, bool laterUnchanged, std::vector<bool>* changed);
+    void buildTable(InstanceTable& t) const;
+    void resolveRows(InstanceTable& t, size_t begin, size_t end) const;
+    void refreshLayerBase(size_t layer);
+    void refreshDraws(size_t layer);
+    void note(WorldChanges::Rows r);
+    void noteMoved(size_t from);
+    void resolveScattered(size_t row, size_t layer, size_t k, ResolvedDeposit& r, glm::vec3& shelter) const;
+    void resolvePlaced(size_t i, ResolvedDeposit& r, glm::vec3& shelter) const;
+    void resolveTerrain(ResolvedDeposit& r, glm::vec3& shelter) const;
+    ScatterInput scatterInput();
+    Status update(const Edit& e, const std::vector<Address>& targets);
+
+    Scene mScene;
+    PresetLibrary mPresets;
+    AssetCache mCache;
+    std::shared_ptr<const RockAsset> mRock;
+    std::shared_ptr<const Heightfield> mTerrain;
+    std::shared_ptr<const MaterialImages> mRockMaps, mTerrainMaps;
+    std::shared_ptr<const std::vector<PresetImages>> mPresetMaps;
+    std::vector<std::shared_ptr<const Image>> mMasks;  // per layer (null: none)
+    ScatterCache mScatterCache;
+    ScatterResult mScatter;
+    // Per layer: its base block (before variation and the instance's own override), and per
+    // scattered row of the layer its variation draw (empty when the layer has no variation).
+    std::vector<ResolvedDeposit> mLayerBase;
+    std::vector<std::vector<VariationDraw>> mDraws;
+    InstanceTable mTable;
+    mutable WorldStats mStats;
+    // The change log: (revision, change) entries; consumers ask for the changes since theirs.
+    struct LogEntry {
+        uint64_t revision;
+        WorldChanges change;
+    };
+    std::deque<LogEntry> mLog;
+    uint64_t mRevision = 1, mOldest = 1;
+    WorldChanges mPending;
+};
+
+}  // namespace scree
