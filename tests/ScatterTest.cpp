@@ -2,6 +2,7 @@
 // of other instances under edits, overrides through a save/load/regenerate cycle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
@@ -472,6 +473,45 @@ TEST(ScatterTest, TiledPoissonKeepsTheSpacingFillsTheSquareWhateverTheThreads) {
             for (const glm::vec2& q : p) best = std::min(best, glm::distance(q, glm::vec2(x, z)));
             ASSERT_LT(best, 2.f) << x << " " << z;
         }
+}
+
+// On squares of several hundred metres, a point on a tile's edge could round into the next
+// tile's grid cell (world-unit edges against the grid's cell index) and was filed in a bucket row
+// outside its tile: memory corruption, a crash at the 10^6 bench. Candidate ids run tile by tile
+// (cells of r/sqrt(2), 32 to a tile side, row-major), so a point filed under the wrong tile shows
+// as a step back in the tile order. Spacing checked through a bin grid on the side of r.
+TEST(ScatterTest, TiledPoissonOnLargeSquaresFilesEveryPointUnderItsTile) {
+    for (auto [size, r] : {std::pair{600.f, 1.3f}, std::pair{600.f, 1.f}, std::pair{800.f, 0.8f}}) {
+        Result<std::vector<glm::vec2>> pts = poissonDisk(size, r, 4, PoissonMode::Tiles);
+        ASSERT_TRUE(pts) << pts.error();
+        const auto& p = *pts;
+        EXPECT_GT(double(p.size()) * double(r) * double(r) / (double(size) * double(size)), 0.6) << size;
+        const float half = 0.5f * size, invCell = 1.f / (r / std::sqrt(2.f));
+        const int cells = int(std::ceil(size / (r / std::sqrt(2.f)))), tiles = (cells + 31) / 32;
+        auto tileOf = [&](glm::vec2 q) {
+            const int cx = std::clamp(int((q.x + half) * invCell), 0, cells - 1), cy = std::clamp(int((q.y + half) * invCell), 0, cells - 1);
+            return (cy / 32) * tiles + cx / 32;
+        };
+        size_t backwards = 0;
+        for (size_t i = 1; i < p.size(); ++i) backwards += tileOf(p[i]) < tileOf(p[i - 1]);
+        EXPECT_EQ(backwards, 0u) << size << " m, r " << r;
+        const int n = int(std::ceil(size / r));
+        std::vector<std::vector<uint32_t>> bins(size_t(n) * size_t(n));
+        auto bin = [&](float v) { return std::clamp(int((v + half) / r), 0, n - 1); };
+        for (uint32_t i = 0; i < p.size(); ++i) {
+            ASSERT_TRUE(p[i].x >= -half && p[i].x < half && p[i].y >= -half && p[i].y < half) << i;
+            bins[size_t(bin(p[i].y)) * size_t(n) + size_t(bin(p[i].x))].push_back(i);
+        }
+        size_t close = 0;
+        for (uint32_t i = 0; i < p.size(); ++i) {
+            const int bx = bin(p[i].x), by = bin(p[i].y);
+            for (int y = std::max(by - 1, 0); y <= std::min(by + 1, n - 1); ++y)
+                for (int x = std::max(bx - 1, 0); x <= std::min(bx + 1, n - 1); ++x)
+                    for (uint32_t j : bins[size_t(y) * size_t(n) + size_t(x)])
+                        if (j > i && glm::distance(p[i], p[j]) < r) ++close;
+        }
+        EXPECT_EQ(close, 0u) << size << " m, r " << r;
+    }
 }
 
 TEST(ScatterTest, LayoutIsBitIdenticalWithOneTwoAndSevenThreads) {

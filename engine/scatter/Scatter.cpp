@@ -265,10 +265,14 @@ std::vector<glm::vec2> poissonTiles(float size, float r, uint32_t seed, int k, d
         Rng rng(splitmix64((uint64_t(seed) << 32) ^ uint64_t(ty * tiles + tx)), 0x711E5EEDull);
         const int cx0 = tx * kTileCells, cy0 = ty * kTileCells;
         const int cx1 = std::min(n, cx0 + kTileCells), cy1 = std::min(n, cy0 + kTileCells);
-        // The tile's square in world units: points outside it belong to other tiles.
-        const float x0 = -half + float(cx0) * cell, y0 = -half + float(cy0) * cell;
-        const float x1 = cx1 == n ? half : -half + float(cx1) * cell, y1 = cy1 == n ? half : -half + float(cy1) * cell;
-        auto inside = [&](glm::vec2 p) { return p.x >= x0 && p.x < x1 && p.y >= y0 && p.y < y1; };
+        // A point belongs to the tile that holds its grid cell. Membership is decided by the same
+        // cellIndex() that set() writes with, never by comparing world coordinates with the
+        // tile's edges: on a kilometre square the two roundings disagree for points on an edge,
+        // and a point then landed in a row outside its tile's buckets (a crash at 10^6).
+        auto inside = [&](glm::vec2 p) {
+            const int ix = grid.cellIndex(p.x), iy = grid.cellIndex(p.y);
+            return ix >= cx0 && ix < cx1 && iy >= cy0 && iy < cy1;
+        };
         std::vector<std::vector<uint32_t>> buckets(size_t(cy1 - cy0));
         int minRow = cy1 - cy0;
         auto add = [&](glm::vec2 p) {
