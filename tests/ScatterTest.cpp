@@ -183,6 +183,39 @@ TEST(ScatterTest, NoOverlapAcrossLayers) {
     EXPECT_GT(pairs, 1000u);
 }
 
+// A first layer whose footprints are under half its spacing skips its own overlap test (no two of
+// its candidates can overlap); its footprints must still reach the layers after it.
+TEST(ScatterTest, AFirstLayerThatCannotOverlapItselfStillKeepsTheNextClear) {
+    Heightfield f = flatField();
+    ScatterLayer pebbles = stones(4);
+    pebbles.name = "pebbles";
+    pebbles.spacing = 2.f;
+    pebbles.scale = {0.3f, 0.5f};  // footprint at most 0.866 * 0.5 * 1.2 = 0.52 m, under 1 m
+    pebbles.density = 100.f;
+    ScatterLayer boulders = stones(5);
+    boulders.name = "boulders";
+    boulders.spacing = 3.f;
+    boulders.scale = {1.f, 1.5f};
+    boulders.density = 100.f;
+    auto r = scatterLayers({pebbles, boulders}, inputFor(f, 2));
+    ASSERT_TRUE(r) << r.error();
+    EXPECT_EQ(r->stats[0].rejectedOverlap, 0u);
+    EXPECT_GT(r->stats[1].rejectedOverlap, 0u);
+    ASSERT_GT(r->stats[0].placed, 100u);
+    ASSERT_GT(r->stats[1].placed, 10u);
+    const float assetR = boundingRadiusOf(cubePoints());
+    std::vector<std::vector<glm::vec2>> cand;
+    for (const ScatterLayer* L : {&pebbles, &boulders}) cand.push_back(*poissonDisk(f.size(), L->spacing, L->seed, L->poisson));
+    for (size_t i = 0; i < r->instances.size(); ++i)
+        for (size_t j = i + 1; j < r->instances.size(); ++j) {
+            const ScatterInstance &a = r->instances[i], &b = r->instances[j];
+            float d = glm::distance(cand[a.layer][a.id], cand[b.layer][b.id]);
+            float ra = assetR * std::max({a.scale.x, a.scale.y, a.scale.z});
+            float rb = assetR * std::max({b.scale.x, b.scale.y, b.scale.z});
+            ASSERT_GE(d, ra + rb) << i << " " << j;
+        }
+}
+
 TEST(ScatterTest, ZeroMaskDensityMeansNoInstance) {
     Heightfield f = flatField();
     Image mask(64, 64, 1);

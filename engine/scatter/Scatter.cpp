@@ -3,6 +3,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -347,6 +348,7 @@ public:
         mCell = size / float(mN);
         mHead.assign(size_t(mN) * size_t(mN), -1);
     }
+    bool empty() const { return mEntries.empty(); }
     bool overlaps(glm::vec2 p, float r) const {
         int x0, x1, y0, y1;
         range(p, r, x0, x1, y0, y1);
@@ -446,9 +448,10 @@ Status validate(const ScatterLayer& L, size_t i) {
 enum Verdict : uint8_t { kPinned, kDensity, kAltitude, kSlope, kPasses };
 
 // Places one layer: its instances are appended to `out` (in id order), their footprints inserted
-// into `grid`.
+// into `grid` when a later layer looks at them (`keepFootprints`) or this layer's own no-overlap
+// test needs them.
 Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, const std::vector<glm::vec2>& cand,
-                  FootprintGrid& grid, ScatterResult& out) {
+                  FootprintGrid& grid, bool keepFootprints, ScatterResult& out) {
     const Heightfield& T = *in.terrain;
     const float size = T.size();
     ScatterLayerStats& st = out.stats[li];
@@ -576,11 +579,29 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
         for (size_t i = 0; i < keys.size(); ++i) order[i] = keys[i].second;
     }
-    // Their own random attributes, in parallel.
+    // Their own random attributes and footprints, in parallel.
     std::vector<Attributes> attrs(order.size());
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, order.size(), 2048), [&](const tbb::blocked_range<size_t>& range) {
-        for (size_t i = range.begin(); i != range.end(); ++i) attrs[i] = attributesOf(L, order[i]);
-    });
+    std::vector<float> radius(order.size());
+    const float rmax = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, order.size(), 2048), 0.f,
+        [&](const tbb::blocked_range<size_t>& range, float m) {
+            for (size_t i = range.begin(); i != range.end(); ++i) {
+                attrs[i] = attributesOf(L, order[i]);
+                const int ov = overrideOf(order[i]);
+                const InstanceOverride* o = ov >= 0 ? &L.overrides[size_t(ov)] : nullptr;
+                radius[i] = footprintRadius(L, o && o->scale ? *o->scale : attrs[i].scale, in.assetRadius);
+                m = std::max(m, radius[i]);
+            }
+            return m;
+        },
+        [](float a, float b) { return std::max(a, b); });
+    // Two of this layer's candidates are at least `spacing` apart (the Poisson grid tests the same
+    // squared distance in the same float arithmetic), so when no footprint is wider than half the
+    // spacing and the grid is still empty (no earlier layer, no pinned instance), no candidate can
+    // overlap: the test is skipped, with the same answer. The common case of a level's first
+    // layer; the test was a third of a 10^6 scatter.
+    const bool cannotOverlap = !L.avoidOverlap || (grid.empty() && 2.f * rmax <= L.spacing);
+    const bool insert = keepFootprints || !cannotOverlap;
     // The no-overlap rule, in order (each instance sees the ones placed before it).
     struct Accepted {
         uint32_t slot;  // into order / attrs
@@ -601,13 +622,12 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
             continue;
         }
         const glm::vec2 p = cand[id];
-        const InstanceOverride* o = ov >= 0 ? &L.overrides[size_t(ov)] : nullptr;
-        const float r = footprintRadius(L, o && o->scale ? *o->scale : attrs[i].scale, in.assetRadius);
-        if (L.avoidOverlap && grid.overlaps(p, r)) {
+        const float r = radius[i];
+        if (!cannotOverlap && grid.overlaps(p, r)) {
             st.rejectedOverlap++;
             continue;
         }
-        grid.insert(p, r);
+        if (insert) grid.insert(p, r);
         accepted.push_back({uint32_t(i), ov});
         out.footprints.push_back({p.x, p.y, r});
         ++placedCount;
@@ -625,20 +645,23 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         }
     });
     // Id order within the layer (pinned ones came first; count mode went by key), the footprints
-    // along.
+    // along. In density mode without pinned instances they already are.
     const size_t count = out.instances.size() - layerBegin;
-    std::vector<uint32_t> perm(count);
-    std::iota(perm.begin(), perm.end(), 0u);
-    std::sort(perm.begin(), perm.end(), [&](uint32_t a, uint32_t b) { return out.instances[layerBegin + a].id < out.instances[layerBegin + b].id; });
-    std::vector<ScatterInstance> sortedI(count);
-    std::vector<glm::vec3> sortedF(count);
-    for (size_t k = 0; k < count; ++k) {
-        sortedI[k] = out.instances[layerBegin + perm[k]];
-        sortedF[k] = out.footprints[layerBegin + perm[k]];
-    }
-    std::copy(sortedI.begin(), sortedI.end(), out.instances.begin() + std::ptrdiff_t(layerBegin));
-    std::copy(sortedF.begin(), sortedF.end(), out.footprints.begin() + std::ptrdiff_t(layerBegin));
     st.placed = count;
+    const auto first = out.instances.begin() + std::ptrdiff_t(layerBegin);
+    if (!std::is_sorted(first, out.instances.end(), [](const ScatterInstance& a, const ScatterInstance& b) { return a.id < b.id; })) {
+        std::vector<uint32_t> perm(count);
+        std::iota(perm.begin(), perm.end(), 0u);
+        std::sort(perm.begin(), perm.end(), [&](uint32_t a, uint32_t b) { return first[a].id < first[b].id; });
+        std::vector<ScatterInstance> sortedI(count);
+        std::vector<glm::vec3> sortedF(count);
+        for (size_t k = 0; k < count; ++k) {
+            sortedI[k] = first[perm[k]];
+            sortedF[k] = out.footprints[layerBegin + perm[k]];
+        }
+        std::copy(sortedI.begin(), sortedI.end(), first);
+        std::copy(sortedF.begin(), sortedF.end(), out.footprints.begin() + std::ptrdiff_t(layerBegin));
+    }
     if (out.instances.size() > kMaxScatterInstances)
         return makeError(layerPath(li) + ": the layers place " + std::to_string(out.instances.size()) + " instances, over the limit of " +
                          std::to_string(kMaxScatterInstances));
@@ -712,6 +735,11 @@ Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput
     FootprintGrid grid = makeGrid(layers, in);
     if (changed) changed->assign(layers.size(), false);
     bool footprintsChanged = false;  // has any layer before the current one changed its footprints?
+    // laterLooks[li]: does a layer after li avoid overlap? If not, li's footprints stay out of the grid.
+    std::vector<bool> laterLooks(layers.size(), false);
+    for (size_t li = layers.size() - 1; li > 0; --li) laterLooks[li - 1] = laterLooks[li] || layers[li].avoidOverlap;
+    out.instances.reserve(old.instances.size());
+    out.footprints.reserve(old.footprints.size());
     for (size_t li = 0; li < layers.size(); ++li) {
         const ScatterLayer& L = layers[li];
         // Kept: the layers before `first`; after it, a layer whose inputs did not change (no earlier
@@ -720,14 +748,12 @@ Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput
         const bool keep = inOld && (li < first || (li > first && laterUnchanged && (!footprintsChanged || !L.avoidOverlap)));
         if (keep) {
             const size_t b = old.layerBegin[li], e = old.layerBegin[li + 1];
-            for (size_t k = b; k < e; ++k) {
-                const glm::vec3 f = old.footprints[k];
-                grid.insert({f.x, f.y}, f.z);
-                ScatterInstance s = old.instances[k];
-                s.layer = uint16_t(li);
-                out.instances.push_back(s);
-                out.footprints.push_back(f);
-            }
+            if (laterLooks[li])
+                for (size_t k = b; k < e; ++k) grid.insert({old.footprints[k].x, old.footprints[k].y}, old.footprints[k].z);
+            const size_t at = out.instances.size();
+            out.instances.insert(out.instances.end(), old.instances.begin() + std::ptrdiff_t(b), old.instances.begin() + std::ptrdiff_t(e));
+            out.footprints.insert(out.footprints.end(), old.footprints.begin() + std::ptrdiff_t(b), old.footprints.begin() + std::ptrdiff_t(e));
+            for (size_t k = at; k < out.instances.size(); ++k) out.instances[k].layer = uint16_t(li);
             out.stats[li] = old.stats[li];
             out.layerBegin.push_back(out.instances.size());
             continue;
@@ -736,7 +762,7 @@ Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput
         Result<const std::vector<glm::vec2>*> cand = candidatesOf(L, li, in, fresh);
         if (!cand) return cand.takeError();
         const size_t begin = out.instances.size();
-        if (Status s = placeLayer(L, li, in, **cand, grid, out); !s) return s;
+        if (Status s = placeLayer(L, li, in, **cand, grid, laterLooks[li], out); !s) return s;
         out.layerBegin.push_back(out.instances.size());
         // Did this layer's instances change? (Then later layers that avoid overlap must follow.)
         bool same = li + 1 < old.layerBegin.size() && old.layerBegin[li + 1] - old.layerBegin[li] == out.instances.size() - begin;

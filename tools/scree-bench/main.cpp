@@ -208,6 +208,19 @@ int main(int argc, char** argv) {
                       placed, double(placed) / ms * 1e-3, double(field.size()), st.candidates, st.rejectedSlope, st.rejectedAltitude,
                       st.rejectedDensity, st.rejectedOverlap);
         rows.push_back({name, ms, "ms", note});
+        // The same with stones three times the size: footprints wider than half the spacing, so
+        // the no-overlap test runs candidate by candidate (it is skipped above, where no two
+        // candidates can overlap).
+        {
+            ScatterLayer big = L;
+            big.scale *= 3.f;
+            Result<ScatterResult> rb = makeError("");
+            double msb = medianMs(3, [&] { rb = scatterLayers({big}, in); });
+            char noteb[160];
+            std::snprintf(noteb, sizeof noteb, "%zu placed, %zu refused by the overlap test; stones 3x the size", rb->instances.size(),
+                          rb->stats[0].rejectedOverlap);
+            rows.push_back({name + ", overlap tested", msb, "ms", noteb});
+        }
         // After a rule edit (the slope range), the candidates cached: the layer is re-thinned.
         {
             ScatterCache cache;
@@ -215,11 +228,16 @@ int main(int argc, char** argv) {
             ScatterResult kept;
             (void)rescatterFrom({L}, in, 0, kept);  // fills the cache
             size_t placed2 = 0;
+            // The world re-thins its own result in place: the copies it starts from are made
+            // outside the timed part.
+            std::vector<ScatterResult> copies(3, kept);
+            int round = 0;
+            ScatterLayer edited = L;
+            edited.slope.y = 34.f;
+            const std::vector<ScatterLayer> editedLayers{edited};
             double ms2 = medianMs(3, [&] {
-                ScatterLayer edited = L;
-                edited.slope.y = 34.f;
-                ScatterResult e = kept;
-                (void)rescatterFrom({edited}, in, 0, e);
+                ScatterResult& e = copies[size_t(round++)];
+                (void)rescatterFrom(editedLayers, in, 0, e);
                 placed2 = e.instances.size();
             });
             in.cache = nullptr;
