@@ -1,5 +1,6 @@
 // The deposit shader (../shared/reference/deposit-shader-article.txt; formulas in DESIGN.md §4).
-// Every parameter comes per instance, as flat varyings (varyings.glsl); the deposit textures of
+// Every parameter comes per instance, as flat varyings or (PIXEL_PARAMS, the coarsest rocks) read
+// per pixel, through P (varyings.glsl); the deposit textures of
 // every preset are layers of texture arrays, so one draw covers instances of any preset.
 //
 // Our reading where the article is ambiguous (as DESIGN.md §4):
@@ -58,28 +59,28 @@ DepositTexel fetchDeposit(vec2 st, float layer) {
     DepositTexel d;
 #ifdef MERGED
     vec4 p = texture(PackedDeposit, vec3(st, layer));
-    d.color = p.a * v.packedColor.rgb;
+    d.color = p.a * P.packedColor.rgb;
     d.specular = p.a;
     d.normal = unpackNormal(p.rgb);
 #else
     vec4 c = texture(DiffuseDeposit, vec3(st, layer));
-    d.color = c.rgb * v.depositColor.rgb;
+    d.color = c.rgb * P.depositColor.rgb;
     d.specular = c.a;
     d.normal = unpackNormal(texture(NormalDeposit, vec3(st, layer)).rgb);
 #endif
-    d.normal.xy *= v.gloss.z;  // NormalDepositStrength
+    d.normal.xy *= P.gloss.z;  // NormalDepositStrength
     return d;
 }
 
 // The deposit normal's xy turned back by the texture rotation (its texels are rotated).
 vec2 unrotate(vec2 xy) {
-    vec2 cs = v.depositXform.zw;
+    vec2 cs = P.depositXform.zw;
     return vec2(cs.x * xy.x + cs.y * xy.y, -cs.y * xy.x + cs.x * xy.y);
 }
 
 // UV mapping: the article's, through the mesh's tangent frame.
 DepositTexel depositUv(mat3 TBN) {
-    DepositTexel d = fetchDeposit(v.depositUv, v.depositOffset.w);
+    DepositTexel d = fetchDeposit(v.depositUv, P.depositOffset.w);
     d.normal = TBN * vec3(unrotate(d.normal.xy), d.normal.z);
     return d;
 }
@@ -91,15 +92,15 @@ DepositTexel depositTriplanar(vec3 Ng) {
     vec3 w = pow(abs(Ng), vec3(4.0));
     w /= w.x + w.y + w.z;
     vec3 sgn = vec3(Ng.x < 0.0 ? -1.0 : 1.0, Ng.y < 0.0 ? -1.0 : 1.0, Ng.z < 0.0 ? -1.0 : 1.0);
-    float scale = length(v.depositXform.xy);
-    vec2 cs = v.depositXform.xy;
+    float scale = length(P.depositXform.xy);
+    vec2 cs = P.depositXform.xy;
     vec2 pX = vec2(v.worldPos.z * sgn.x, v.worldPos.y), pY = vec2(v.worldPos.x * sgn.y, v.worldPos.z),
          pZ = vec2(-v.worldPos.x * sgn.z, v.worldPos.y);
     mat2 R = mat2(cs.x, cs.y, -cs.y, cs.x);  // rotation * tiling
-    float layer = v.depositOffset.w;
-    DepositTexel x = fetchDeposit(R * pX + v.depositOffset.xy, layer);
-    DepositTexel y = fetchDeposit(R * pY + v.depositOffset.xy, layer);
-    DepositTexel z = fetchDeposit(R * pZ + v.depositOffset.xy, layer);
+    float layer = P.depositOffset.w;
+    DepositTexel x = fetchDeposit(R * pX + P.depositOffset.xy, layer);
+    DepositTexel y = fetchDeposit(R * pY + P.depositOffset.xy, layer);
+    DepositTexel z = fetchDeposit(R * pZ + P.depositOffset.xy, layer);
     DepositTexel d;
     d.color = x.color * w.x + y.color * w.y + z.color * w.z;
     d.specular = x.specular * w.x + y.specular * w.y + z.specular * w.z;
@@ -118,7 +119,7 @@ DepositTexel depositTriplanar(vec3 Ng) {
 // and a bias keep surfaces from sheltering themselves; four bilinear compare taps give the soft
 // edge (about three shelter-map texels wide).
 float exposure(vec3 Ng) {
-    int map = int(v.shelter.x);
+    int map = int(P.shelter.x);
     if (map < 0) return 1.0;
     vec4 prm = frame.shelterParams[map];
     vec3 p = v.worldPos + Ng * prm.y;
@@ -129,23 +130,24 @@ float exposure(vec3 Ng) {
     e += texture(ShelterMaps, vec4(s.xy + vec2(r, -r), float(map), z));
     e += texture(ShelterMaps, vec4(s.xy + vec2(-r, r), float(map), z));
     e += texture(ShelterMaps, vec4(s.xy + vec2(r, r), float(map), z));
-    return mix(1.0, e * 0.25, v.shelter.y);
+    return mix(1.0, e * 0.25, P.shelter.y);
 }
 #endif
 
 void main() {
-    float DepositCoverage = v.coverage.x;
-    float DepositTransition = v.coverage.y;
-    float DepositThickness = v.coverage.z;
-    float ShadowWidth = v.coverage.w;
-    vec3 DepositDirection = v.direction.xyz;
-    vec3 ShadowColor = v.shadowColor.rgb;
-    float RimPower = v.shadowColor.w;
-    float SpecularStrength = v.rimLight.w;
-    float SpecularDepositStrength = v.rimLightDeposit.w;
-    float Glossiness = v.gloss.x;
-    float GlossinessDeposit = v.gloss.y;
-    float Crevice = v.gloss.w;
+    loadInstanceParams();
+    float DepositCoverage = P.coverage.x;
+    float DepositTransition = P.coverage.y;
+    float DepositThickness = P.coverage.z;
+    float ShadowWidth = P.coverage.w;
+    vec3 DepositDirection = P.direction.xyz;
+    vec3 ShadowColor = P.shadowColor.rgb;
+    float RimPower = P.shadowColor.w;
+    float SpecularStrength = P.rimLight.w;
+    float SpecularDepositStrength = P.rimLightDeposit.w;
+    float Glossiness = P.gloss.x;
+    float GlossinessDeposit = P.gloss.y;
+    float Crevice = P.gloss.w;
 
     mat3 TBN = tangentFrame(v.normal, v.tangent);
 
@@ -175,7 +177,7 @@ void main() {
     // The three masks.
     float coverage = 2.0 * DepositCoverage - 1.0;
     float facing;
-    if (v.direction.w < 0.5) {
+    if (P.direction.w < 0.5) {
         facing = dot(nBase, DepositDirection);
     } else {
         // The article's FAQ profile for wind-blown deposit.
@@ -198,7 +200,7 @@ void main() {
     DepositTexel dep = depositTriplanar(TBN[2]);
 #else
     DepositTexel dep;
-    if (v.depositColor.w > 0.5) dep = depositTriplanar(TBN[2]);
+    if (P.depositColor.w > 0.5) dep = depositTriplanar(TBN[2]);
     else dep = depositUv(TBN);
 #endif
 
@@ -221,7 +223,7 @@ void main() {
     vec3 color = phongLighting(FinalNormal, V, FinalDiffuse, FinalDiffuse * FinalSpecStr, FinalGloss,
                                sunShadow(v.worldPos, v.normal));
     float rim = pow(1.0 - sat(dot(FinalNormal, V)), RimPower);
-    color += rim * FinalDiffuse * mix(v.rimLight.rgb, v.rimLightDeposit.rgb, Mask);
+    color += rim * FinalDiffuse * mix(P.rimLight.rgb, P.rimLightDeposit.rgb, Mask);
 
     int view = frame.options.x;
     if (view == 1) color = vec3(Mask, NormalMask, ShadowMask);

@@ -29,6 +29,32 @@ TEST_F(GL, DefaultSceneMatchesGolden) {
     EXPECT_TRUE(why.empty()) << why;
 }
 
+// Coarse rocks read their parameters per pixel, fine ones per vertex (a speed trade): the same
+// bits reach the shader either way, so a render with every LOD per pixel and one with none are
+// identical, float for float, shaded and in the mask view, with rocks at every LOD.
+TEST_F(GL, ParametersPerPixelOrPerVertexGiveTheSamePicture) {
+    Uploaded u = prepare(defaultScene());
+    size_t atLod[3] = {0, 0, 0};
+    for (float lodScale : {1.f, 6.f})
+        for (DebugView view : {DebugView::Shaded, DebugView::Masks}) {
+            RenderOptions o{.width = 256, .height = 256, .samples = 1, .view = view, .lodScale = lodScale};
+            o.pixelParamsFromLod = 0;
+            Result<Image> perPixel = u.render(*u.scene().findCamera("main"), o);
+            ASSERT_TRUE(perPixel) << perPixel.error();
+            for (int l = 0; l < 3; ++l) atLod[l] += u.renderer->lastStats().lodInstances[l];
+            EXPECT_NE(u.renderer->lastStats().variant.find("per pixel"), std::string::npos) << u.renderer->lastStats().variant;
+            o.pixelParamsFromLod = 3;
+            Result<Image> perVertex = u.render(*u.scene().findCamera("main"), o);
+            ASSERT_TRUE(perVertex) << perVertex.error();
+            EXPECT_EQ(u.renderer->lastStats().variant.find("per pixel"), std::string::npos) << u.renderer->lastStats().variant;
+            ASSERT_EQ(perPixel->pixels.size(), perVertex->pixels.size());
+            size_t differ = 0;
+            for (size_t i = 0; i < perPixel->pixels.size(); ++i) differ += perPixel->pixels[i] != perVertex->pixels[i];
+            EXPECT_EQ(differ, 0u) << "LOD scale " << lodScale << ", view " << int(view);
+        }
+    for (int l = 0; l < 3; ++l) EXPECT_GT(atLod[l], 0u) << "no rock drawn at LOD " << l;
+}
+
 TEST_F(GL, GoldenToleranceSeesOneWrongRockAndPassesRoundingNoise) {
     Uploaded u = prepare(defaultScene());
     Result<Image> png = encodeAsPng(renderDefault(u, DebugView::Shaded, 0), u.scene().render.exposure, u.scene().render.tonemap);

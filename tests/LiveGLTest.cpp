@@ -97,7 +97,9 @@ TEST_F(GL, RenderAfterTwoThousandEditsUndoneIsByteIdenticalToTheOriginal) {
     for (int i = 0; i < 2000; ++i) {
         Result<Edit> inv = u.world->apply(gen.next(*u.world));
         if (inv) inverses.push_back(*inv);
-        if (i % 100 == 0) ASSERT_TRUE(u.render(cam, kSmall));  // the GPU copy follows along the way
+        if (i % 100 == 0) {
+            ASSERT_TRUE(u.render(cam, kSmall));  // the GPU copy follows along the way
+        }
     }
     ASSERT_GT(inverses.size(), 1800u);
     for (auto it = inverses.rbegin(); it != inverses.rend(); ++it) ASSERT_TRUE(u.world->apply(*it));

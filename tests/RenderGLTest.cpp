@@ -409,7 +409,8 @@ TEST_F(GL, EveryShaderVariantCompilesAndLinks) {
     auto r = Renderer::create();
     ASSERT_TRUE(r) << r.error();
     std::vector<ShaderVariant> all = allShaderVariants();
-    EXPECT_EQ(all.size(), size_t(2 * 2 * (1 + 2 * 2 * 3 * 2)));
+    // (mesh per vertex, mesh per pixel, terrain) x sun shadows x (BasicPhong + 24 deposit forms)
+    EXPECT_EQ(all.size(), size_t(3 * 2 * (1 + 2 * 2 * 3 * 2)));
     std::set<std::vector<std::string>> distinct;
     for (const ShaderVariant& v : all) {
         Status st = (*r)->compileVariant(v);

@@ -78,13 +78,23 @@ void Renderer::State::uploadPresetMaps(const std::vector<PresetImages>& maps) {
 }
 
 int Renderer::State::drawRocks(GLuint p, const size_t counts[3], size_t base, size_t* triangles) const {
-    glUseProgram(p);
-    const GLint baseLoc = glGetUniformLocation(p, "uVisibleBase");
+    const GLuint programs[3] = {p, p, p};
+    return drawRocks(programs, counts, base, triangles);
+}
+
+int Renderer::State::drawRocks(const GLuint programs[3], const size_t counts[3], size_t base, size_t* triangles) const {
     glBindVertexArray(rock.vao.id());
     size_t first = base;
     int draws = 0;
+    GLuint current = 0;
+    GLint baseLoc = -1;
     for (size_t l = 0; l < lodIndexCount.size(); ++l) {
         if (counts[l] == 0) continue;
+        if (programs[std::min<size_t>(l, 2)] != current) {
+            current = programs[std::min<size_t>(l, 2)];
+            glUseProgram(current);
+            baseLoc = glGetUniformLocation(current, "uVisibleBase");
+        }
         glUniform1i(baseLoc, GLint(first));
         glDrawElementsInstancedBaseVertex(GL_TRIANGLES, lodIndexCount[l], GL_UNSIGNED_INT,
                                           reinterpret_cast<const void*>(lodFirstIndex[l] * sizeof(uint32_t)), GLsizei(counts[l]),
@@ -120,6 +130,7 @@ Status Renderer::compileShaders() {
         if (Status s = compileVariant({.terrain = terrain, .shelter = true, .sunShadows = true}); !s) return s;
         if (Result<GLuint> p = mState->depthProgram(terrain); !p) return p.takeError();
     }
+    if (Status s = compileVariant({.shelter = true, .sunShadows = true, .pixelParams = true}); !s) return s;
     return okStatus();
 }
 
@@ -212,6 +223,14 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     terrainVariant.mapping = o.mapping >= 0 ? std::min(o.mapping, 2) : S.instances.terrainMapping();
     Result<GLuint> prog = S.program(rockVariant);
     if (!prog) return prog.takeError();
+    ShaderVariant coarseVariant = rockVariant;
+    coarseVariant.pixelParams = true;
+    GLuint rockPrograms[3] = {*prog, *prog, *prog};
+    for (int l = std::max(o.pixelParamsFromLod, 0); l < 3; ++l) {
+        Result<GLuint> coarse = S.program(coarseVariant);
+        if (!coarse) return coarse.takeError();
+        rockPrograms[l] = *coarse;
+    }
     Result<GLuint> terrainProg = S.program(terrainVariant);
     if (!terrainProg) return terrainProg.takeError();
 
@@ -325,7 +344,10 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     }
     if (!visible.empty()) {
         gpu::bindMaterial(S.rockMaps, o.merged, S.depositArrays);
-        mStats.drawCalls += S.drawRocks(*prog, lodCounts, 0, &mStats.triangles);
+        mStats.drawCalls += S.drawRocks(rockPrograms, lodCounts, 0, &mStats.triangles);
+        const int fromLod = std::max(o.pixelParamsFromLod, 0);
+        if (fromLod < 3 && std::any_of(lodCounts + fromLod, lodCounts + 3, [](size_t n) { return n > 0; }))
+            mStats.variant += "; LOD " + std::to_string(fromLod) + "+: params per pixel";
     }
     mStats.instances = visible.size();
     mStats.culled = S.instances.rockCount() - visible.size();

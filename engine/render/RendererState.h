@@ -86,6 +86,8 @@ struct Renderer::State {
     void uploadPresetMaps(const std::vector<PresetImages>& maps);
     // Draws counts[l] rocks of each LOD from the visible list bound at binding 2, starting at `base`.
     int drawRocks(GLuint program, const size_t counts[3], size_t base, size_t* triangles) const;
+    // The same with a program per LOD (the coarse LODs read their parameters per pixel).
+    int drawRocks(const GLuint programs[3], const size_t counts[3], size_t base, size_t* triangles) const;
 };
 
 namespace gpu {

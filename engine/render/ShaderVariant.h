@@ -19,10 +19,12 @@ struct ShaderVariant {
     int mapping = 0;          // 0 UV, 1 triplanar, 2 per instance
     bool shelter = false;
     bool sunShadows = false;
+    bool pixelParams = false; // the instance's parameters read per pixel, not per vertex (small rocks; same picture)
     std::vector<std::string> defines() const;
     std::string name() const;  // "merged, drop shadow, triplanar, ..." for messages and the bench
 };
-// Every combination of the flags (BasicPhong takes only sunShadows and terrain).
+// Every combination of the flags (BasicPhong takes only sunShadows, terrain and pixelParams;
+// pixelParams is for rocks only).
 std::vector<ShaderVariant> allShaderVariants();
 
 }  // namespace scree

@@ -5,6 +5,7 @@ namespace scree {
 std::vector<std::string> ShaderVariant::defines() const {
     std::vector<std::string> d;
     if (sunShadows) d.push_back("SUN_SHADOWS");
+    if (pixelParams) d.push_back("PIXEL_PARAMS");
     if (model == ShadingModel::BasicPhong) return d;
     if (dropShadow) d.push_back("DROP_SHADOW");
     if (merged) d.push_back("MERGED");
@@ -14,26 +15,30 @@ std::vector<std::string> ShaderVariant::defines() const {
 }
 
 std::string ShaderVariant::name() const {
-    if (model == ShadingModel::BasicPhong) return std::string("BasicPhong") + (sunShadows ? ", sun shadows" : "");
+    const char* perPixel = pixelParams ? ", params per pixel" : "";
+    if (model == ShadingModel::BasicPhong) return std::string("BasicPhong") + (sunShadows ? ", sun shadows" : "") + perPixel;
     std::string n = merged ? "merged (4 textures)" : "8 textures";
     n += dropShadow ? ", drop shadow" : ", no drop shadow";
     n += mapping == 0 ? ", UV" : mapping == 1 ? ", triplanar" : ", UV/triplanar per instance";
     if (shelter) n += ", shelter";
     if (sunShadows) n += ", sun shadows";
-    return n;
+    return n + perPixel;
 }
 
 std::vector<ShaderVariant> allShaderVariants() {
     std::vector<ShaderVariant> out;
     for (bool terrain : {false, true})
-        for (bool sun : {false, true}) {
-            out.push_back({.model = ShadingModel::BasicPhong, .terrain = terrain, .sunShadows = sun});
-            for (bool drop : {false, true})
-                for (bool merged : {false, true})
-                    for (int mapping : {0, 1, 2})
-                        for (bool shelter : {false, true})
-                            out.push_back({.model = ShadingModel::Deposit, .terrain = terrain, .dropShadow = drop, .merged = merged,
-                                           .mapping = mapping, .shelter = shelter, .sunShadows = sun});
+        for (bool perPixel : {false, true}) {
+            if (terrain && perPixel) continue;
+            for (bool sun : {false, true}) {
+                out.push_back({.model = ShadingModel::BasicPhong, .terrain = terrain, .sunShadows = sun, .pixelParams = perPixel});
+                for (bool drop : {false, true})
+                    for (bool merged : {false, true})
+                        for (int mapping : {0, 1, 2})
+                            for (bool shelter : {false, true})
+                                out.push_back({.model = ShadingModel::Deposit, .terrain = terrain, .dropShadow = drop, .merged = merged,
+                                               .mapping = mapping, .shelter = shelter, .sunShadows = sun, .pixelParams = perPixel});
+            }
         }
     return out;
 }
