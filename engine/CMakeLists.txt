@@ -6,6 +6,7 @@
 #
 #   core   <- asset <- terrain <- scatter <- scene <- world <- render
 #          <- deposit <-------------'                  bake <- asset
+#          <- anim (curves) <-----------------'
 set(SCREE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include)
 
 function(scree_module name)
@@ -37,12 +38,14 @@ target_compile_definitions(scree_deposit PRIVATE SCREE_PRESET_DIR="${SCREE_CONTE
 
 scree_module(terrain SOURCES terrain/Heightfield.cpp terrain/Erosion.cpp terrain/HeightmapIO.cpp DEPS core asset)
 
+scree_module(anim SOURCES anim/Curve.cpp DEPS core)
+
 scree_module(scatter SOURCES scatter/Scatter.cpp DEPS core asset terrain deposit PRIVATE TBB::tbb)
 
-scree_module(scene SOURCES scene/Scene.cpp scene/Address.cpp scene/Edit.cpp
-  DEPS core deposit terrain scatter PRIVATE nlohmann_json::nlohmann_json)
+scree_module(scene SOURCES scene/Scene.cpp scene/Address.cpp scene/Edit.cpp scene/TimelineJson.cpp
+  DEPS core anim deposit terrain scatter PRIVATE nlohmann_json::nlohmann_json)
 
-scree_module(world SOURCES world/AssetCache.cpp world/World.cpp DEPS scene asset terrain scatter deposit PRIVATE TBB::tbb)
+scree_module(world SOURCES world/AssetCache.cpp world/World.cpp world/Animation.cpp DEPS anim scene asset terrain scatter deposit PRIVATE TBB::tbb)
 
 scree_module(render SOURCES
   render/GlContext.cpp render/GlfwContext.cpp render/ShaderLibrary.cpp render/ShaderVariants.cpp render/GpuResources.cpp

@@ -29,7 +29,8 @@ add_executable(scree_tests
   OutputTest.cpp
   PropertyTest.cpp
   EditTest.cpp
-  WorldTest.cpp)
+  WorldTest.cpp
+  AnimTest.cpp)
 target_link_libraries(scree_tests PRIVATE scree_engine scree_test_main TBB::tbb nlohmann_json::nlohmann_json)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)
@@ -40,7 +41,7 @@ target_compile_definitions(scree_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
 gtest_discover_tests(scree_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SAN_ENV}")
 
-add_executable(scree_gl_tests RenderGLTest.cpp DepositGLTest.cpp GoldenGLTest.cpp LiveGLTest.cpp GoldenImage.cpp)
+add_executable(scree_gl_tests RenderGLTest.cpp DepositGLTest.cpp GoldenGLTest.cpp LiveGLTest.cpp AnimGLTest.cpp GoldenImage.cpp)
 target_link_libraries(scree_gl_tests PRIVATE scree_engine scree_test_main Scree::OpenImageIO)
 target_compile_definitions(scree_gl_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}"
@@ -78,6 +79,10 @@ set_tests_properties(window_context PROPERTIES LABELS gl ENVIRONMENT "${GL_ENV}"
 add_test(NAME cli_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli $<TARGET_FILE:scree_image_check>)
 set_tests_properties(cli_render PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
+
+add_test(NAME cli_sequence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sequence_test.sh
+  $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_sequence)
+set_tests_properties(cli_sequence PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 
 add_test(NAME cli_terrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_terrain_test.sh
   $<TARGET_FILE:scree-terrain> $<TARGET_FILE:scree-render> ${Python3_EXECUTABLE} ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_terrain

@@ -13,9 +13,11 @@ using namespace scree;
 namespace {
 const std::string kDefault = std::string(SCREE_CONTENT_DIR) + "/scenes/default.json";
 
+// The default level without its timeline (tracks name layer ids these tests change).
 Scene defaultScene() {
     Result<Scene> s = loadScene(kDefault);
     EXPECT_TRUE(s) << s.error();
+    s->timeline = {};
     return *s;
 }
 PresetLibrary builtins() {

@@ -67,10 +67,15 @@ inline Uploaded prepare(Scene scene) {
     return u;
 }
 
+// The default level, still: without its timeline, so that what a test sets by hand stays set
+// (a track would win over it). At the timeline's end (the file's "time") the animated level is
+// this picture exactly; the golden and the CLI tests render the animated file.
 inline Scene defaultScene() {
     Result<Scene> s = loadScene(kDefaultScene);
     EXPECT_TRUE(s) << s.error();
-    return s ? *s : Scene{};
+    if (!s) return Scene{};
+    s->timeline = {};
+    return *s;
 }
 
 // One rock on its own (no terrain), at the origin, with the given rotation and deposit; cameras

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <map>
 
+#include <cstring>
+
 #include "GlTest.h"
 #include "GoldenImage.h"
 #include "core/Rng.h"
@@ -27,6 +29,25 @@ TEST_F(GL, DefaultSceneMatchesGolden) {
     ASSERT_TRUE(png) << png.error();
     std::string why = compareWithGolden(*png, "default_256");
     EXPECT_TRUE(why.empty()) << why;
+}
+
+// The bundled level is animated (snow settling); at the end of its timeline, where the file's
+// playhead is, every track holds its last key and the picture is the still level's, float for
+// float — so the golden above stands for both.
+TEST_F(GL, TheAnimatedDefaultAtItsEndIsTheStillPicture) {
+    Result<Scene> animated = loadScene(kDefaultScene);
+    ASSERT_TRUE(animated) << animated.error();
+    ASSERT_FALSE(animated->timeline.empty());
+    ASSERT_EQ(animated->timeline.time, animated->timeline.duration);
+    Uploaded a = prepare(*animated);
+    Uploaded still = prepare(defaultScene());
+    const Image x = renderDefault(a, DebugView::Shaded, 1), y = renderDefault(still, DebugView::Shaded, 1);
+    ASSERT_EQ(x.pixels.size(), y.pixels.size());
+    EXPECT_EQ(std::memcmp(x.pixels.data(), y.pixels.data(), x.pixels.size() * sizeof(float)), 0);
+    // And earlier it is not: at 2 s the snow is still settling.
+    a.world->evaluate(2.f);
+    const Image z = renderDefault(a, DebugView::Shaded, 1);
+    EXPECT_NE(std::memcmp(z.pixels.data(), y.pixels.data(), z.pixels.size() * sizeof(float)), 0);
 }
 
 // Coarse rocks read their parameters per pixel, fine ones per vertex (a speed trade): the same

@@ -15,10 +15,16 @@
 namespace scree::test {
 
 // A scene that is quick to rebuild: the default level with a small, uneroded terrain.
+// It keeps the level's timeline: edits and tracks are tested together.
 inline Scene quickLevel(Scene s) {
     s.terrain.resolution = 129;
     s.terrain.erosion = {};
     return s;
+}
+// Without the timeline: what a test sets by hand stays set.
+inline Scene stillLevel(Scene s) {
+    s.timeline = {};
+    return quickLevel(std::move(s));
 }
 
 class RandomEdits {

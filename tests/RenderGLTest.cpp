@@ -173,6 +173,7 @@ Scene scatteredScene(int count, float scaleMax = 0.6f) {
     Result<Scene> s = loadScene(kDefault);
     EXPECT_TRUE(s) << s.error();
     Scene scene = *s;
+    scene.timeline = {};  // still: the tests set what they look at
     scene.terrain.resolution = 129;
     scene.terrain.erosion = {};
     scene.instances.clear();

@@ -13,10 +13,10 @@ using namespace scree::test;
 namespace {
 const std::string kDefault = std::string(SCREE_CONTENT_DIR) + "/scenes/default.json";
 
-std::unique_ptr<World> quickWorld() {
+std::unique_ptr<World> quickWorld(bool animated = true) {
     Result<Scene> s = loadScene(kDefault);
     EXPECT_TRUE(s) << s.error();
-    Result<std::unique_ptr<World>> w = World::create(quickLevel(*s));
+    Result<std::unique_ptr<World>> w = World::create(animated ? quickLevel(*s) : stillLevel(*s));
     EXPECT_TRUE(w) << w.error();
     return w ? std::move(*w) : nullptr;
 }
@@ -71,7 +71,7 @@ TEST(World, TwoThousandRandomEditsKeepTheTableEqualToOneBuiltFromScratchAndUndoT
 }
 
 TEST(World, AnEditMarksOnlyTheRowsItChanges) {
-    std::unique_ptr<World> w = quickWorld();
+    std::unique_ptr<World> w = quickWorld(false);
     ASSERT_TRUE(w);
     const InstanceTable& t = w->table();
     const uint32_t layer = w->scene().layers[1].id;

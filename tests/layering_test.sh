@@ -11,7 +11,7 @@ else
     echo "FAIL the wrong-way include built (or failed for another reason): $out" | head -5; fails=$((fails+1))
 fi
 # Public headers: only the *Json.h helpers (internal to .cpp files) may include nlohmann-json.
-bad=$(grep -rlE '#include [<"](nlohmann/json|core/Json\.h|core/PropertyJson\.h|deposit/DepositJson\.h)' "$src/engine" --include='*.h' | grep -vE '/(Json|PropertyJson|DepositJson)\.h$' || true)
+bad=$(grep -rlE '#include [<"](nlohmann/json|core/Json\.h|core/PropertyJson\.h|deposit/DepositJson\.h)' "$src/engine" --include='*.h' | grep -vE '/(Json|PropertyJson|DepositJson|TimelineJson)\.h$' || true)
 if [[ -z $bad ]]; then echo "ok   no public header includes nlohmann-json"; else echo "FAIL headers include nlohmann-json: $bad"; fails=$((fails+1)); fi
 bad=$(grep -rlE '#include [<"](editor|tools)/' "$src/engine" || true)
 if [[ -z $bad ]]; then echo "ok   engine/ includes nothing from editor/ or tools/"; else echo "FAIL $bad"; fails=$((fails+1)); fi

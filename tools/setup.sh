@@ -13,6 +13,7 @@ PKGS=(
   libimgui-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth python3
+  ffmpeg  # scree-render --video (and its test)
 )
 if [[ "${1:-}" == "--dev" ]]; then
   PKGS+=(clang-14 libclang-rt-14-dev)

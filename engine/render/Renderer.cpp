@@ -209,7 +209,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
         if (Status s = T.ensure(std::max(size.x, 1), std::max(size.y, 1), T.samples); !s) return s;
     }
     const int width = T.width, height = T.height;
-    const Scene& scene = w.scene();
+    const Scene& scene = w.evaluated();
 
     const glm::vec3 sunDir = glm::normalize(scene.sun.direction);
     const bool shadows = o.shadows && sunDir.y > 0.f;
@@ -404,7 +404,7 @@ Result<Image> Renderer::readDisplayPixels(RenderTarget& target) {
 
 Result<Image> Renderer::renderImage(const World& w, const Camera& cam, const RenderOptions& o) {
     State& S = *mState;
-    const Scene& scene = w.scene();
+    const Scene& scene = w.evaluated();
     const int width = o.width > 0 ? o.width : scene.render.width;
     const int height = o.height > 0 ? o.height : scene.render.height;
     const int samples = o.samples > 0 ? o.samples : scene.render.samples;

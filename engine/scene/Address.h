@@ -90,4 +90,14 @@ Result<PropValue> readAddress(const Address& a, const Scene& scene, const Preset
 // The property's table entry (nullptr for deposit "preset" names).
 Result<const Property*> propertyOf(const Address& a);
 
+// What a timeline track may target (anim/Timeline.h): an animatable property of the scene's
+// deposit, the terrain's, a layer's (deposit and variation), a scattered or hand-placed
+// instance's deposit, a hand-placed instance's transform, the sun, the sky, a camera, the render
+// exposure. The error says why not ("layers/1/spacing: \"spacing\" cannot be animated").
+struct TrackTarget {
+    Address address;
+    const Property* property = nullptr;  // null: a deposit block's preset name (stepped)
+};
+Result<TrackTarget> trackTarget(std::string_view target, const Scene& s);
+
 }  // namespace scree

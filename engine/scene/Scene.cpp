@@ -11,6 +11,7 @@
 #include "core/PropertyJson.h"
 #include "deposit/DepositJson.h"
 #include "scene/DepositResolution.h"
+#include "scene/TimelineJson.h"
 
 namespace scree {
 
@@ -237,6 +238,10 @@ Status Scene::checkPresets(const PresetLibrary& lib) const {
         for (size_t o = 0; o < layers[l].overrides.size(); ++o)
             if (Status s = check(layers[l].overrides[o].deposit.preset, lp + ".overrides[" + std::to_string(o) + "].deposit.preset"); !s) return s;
     }
+    for (size_t t = 0; t < timeline.tracks.size(); ++t)
+        for (size_t k = 0; k < timeline.tracks[t].keys.size(); ++k)
+            if (const std::string* name = std::get_if<std::string>(&timeline.tracks[t].keys[k].value))
+                if (Status s = check(*name, "$.timeline.tracks[" + std::to_string(t) + "].keys[" + std::to_string(k) + "].value"); !s) return s;
     return okStatus();
 }
 
@@ -413,10 +418,11 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
         readProperties(*o, kRenderTable, &s.render);
         o->finish();
     }
+    if (s.cameras.empty() && !errs.failed()) s.cameras.push_back(Camera{});
+    if (!errs.failed()) readTimeline(root, s, errs);  // its targets name the layers, instances and cameras above
     root.consume("format");
     root.finish();
     if (errs.failed()) return makeError(errs.message());
-    if (s.cameras.empty()) s.cameras.push_back(Camera{});
     return s;
 }
 
@@ -493,6 +499,7 @@ std::string serializeScene(const Scene& s) {
     for (const Camera& c : s.cameras) cams.push_back(tableJson(kCameraTable, &c));
     j["cameras"] = cams;
     j["render"] = tableJson(kRenderTable, &s.render);
+    if (!(s.timeline == Timeline{})) j["timeline"] = writeTimeline(s.timeline, s);
     return j.dump(2) + "\n";
 }
 
@@ -518,6 +525,7 @@ Status saveScene(const Scene& scene, const std::string& path) {
     rebaseAll(kLegacyTable, &copy.depositTextures);
     rebaseAll(kHeightmapTable, &copy);
     for (ScatterLayer& L : copy.layers) rebaseAll(layerProperties(), &L);
+    for (Track& t : copy.timeline.tracks) rebaseAll(spreadProperties(), &t.spread);
     return writeFileAtomic(path, serializeScene(copy));
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/Timeline.h"
 #include "core/Property.h"
 #include "core/Result.h"
 #include "deposit/DepositParams.h"
@@ -28,10 +29,10 @@
 namespace scree {
 
 constexpr const char* kSceneFormat = "scree-scene";
-// 4: layer ids and the Poisson generator per layer; 3: deposit presets and variation;
-// 2: scatter layers, erosion, heightmaps. 1 to 3 are still read (their layers get ids 1, 2, ...
+// 5: the timeline; 4: layer ids and the Poisson generator per layer; 3: deposit presets and variation;
+// 2: scatter layers, erosion, heightmaps. 1 to 4 are still read; 1 to 3 (their layers get ids 1, 2, ...
 // in order and keep the sweep generator they were laid out with).
-constexpr int kSceneVersion = 4;
+constexpr int kSceneVersion = 5;
 constexpr const char* kDefaultPreset = "snow";  // when the scene names none
 constexpr const char* kScenePreset = "scene";   // the preset a legacy "deposit_textures" block defines
 constexpr size_t kMaxSceneFileBytes = 32u << 20;
@@ -129,6 +130,7 @@ struct Scene {
     Sky sky;
     std::vector<Camera> cameras;
     RenderSettings render;
+    Timeline timeline;  // tracks keyed on addresses (anim/Timeline.h); the world evaluates them
 
     std::string path;  // the file it was loaded from (for resolving and messages)
 

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "scene/DepositResolution.h"
+#include "world/Animation.h"
 
 namespace scree {
 
@@ -19,25 +20,6 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
 }
 glm::vec3 unitOrUp(const glm::vec3& d) { return glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(0, 1, 0); }
 
-// Which row fields a deposit block's property changes (its bit; a new direction also moves the
-// shelter map; a preset changes every parameter and the texture layer).
-uint64_t depositFields(const Address& a) {
-    if (a.property == "preset") return rowfield::kDeposit | rowfield::kPreset | rowfield::kShelter;
-    const int i = depositProperties().indexOf(a.property);
-    if (i < 0) return rowfield::kAll;
-    uint64_t f = 1ull << i;
-    if (a.property == "direction" || a.property == "shelter") f |= rowfield::kShelter;
-    return f;
-}
-uint64_t variationFields(const std::string& p) {
-    auto bit = [](const char* n) { return 1ull << depositProperties().indexOf(n); };
-    if (p == "coverage") return bit("coverage");
-    if (p == "direction") return bit("direction");
-    if (p == "hue" || p == "value") return bit("deposit_color");
-    if (p == "texture_offset") return bit("texture_offset");
-    if (p == "texture_rotation") return bit("texture_rotation");
-    return rowfield::kDeposit;
-}
 constexpr size_t kLogEntries = 512;
 }  // namespace
 
@@ -50,6 +32,28 @@ bool WorldChanges::any() const {
     return everything || rowsMoved || !rows.empty() || rock || terrain || rockMaps || terrainMaps || presetMaps || sun || sky || render || cameras;
 }
 
+// [SECTION] Row fields
+// Which row fields a deposit block's property changes (its bit; a new direction also moves the
+// shelter map; a preset changes every parameter and the texture layer).
+uint64_t depositRowFields(const Address& a) {
+    if (a.property == "preset") return rowfield::kDeposit | rowfield::kPreset | rowfield::kShelter;
+    const int i = depositProperties().indexOf(a.property);
+    if (i < 0) return rowfield::kAll;
+    uint64_t f = 1ull << i;
+    if (a.property == "direction" || a.property == "shelter") f |= rowfield::kShelter;
+    return f;
+}
+uint64_t variationRowFields(const std::string& p) {
+    auto bit = [](const char* n) { return 1ull << depositProperties().indexOf(n); };
+    if (p == "coverage") return bit("coverage");
+    if (p == "direction") return bit("direction");
+    if (p == "hue" || p == "value") return bit("deposit_color");
+    if (p == "texture_offset") return bit("texture_offset");
+    if (p == "texture_rotation") return bit("texture_rotation");
+    return rowfield::kDeposit;
+}
+
+World::World() = default;
 World::~World() = default;
 
 // [SECTION] Creation
@@ -68,15 +72,24 @@ Result<std::unique_ptr<World>> World::create(Scene scene) {
 Status World::reset(Scene scene) {
     Scene previous = std::move(mScene);
     mScene = std::move(scene);
+    mTime = mScene.timeline.time;
     if (Status s = loadAssets(); !s) {
         mScene = std::move(previous);
+        (void)prepareAnimation();
+        return s;
+    }
+    if (Status s = prepareAnimation(); !s) {
+        mScene = std::move(previous);
+        (void)prepareAnimation();
         return s;
     }
     mScatter = {};
     if (Status s = placeLayers(0, false, nullptr); !s) {
         mScene = std::move(previous);
+        (void)prepareAnimation();
         return s;
     }
+    computeSpreadOffsets();
     buildTable(mTable);
     mCache.trim();
     mPending = {};
@@ -159,12 +172,13 @@ Status World::placeLayers(size_t first, bool laterUnchanged, std::vector<bool>* 
 }
 
 void World::refreshLayerBase(size_t li) {
-    const ScatterLayer& L = mScene.layers[li];
-    mLayerBase[li] = resolveBase(mScene, mPresets, presetFor(mScene, &L.deposit, nullptr), &L.deposit, false);
+    const Scene& S = doc();
+    const ScatterLayer& L = S.layers[li];
+    mLayerBase[li] = resolveBase(S, mPresets, presetFor(S, &L.deposit, nullptr), &L.deposit, false);
 }
 
 void World::refreshDraws(size_t li) {
-    const ScatterLayer& L = mScene.layers[li];
+    const ScatterLayer& L = doc().layers[li];
     const size_t b = mScatter.layerBegin[li], e = mScatter.layerBegin[li + 1];
     std::vector<VariationDraw>& d = mDraws[li];
     if (!L.variation.any()) {
@@ -179,26 +193,31 @@ void World::refreshDraws(size_t li) {
 
 // [SECTION] Rows: the one resolution path
 void World::resolvePlaced(size_t i, ResolvedDeposit& r, glm::vec3& shelter) const {
-    const Instance& inst = mScene.instances[i];
-    r = resolveBase(mScene, mPresets, presetFor(mScene, nullptr, &inst.deposit), nullptr, false);
+    const Scene& S = doc();
+    const Instance& inst = S.instances[i];
+    r = resolveBase(S, mPresets, presetFor(S, nullptr, &inst.deposit), nullptr, false);
     finishResolve(r, nullptr, &inst.deposit);
     shelter = unitOrUp(r.params.direction);
 }
 
 void World::resolveTerrain(ResolvedDeposit& r, glm::vec3& shelter) const {
-    r = resolveBase(mScene, mPresets, presetFor(mScene, &mScene.terrainDeposit, nullptr), &mScene.terrainDeposit, true);
+    const Scene& S = doc();
+    r = resolveBase(S, mPresets, presetFor(S, &S.terrainDeposit, nullptr), &S.terrainDeposit, true);
     shelter = unitOrUp(r.params.direction);
 }
 
 void World::resolveScattered(size_t, size_t li, size_t k, ResolvedDeposit& r, glm::vec3& shelter) const {
-    const ScatterLayer& L = mScene.layers[li];
+    const Scene& S = doc();
+    const ScatterLayer& L = S.layers[li];
     const ScatterInstance& s = mScatter.instances[mScatter.layerBegin[li] + k];
     const DepositOverride* own = s.overrideIndex >= 0 ? &L.overrides[size_t(s.overrideIndex)].deposit : nullptr;
     // The layer's base unless the instance names a preset of its own.
     if (own && !own->preset.empty())
-        r = resolveBase(mScene, mPresets, presetFor(mScene, &L.deposit, own), &L.deposit, false);
+        r = resolveBase(S, mPresets, presetFor(S, &L.deposit, own), &L.deposit, false);
     else
         r = mLayerBase[li];
+    // A spread track's value for this instance, at the layer's level.
+    if (mAnim && li < mAnim->spreadByLayer.size() && !mAnim->spreadByLayer[li].empty()) layerLevelValues(li, k, r.params);
     // The shelter map follows the direction an override names, not the jitter.
     if (own) {
         DepositParams unvaried = r.params;
@@ -208,6 +227,8 @@ void World::resolveScattered(size_t, size_t li, size_t k, ResolvedDeposit& r, gl
         shelter = unitOrUp(r.params.direction);
     }
     finishResolve(r, mDraws[li].empty() ? nullptr : &mDraws[li][k], own);
+    // The instance's own keys win over everything.
+    if (mAnim && li < mAnim->layerHasOwn.size() && mAnim->layerHasOwn[li]) ownLevelValues(li, s.id, r.params);
 }
 
 void World::buildTable(InstanceTable& t) const {
@@ -225,7 +246,7 @@ void World::buildTable(InstanceTable& t) const {
     for (size_t i = 0; i <= mScene.layers.size(); ++i) t.layerBegin[i] = placed + mScatter.layerBegin[std::min(i, mScatter.layerBegin.size() - 1)];
     for (size_t i = 0; i < placed; ++i) {
         t.ids[i] = {RowKind::Placed, 0, mScene.instances[i].id};
-        t.model[i] = instanceMatrix(mScene.instances[i], mTerrain.get());
+        t.model[i] = instanceMatrix(doc().instances[i], mTerrain.get());
     }
     for (size_t li = 0; li < mScene.layers.size(); ++li)
         for (size_t k = mScatter.layerBegin[li]; k < mScatter.layerBegin[li + 1]; ++k) {
@@ -282,11 +303,14 @@ InstanceTable World::rebuiltTable() const {
     fresh.mTerrainMaps = mTerrainMaps;
     fresh.mPresetMaps = mPresetMaps;
     fresh.mMasks = mMasks;
+    fresh.mTime = mTime;
+    if (Status st = fresh.prepareAnimation(); !st) return {};
     ScatterInput in = fresh.scatterInput();
     in.cache = nullptr;
     Result<ScatterResult> sr = scatterLayers(fresh.mScene.layers, in);
     if (!sr) return {};
     fresh.mScatter = std::move(*sr);
+    fresh.computeSpreadOffsets();
     fresh.mLayerBase.resize(fresh.mScene.layers.size());
     fresh.mDraws.resize(fresh.mScene.layers.size());
     for (size_t i = 0; i < fresh.mScene.layers.size(); ++i) {
@@ -396,14 +420,34 @@ Result<Edit> World::apply(const Edit& e) {
     if (!inverse) return inverse;
     std::vector<Address> targets;
     editTargets(e, targets);
-    if (Status s = update(e, targets); !s) {
+    // With a timeline, the rows resolve from the document at the current time: bring it up to
+    // date first (the tracks may name what the edit changed), then the animated rows after.
+    const bool animated = mAnim || !mScene.timeline.empty();
+    Status ok = animated ? prepareAnimation() : okStatus();
+    if (ok) ok = update(e, targets);
+    if (!ok) {
         // The document changed but the world could not follow (a file the edit names is
         // missing): undo the edit, so document and world stay in step.
         (void)applyEdit(mScene, &mPresets, *inverse);
+        if (animated) (void)prepareAnimation();
         (void)update(*inverse, targets);
+        if (mAnim) {
+            computeSpreadOffsets();
+            resolveAnimatedRows(false);
+        }
         mPending = {};
-        return s.takeError();
+        return ok.takeError();
     }
+    if (mAnim) {
+        computeSpreadOffsets();
+        resolveAnimatedRows(true);
+    }
+    logPending();
+    mStats.applyMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return inverse;
+}
+
+void World::logPending() {
     if (mPending.any()) {
         mLog.push_back({++mRevision, mPending});
         while (mLog.size() > kLogEntries) {
@@ -412,8 +456,6 @@ Result<Edit> World::apply(const Edit& e) {
         }
     }
     mPending = {};
-    mStats.applyMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return inverse;
 }
 
 Status World::update(const Edit&, const std::vector<Address>& targets) {
@@ -432,7 +474,7 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
             case ObjectKind::SceneDeposit: {
                 for (size_t i = 0; i < mScene.layers.size(); ++i) refreshLayerBase(i);
                 resolveRows(mTable, 0, mTable.size());
-                note({0, mTable.size(), depositFields(a)});
+                note({0, mTable.size(), depositRowFields(a)});
                 break;
             }
             case ObjectKind::Asset:
@@ -445,7 +487,7 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
                     size_t b = SIZE_MAX, e = 0;
                     for (size_t r = 0; r < mTable.size(); ++r)
                         if (mTable.preset[r] == p) b = std::min(b, r), e = r + 1;
-                    const uint64_t f = a.property == "mapping" ? rowfield::kPreset : depositFields(a);
+                    const uint64_t f = a.property == "mapping" ? rowfield::kPreset : depositRowFields(a);
                     if (b < e) note({b, e, f});
                     break;
                 }
@@ -455,7 +497,7 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
                 if (a.block == "deposit") {
                     if (mScene.hasTerrain) {
                         resolveRows(mTable, mTable.terrainRow(), mTable.size());
-                        note({mTable.terrainRow(), mTable.size(), depositFields(a)});
+                        note({mTable.terrainRow(), mTable.size(), depositRowFields(a)});
                     }
                 } else {
                     reloadAssets = true;
@@ -469,9 +511,9 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
                 const size_t row = size_t(mScene.instanceIndex(a.id));
                 if (a.block == "deposit") {
                     resolveRows(mTable, row, row + 1);
-                    note({row, row + 1, depositFields(a)});
+                    note({row, row + 1, depositRowFields(a)});
                 } else {
-                    mTable.model[row] = instanceMatrix(mScene.instances[row], mTerrain.get());
+                    mTable.model[row] = instanceMatrix(doc().instances[row], mTerrain.get());
                     note({row, row + 1, rowfield::kTransform});
                 }
                 break;
@@ -486,12 +528,12 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
                     refreshLayerBase(size_t(li));
                     const size_t b = mTable.layerBegin[size_t(li)], e = mTable.layerBegin[size_t(li) + 1];
                     resolveRows(mTable, b, e);
-                    note({b, e, depositFields(a)});
+                    note({b, e, depositRowFields(a)});
                 } else if (a.block == "variation") {
                     refreshDraws(size_t(li));
                     const size_t b = mTable.layerBegin[size_t(li)], e = mTable.layerBegin[size_t(li) + 1];
                     resolveRows(mTable, b, e);
-                    note({b, e, variationFields(a.property)});
+                    note({b, e, variationRowFields(a.property)});
                 } else {
                     const Property* p = layerProperties().find(a.property);
                     if (p && isPlacementProperty(*p)) relayer = std::min(relayer, size_t(li));
@@ -515,7 +557,7 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
                     const long row = rowOf(a.object());
                     if (row >= 0) {
                         resolveRows(mTable, size_t(row), size_t(row) + 1);
-                        note({size_t(row), size_t(row) + 1, depositFields(a)});
+                        note({size_t(row), size_t(row) + 1, depositRowFields(a)});
                     }
                 } else {
                     relayer = std::min(relayer, size_t(li));  // moved, turned, scaled, deleted, released

@@ -94,7 +94,18 @@ public:
     World& operator=(const World&) = delete;
     ~World();
 
+    // The document, as edits leave it and saving writes it.
     const Scene& scene() const { return mScene; }
+    // The document at the current time: every track's value at time() written over the scene
+    // (the scene itself when it has no tracks). The renderer and the tools read the sun, the sky,
+    // the cameras and the render settings here.
+    const Scene& evaluated() const { return mTimed ? *mTimed : mScene; }
+    float time() const { return mTime; }
+    // Evaluates the timeline at t (seconds): a pure function of the document and t, so scrubbing
+    // backwards gives the same rows as playing forwards. Only the animated rows are written and
+    // marked changed (with the fields their tracks touch), and the sun, sky, cameras or render
+    // settings when a track animates them. A world starts at the timeline's "time".
+    void evaluate(float t);
     const PresetLibrary& presets() const { return mPresets; }
     const InstanceTable& table() const { return mTable; }
     const ScatterResult& scatter() const { return mScatter; }
@@ -129,7 +140,7 @@ public:
     InstanceTable rebuiltTable() const;
 
 private:
-    World() = default;
+    World();
     Status loadAssets();
     Status placeLayers(size_t first, bool laterUnchanged, std::vector<bool>* changed);
     void buildTable(InstanceTable& t) const;
@@ -143,6 +154,16 @@ private:
     void resolveTerrain(ResolvedDeposit& r, glm::vec3& shelter) const;
     ScatterInput scatterInput();
     Status update(const Edit& e, const std::vector<Address>& targets);
+    // The timeline (world/Animation.cpp): compiled tracks, the evaluated copy of the document,
+    // the per-instance offsets of spread tracks, and the hooks the row resolution calls.
+    const Scene& doc() const { return mTimed ? *mTimed : mScene; }
+    Status prepareAnimation();        // compiles the tracks, copies the document, writes values at mTime
+    void writeTrackValues();          // into mTimed
+    void computeSpreadOffsets();      // after the layout changed
+    void resolveAnimatedRows(bool noteChanges);
+    void layerLevelValues(size_t layer, size_t k, DepositParams& p) const;
+    void ownLevelValues(size_t layer, uint32_t candidate, DepositParams& p) const;
+    void logPending();
 
     Scene mScene;
     PresetLibrary mPresets;
@@ -168,6 +189,10 @@ private:
     std::deque<LogEntry> mLog;
     uint64_t mRevision = 1, mOldest = 1;
     WorldChanges mPending;
+    struct Animation;
+    std::unique_ptr<Animation> mAnim;  // null: no tracks
+    std::unique_ptr<Scene> mTimed;     // the document at mTime (only with tracks)
+    float mTime = 0.f;
 };
 
 }  // namespace scree

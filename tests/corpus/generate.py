@@ -203,6 +203,62 @@ variant("preset_type.json", "$.deposit.preset: expected a string, got an integer
 variant("variation_range.json", "$.layers[0].variation.coverage: value 5 is outside the allowed range [0, 1]", lambda d: d["layers"][0]["variation"].update(coverage=5))
 variant("variation_unknown.json", "$.layers[0].variation.hue_shift: unknown field", lambda d: d["layers"][0]["variation"].update(hue_shift=2))
 variant("crevice_range.json", "$.deposit.crevice: value 99 is outside the allowed range [-4, 4]", lambda d: d["deposit"].update(crevice=99))
+# The timeline (format 5): tracks and keys.
+def track(target, keys, **extra):
+    t = {"target": target, "keys": keys}
+    t.update(extra)
+    return t
+def timeline(*tracks, **settings):
+    def edit(d):
+        d["timeline"] = dict({"duration": 8, "fps": 24}, **settings)
+        d["timeline"]["tracks"] = list(tracks)
+    return edit
+variant("timeline_keys_out_of_order.json", "$.timeline.tracks[0].keys[1].t: keys out of order: 1 comes after 3",
+        timeline(track("sun/intensity", [{"t": 3, "value": 1}, {"t": 1, "value": 2}])))
+variant("timeline_duplicate_time.json", "$.timeline.tracks[0].keys[1].t: duplicate time 2",
+        timeline(track("sun/intensity", [{"t": 2, "value": 1}, {"t": 2, "value": 2}])))
+def timeline_text(number):
+    d = json.loads(json.dumps(good))
+    timeline(track("sun/intensity", [{"t": 12345.678, "value": 1}]))(d)
+    return json.dumps(d, indent=1).replace("12345.678", number)
+case("timeline_nan.json", timeline_text("NaN"), "invalid JSON")
+case("timeline_overflow.json", timeline_text("1e999"), "number overflow")
+variant("timeline_unknown_address.json", "$.timeline.tracks[0].target: layers/42/deposit/coverage: no layer with id 42",
+        timeline(track("layers/42/deposit/coverage", [{"t": 0, "value": 0}])))
+variant("timeline_unknown_property.json", "$.timeline.tracks[0].target: sun/brightness:",
+        timeline(track("sun/brightness", [{"t": 0, "value": 0}])))
+variant("timeline_bad_address.json", "$.timeline.tracks[0].target: layers/x/deposit/coverage:",
+        timeline(track("layers/x/deposit/coverage", [{"t": 0, "value": 0}])))
+variant("timeline_value_range.json", "$.timeline.tracks[0].keys[1].value: value 2 is outside the allowed range [0, 1]",
+        timeline(track("layers/1/deposit/coverage", [{"t": 0, "value": 0}, {"t": 1, "value": 2}])))
+variant("timeline_value_type.json", "$.timeline.tracks[0].keys[0].value: expected an array of 3 numbers, got an integer",
+        timeline(track("sun/direction", [{"t": 0, "value": 1}])))
+variant("timeline_not_animatable.json", "$.timeline.tracks[0].target: layers/1/seed: \"seed\" cannot be animated",
+        timeline(track("layers/1/seed", [{"t": 0, "value": 3}])))
+variant("timeline_no_keys.json", "$.timeline.tracks[0].keys: a track needs at least one key", timeline(track("sun/intensity", [])))
+variant("timeline_unknown_preset.json", "$.timeline.tracks[0].keys[1].value: unknown preset \"slush\"",
+        timeline(track("layers/2/deposit/preset", [{"t": 0, "value": "snow"}, {"t": 2, "value": "slush"}])))
+variant("timeline_spread_sun.json", "$.timeline.tracks[0].spread: only a layer's deposit properties spread over its instances",
+        timeline(track("sun/intensity", [{"t": 0, "value": 1}], spread={"field": "random", "duration": 2})))
+variant("timeline_spread_field.json", "$.timeline.tracks[0].spread.field: expected one of",
+        timeline(track("layers/1/deposit/coverage", [{"t": 0, "value": 0}], spread={"field": "wind", "duration": 2})))
+variant("timeline_spread_image.json", "file not found",
+        timeline(track("layers/1/deposit/coverage", [{"t": 0, "value": 0}], spread={"field": "image", "duration": 2, "image": os.path.join(out, "no_spread.png")})),
+        "no_spread.png")
+variant("timeline_interp.json", "$.timeline.tracks[0].keys[0].interp: expected \"constant\", \"linear\" or \"bezier\", got \"smooth\"",
+        timeline(track("sun/intensity", [{"t": 0, "value": 1, "interp": "smooth"}])))
+variant("timeline_stepped.json", "$.timeline.tracks[0].keys[0].interp: render/tonemap is stepped: only \"constant\"",
+        timeline(track("render/tonemap", [{"t": 0, "value": "none", "interp": "linear"}])))
+variant("timeline_second_track.json", "$.timeline.tracks[1].target: a second track for sun/intensity",
+        timeline(track("sun/intensity", [{"t": 0, "value": 1}]), track("sun/intensity", [{"t": 0, "value": 2}])))
+variant("timeline_loop.json", "$.timeline.loop: ends after the duration", timeline(loop=[2, 20]))
+variant("timeline_fps.json", "$.timeline.fps: value 0 is outside the allowed range", timeline(fps=0))
+variant("timeline_unknown_field.json", "$.timeline.tracks[0].ease: unknown field",
+        timeline(track("sun/intensity", [{"t": 0, "value": 1}], ease="in")))
+variant("timeline_slope_stepped.json", "$.timeline.tracks[0].keys[0].in: a stepped property has no tangents",
+        timeline(track("layers/1/deposit/preset", [{"t": 0, "value": "snow", "in": 1}])))
+variant("timeline_type.json", "$.timeline: expected an object, got an array", lambda d: d.update(timeline=[]))
+
 snow = json.load(open(os.path.join(content, "presets", "snow.json")))
 for k in snow["textures"]: snow["textures"][k] = os.path.normpath(os.path.join(content, "presets", snow["textures"][k]))
 def user_preset(name, expect, edit, text=None):

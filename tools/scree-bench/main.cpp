@@ -368,6 +368,37 @@ int main(int argc, char** argv) {
             }
             rows.push_back({"edit: a 100 000-instance layer's coverage, apply + upload", median(t), "ms", std::to_string(bytes) + " bytes uploaded"});
         }
+        // The timeline: 100 000 instances playing one coverage track spread over them (random
+        // offsets), evaluate + upload per frame of a playback (the target is under 5 ms).
+        {
+            Scene s = withRocks(*scene, 100000);
+            Track tr;
+            tr.target = "layers/1/deposit/coverage";
+            tr.keys = {Key{0.f, PropValue(0.f)}, Key{4.f, PropValue(0.8f)}};
+            tr.spread.field = SpreadField::Random;
+            tr.spread.duration = 2.f;
+            s.timeline.duration = 6.f;
+            s.timeline.tracks = {tr};
+            Result<std::unique_ptr<World>> big = World::create(std::move(s));
+            if (!big) return fail(big.error(), 1);
+            (void)(*r)->render(**big, cam, o, **target);
+            (*r)->finish();
+            std::vector<double> ev, up;
+            size_t bytes = 0;
+            for (int k = 0; k < 24; ++k) {
+                auto t0 = std::chrono::steady_clock::now();
+                (*big)->evaluate(1.f + float(k) / 24.f);
+                ev.push_back(msSince(t0));
+                t0 = std::chrono::steady_clock::now();
+                (void)(*r)->sync(**big);
+                (*r)->finish();
+                up.push_back(msSince(t0));
+                bytes = (*r)->lastSync().bytesUploaded;
+            }
+            char note[160];
+            std::snprintf(note, sizeof note, "evaluate %.3f ms + upload %.3f ms (%zu bytes), 24 frames of playback", median(ev), median(up), bytes);
+            rows.push_back({"timeline: 100 000 instances, a spread coverage track, evaluate + upload", median(ev) + median(up), "ms", note});
+        }
     }
     // [Viewport] the default level at 960x540, one sample, the camera orbiting its target.
     if (matches("viewport", filter)) {
