@@ -470,10 +470,20 @@ TEST(Evaluation, EditsKeepTheAnimatedRowsAtTheCurrentTime) {
     std::unique_ptr<World> w = animatedWorld(s->timeline.tracks, 2.f);
     ASSERT_TRUE(w);
     test::RandomEdits gen(77);
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < 200; ++i) {
         const Edit e = gen.next(*w);
         (void)w->apply(e);
-        ASSERT_TRUE(w->table() == w->rebuiltTable()) << "after edit " << i << " (" << e.label << ")";
+        const std::string what = std::holds_alternative<SetProperty>(e.op) ? std::get<SetProperty>(e.op).address.str() : e.label;
+        const InstanceTable fresh = w->rebuiltTable();
+        if (!(w->table() == fresh)) {
+            for (size_t r = 0; r < fresh.size() && r < w->table().size(); ++r)
+                if (std::memcmp(&fresh.deposit[r], &w->table().deposit[r], sizeof(DepositParams)) != 0 || fresh.preset[r] != w->table().preset[r] ||
+                    fresh.shelterDirection[r] != w->table().shelterDirection[r]) {
+                    ADD_FAILURE() << "row " << r << " of " << fresh.size() << " differs";
+                    break;
+                }
+        }
+        ASSERT_TRUE(w->table() == fresh) << "after edit " << i << " (" << what << ")";
         if (i % 20 == 19) w->evaluate(float(i) * 0.1f);
     }
 }

@@ -115,6 +115,7 @@ Status World::prepareAnimation() {
     mAnim = std::move(A);
     mTimed = std::make_unique<Scene>(mScene);
     writeTrackValues();
+    computeSpreadOffsets();  // for the layout there is (a layout change recomputes them)
     return okStatus();
 }
 
@@ -139,6 +140,8 @@ void World::writeTrackValues() {
 // range), reversed on request, times the spread's duration.
 void World::computeSpreadOffsets() {
     if (!mAnim) return;
+    // Before the first layout, or while an edit has changed the layer list but not yet the layout.
+    if (mScatter.layerBegin.size() != mScene.layers.size() + 1) return;
     for (Animation::Compiled& c : mAnim->tracks) {
         if (c.level != Animation::Level::Spread) continue;
         const size_t b = mScatter.layerBegin[c.layer], e = mScatter.layerBegin[c.layer + 1];
@@ -242,6 +245,18 @@ void World::resolveAnimatedRows(bool noteChanges) {
         mPending.sky |= A.sky;
         mPending.cameras |= A.cameras;
         mPending.render |= A.render;
+    }
+}
+
+// An edit leaves the animated values in place (the rows it re-resolves read the document at the
+// current time), except where it moved a spread layer's instances: their offsets change.
+void World::refreshSpreadRows() {
+    computeSpreadOffsets();
+    for (size_t li = 0; li < mAnim->spreadByLayer.size() && li + 1 < mTable.layerBegin.size(); ++li) {
+        if (mAnim->spreadByLayer[li].empty()) continue;
+        const size_t b = mTable.layerBegin[li], e = mTable.layerBegin[li + 1];
+        resolveRows(mTable, b, e);
+        note({b, e, mAnim->layerFields[li]});
     }
 }
 

@@ -146,6 +146,7 @@ ScatterInput World::scatterInput() {
 }
 
 Status World::placeLayers(size_t first, bool laterUnchanged, std::vector<bool>* changed) {
+    mLayoutChanged = true;
     mMasks.assign(mScene.layers.size(), nullptr);
     for (size_t i = 0; i < mScene.layers.size(); ++i) {
         if (mScene.layers[i].densityMask.empty()) continue;
@@ -423,6 +424,7 @@ Result<Edit> World::apply(const Edit& e) {
     // With a timeline, the rows resolve from the document at the current time: bring it up to
     // date first (the tracks may name what the edit changed), then the animated rows after.
     const bool animated = mAnim || !mScene.timeline.empty();
+    mLayoutChanged = false;
     Status ok = animated ? prepareAnimation() : okStatus();
     if (ok) ok = update(e, targets);
     if (!ok) {
@@ -431,17 +433,11 @@ Result<Edit> World::apply(const Edit& e) {
         (void)applyEdit(mScene, &mPresets, *inverse);
         if (animated) (void)prepareAnimation();
         (void)update(*inverse, targets);
-        if (mAnim) {
-            computeSpreadOffsets();
-            resolveAnimatedRows(false);
-        }
+        if (mAnim) refreshSpreadRows();
         mPending = {};
         return ok.takeError();
     }
-    if (mAnim) {
-        computeSpreadOffsets();
-        resolveAnimatedRows(true);
-    }
+    if (mAnim && mLayoutChanged) refreshSpreadRows();
     logPending();
     mStats.applyMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return inverse;

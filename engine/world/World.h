@@ -161,6 +161,7 @@ private:
     void writeTrackValues();          // into mTimed
     void computeSpreadOffsets();      // after the layout changed
     void resolveAnimatedRows(bool noteChanges);
+    void refreshSpreadRows();         // after an edit that changed the layout: new offsets, their rows
     void layerLevelValues(size_t layer, size_t k, DepositParams& p) const;
     void ownLevelValues(size_t layer, uint32_t candidate, DepositParams& p) const;
     void logPending();
@@ -193,6 +194,7 @@ private:
     std::unique_ptr<Animation> mAnim;  // null: no tracks
     std::unique_ptr<Scene> mTimed;     // the document at mTime (only with tracks)
     float mTime = 0.f;
+    bool mLayoutChanged = false;       // placeLayers ran (since apply() began)
 };
 
 }  // namespace scree

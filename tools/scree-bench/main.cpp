@@ -102,6 +102,7 @@ Image benchMask() {
 // The default terrain with one layer of n small rocks (the frame rows and the 10^5-row edit).
 Scene withRocks(const Scene& base, int n) {
     Scene s = base;
+    s.timeline = {};  // the default level's tracks name its own layers
     ScatterLayer L;
     L.id = 1;
     L.name = "bench";
