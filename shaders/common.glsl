@@ -36,7 +36,7 @@ const int kDepositXform = 6;    // DepositTiling * (cos, sin) of the texture rot
 const int kDepositOffset = 7;   // xy offset (tiles), z detail tiling, w preset (texture array layer)
 const int kDepositColor = 8;    // rgb multiplies DiffuseDeposit (8-texture form), w mapping (0 uv, 1 triplanar)
 const int kPackedColor = 9;     // rgb colourises the grey deposit (merged form), w unused
-const int kShelter = 10;        // x shelter map (-1: none), y shelter strength
+const int kShelter = 10;        // x shelter map (-1: none), y shelter strength, z deposit line (m), w its band (m)
 
 mat4 instanceModel(int i) { return mat4(rows[i * 4], rows[i * 4 + 1], rows[i * 4 + 2], rows[i * 4 + 3]); }
 mat3 instanceNormalMatrix(int i) {

@@ -175,7 +175,10 @@ void main() {
     vec3 nBase = normalize(TBN * normalize(vec3(nMap.xy + nDetail.xy, nMap.z * nDetail.z)));
 
     // The three masks.
-    float coverage = 2.0 * DepositCoverage - 1.0;
+    // Below the deposit line (a snow line) the coverage fades to none over its band; with the
+    // default line, far below, the factor is exactly 1.
+    float lineFactor = sat((v.worldPos.y - P.shelter.z) / P.shelter.w);
+    float coverage = 2.0 * (DepositCoverage * lineFactor) - 1.0;
     float facing;
     if (P.direction.w < 0.5) {
         facing = dot(nBase, DepositDirection);

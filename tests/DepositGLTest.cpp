@@ -183,7 +183,11 @@ TEST_F(GL, EveryDepositParameterChangesThePicture) {
         {"shelter", {.f = 0.f}},
         {"texture_offset", {.v2 = {0.37f, 0.21f}}},
         {"texture_rotation", {.f = 63.f}},
+        {"line", {.f = 0.5f}},     // the ground (y 0) and the rock's lower half lose their deposit
+        {"line_band", {.f = 3.f}}, // with the line at 0.2 m (below): a steeper fade-in
     };
+    // A parameter that shows only with another one set: compared with the picture of that one alone.
+    const std::map<std::string, std::pair<std::string, float>> companion = {{"line_band", {"line", 0.2f}}};
     for (const Property& p : depositProperties().properties) ASSERT_TRUE(alt.count(p.name)) << "no alternative value for \"" << p.name << "\"";
     struct Form {
         const char* name;
@@ -203,6 +207,12 @@ TEST_F(GL, EveryDepositParameterChangesThePicture) {
             PropValue v = p.type == PropType::Vec2 ? PropValue(a.v2)
                           : (p.type == PropType::Color || p.type == PropType::Direction) ? PropValue(a.v)
                           : p.type == PropType::Int ? PropValue(int(a.f)) : PropValue(a.f);
+            Image ref = base;
+            const auto with = companion.find(p.name);
+            if (with != companion.end()) {
+                u.set("deposit/" + with->second.first, with->second.second);
+                ref = *u.render(cam, o);
+            }
             u.set(std::string("deposit/") + p.name, v);
             Result<Image> img = u.render(cam, o);
             ASSERT_TRUE(img) << img.error();
@@ -211,12 +221,13 @@ TEST_F(GL, EveryDepositParameterChangesThePicture) {
             for (int y = 0; y < img->height; ++y)
                 for (int x = 0; x < img->width; ++x)
                     for (int c = 0; c < 3; ++c)
-                        if (std::fabs(img->at(x, y)[c] - base.at(x, y)[c]) > 0.01f) {
+                        if (std::fabs(img->at(x, y)[c] - ref.at(x, y)[c]) > 0.01f) {
                             ++changed;
                             break;
                         }
-            EXPECT_GT(changed, 20) << p.name << " changes " << changed << " pixels (mean difference " << meanDifference(*img, base) << ")";
+            EXPECT_GT(changed, 20) << p.name << " changes " << changed << " pixels (mean difference " << meanDifference(*img, ref) << ")";
             u.set(std::string("deposit/") + p.name, before);  // back as it was (unset)
+            if (with != companion.end()) u.set("deposit/" + with->second.first, PropValue(std::monostate{}));
         }
         // Undone, the picture is the first one again.
         EXPECT_EQ(u.render(cam, o)->pixels, base.pixels);
@@ -392,4 +403,42 @@ TEST_F(GL, RockAtTheFrustumEdgeIsDrawnAndOneJustPastItIsCulled) {
         ASSERT_TRUE(u.render(cam, o));
         EXPECT_EQ(u.renderer->lastStats().instances, past < 0.f ? 1u : 0u) << "far plane, " << past;
     }
+}
+
+// The deposit line (a snow line): nothing below it, the deposit as before from a band above it.
+TEST_F(GL, TheDepositLineLeavesEverythingBelowItBare) {
+    Scene s = parameterStage();
+    s.terrainDeposit.set("coverage", 0.9f);
+    Uploaded u = prepare(s);
+    const Camera cam = u.scene().cameras[0];
+    const RenderOptions masks{.width = 96, .height = 96, .samples = 1, .view = DebugView::Masks};
+    const RenderOptions ids{.width = 96, .height = 96, .samples = 1, .view = DebugView::InstanceId};
+    const Image id = *u.render(cam, ids);
+    // The mean Mask over the ground's pixels (at y 0) or the rock's (from about 0.1 m up).
+    auto meanMask = [&](bool ground) {
+        const Image m = *u.render(cam, masks);
+        double sum = 0;
+        int n = 0;
+        for (int y = 0; y < m.height; ++y)
+            for (int x = 0; x < m.width; ++x) {
+                const int row = decodeInstanceId(id.at(x, y));
+                if (row < 0 || (size_t(row) == u.world->table().terrainRow()) != ground) continue;
+                sum += m.at(x, y)[0];
+                ++n;
+            }
+        EXPECT_GT(n, 100);
+        return n ? sum / n : 0.0;
+    };
+    const double groundBefore = meanMask(true), rockBefore = meanMask(false);
+    EXPECT_GT(groundBefore, 0.5);
+    EXPECT_GT(rockBefore, 0.1);
+    u.set("deposit/line", 0.55f);  // the rock's middle (0.7 m) fades; its top keeps the deposit
+    u.set("deposit/line_band", 0.4f);
+    EXPECT_EQ(meanMask(true), 0.0) << "the ground is below the line";
+    const double rockAfter = meanMask(false);
+    EXPECT_GT(rockAfter, 0.02) << "the rock's top is above it";
+    EXPECT_LT(rockAfter, rockBefore);
+    u.set("deposit/line", -0.5f);  // below the ground by more than the band: as if there were none
+    EXPECT_EQ(meanMask(true), groundBefore);
+    EXPECT_EQ(meanMask(false), rockBefore);
 }

@@ -41,6 +41,7 @@ TEST_F(GL, TheAnimatedDefaultAtItsEndIsTheStillPicture) {
     ASSERT_EQ(animated->timeline.time, animated->timeline.duration);
     Uploaded a = prepare(*animated);
     Uploaded still = prepare(defaultScene());
+    EXPECT_TRUE(a.world->table() == still.world->table()) << "every track ends on the still level's value";
     const Image x = renderDefault(a, DebugView::Shaded, 1), y = renderDefault(still, DebugView::Shaded, 1);
     ASSERT_EQ(x.pixels.size(), y.pixels.size());
     EXPECT_EQ(std::memcmp(x.pixels.data(), y.pixels.data(), x.pixels.size() * sizeof(float)), 0);

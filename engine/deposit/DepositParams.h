@@ -46,12 +46,16 @@ struct DepositParams {
     float shelter = 1.f;                        // how much a sheltered surface loses its deposit, [0,1]
     glm::vec2 textureOffset{0.f};               // deposit texture offset (tiles)
     float textureRotation = 0.f;                // deposit texture rotation (degrees)
+    // A deposit line (a snow line): below `line` (world height, m) no deposit, full coverage from
+    // `line + lineBand` up, a linear fade between. The default line is far below any ground: off.
+    float line = -1e6f;
+    float lineBand = 8.f;
     bool operator==(const DepositParams&) const = default;
 };
 
 // Every deposit parameter, in a fixed order (an override's mask bit i is property i).
 const PropertyTable& depositProperties();
-constexpr size_t kDepositParamCount = 22;
+constexpr size_t kDepositParamCount = 24;
 
 // A preset name: 1 to 64 characters of [a-z0-9_-] (it names a file).
 bool validPresetName(const std::string& name);

@@ -44,6 +44,8 @@ const std::array<uint32_t, kDepositParamCount>& groupsPerParam() {
         set("shelter", {kShelter});
         set("texture_offset", {kDepositOffset});
         set("texture_rotation", {kDepositXform});
+        set("line", {kShelter});
+        set("line_band", {kShelter});
         return g;
     }();
     return table;
@@ -89,7 +91,7 @@ void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu,
     put(kDepositOffset, {p.textureOffset, p.detailTiling, float(in.preset)});
     put(kDepositColor, {p.depositColor, in.mapping == DepositMapping::Triplanar ? 1.f : 0.f});
     put(kPackedColor, {p.depositColor * in.packedColor, 0.f});
-    put(kShelter, {float(in.shelterMap), p.shelter, 0.f, 0.f});
+    put(kShelter, {float(in.shelterMap), p.shelter, p.line, p.lineBand});
 }
 
 void InstanceBuffer::packRow(const World& w, size_t row, uint64_t fields) {
