@@ -6,21 +6,7 @@
 set -u
 render=$1 scene=$2 out=$3
 rm -rf "$out"; mkdir -p "$out"
-fails=0
-bad() { echo "FAIL $1"; fails=$((fails+1)); }
-ok() { echo "ok   $1"; }
-run() {  # name expected_rc expected_stderr_line -- command...
-    local name=$1 want=$2 text=$3; shift 4
-    local err rc lines
-    err=$("$@" 2>&1 >/dev/null); rc=$?
-    lines=$( [[ -z $err ]] && echo 0 || printf '%s\n' "$err" | wc -l)
-    if [[ $rc -ne $want ]]; then bad "$name: exit $rc, wanted $want ($err)"; return; fi
-    if [[ $want -ne 0 ]]; then
-        if [[ $lines -ne 1 ]]; then bad "$name: $lines lines on stderr: $err"; return; fi
-        if [[ $err != "$text" ]]; then bad "$name: stderr '$err', wanted '$text'"; return; fi
-    elif [[ -n $text && $err != *"$text"* ]]; then bad "$name: stderr lacks '$text': $err"; return; fi
-    ok "$name"
-}
+source "$(dirname "$0")/cli_lib.sh"
 same() { cmp -s "$2" "$3" && ok "$1" || bad "$1: $2 and $3 differ"; }
 
 # A quick copy of the default scene (little erosion, a small terrain), paths made absolute.
