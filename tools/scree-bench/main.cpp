@@ -292,13 +292,19 @@ int main(int argc, char** argv) {
     }
 
     // [Edit rows] an edit to new pixels: apply (document + world), upload (sync), and a 960x540
-    // one-sample frame, on the default level; medians over alternating values.
-    if (matches("edit", filter)) {
+    // one-sample frame, on the default level (still); medians over alternating values.
+    if (matches("edit", filter) || matches("timeline", filter)) {
         auto r = Renderer::create();
         if (!r) return fail(r.error(), 1);
         Result<std::unique_ptr<RenderTarget>> target = RenderTarget::create(960, 540, 1);
         if (!target) return fail(target.error(), 1);
-        World& w = **world;
+        // The level still (its timeline cleared): an edit of an animated property would change
+        // nothing on screen, the track wins. With tracks an edit also copies the document.
+        Scene stillScene = *scene;
+        stillScene.timeline = {};
+        Result<std::unique_ptr<World>> still = World::create(std::move(stillScene));
+        if (!still) return fail(still.error(), 1);
+        World& w = **still;
         const Camera cam = *scene->findCamera("");
         const RenderOptions o;
         if (Status s = (*r)->render(w, cam, o, **target); !s) return fail(s.error(), 1);
@@ -352,7 +358,7 @@ int main(int argc, char** argv) {
             rows.push_back({c.name + ", apply + upload", median(apply) + median(upload), "ms", std::to_string(bytes) + " bytes uploaded"});
         }
         // A 100 000-instance layer's coverage: apply + upload (the target is under 5 ms).
-        {
+        if (matches("edit", filter)) {
             Result<std::unique_ptr<World>> big = World::create(withRocks(*scene, 100000));
             if (!big) return fail(big.error(), 1);
             (void)(*r)->render(**big, cam, o, **target);
@@ -371,7 +377,7 @@ int main(int argc, char** argv) {
         }
         // The timeline: 100 000 instances playing one coverage track spread over them (random
         // offsets), evaluate + upload per frame of a playback (the target is under 5 ms).
-        {
+        if (matches("timeline", filter) || matches("edit", filter)) {
             Scene s = withRocks(*scene, 100000);
             Track tr;
             tr.target = "layers/1/deposit/coverage";
