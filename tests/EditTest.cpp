@@ -122,6 +122,9 @@ TEST(Edit, EveryKindHasAnInverseThatRestoresTheDocument) {
         setProperty(Address::layer(layer).with("", "name"), std::string("cliffs")),
         setProperty(Address::scattered(layer, 12).with("", "position"), glm::vec3(1.f, 2.f, 3.f)),  // makes a record
         setProperty(Address::scattered(layer, 12).with("deposit", "coverage"), 0.9f),
+        setProperty(Address::scattered(layer, 30).with("", "deleted"), true),  // two more records
+        setProperty(Address::scattered(layer, 45).with("", "scale"), glm::vec3(1.5f)),
+        Edit{EraseOverride{layer, 30}, "Release"},  // the middle one: undo puts it back in its place
         addInstance(s, Instance{.position = {1.f, 2.f, 3.f}}),
         addLayer(s, ScatterLayer{.name = "new"}),
         Edit{MoveLayer{layer, 2}, "Move"},

@@ -101,7 +101,8 @@ public:
             const ScatterLayer& L = s.layers[si.layer];
             const Address a = Address::scattered(L.id, si.id);
             const uint32_t k = below(8);
-            if (k == 0 && L.findOverride(si.id)) return Edit{EraseOverride{L.id, si.id}, "Release"};
+            // Released: one of the layer's records, wherever it is in the list.
+            if (k == 0 && !L.overrides.empty()) return Edit{EraseOverride{L.id, L.overrides[below(uint32_t(L.overrides.size()))].id}, "Release"};
             if (k < 3) return depositSet(a.with("deposit", ""));
             const char* fields[] = {"position", "rotation", "scale", "deleted"};
             const char* f = fields[below(4)];
