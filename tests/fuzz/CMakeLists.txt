@@ -11,9 +11,9 @@ add_library(scree_fuzz_engine STATIC
   ${E}/core/Log.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp ${E}/core/Property.cpp ${E}/core/PropertyJson.cpp
   ${E}/deposit/DepositParams.cpp ${E}/deposit/DepositJson.cpp ${E}/deposit/Preset.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
   ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/terrain/Erosion.cpp ${E}/scatter/Scatter.cpp
-  ${E}/scene/Scene.cpp)
+  ${E}/anim/Curve.cpp ${E}/scene/Scene.cpp ${E}/scene/TimelineJson.cpp ${E}/scene/Address.cpp)
 # The engine's headers through the same per-folder include links as the normal build.
-foreach(m core asset deposit terrain scatter scene)
+foreach(m core asset deposit terrain scatter anim scene)
   set(dir ${CMAKE_BINARY_DIR}/include/${m})
   file(MAKE_DIRECTORY ${dir})
   if(NOT EXISTS ${dir}/${m})
