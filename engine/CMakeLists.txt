@@ -24,7 +24,7 @@ function(scree_module name)
   target_link_libraries(scree_${name} PRIVATE ${M_PRIVATE})
 endfunction()
 
-scree_module(core SOURCES core/Log.cpp core/Noise.cpp core/FileIO.cpp core/Json.cpp core/Property.cpp core/PropertyJson.cpp
+scree_module(core SOURCES core/Log.cpp core/Progress.cpp core/Noise.cpp core/FileIO.cpp core/Json.cpp core/Property.cpp core/PropertyJson.cpp
   PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(scree_core PUBLIC glm::glm Threads::Threads)
 

@@ -27,12 +27,13 @@ struct TerrainChunk {
 int rockLodForPixels(float radiusPixels);
 
 // Rock instances inside `frustum`, grouped by LOD (lodOf: sphere -> LOD). `out` gets the rows,
-// LOD 0 first; counts[l] how many of each.
+// LOD 0 first; counts[l] how many of each. Rows flagged in `hidden` are left out.
 template <class LodOf>
 void selectInstances(const std::vector<glm::vec4>& spheres, const Frustum& frustum, bool cull, int lods, LodOf lodOf,
-                     std::vector<uint32_t>& out, size_t counts[3]) {
+                     std::vector<uint32_t>& out, size_t counts[3], const std::vector<uint8_t>* hidden = nullptr) {
     std::vector<uint32_t> byLod[3];
     for (size_t i = 0; i < spheres.size(); ++i) {
+        if (hidden && i < hidden->size() && (*hidden)[i]) continue;
         const glm::vec4& s = spheres[i];
         if (cull && !frustum.sphere(glm::vec3(s), s.w)) continue;
         int lod = cull ? std::clamp(lodOf(s), 0, lods - 1) : 0;

@@ -18,6 +18,7 @@ Status RenderTarget::Impl::ensure(int w, int h, int s) {
     samples = s;
     msFbo = {};
     msColor = {};
+    displayView = {};
     display = {};
     displayFbo = {};
     resolveFbo = gl::createFramebuffer();
@@ -81,5 +82,18 @@ bool RenderTarget::isWindow() const { return mImpl->window; }
 Status RenderTarget::resize(int width, int height, int samples) { return mImpl->ensure(width, height, samples); }
 unsigned RenderTarget::colorTexture() const { return mImpl->resolveColor.id(); }
 unsigned RenderTarget::displayTexture() const { return mImpl->display.id(); }
+unsigned RenderTarget::uiTexture() {
+    Impl& I = *mImpl;
+    I.ensureDisplay();
+    if (!I.displayView) {
+        GLuint id = 0;
+        glGenTextures(1, &id);  // a view needs a name never bound (glTextureView's rule)
+        glTextureView(id, GL_TEXTURE_2D, I.display.id(), GL_RGBA8, 0, 1, 0, 1);
+        I.displayView = gl::Texture(id);
+        glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+    return I.displayView.id();
+}
 
 }  // namespace scree

@@ -33,6 +33,9 @@ public:
     Status resize(int width, int height, int samples);
     unsigned colorTexture() const;    // the resolved linear picture (GL texture name)
     unsigned displayTexture() const;  // the tone-mapped sRGB picture after Renderer::present (0 before)
+    // The same picture as an 8-bit UNORM view of displayTexture(): sampling it gives the encoded
+    // sRGB values, which a UI that writes to a non-sRGB window (Dear ImGui) shows as they are.
+    unsigned uiTexture();
 
     struct Impl;
     Impl& impl() { return *mImpl; }  // for render/*.cpp

@@ -11,7 +11,7 @@ struct RenderTarget::Impl {
     GlContext* context = nullptr;
     gl::Framebuffer msFbo, resolveFbo, displayFbo;
     gl::Renderbuffer msColor, depth;
-    gl::Texture resolveColor, display;
+    gl::Texture resolveColor, display, displayView;  // displayView: RGBA8 view of display (RenderTarget::uiTexture)
 
     Status ensure(int w, int h, int s);
     GLuint drawFbo() const { return samples > 1 ? msFbo.id() : resolveFbo.id(); }

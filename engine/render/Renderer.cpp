@@ -311,7 +311,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     const gpu::Frustum frustum(f.viewProj);
     std::vector<uint32_t> visible;
     size_t lodCounts[3];
-    gpu::selectInstances(S.instances.spheres(), frustum, o.cull, int(S.lodIndexCount.size()), rockLod, visible, lodCounts);
+    gpu::selectInstances(S.instances.spheres(), frustum, o.cull, int(S.lodIndexCount.size()), rockLod, visible, lodCounts, &S.hiddenRows);
     std::vector<glm::ivec4> chunkList;
     size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
     if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), frustum, o.cull, chunkLod, chunkList, chunkCounts);
@@ -417,6 +417,34 @@ Result<Image> Renderer::renderImage(const World& w, const Camera& cam, const Ren
     }
     if (Status s = render(w, cam, o, *S.scratch); !s) return s.takeError();
     return readPixels(*S.scratch);
+}
+
+void Renderer::setHiddenRows(std::vector<uint8_t> hidden) { mState->hiddenRows = std::move(hidden); }
+
+void Renderer::clearWindow(int width, int height, float r, float g, float b) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(r, g, b, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+Result<Image> Renderer::readWindow(int width, int height) {
+    if (width < 1 || height < 1) return makeError("read window: the window is empty");
+    std::vector<uint8_t> rgba(size_t(width) * size_t(height) * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.channels = 4;
+    img.pixels.resize(rgba.size());
+    for (int y = 0; y < height; ++y)
+        for (size_t x = 0; x < size_t(width) * 4; ++x)
+            img.pixels[size_t(y) * size_t(width) * 4 + x] = float(rgba[size_t(height - 1 - y) * size_t(width) * 4 + x]) / 255.f;
+    return img;
 }
 
 Status Renderer::present(RenderTarget& from, float exposure, Tonemap op, RenderTarget* window) {

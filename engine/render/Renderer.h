@@ -122,8 +122,19 @@ public:
     // Every instance with a pixel in the rectangle [x0, x1) x [y0, y1) (the terrain excluded).
     Result<std::vector<Address>> pickRect(const World& world, const Camera& camera, int width, int height, int x0, int y0, int x1, int y1);
 
+    // Rows (of the world's instance table) the main pass and picking leave out: the editor's
+    // hidden layers. Per row, nonzero hides; empty hides nothing. They still cast shadows and
+    // shelter (the depth maps do not depend on the editor's view).
+    void setHiddenRows(std::vector<uint8_t> hidden);
+
     // Waits until the GPU has finished every command (for timings).
     void finish();
+
+    // The window's default framebuffer, for the editor's frame: clear it (linear colour, written
+    // as is) before the UI draws, and read it back (8-bit as floats, top row first) for
+    // screenshots of the whole window.
+    static void clearWindow(int width, int height, float r, float g, float b);
+    static Result<Image> readWindow(int width, int height);
 
     const FrameStats& lastStats() const { return mStats; }
     const SyncStats& lastSync() const { return mSync; }

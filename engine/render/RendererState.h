@@ -65,6 +65,7 @@ struct Renderer::State {
     gl::Framebuffer pickFbo;
     gl::Texture pickIds, pickDepth;
     int pickW = 0, pickH = 0;
+    std::vector<uint8_t> hiddenRows;  // per rock row: not drawn, not picked (Renderer::setHiddenRows)
     // Presenting (tone map into a display texture or a window).
     gl::VertexArray emptyVao;
     std::unique_ptr<RenderTarget> scratch;  // renderImage()'s target

@@ -176,6 +176,24 @@ Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
             }
         return makeError(where(a) + "the instance has no override record");
     }
+    if (const auto* ins = std::get_if<InsertCamera>(&e.op)) {
+        const std::string& n = ins->camera.name;
+        if (n.empty() || n.find('/') != std::string::npos) return makeError("cameras/" + n + ": a camera's name must be non-empty, without '/'");
+        if (scene.findCamera(n) && scene.findCamera(n)->name == n) return makeError("cameras/" + n + ": a camera named \"" + n + "\" exists already");
+        if (ins->index > scene.cameras.size()) return makeError("cameras/" + n + ": index past the end of the cameras");
+        if (!(ins->camera.farPlane > ins->camera.nearPlane)) return makeError("cameras/" + n + ": far must be greater than near");
+        scene.cameras.insert(scene.cameras.begin() + std::ptrdiff_t(ins->index), ins->camera);
+        return Edit{EraseCamera{n}, label};
+    }
+    if (const auto* er = std::get_if<EraseCamera>(&e.op)) {
+        for (size_t k = 0; k < scene.cameras.size(); ++k)
+            if (scene.cameras[k].name == er->name) {
+                InsertCamera back{scene.cameras[k], k};
+                scene.cameras.erase(scene.cameras.begin() + std::ptrdiff_t(k));
+                return Edit{back, label};
+            }
+        return makeError("cameras/" + er->name + ": no camera named \"" + er->name + "\"");
+    }
     const EditBatch& b = std::get<EditBatch>(e.op);
     EditBatch inverse;
     for (const Edit& x : b.edits) {
@@ -231,6 +249,35 @@ Edit addLayer(const Scene& scene, ScatterLayer layer) {
 
 Edit batch(std::vector<Edit> edits, std::string label) { return Edit{EditBatch{std::move(edits)}, std::move(label)}; }
 
+Edit addCamera(const Scene& scene, Camera camera) {
+    auto taken = [&](const std::string& n) {
+        for (const Camera& c : scene.cameras)
+            if (c.name == n) return true;
+        return false;
+    };
+    if (camera.name.empty() || taken(camera.name))
+        for (int k = 1;; ++k)
+            if (!taken("view " + std::to_string(k))) {
+                camera.name = "view " + std::to_string(k);
+                break;
+            }
+    std::string label = "Bookmark " + camera.name;
+    return Edit{InsertCamera{std::move(camera), scene.cameras.size()}, std::move(label)};
+}
+
+bool sameTargets(const Edit& a, const Edit& b) {
+    if (const auto* x = std::get_if<SetProperty>(&a.op)) {
+        const auto* y = std::get_if<SetProperty>(&b.op);
+        return y && x->address == y->address;
+    }
+    const auto* x = std::get_if<EditBatch>(&a.op);
+    const auto* y = std::get_if<EditBatch>(&b.op);
+    if (!x || !y || x->edits.size() != y->edits.size() || x->edits.empty()) return false;
+    for (size_t i = 0; i < x->edits.size(); ++i)
+        if (!sameTargets(x->edits[i], y->edits[i])) return false;
+    return true;
+}
+
 void editTargets(const Edit& e, std::vector<Address>& out) {
     std::visit(
         [&](const auto& op) {
@@ -242,6 +289,12 @@ void editTargets(const Edit& e, std::vector<Address>& out) {
             else if constexpr (std::is_same_v<T, EraseLayer> || std::is_same_v<T, MoveLayer>) out.push_back(Address::layer(op.id));
             else if constexpr (std::is_same_v<T, InsertOverride>) out.push_back(Address::scattered(op.layer, op.record.id));
             else if constexpr (std::is_same_v<T, EraseOverride>) out.push_back(Address::scattered(op.layer, op.candidate));
+            else if constexpr (std::is_same_v<T, InsertCamera> || std::is_same_v<T, EraseCamera>) {
+                Address c = Address::of(ObjectKind::Camera);
+                if constexpr (std::is_same_v<T, InsertCamera>) c.name = op.camera.name;
+                else c.name = op.name;
+                out.push_back(c);
+            }
             else
                 for (const Edit& x : op.edits) editTargets(x, out);
         },
@@ -251,13 +304,9 @@ void editTargets(const Edit& e, std::vector<Address>& out) {
 // [SECTION] History
 void History::push(Edit forward, Edit inverse, bool merge) {
     mRedo.clear();
-    if (merge && !mUndo.empty() && mUndo.back().mergeable) {
-        const auto* a = std::get_if<SetProperty>(&mUndo.back().forward.op);
-        const auto* b = std::get_if<SetProperty>(&forward.op);
-        if (a && b && a->address == b->address) {
-            mUndo.back().forward = std::move(forward);  // the step keeps its first inverse
-            return;
-        }
+    if (merge && !mUndo.empty() && mUndo.back().mergeable && sameTargets(mUndo.back().forward, forward)) {
+        mUndo.back().forward = std::move(forward);  // the step keeps its first inverse
+        return;
     }
     mUndo.push_back({std::move(forward), std::move(inverse), merge});
 }

@@ -58,12 +58,21 @@ struct EraseOverride {  // releases a scattered instance: its overrides go, the 
     uint32_t layer = 0;
     uint32_t candidate = 0;
 };
+struct InsertCamera {  // a camera (a bookmark of the editor's view)
+    Camera camera;
+    size_t index = 0;
+};
+struct EraseCamera {
+    std::string name;
+};
 struct EditBatch {
     std::vector<Edit> edits;  // applied in order; the inverse is the inverses in reverse order
 };
 
 struct Edit {
-    std::variant<SetProperty, InsertInstance, EraseInstance, InsertLayer, EraseLayer, MoveLayer, InsertOverride, EraseOverride, EditBatch> op;
+    std::variant<SetProperty, InsertInstance, EraseInstance, InsertLayer, EraseLayer, MoveLayer, InsertOverride, EraseOverride, InsertCamera,
+                 EraseCamera, EditBatch>
+        op;
     std::string label;  // for the history panel: "coverage", "Move 3 rocks", ...
 };
 
@@ -76,6 +85,11 @@ Edit addInstance(const Scene& scene, Instance inst);           // appended, with
 Edit duplicateInstance(const Scene& scene, uint32_t id);       // a copy with a new id, after the original
 Edit addLayer(const Scene& scene, ScatterLayer layer);         // appended, next free id and a unique name
 Edit batch(std::vector<Edit> edits, std::string label);
+Edit addCamera(const Scene& scene, Camera camera);             // appended; a unique name ("view 1", ...) when taken or empty
+
+// Whether two edits set the same properties (a SetProperty of one address, or batches of such sets
+// over the same addresses in the same order): what may merge into one undo step.
+bool sameTargets(const Edit& a, const Edit& b);
 
 // The addresses an edit touches (what the world must update): for SetProperty its address, for
 // the structural edits the object's address.
@@ -90,7 +104,8 @@ public:
         bool mergeable = false;
     };
     // Records an edit that was applied (and its inverse). With `merge`, it joins the last step
-    // when that one was a mergeable set of the same address (the step keeps the oldest inverse).
+    // when that one was a mergeable set of the same address, or a batch of sets of the same
+    // addresses (a gizmo drag of several rocks); the step keeps the oldest inverse.
     void push(Edit forward, Edit inverse, bool merge = false);
     bool canUndo() const { return !mUndo.empty(); }
     bool canRedo() const { return !mRedo.empty(); }

@@ -1,10 +1,13 @@
 #include "terrain/Erosion.h"
 
+#include "core/Progress.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 
 #include "core/Log.h"
+#include "core/Progress.h"
 #include "core/Rng.h"
 
 // Units: the droplet walks in post units (one post per step); heights stay in metres. Slopes are
@@ -106,6 +109,8 @@ void erodeHydraulic(std::vector<float>& h, int res, float spacing, const Erosion
 
     Rng rng(d.seed, 0x4879647261756C69ull);  // own stream: "Hydrauli"
     for (int drop = 0; drop < d.droplets; ++drop) {
+        // A worker thread's job (core/Progress.h) sees 0.2..0.9 of the terrain build here.
+        if ((drop & 4095) == 0 && reportProgress(0.2f + 0.7f * float(drop) / float(d.droplets))) return;
         float x = rng.uniform() * maxPos, y = rng.uniform() * maxPos;
         float dirX = 0.f, dirY = 0.f, speed = 1.f, water = 1.f, sediment = 0.f;
         for (int step = 0; step < d.maxSteps; ++step) {
@@ -221,6 +226,7 @@ void erodeThermal(std::vector<float>& h, int res, float spacing, const ErosionDe
         }
     };
     for (int it = 0; it < d.thermalIterations; ++it) {
+        if (reportProgress(0.9f + 0.1f * float(it) / float(d.thermalIterations))) return;
         // Pass 1: each post's outflow per metre of excess (`give`), what each post would
         // receive, and from that the scale of its inflow (`scale`, here its cap first).
         std::fill(inflow.begin(), inflow.end(), 0.f);

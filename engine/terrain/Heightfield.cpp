@@ -6,6 +6,7 @@
 
 #include "core/Log.h"
 #include "core/Noise.h"
+#include "core/Progress.h"
 
 namespace scree {
 
@@ -38,7 +39,8 @@ Heightfield Heightfield::generate(const TerrainDesc& d) {
     const float step = d.size / float(h.mRes - 1);
     FractalDesc f{.octaves = d.octaves, .seed = d.seed};
     FractalDesc warpDesc{.octaves = 3, .seed = d.seed ^ 0xA511E9B3u};
-    for (int j = 0; j < h.mRes; ++j)
+    for (int j = 0; j < h.mRes; ++j) {
+        if ((j & 31) == 0) reportProgress(0.2f * float(j) / float(h.mRes));  // a worker's job (core/Progress.h)
         for (int i = 0; i < h.mRes; ++i) {
             glm::vec2 p(-0.5f * d.size + float(i) * step, -0.5f * d.size + float(j) * step);
             // Domain warp: offset the lookup by a low-frequency vector noise.
@@ -50,6 +52,7 @@ Heightfield Heightfield::generate(const TerrainDesc& d) {
             float v = (1.f - d.ridged) * base + d.ridged * ridge;
             h.mHeights[size_t(j) * size_t(h.mRes) + size_t(i)] = (v - 0.5f) * d.height;
         }
+    }
     if (d.erosion.droplets > 0 || d.erosion.thermalIterations > 0) {
         ErosionDesc e = d.erosion;
         e.seed = mixedErosionSeed(d.seed, d.erosion.seed);

@@ -89,9 +89,18 @@ std::string keyOf(const PropertyTable& t, const void* object) {
 }
 }  // namespace
 
-Result<std::shared_ptr<const Heightfield>> AssetCache::terrain(const Scene& scene) {
+std::string AssetCache::terrainKey(const Scene& scene) {
     std::string key = keyOf(terrainProperties(), &scene.terrain) + keyOf(erosionProperties(), &scene.terrain.erosion);
     if (!scene.terrainHeightmap.empty()) key += "|" + scene.resolve(scene.terrainHeightmap) + keyOf(heightmapProperties(), &scene);
+    return key;
+}
+
+void AssetCache::adoptTerrain(const Scene& scene, std::shared_ptr<const Heightfield> terrain) {
+    mTerrains[terrainKey(scene)] = {std::move(terrain), true};
+}
+
+Result<std::shared_ptr<const Heightfield>> AssetCache::terrain(const Scene& scene) {
+    const std::string key = terrainKey(scene);
     auto it = mTerrains.find(key);
     if (it != mTerrains.end()) {
         it->second.used = true;

@@ -56,7 +56,9 @@ glm::vec3 packedDepositColor(const Image& diffuseSrgb);
 // The merged surface maps from the unmerged ones.
 Status packSurfaceMaps(MaterialImages& m);
 
-// The scene's terrain: generated from noise, or imported from its heightmap; then eroded.
+// The scene's terrain: generated from noise, or imported from its heightmap; then eroded. On a
+// worker thread with a core/Progress.h installed it reports progress and stops early when
+// cancelled (the result is then incomplete).
 Result<Heightfield> buildTerrain(const Scene& scene);
 
 class AssetCache {
@@ -69,6 +71,10 @@ public:
     Result<std::shared_ptr<const Image>> image(const std::string& scenePath, const std::string& path, int channels);
     Result<std::shared_ptr<const MaterialImages>> material(const Scene& scene, const SurfaceTextures& t);
     Result<std::shared_ptr<const Heightfield>> terrain(const Scene& scene);
+    // A terrain built elsewhere (the editor's background rebuild: buildTerrain on a copy of the
+    // scene) becomes the entry for that scene's terrain inputs.
+    void adoptTerrain(const Scene& scene, std::shared_ptr<const Heightfield> terrain);
+    static std::string terrainKey(const Scene& scene);
     // The built-in presets, the user's next to the scene, and a legacy scene's own "scene" preset.
     Result<PresetLibrary> presets(const Scene& scene);
     // Every preset's maps at one common size (the largest), parallel to lib.presets().

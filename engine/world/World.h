@@ -121,6 +121,9 @@ public:
     // Applies an edit to the document and updates the world; returns the inverse. On error
     // nothing changed.
     Result<Edit> apply(const Edit& e);
+    // Hands the world a terrain built for `like`'s terrain settings (off the main thread), so that
+    // the edit that makes the document's settings equal to those finds it in the cache.
+    void adoptTerrain(const Scene& like, std::shared_ptr<const Heightfield> terrain) { mCache.adoptTerrain(like, std::move(terrain)); }
     // Replaces the whole document (a file opened, a test's scene): assets come from the cache.
     Status reset(Scene scene);
 

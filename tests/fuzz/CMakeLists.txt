@@ -8,7 +8,7 @@ endif()
 set(FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(E ${CMAKE_SOURCE_DIR}/engine)
 add_library(scree_fuzz_engine STATIC
-  ${E}/core/Log.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp ${E}/core/Property.cpp ${E}/core/PropertyJson.cpp
+  ${E}/core/Log.cpp ${E}/core/Progress.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp ${E}/core/Property.cpp ${E}/core/PropertyJson.cpp
   ${E}/deposit/DepositParams.cpp ${E}/deposit/DepositJson.cpp ${E}/deposit/Preset.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
   ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/terrain/Erosion.cpp ${E}/scatter/Scatter.cpp
   ${E}/anim/Curve.cpp ${E}/scene/Scene.cpp ${E}/scene/TimelineJson.cpp ${E}/scene/Address.cpp)
