@@ -38,6 +38,15 @@ public:
     virtual glm::ivec2 framebufferSize() const { return {1, 1}; }
     // The GLFWwindow* of a window context (for input and the UI), nullptr when headless.
     virtual void* nativeWindow() const { return nullptr; }
+    // A window's events and state (the editor's loop; GLFW stays inside render/). Headless: no-ops.
+    virtual void pollEvents() {}
+    virtual void waitEvents(double /*timeoutSeconds*/) {}
+    virtual bool shouldClose() const { return false; }
+    virtual void setShouldClose(bool) {}
+    virtual void setTitle(const std::string&) {}
+    virtual float contentScale() const { return 1.f; }  // the monitor's DPI scale (1 on a 96-dpi screen)
+    virtual void setSize(int, int) {}
+    static double seconds();  // a monotonic clock
 
     const std::string& renderer() const { return mRenderer; }  // GL_RENDERER
     const std::string& version() const { return mVersion; }    // GL_VERSION

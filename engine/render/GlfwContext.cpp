@@ -4,6 +4,9 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include "core/Log.h"
 #include "render/GlContext.h"
 
@@ -28,10 +31,25 @@ public:
         return {w, h};
     }
     void* nativeWindow() const override { return mWindow; }
+    void pollEvents() override { glfwPollEvents(); }
+    void waitEvents(double timeout) override { glfwWaitEventsTimeout(timeout); }
+    bool shouldClose() const override { return glfwWindowShouldClose(mWindow); }
+    void setShouldClose(bool v) override { glfwSetWindowShouldClose(mWindow, v ? GLFW_TRUE : GLFW_FALSE); }
+    void setTitle(const std::string& t) override { glfwSetWindowTitle(mWindow, t.c_str()); }
+    float contentScale() const override {
+        float x = 1.f, y = 1.f;
+        glfwGetWindowContentScale(mWindow, &x, &y);
+        return std::max(x, y);
+    }
+    void setSize(int w, int h) override { glfwSetWindowSize(mWindow, w, h); }
     GLFWwindow* mWindow = nullptr;
     using GlContext::queryCurrent;
 };
 }  // namespace
+
+double GlContext::seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 Result<std::unique_ptr<GlContext>> GlContext::createWindow(const WindowDesc& d) {
     glfwSetErrorCallback(onGlfwError);

@@ -1,0 +1,182 @@
+// scree-editor's application: a GLFW window, Dear ImGui panels laid out around the viewport
+// (outliner left, inspector right, history below; resizable splitters), the engine rendering the
+// scene into the viewport's texture, and the editor library (editor/core) for everything that is
+// not drawing: the document and its history, the selection, the tools, the camera, preferences.
+//
+// The viewport renders only when something changed. While the view moves it renders a quarter of
+// the pixels with one sample; 0.15 s after it stops it renders the full picture with the
+// preference's samples (Prefs::viewportSamples).
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <imgui.h>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../core/CameraNav.h"
+#include "../core/Document.h"
+#include "../core/Prefs.h"
+#include "../core/Script.h"
+#include "../core/Selection.h"
+#include "../core/Tools.h"
+#include "FileBrowser.h"
+#include "render/GlContext.h"
+#include "render/Renderer.h"
+
+namespace scree::editor {
+
+struct AppOptions {
+    std::string scene;       // opened at start (empty: the default scene)
+    std::string script;      // --script: replay, then exit
+    int width = 1280, height = 800;
+    bool loadPrefs = true;   // scripts run with the defaults (no ini, no preferences file)
+};
+
+enum class GizmoMode { Translate, Rotate, Scale };
+enum class Handle { None, X, Y, Z, XY, XZ, YZ, Ground, RX, RY, RZ, SX, SY, SZ, SUniform };
+
+class App {
+public:
+    explicit App(AppOptions o);
+    ~App();
+    int run();  // the exit status
+
+private:
+    // [App.cpp] the loop, files, modals, shortcuts
+    Status init();
+    void frame();
+    void layout();
+    void updateTitle();
+    void shortcuts();
+    void message(const std::string& text, bool error = false);
+    void openDocument(const std::string& path, bool offerRecovery = true);
+    void newDocument();
+    bool saveDocument();  // false: cancelled or failed
+    void saveDocumentAs(const std::string& path);
+    void requestClose(int action, const std::string& path = "");  // asks when there are unsaved changes
+    void doPending();
+    void autosaveTick(double dt);
+    void undo();
+    void redo();
+    Status applyEdit(const Edit& e, bool merge = false);
+    void takeScreenshot(const std::string& path, int w, int h, int samples);
+    std::string defaultScreenshotPath() const;
+    void modals();
+    void preferencesWindow();
+    void recoverNow();
+    void discardRecovery();
+    void unsavedAnswer(int answer);  // 0 save, 1 don't save, 2 cancel
+
+    // [Panels.cpp]
+    void menuBar();
+    void outliner();
+    void inspector();
+    void historyPanel();
+    void statusBar();
+    bool propertyWidget(const struct Section& s, const Property& p);
+    void splitters();
+
+    // [Viewport.cpp]
+    void viewportPanel();
+    void renderViewport();
+    void viewportInput();
+    void frameSelection();
+    void frameAll();
+    void bookmarkView();
+    glm::mat4 viewProj() const;
+    glm::vec2 project(glm::vec3 p, bool* inFront = nullptr) const;  // viewport pixels
+    void ray(glm::vec2 pixel, glm::vec3& origin, glm::vec3& dir) const;
+    void drawHighlights(ImDrawList* dl);
+    void updateHiddenRows();
+    // The gizmo
+    glm::vec3 gizmoPivot() const;
+    glm::mat3 gizmoAxes() const;
+    float gizmoScale() const;  // world length of a handle
+    Handle hitGizmo(glm::vec2 mouse) const;
+    void drawGizmo(ImDrawList* dl);
+    void beginGizmoDrag(Handle h, glm::vec2 mouse);
+    void updateGizmoDrag(glm::vec2 mouse, bool snap);
+    void endGizmoDrag();
+    glm::vec2 handlePoint(Handle h) const;  // where a script grabs a handle
+
+    // [Script.cpp]
+    int runScript();
+    Status execute(const ScriptCommand& c);
+    void step(int frames = 1);
+
+    AppOptions mOpt;
+    std::unique_ptr<GlContext> mCtx;
+    std::unique_ptr<Renderer> mRenderer;
+    std::unique_ptr<RenderTarget> mFull, mLow;
+    RenderTarget* mShown = nullptr;
+    std::unique_ptr<Document> mDoc;
+    Selection mSel;
+    ViewCamera mCam;
+    Prefs mPrefs;
+    bool mScript = false;
+    bool mQuit = false;
+    int mExit = 0;
+    float mScale = 1.f;  // UI scale
+    ImFont* mFont = nullptr;
+    ImFont* mFontBig = nullptr;
+
+    // Time: real, or the script's fixed step.
+    double mTime = 0.0, mDt = 1.0 / 60.0, mLastMove = -1.0, mAutosaveClock = 0.0;
+    // The viewport
+    ImVec2 mViewPos{0, 0}, mViewSize{0, 0};
+    bool mViewHovered = false;
+    bool mRefined = false, mDirtyView = true;
+    uint64_t mSeenRevision = 0;
+    std::vector<uint8_t> mHidden;
+    std::set<uint32_t> mHiddenLayers, mLockedLayers;
+    double mRenderMs = 0.0, mUiMs = 0.0;
+    FrameStats mFrameStats;
+    bool mLowShown = false;
+    // Mouse interaction in the viewport
+    bool mPressing = false, mBoxing = false, mNavigating = false;
+    glm::vec2 mPressAt{0.f}, mMouse{0.f};
+    int mPressButton = -1;
+    // The gizmo
+    GizmoMode mGizmo = GizmoMode::Translate;
+    bool mLocal = false;
+    Handle mHover = Handle::None, mDrag = Handle::None;
+    std::vector<std::pair<Address, Pose>> mDragStart;
+    glm::vec3 mDragPivot{0.f}, mDragAxis{0.f}, mDragHit0{0.f};
+    glm::vec2 mDragMouse0{0.f};
+    float mDragT0 = 0.f;
+    glm::mat3 mDragAxes{1.f};
+    // Panels and modals
+    std::string mFilter;
+    uint32_t mRenaming = 0;
+    std::string mRenameText;
+    bool mRenameFocus = false;
+    FileBrowser mBrowser;
+    int mBrowserPurpose = 0;  // 1 open, 2 save as, 3 screenshot
+    int mPendingAction = 0;   // 1 quit, 2 open mPendingPath, 3 new
+    std::string mPendingPath;
+    bool mAskUnsaved = false, mOfferRecovery = false, mShowPrefs = false, mShowShot = false;
+    int mShotW = 1920, mShotH = 1080, mShotSamples = 4;
+    std::string mShotPath;
+    std::vector<std::pair<std::string, bool>> mMessages;  // text, error
+    std::string mStatus;
+    double mStatusUntil = 0.0;
+    int mBottomTab = 0;
+    // Scripted input, written over ImGui's IO each frame
+    struct Injected {
+        bool active = false;
+        ImVec2 mouse{-1, -1};
+        bool buttons[3] = {false, false, false};
+        bool ctrl = false, shift = false, alt = false;
+        std::set<int> keys;
+        float wheel = 0.f;
+    } mIn;
+    std::vector<std::pair<std::string, std::string>> mSnapshots;  // name, serialized document
+    bool mRecoveryOffered = false;   // the last open found a recovery file
+    bool mRealTimeScript = false;    // `measure`: the script's clock follows the wall clock
+    std::string mWindowShot;         // read the window back after this frame's UI
+    ImVec4 mShotCrop{0, 0, 0, 0};    // x, y, w, h of a panel (0: the whole window)
+    std::vector<std::pair<std::string, ImVec4>> mPanels;  // name, rect (this frame's layout)
+};
+
+}  // namespace scree::editor

@@ -1,0 +1,580 @@
+// Runs a --script (editor/core/Script.h): each command acts through the same code paths as the
+// UI (input is injected into ImGui's IO, frame by frame, with a fixed time step), and the expect-*
+// commands check the outcome. The first failed expectation ends the run with status 1.
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <glm/gtc/quaternion.hpp>
+#include <imgui.h>
+#include <numeric>
+#include <thread>
+
+#include "../core/Inspect.h"
+#include "App.h"
+#include "Keys.h"
+
+namespace scree::editor {
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Failure {
+    int status;
+    std::string message;
+};
+float num(const ScriptCommand& c, size_t i) {
+    if (i >= c.args.size()) throw Failure{2, "argument " + std::to_string(i + 1) + " is missing"};
+    try {
+        size_t used = 0;
+        float v = std::stof(c.args[i], &used);
+        if (used != c.args[i].size()) throw std::invalid_argument("");
+        return v;
+    } catch (const std::exception&) {
+        throw Failure{2, "\"" + c.args[i] + "\" is not a number"};
+    }
+}
+const std::string& arg(const ScriptCommand& c, size_t i) {
+    if (i >= c.args.size()) throw Failure{2, "argument " + std::to_string(i + 1) + " is missing"};
+    return c.args[i];
+}
+void check(bool ok, const std::string& what) {
+    if (!ok) throw Failure{1, what};
+}
+void must(const Status& s) {
+    if (!s) throw Failure{1, s.error()};
+}
+Address address(const World& w, const std::string& text) {
+    Result<Address> a = w.resolve(text);
+    if (!a) throw Failure{2, a.error()};
+    return *a;
+}
+// A value for a property from script words, by the property's type.
+PropValue parseValue(const Property* p, const ScriptCommand& c, size_t from) {
+    if (!p) return arg(c, from);  // a preset name
+    if (arg(c, from) == "unset") return std::monostate{};
+    switch (p->type) {
+        case PropType::Bool: return arg(c, from) == "true" || arg(c, from) == "1";
+        case PropType::Int: return int(std::lround(num(c, from)));
+        case PropType::UInt: return uint32_t(std::lround(num(c, from)));
+        case PropType::Float: return num(c, from);
+        case PropType::Vec2:
+        case PropType::Range: return glm::vec2(num(c, from), num(c, from + 1));
+        case PropType::Enum:
+            for (const EnumName& e : p->enums)
+                if (arg(c, from) == e.name) return e.value;
+            throw Failure{2, "\"" + arg(c, from) + "\" is not " + enumChoices(*p)};
+        case PropType::String:
+        case PropType::Path: return arg(c, from);
+        default: {
+            if (c.args.size() == from + 1) return glm::vec3(num(c, from));
+            return glm::vec3(num(c, from), num(c, from + 1), num(c, from + 2));
+        }
+    }
+}
+bool close(const PropValue& a, const PropValue& b, float tol) {
+    if (a.index() != b.index()) return false;
+    if (const float* x = std::get_if<float>(&a)) return std::fabs(*x - std::get<float>(b)) <= tol;
+    if (const glm::vec3* x = std::get_if<glm::vec3>(&a)) return glm::all(glm::lessThanEqual(glm::abs(*x - std::get<glm::vec3>(b)), glm::vec3(tol)));
+    if (const glm::vec2* x = std::get_if<glm::vec2>(&a)) return glm::all(glm::lessThanEqual(glm::abs(*x - std::get<glm::vec2>(b)), glm::vec2(tol)));
+    return sameValue(a, b);
+}
+int button(const std::string& b) {
+    if (b == "left") return 0;
+    if (b == "right") return 1;
+    if (b == "middle") return 2;
+    throw Failure{2, "\"" + b + "\" is not left, right or middle"};
+}
+Handle handleNamed(const std::string& n) {
+    static const std::pair<const char*, Handle> names[] = {{"x", Handle::X},   {"y", Handle::Y},   {"z", Handle::Z},   {"xy", Handle::XY}, {"xz", Handle::XZ},
+                                                           {"yz", Handle::YZ}, {"ground", Handle::Ground}, {"rx", Handle::RX}, {"ry", Handle::RY}, {"rz", Handle::RZ},
+                                                           {"sx", Handle::SX}, {"sy", Handle::SY}, {"sz", Handle::SZ}, {"s", Handle::SUniform}};
+    for (const auto& [k, h] : names)
+        if (n == k) return h;
+    throw Failure{2, "\"" + n + "\" is not a gizmo handle (x y z xy xz yz ground rx ry rz sx sy sz s)"};
+}
+struct Stats {
+    double mean = 0, median = 0, p90 = 0, max = 0;
+};
+Stats stats(std::vector<double> v) {
+    Stats s;
+    if (v.empty()) return s;
+    std::sort(v.begin(), v.end());
+    s.mean = std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
+    s.median = v[v.size() / 2];
+    s.p90 = v[std::min(v.size() - 1, v.size() * 9 / 10)];
+    s.max = v.back();
+    return s;
+}
+}  // namespace
+
+void App::step(int frames) {
+    for (int i = 0; i < frames && !mQuit; ++i) frame();
+}
+
+Status App::execute(const ScriptCommand& c) {
+    World& w = mDoc->world();
+    const std::string& v = c.verb;
+    auto mods = [&](size_t from) {
+        mIn.ctrl = mIn.shift = mIn.alt = false;
+        for (size_t i = from; i < c.args.size(); ++i) {
+            if (c.args[i] == "ctrl") mIn.ctrl = true;
+            else if (c.args[i] == "shift") mIn.shift = true;
+            else if (c.args[i] == "alt") mIn.alt = true;
+        }
+    };
+    auto clickAt = [&](ImVec2 p, int b, size_t modsFrom) {
+        mods(modsFrom);
+        mIn.mouse = p;
+        step();
+        mIn.buttons[b] = true;
+        step();
+        mIn.buttons[b] = false;
+        step();
+        mIn.ctrl = mIn.shift = mIn.alt = false;
+        step();
+    };
+    auto dragFromTo = [&](ImVec2 a, ImVec2 b, int btn, int steps) {
+        mIn.mouse = a;
+        step();
+        mIn.buttons[btn] = true;
+        step();
+        for (int k = 1; k <= steps; ++k) {
+            const float t = float(k) / float(steps);
+            mIn.mouse = ImVec2(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t);
+            step();
+        }
+        mIn.buttons[btn] = false;
+        step();
+        mIn.ctrl = mIn.shift = mIn.alt = false;
+        step();
+    };
+    if (v == "wait") step(int(num(c, 0)));
+    else if (v == "settle") {
+        for (int i = 0; i < 2000 && (mDoc->busy() || !mRefined || mDirtyView); ++i) {
+            if (mDoc->busy()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            step();
+        }
+        step(2);
+    } else if (v == "print") {
+        std::string t;
+        for (const std::string& a : c.args) t += (t.empty() ? "" : " ") + a;
+        std::printf("%s\n", t.c_str());
+        std::fflush(stdout);
+    } else if (v == "open") {
+        openDocument(arg(c, 0));
+        check(mDoc && mDoc->path() == arg(c, 0), "could not open " + arg(c, 0));
+        step();
+    } else if (v == "new") {
+        newDocument();
+        step();
+    } else if (v == "save") {
+        if (c.args.empty()) check(saveDocument(), "save failed");
+        else saveDocumentAs(arg(c, 0)), check(!mDoc->dirty() && mDoc->path() == arg(c, 0), "save as " + arg(c, 0) + " failed");
+        step();
+    } else if (v == "quit") {
+        requestClose(1);
+        step(2);
+    } else if (v == "answer") {
+        const std::string& a = arg(c, 0);
+        unsavedAnswer(a == "save" ? 0 : a == "discard" ? 1 : 2);
+        step(2);
+    } else if (v == "recover") {
+        check(mRecoveryOffered, "no recovery was offered");
+        recoverNow();
+        step(2);
+    } else if (v == "discard-recovery") {
+        discardRecovery();
+        step(2);
+    } else if (v == "expect-recovery") {
+        check(mRecoveryOffered == (arg(c, 0) == "yes"), std::string("a recovery was ") + (mRecoveryOffered ? "" : "not ") + "offered");
+    } else if (v == "autosave") {
+        must(mDoc->autosave());
+    } else if (v == "prefs") {
+        const std::string& k = arg(c, 0);
+        if (k == "navigation") mPrefs.navigation = arg(c, 1) == "blender" ? Navigation::Blender : Navigation::Unreal;
+        else if (k == "autosave") mPrefs.autosaveSeconds = num(c, 1), mAutosaveClock = 0.0;
+        else if (k == "samples") mPrefs.viewportSamples = int(num(c, 1));
+        else if (k == "interactive") mPrefs.interactiveScale = num(c, 1);
+        else throw Failure{2, "unknown preference \"" + k + "\""};
+        mDirtyView = true;
+    } else if (v == "mouse" || v == "vmouse") {
+        const ImVec2 o = v == "vmouse" ? mViewPos : ImVec2(0, 0);
+        mIn.mouse = ImVec2(o.x + num(c, 0), o.y + num(c, 1));
+        step();
+    } else if (v == "press" || v == "release") {
+        mIn.buttons[button(arg(c, 0))] = v == "press";
+        step();
+    } else if (v == "click" || v == "vclick") {
+        const ImVec2 o = v == "vclick" ? mViewPos : ImVec2(0, 0);
+        clickAt(ImVec2(o.x + num(c, 0), o.y + num(c, 1)), 0, 2);
+    } else if (v == "vclick-layer-rock") {  // vclick-layer-rock LAYER N [mods]: clicks the N-th of the layer's rocks whose centre is in view
+        const int li = w.scene().layerIndex(uint32_t(num(c, 0)));
+        check(li >= 0, "no layer " + arg(c, 0));
+        int k = int(num(c, 1));
+        bool clicked = false;
+        for (size_t r = w.table().layerBegin[size_t(li)]; r < w.table().layerBegin[size_t(li) + 1] && !clicked; ++r) {
+            bool front = false;
+            const glm::vec2 p = project(glm::vec3(w.table().model[r][3]), &front);
+            if (!front || p.x < 20 || p.y < 40 || p.x > mViewSize.x - 20 || p.y > mViewSize.y - 30) continue;
+            if (k-- > 0) continue;
+            std::printf("vclick-layer-rock: %s at %.0f %.0f\n", w.addressOf(r).str().c_str(), double(p.x), double(p.y));
+            clickAt(ImVec2(mViewPos.x + p.x, mViewPos.y + p.y), 0, 2);
+            clicked = true;
+        }
+        check(clicked, "fewer rocks of layer " + arg(c, 0) + " in view");
+    } else if (v == "expect-selected-address") {
+        check(mSel.size() >= 1 && mSel.items().front().str() == arg(c, 0), "the selection is " + (mSel.empty() ? std::string("empty") : mSel.items().front().str()));
+    } else if (v == "vclick-rock") {  // vclick-rock ADDRESS [mods]: a click on the pixel at the rock's centre
+        const Address a = address(w, arg(c, 0));
+        const long r = w.rowOf(a);
+        check(r >= 0, a.str() + " is not drawn");
+        bool front = false;
+        const glm::vec2 p = project(glm::vec3(w.table().model[size_t(r)][3]), &front);
+        check(front && p.x >= 0 && p.y >= 0 && p.x < mViewSize.x && p.y < mViewSize.y, a.str() + " is not in the view");
+        std::printf("vclick-rock %s at %.0f %.0f\n", a.str().c_str(), double(p.x), double(p.y));
+        clickAt(ImVec2(mViewPos.x + p.x, mViewPos.y + p.y), 0, 1);
+    } else if (v == "vdrag") {
+        // vdrag X0 Y0 X1 Y1 [left|right|middle] [mods...] [steps=N]
+        int btn = 0, steps = 8;
+        for (size_t i = 4; i < c.args.size(); ++i) {
+            if (c.args[i] == "left" || c.args[i] == "right" || c.args[i] == "middle") btn = button(c.args[i]);
+            if (c.args[i].rfind("steps=", 0) == 0) steps = std::max(1, std::stoi(c.args[i].substr(6)));
+        }
+        mods(4);
+        dragFromTo(ImVec2(mViewPos.x + num(c, 0), mViewPos.y + num(c, 1)), ImVec2(mViewPos.x + num(c, 2), mViewPos.y + num(c, 3)), btn, steps);
+    } else if (v == "key") {
+        const int k = key::fromName(arg(c, 0));
+        if (k < 0) throw Failure{2, "unknown key \"" + arg(c, 0) + "\""};
+        mods(1);
+        mIn.keys.insert(k);
+        step();
+        mIn.keys.erase(k);
+        step();
+        mIn.ctrl = mIn.shift = mIn.alt = false;
+        step();
+    } else if (v == "hold") {  // hold KEY FRAMES: a key held down (flying)
+        const int k = key::fromName(arg(c, 0));
+        if (k < 0) throw Failure{2, "unknown key \"" + arg(c, 0) + "\""};
+        mIn.keys.insert(k);
+        step(int(num(c, 1)));
+        mIn.keys.erase(k);
+        step();
+    } else if (v == "scroll") {
+        mIn.wheel = num(c, 0);
+        step();
+    } else if (v == "select") {
+        std::vector<Address> as;
+        for (const std::string& a : c.args) as.push_back(address(w, a));
+        mSel.set(as);
+        step();
+    } else if (v == "select-layer-rocks") {
+        mSel.set(rocksOfLayer(w, uint32_t(num(c, 0))));
+        step();
+    } else if (v == "deselect") {
+        mSel.clear();
+        step();
+    } else if (v == "gizmo") {
+        const std::string& m = arg(c, 0);
+        mGizmo = m == "rotate" ? GizmoMode::Rotate : m == "scale" ? GizmoMode::Scale : GizmoMode::Translate;
+        step();
+    } else if (v == "space") {
+        mLocal = arg(c, 0) == "local";
+        step();
+    } else if (v == "gizmo-drag") {  // gizmo-drag HANDLE DX DY [steps=N] [ctrl]
+        const Handle h = handleNamed(arg(c, 0));
+        check(!mSel.rocks().empty(), "gizmo-drag: no rock selected");
+        const glm::vec2 at = handlePoint(h);
+        int steps = 10;
+        for (size_t i = 3; i < c.args.size(); ++i)
+            if (c.args[i].rfind("steps=", 0) == 0) steps = std::max(1, std::stoi(c.args[i].substr(6)));
+        mods(3);
+        const ImVec2 a(mViewPos.x + at.x, mViewPos.y + at.y);
+        check(hitGizmo(at) == h, "gizmo-drag: the handle " + arg(c, 0) + " is not under its point (" + std::to_string(at.x) + ", " + std::to_string(at.y) + ")");
+        dragFromTo(a, ImVec2(a.x + num(c, 1), a.y + num(c, 2)), 0, steps);
+    } else if (v == "camera") {  // camera EX EY EZ TX TY TZ
+        Camera cam = mCam.toCamera();
+        cam.position = glm::vec3(num(c, 0), num(c, 1), num(c, 2));
+        cam.target = glm::vec3(num(c, 3), num(c, 4), num(c, 5));
+        mCam = ViewCamera::fromCamera(cam);
+        step();
+    } else if (v == "camera-from") {
+        const Camera* cam = w.scene().findCamera(arg(c, 0));
+        check(cam != nullptr, "no camera " + arg(c, 0));
+        mCam = ViewCamera::fromCamera(*cam);
+        step();
+    } else if (v == "frame-selection") {
+        frameSelection();
+        step();
+    } else if (v == "frame-all") {
+        frameAll();
+        step();
+    } else if (v == "bookmark") {
+        bookmarkView();
+        step();
+    } else if (v == "set") {  // set ADDRESS VALUE... (as the inspector does)
+        const Address a = address(w, arg(c, 0));
+        Result<const Property*> p = propertyOf(a);
+        if (!p) throw Failure{2, p.error()};
+        const Edit e = setProperty(a, parseValue(*p, c, 1));
+        must(applyEdit(e));
+        step();
+    } else if (v == "set-selected") {  // set-selected BLOCK PROPERTY VALUE... (the inspector, over the selection)
+        const std::vector<Section> secs = sectionsFor(w, mSel.items());
+        const std::string block = arg(c, 0) == "-" ? std::string() : arg(c, 0);
+        bool done = false;
+        for (const Section& s : secs) {
+            if (s.block != block) continue;
+            if (arg(c, 1) == "preset") {
+                must(applyEdit(setPresetField(s, arg(c, 2))));
+                done = true;
+                break;
+            }
+            if (const Property* p = s.table->find(arg(c, 1))) {
+                must(applyEdit(setField(s, *p, parseValue(p, c, 2))));
+                done = true;
+                break;
+            }
+        }
+        check(done, "set-selected: the selection has no " + arg(c, 0) + "/" + arg(c, 1));
+        step();
+    } else if (v == "rename-layer") {
+        const Address a = address(w, "layers/" + arg(c, 0));
+        must(applyEdit(setProperty(a.with("", "name"), arg(c, 1), "Rename layer")));
+        step();
+    } else if (v == "move-layer") {
+        must(applyEdit(Edit{MoveLayer{uint32_t(num(c, 0)), size_t(num(c, 1))}, "Move layer"}));
+        step();
+    } else if (v == "undo" || v == "redo") {
+        const int n = c.args.empty() ? 1 : int(num(c, 0));
+        for (int i = 0; i < n; ++i) v == "undo" ? undo() : redo();
+        step();
+    } else if (v == "undo-all") {
+        while (mDoc->history().canUndo()) undo();
+        step();
+    } else if (v == "redo-all") {
+        while (mDoc->history().canRedo()) redo();
+        step();
+    } else if (v == "delete") {
+        must(applyEdit(deleteRocks(w, mSel.rocks())));
+        mSel.clear();
+        step();
+    } else if (v == "duplicate") {
+        key::fromName("D");
+        mIn.ctrl = true;
+        mIn.keys.insert(key::D);
+        step();
+        mIn.keys.erase(key::D);
+        mIn.ctrl = false;
+        step();
+    } else if (v == "screenshot") {  // screenshot PATH [W H [SAMPLES]]
+        const int sw = c.args.size() >= 3 ? int(num(c, 1)) : int(mViewSize.x), sh = c.args.size() >= 3 ? int(num(c, 2)) : int(mViewSize.y);
+        const int samples = c.args.size() >= 4 ? int(num(c, 3)) : mPrefs.viewportSamples;
+        takeScreenshot(arg(c, 0), sw, sh, samples);
+        check(fs::exists(arg(c, 0)), "no screenshot at " + arg(c, 0));
+        step();
+    } else if (v == "window-shot" || v == "panel-shot") {
+        mShotCrop = ImVec4(0, 0, 0, 0);
+        std::string path = arg(c, 0);
+        if (v == "panel-shot") {
+            path = arg(c, 1);
+            bool found = false;
+            for (const auto& [name, r] : mPanels)
+                if (name == arg(c, 0)) mShotCrop = r, found = true;
+            if (!found) throw Failure{2, "no panel \"" + arg(c, 0) + "\" (menu outliner inspector history viewport status)"};
+        }
+        mWindowShot = path;
+        step();
+        check(fs::exists(path), "no window shot at " + path);
+    } else if (v == "measure") {  // measure orbit|still|fly FRAMES: wall-clock frame times
+        const std::string& what = arg(c, 0);
+        const int n = int(num(c, 1));
+        mRealTimeScript = true;
+        std::vector<double> frames, renders;
+        double stopToRefined = -1.0;
+        const auto stop = std::chrono::steady_clock::now();
+        if (what == "orbit" || what == "fly") {
+            const bool unreal = mPrefs.navigation == Navigation::Unreal;
+            mIn.mouse = ImVec2(mViewPos.x + mViewSize.x * 0.5f, mViewPos.y + mViewSize.y * 0.5f);
+            step();
+            const int btn = what == "fly" ? 1 : unreal ? 0 : 2;
+            mIn.alt = what == "orbit" && unreal;
+            mIn.buttons[btn] = true;
+            if (what == "fly") mIn.keys.insert(key::W);
+            step();
+            for (int i = 0; i < n; ++i) {
+                mIn.mouse.x += (i / 40) % 2 ? -6.f : 6.f;
+                const auto t0 = std::chrono::steady_clock::now();
+                step();
+                frames.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                renders.push_back(mRenderMs);
+            }
+            mIn.buttons[btn] = false;
+            mIn.alt = false;
+            mIn.keys.erase(key::W);
+            // Let go: the time until the refined picture is on screen.
+            const auto released = std::chrono::steady_clock::now();
+            for (int i = 0; i < 400 && !mRefined; ++i) step();
+            stopToRefined = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - released).count();
+        } else {
+            (void)stop;
+            for (int i = 0; i < n; ++i) {
+                mDirtyView = true;  // a still view redrawn in full (an edit, a time change)
+                const auto t0 = std::chrono::steady_clock::now();
+                step();
+                frames.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                renders.push_back(mRenderMs);
+            }
+        }
+        mRealTimeScript = false;
+        const Stats f = stats(frames), r = stats(renders);
+        const RenderTarget* t = mShown;
+        std::printf("measure %s: %d frames, viewport %dx%d (shown %dx%d, %d samples): frame mean %.1f ms, median %.1f, p90 %.1f, max %.1f; render mean %.1f ms",
+                    what.c_str(), n, int(mViewSize.x), int(mViewSize.y), t ? t->width() : 0, t ? t->height() : 0, t ? t->samples() : 0, f.mean, f.median, f.p90, f.max, r.mean);
+        if (stopToRefined >= 0) std::printf("; refined %.0f ms after letting go", stopToRefined);
+        std::printf("\n");
+        std::fflush(stdout);
+    } else if (v == "hang") {
+        for (;;) step();
+    } else if (v == "exit") {
+        mExit = c.args.empty() ? 0 : int(num(c, 0));
+        mQuit = true;
+    }
+    // Expectations
+    else if (v == "expect-selected") {
+        check(int(mSel.size()) == int(num(c, 0)), std::to_string(mSel.size()) + " selected, expected " + arg(c, 0));
+    } else if (v == "expect-selected-kind") {
+        for (const Address& a : mSel.items()) check((arg(c, 0) == "scattered") == (a.kind == ObjectKind::LayerInstance), a.str() + " is not " + arg(c, 0));
+    } else if (v == "expect") {  // expect ADDRESS VALUE... [~TOL]
+        const Address a = address(w, arg(c, 0));
+        Result<const Property*> p = propertyOf(a);
+        if (!p) throw Failure{2, p.error()};
+        float tol = 1e-4f;
+        ScriptCommand cc = c;
+        if (!cc.args.empty() && cc.args.back().rfind("~", 0) == 0) tol = std::stof(cc.args.back().substr(1)), cc.args.pop_back();
+        const PropValue want = parseValue(*p, cc, 1);
+        Result<PropValue> got = readAddress(a, w.scene(), &w.presets());
+        check(got && close(*got, want, tol), a.str() + " is " + (got ? formatValue(*got) : got.error()) + ", expected " + formatValue(want));
+    } else if (v == "expect-pose") {  // expect-pose ADDRESS X Y Z [TOL]
+        const Address a = address(w, arg(c, 0));
+        Result<Pose> p = poseOf(w, a);
+        check(bool(p), a.str() + ": " + (p ? "" : p.error()));
+        const glm::vec3 want(num(c, 1), num(c, 2), num(c, 3));
+        const float tol = c.args.size() > 4 ? num(c, 4) : 1e-3f;
+        check(glm::length(p->position - want) <= tol, a.str() + " is at " + formatValue(p->position) + ", expected " + formatValue(want));
+    } else if (v == "expect-moved") {  // expect-moved ADDRESS NAME MIN: moved at least MIN m since `remember-pose NAME`
+        bool found = false;
+        for (const auto& [n, text] : mSnapshots)
+            if (n == "pose:" + arg(c, 1) + ":" + arg(c, 0)) {
+                found = true;
+                float x, y, z;
+                std::sscanf(text.c_str(), "%f %f %f", &x, &y, &z);
+                Result<Pose> p = poseOf(w, address(w, arg(c, 0)));
+                check(bool(p), arg(c, 0) + " has no pose");
+                const float d = glm::length(p->position - glm::vec3(x, y, z));
+                check(d >= num(c, 2), arg(c, 0) + " moved " + std::to_string(d) + " m, expected at least " + arg(c, 2));
+            }
+        check(found, "no pose remembered as " + arg(c, 1));
+    } else if (v == "remember-pose") {  // remember-pose ADDRESS NAME
+        Result<Pose> p = poseOf(w, address(w, arg(c, 0)));
+        check(bool(p), arg(c, 0) + " has no pose");
+        char t[96];
+        std::snprintf(t, sizeof t, "%.9g %.9g %.9g", double(p->position.x), double(p->position.y), double(p->position.z));
+        mSnapshots.emplace_back("pose:" + arg(c, 1) + ":" + arg(c, 0), t);
+    } else if (v == "expect-on-ground") {  // expect-on-ground ADDRESS [TOL]: its lowest point on the terrain
+        const Address a = address(w, arg(c, 0));
+        Result<Pose> p = poseOf(w, a);
+        check(p && w.terrain(), a.str() + " has no pose or no terrain");
+        const float ground = w.terrain()->height(p->position.x, p->position.z);
+        const float lowest = p->position.y - restHeight(w, p->rotation, p->scale);
+        const float tol = c.args.size() > 1 ? num(c, 1) : 0.05f;
+        check(std::fabs(lowest - ground) <= tol, a.str() + ": its lowest point is " + std::to_string(lowest - ground) + " m from the ground");
+    } else if (v == "expect-dirty") {
+        check(mDoc->dirty() == (arg(c, 0) == "yes"), std::string("the document is ") + (mDoc->dirty() ? "dirty" : "clean"));
+    } else if (v == "expect-history") {
+        check(mDoc->history().undoSteps().size() == size_t(num(c, 0)), std::to_string(mDoc->history().undoSteps().size()) + " undo steps, expected " + arg(c, 0));
+    } else if (v == "expect-history-label") {  // expect-history-label INDEX TEXT (1: the first step)
+        const size_t i = size_t(num(c, 0));
+        const auto& steps = mDoc->history().undoSteps();
+        check(i >= 1 && i <= steps.size() && steps[i - 1].forward.label.rfind(arg(c, 1), 0) == 0,
+              "step " + arg(c, 0) + " is \"" + (i >= 1 && i <= steps.size() ? steps[i - 1].forward.label : std::string("none")) + "\", expected \"" + arg(c, 1) + "...\"");
+    } else if (v == "remember") {
+        mSnapshots.emplace_back(arg(c, 0), serializeScene(w.scene()));
+    } else if (v == "expect-same" || v == "expect-differs") {
+        bool found = false;
+        for (const auto& [n, text] : mSnapshots)
+            if (n == arg(c, 0)) {
+                found = true;
+                const bool same = serializeScene(w.scene()) == text;
+                check(same == (v == "expect-same"), std::string("the document ") + (same ? "equals" : "differs from") + " \"" + arg(c, 0) + "\"");
+            }
+        check(found, "nothing remembered as " + arg(c, 0));
+    } else if (v == "expect-table-rebuilt") {
+        check(w.table() == w.rebuiltTable(), "the instance table differs from one built from scratch");
+    } else if (v == "expect-file" || v == "expect-no-file") {
+        check(fs::exists(arg(c, 0)) == (v == "expect-file"), arg(c, 0) + (fs::exists(arg(c, 0)) ? " exists" : " does not exist"));
+    } else if (v == "expect-count") {  // expect-count instances|layers|overrides:ID|cameras N
+        const std::string& what = arg(c, 0);
+        size_t n = 0;
+        if (what == "instances") n = w.scene().instances.size();
+        else if (what == "layers") n = w.scene().layers.size();
+        else if (what == "cameras") n = w.scene().cameras.size();
+        else if (what.rfind("overrides:", 0) == 0) {
+            const int li = w.scene().layerIndex(uint32_t(std::stoul(what.substr(10))));
+            n = li < 0 ? 0 : w.scene().layers[size_t(li)].overrides.size();
+        } else if (what.rfind("placed:", 0) == 0) {
+            const int li = w.scene().layerIndex(uint32_t(std::stoul(what.substr(7))));
+            n = li < 0 ? 0 : w.scatter().stats[size_t(li)].placed;
+        } else throw Failure{2, "expect-count: unknown \"" + what + "\""};
+        check(n == size_t(num(c, 1)), what + " is " + std::to_string(n) + ", expected " + arg(c, 1));
+    } else if (v == "expect-gizmo") {
+        const std::string& m = arg(c, 0);
+        const GizmoMode want = m == "rotate" ? GizmoMode::Rotate : m == "scale" ? GizmoMode::Scale : GizmoMode::Translate;
+        check(mGizmo == want, "the gizmo is not in " + m + " mode");
+    } else if (v == "expect-camera-moved") {  // since remember-camera
+        bool found = false;
+        for (const auto& [n, text] : mSnapshots)
+            if (n == "camera") {
+                found = true;
+                float x, y, z;
+                std::sscanf(text.c_str(), "%f %f %f", &x, &y, &z);
+                check(glm::length(mCam.eye() - glm::vec3(x, y, z)) > 0.01f, "the camera did not move");
+            }
+        check(found, "no remember-camera before");
+    } else if (v == "remember-camera") {
+        char t[96];
+        const glm::vec3 e = mCam.eye();
+        std::snprintf(t, sizeof t, "%.9g %.9g %.9g", double(e.x), double(e.y), double(e.z));
+        mSnapshots.erase(std::remove_if(mSnapshots.begin(), mSnapshots.end(), [](const auto& s) { return s.first == "camera"; }), mSnapshots.end());
+        mSnapshots.emplace_back("camera", t);
+    } else {
+        throw Failure{2, "unknown command \"" + v + "\""};
+    }
+    return okStatus();
+}
+
+int App::runScript() {
+    Result<std::vector<ScriptCommand>> cmds = loadScript(mOpt.script);
+    if (!cmds) {
+        std::fprintf(stderr, "error: %s\n", cmds.error().c_str());
+        return 2;
+    }
+    mDt = 1.0 / 30.0;
+    mIn.mouse = ImVec2(-1, -1);
+    step(3);  // the first frames lay the panels out
+    for (const ScriptCommand& c : *cmds) {
+        try {
+            (void)execute(c);
+        } catch (const Failure& f) {
+            std::fprintf(stderr, "%s:%d: %s: %s\n", mOpt.script.c_str(), c.line, c.verb.c_str(), f.message.c_str());
+            if (mDoc) mDoc->cancelBackground();
+            return f.status;
+        }
+        if (mQuit) break;
+    }
+    if (mDoc) mDoc->cancelBackground();
+    return mExit;
+}
+
+}  // namespace scree::editor
