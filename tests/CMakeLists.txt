@@ -99,3 +99,19 @@ set_tests_properties(determinism PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
 # The bad-input corpus: generated into the build tree, every file fed through scree-render.
 add_test(NAME bad_input_corpus COMMAND sh -c "\"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/generate.py\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\" \"${SCREE_CONTENT_DIR}\" && \"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py\" \"$<TARGET_FILE:scree-render>\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\"")
 set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900 ENVIRONMENT "${SAN_ENV}")
+
+# The editor's logic, without a window (the engine-only build, CI's sanitizer copy, has no editor/).
+if(TARGET scree_editor_core)
+  add_executable(scree_editor_tests EditorTest.cpp)
+  target_link_libraries(scree_editor_tests PRIVATE scree_editor_core scree_engine scree_test_main)
+  target_compile_definitions(scree_editor_tests PRIVATE SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
+  add_dependencies(scree_editor_tests content)
+  gtest_discover_tests(scree_editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SAN_ENV}")
+endif()
+if(TARGET scree-editor)
+  # The editor scripted under Xvfb (tools/setup.sh installs it): a session and a crash.
+  add_test(NAME editor_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor_test.sh
+    $<TARGET_FILE:scree-editor> $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_image_check> ${SCREE_CONTENT_DIR}/scenes/default.json
+    ${CMAKE_CURRENT_BINARY_DIR}/editor)
+  set_tests_properties(editor_script PROPERTIES LABELS "gl;editor" TIMEOUT 900 ENVIRONMENT "${GL_ENV}")
+endif()

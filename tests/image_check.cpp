@@ -81,6 +81,15 @@ int main(int argc, char** argv) {
         if (worst > tol) return bad("values differ by up to " + std::to_string(worst) + " (allowed " + std::to_string(tol) + ")");
         return 0;
     }
+    if (cmd == "matches" && argc == 4) {  // two 8-bit pictures within the golden tolerance
+        Result<Image> a = load(argv[2]), b = load(argv[3]);
+        if (!a) return bad(a.error());
+        if (!b) return bad(b.error());
+        const test::Comparison c = test::compareImages(*a, *b, {});
+        if (!c.passed) return bad(std::string(argv[2]) + " vs " + argv[3] + ": " + c.summary);
+        std::printf("%s matches %s: %s\n", argv[2], argv[3], c.summary.c_str());
+        return 0;
+    }
     if (cmd == "warmer" && argc == 4) {
         Result<Image> a = load(argv[2]), b = load(argv[3]);
         if (!a) return bad(a.error());
@@ -89,5 +98,5 @@ int main(int argc, char** argv) {
         if (!(ra > rb * 1.02)) return bad("red/blue " + std::to_string(ra) + " is not above " + std::to_string(rb));
         return 0;
     }
-    return bad("usage: scree_image_check golden|plausible|encodes|same|warmer ...");
+    return bad("usage: scree_image_check golden|plausible|encodes|same|matches|warmer ...");
 }

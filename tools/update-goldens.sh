@@ -10,5 +10,9 @@ SCREE_UPDATE_GOLDEN=1 ./build/tests/scree_gl_tests --gtest_filter='GL.DefaultSce
 tmp=$(mktemp -d)
 ./build/tools/scree-render content/scenes/default.json -o "$tmp/close.png" --size 64x48 --camera close >/dev/null
 SCREE_UPDATE_GOLDEN=1 ./build/tests/scree_image_check golden "$tmp/close.png" cli_close_64x48
+# The editor's scripted session (tests/editor_test.sh): its screenshot of the edited level.
+cmake --build build -j2 --target scree-editor
+bash tests/editor_test.sh build/editor/scree-editor build/tools/scree-render build/tests/scree_image_check content/scenes/default.json "$tmp/editor" >/dev/null || true
+[[ -f $tmp/editor/editor.png ]] && SCREE_UPDATE_GOLDEN=1 ./build/tests/scree_image_check golden "$tmp/editor/editor.png" editor_edited_256
 rm -rf "$tmp"
 git status --short tests/golden

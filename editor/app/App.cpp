@@ -86,7 +86,9 @@ void App::message(const std::string& text, bool error) {
     if (mMessages.size() > 200) mMessages.erase(mMessages.begin());
     mStatus = text;
     mStatusUntil = mTime + 6.0;
-    if (error || mScript) std::fprintf(stderr, "%s%s\n", error ? "error: " : "", text.c_str());
+    // Scripts: errors on stderr (one line each), the rest on stdout.
+    if (error) std::fprintf(stderr, "error: %s\n", text.c_str());
+    else if (mScript) std::printf("%s\n", text.c_str());
 }
 
 void App::updateTitle() {

@@ -340,7 +340,7 @@ bool App::propertyWidget(const Section& s, const Property& p) {
         }
         case PropType::Vec2: {
             glm::vec2 x = std::holds_alternative<glm::vec2>(v) ? std::get<glm::vec2>(v) : glm::vec2(0.f);
-            changed = ImGui::DragFloat2("##v", &x.x, 0.01f, p.lo, p.hi, numberFormat("%.3g"));
+            changed = ImGui::DragFloat2("##v", &x.x, 0.01f, p.lo, p.hi, f.mixed ? kMixed : "%.3g");
             v = x;
             break;
         }
@@ -379,7 +379,7 @@ bool App::propertyWidget(const Section& s, const Property& p) {
         case PropType::OptVec3: {
             glm::vec3 x = std::holds_alternative<glm::vec3>(v) ? std::get<glm::vec3>(v) : glm::vec3(0.f);
             const float speed = std::max(glm::length(x) * 0.005f, 0.01f);
-            changed = ImGui::DragFloat3("##v", &x.x, speed, p.lo, p.hi, numberFormat("%.3f"));
+            changed = ImGui::DragFloat3("##v", &x.x, speed, p.lo, p.hi, f.mixed ? kMixed : "%.2f");  // the unit is in the tooltip: three fields are narrow
             v = x;
             break;
         }

@@ -579,7 +579,10 @@ void App::viewportPanel() {
     const glm::vec3 e = mCam.eye();
     char info[160];
     std::snprintf(info, sizeof info, "eye %.1f %.1f %.1f   fly %.1f m/s   t = %.2f s", e.x, e.y, e.z, mCam.flySpeed, double(mDoc->world().time()));
-    dl->AddText(ImVec2(pos.x + 10 * mScale, pos.y + size.y - ImGui::GetTextLineHeight() - 8 * mScale), IM_COL32(235, 235, 235, 200), info);
+    const ImVec2 at(pos.x + 10 * mScale, pos.y + size.y - ImGui::GetTextLineHeight() - 8 * mScale);
+    const ImVec2 ts = ImGui::CalcTextSize(info);
+    dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + ts.x + 4, at.y + ts.y + 2), IM_COL32(15, 15, 18, 170), 3.f);
+    dl->AddText(at, IM_COL32(235, 235, 235, 230), info);
 }
 
 }  // namespace scree::editor

@@ -22,6 +22,11 @@ glm::vec3 ViewCamera::right() const {
 glm::vec3 ViewCamera::up() const { return glm::cross(right(), forward()); }
 
 Camera ViewCamera::toCamera(const std::string& name) const {
+    if (source.valid && source.pivot == pivot && source.yaw == yaw && source.pitch == pitch && source.distance == distance && source.fov == fov) {
+        Camera c = source.camera;
+        c.name = name;
+        return c;
+    }
     Camera c;
     c.name = name;
     c.position = eye();
@@ -45,6 +50,7 @@ ViewCamera ViewCamera::fromCamera(const Camera& c) {
     v.fov = c.fov;
     v.nearPlane = c.nearPlane;
     v.farPlane = c.farPlane;
+    v.source = {c, v.pivot, v.yaw, v.pitch, v.distance, v.fov, true};
     return v;
 }
 

@@ -35,7 +35,20 @@ struct ViewCamera {
     void dolly(float steps);                        // toward the pivot; positive: closer
     void fly(glm::vec3 localMove, float seconds);   // x right, y up, z forward, in units of flySpeed
     void frame(glm::vec3 center, float radius);     // the sphere fills the view
-    bool operator==(const ViewCamera&) const = default;
+    bool operator==(const ViewCamera& o) const {
+        return pivot == o.pivot && yaw == o.yaw && pitch == o.pitch && distance == o.distance && fov == o.fov && nearPlane == o.nearPlane &&
+               farPlane == o.farPlane && flySpeed == o.flySpeed;
+    }
+
+    // The camera it was made from, returned exactly by toCamera() until the view moves (yaw and
+    // pitch do not give its position back to the last bit: a screenshot from a scene camera is
+    // that camera's picture).
+    struct Source {
+        Camera camera;
+        glm::vec3 pivot{0.f};
+        float yaw = 0.f, pitch = 0.f, distance = 0.f, fov = 0.f;
+        bool valid = false;
+    } source;
 };
 
 // One frame's input over the viewport (from ImGui's IO, or a script's).

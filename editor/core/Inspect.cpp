@@ -101,6 +101,8 @@ FieldState readField(const World& w, const Section& s, const Property& p) {
         if (s.deposit && !set) {
             const DepositParams eff = effectiveDeposit(w, o);
             value = getValue(p, &eff);
+        } else if (!set && p.type != PropType::OptVec3) {
+            value = getValue(p, s.table->defaults);  // a scattered rock without an override record
         } else if (!set && p.type == PropType::OptVec3 && isRock(o)) {
             // An override's position, rotation or scale that is not set: the rock's own.
             if (Result<Pose> pose = poseOf(w, o)) {
@@ -134,22 +136,25 @@ FieldState readPreset(const World& w, const Section& s) {
 
 Edit setField(const Section& s, const Property& p, const PropValue& v) {
     std::vector<Edit> edits;
-    for (const Address& o : s.objects) edits.push_back(setProperty(fieldAddress(o, s, p.name), v, p.name));
+    const std::string label = "Set " + s.title + " " + p.name + (s.objects.size() > 1 ? " of " + std::to_string(s.objects.size()) : std::string());
+    for (const Address& o : s.objects) edits.push_back(setProperty(fieldAddress(o, s, p.name), v, label));
     if (edits.size() == 1) return edits.front();
-    return batch(std::move(edits), std::string(p.name) + " of " + std::to_string(s.objects.size()));
+    return batch(std::move(edits), label);
 }
 
 Edit setPresetField(const Section& s, const std::string& preset) {
     std::vector<Edit> edits;
-    for (const Address& o : s.objects) edits.push_back(setProperty(fieldAddress(o, s, "preset"), preset, "preset"));
+    const std::string label = "Set preset " + (preset.empty() ? std::string("(inherited)") : preset) +
+                              (s.objects.size() > 1 ? " on " + std::to_string(s.objects.size()) : std::string());
+    for (const Address& o : s.objects) edits.push_back(setProperty(fieldAddress(o, s, "preset"), preset, label));
     if (edits.size() == 1) return edits.front();
-    return batch(std::move(edits), "preset of " + std::to_string(s.objects.size()));
+    return batch(std::move(edits), label);
 }
 
 Edit resetField(const Section& s, const Property& p) {
     std::vector<Edit> edits;
     for (const Address& o : s.objects) edits.push_back(setProperty(fieldAddress(o, s, p.name), std::monostate{}, std::string("reset ") + p.name));
-    return batch(std::move(edits), std::string("Reset ") + p.name);
+    return batch(std::move(edits), "Reset " + s.title + " " + p.name);
 }
 
 }  // namespace scree::editor
