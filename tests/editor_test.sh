@@ -120,7 +120,7 @@ pid=$!
 for _ in $(seq 1 600); do grep -q autosaved "$out/crash.log" 2>/dev/null && break; kill -0 $pid 2>/dev/null || break; sleep 0.1; done
 sleep 1
 # SIGKILL: no handler can run, nothing is saved on the way out.
-if kill -0 $pid 2>/dev/null && grep -q autosaved "$out/crash.log"; then kill -9 $pid; ok "the editor was killed with SIGKILL mid-session"; else bad "the editor was not running to be killed: $(tail -3 "$out/crash.log")"; fi
+if kill -0 $pid 2>/dev/null && grep -q autosaved "$out/crash.log"; then { kill -9 $pid; wait $pid; } 2>/dev/null; ok "the editor was killed with SIGKILL mid-session"; else bad "the editor was not running to be killed: $(tail -3 "$out/crash.log")"; fi
 wait $pid 2>/dev/null
 [[ -f $out/level.json.recovery ]] && ok "the recovery file is beside the scene" || bad "no recovery file after the crash"
 cat >"$out/recover.txt" <<SCRIPT

@@ -291,7 +291,7 @@ void App::shortcuts() {
         mBrowserPurpose = 1;
     }
     if (ctrl && pressed(key::N)) requestClose(3);
-    if (pressed(key::F12)) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), mPrefs.viewportSamples);
+    if (pressed(key::F12)) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), viewportSamples());
     // Viewport keys: not while flying (right mouse held: W A S D move the camera).
     const bool flying = io.MouseDown[1] && mPrefs.navigation == Navigation::Unreal && mNavigating;
     if (flying || ctrl) {
@@ -538,6 +538,11 @@ void App::discardRecovery() {
     message("Discarded the autosave of " + mPendingPath);
 }
 
+int App::viewportSamples() const {
+    if (mPrefs.viewportSamples > 0) return mPrefs.viewportSamples;
+    return mCtx && mCtx->renderer().find("llvmpipe") != std::string::npos ? 1 : 4;
+}
+
 void App::preferencesWindow() {
     ImGui::SetNextWindowSize(ImVec2(460 * mScale, 0), ImGuiCond_Appearing);
     if (!ImGui::Begin("Preferences", &mShowPrefs, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -554,7 +559,7 @@ void App::preferencesWindow() {
     mPrefs.navigation = Navigation(nav);
     ImGui::SliderFloat("Autosave every", &mPrefs.autosaveSeconds, 0.f, 600.f, mPrefs.autosaveSeconds <= 0.f ? "off" : "%.0f s");
     ImGui::SliderFloat("UI scale", &mPrefs.uiScale, 0.f, 3.f, mPrefs.uiScale <= 0.f ? "monitor" : "%.2f");
-    ImGui::SliderInt("Viewport samples (still)", &mPrefs.viewportSamples, 1, 8);
+    ImGui::SliderInt("Viewport samples (still)", &mPrefs.viewportSamples, 0, 8, mPrefs.viewportSamples == 0 ? "auto" : "%d");
     ImGui::SliderFloat("Pixels while moving", &mPrefs.interactiveScale, 0.2f, 1.f, "%.2f per side");
     if (mPrefs.uiScale != before.uiScale) ImGui::TextDisabled("The UI scale applies at the next start.");
     ImGui::End();

@@ -3,9 +3,10 @@
 // scene into the viewport's texture, and the editor library (editor/core) for everything that is
 // not drawing: the document and its history, the selection, the tools, the camera, preferences.
 //
-// The viewport renders only when something changed. While the view moves it renders a quarter of
-// the pixels with one sample; 0.15 s after it stops it renders the full picture with the
-// preference's samples (Prefs::viewportSamples).
+// The viewport renders only when something changed. While the view moves (or a gizmo drags) it
+// renders 0.35 of the pixels per side with one sample, coarser LODs and no rock under two pixels
+// (llvmpipe is bound by vertices as much as by pixels); 0.1 s after it stops it renders the full
+// picture with the preference's samples (Prefs::viewportSamples: 1 on llvmpipe, 4 on a GPU).
 #pragma once
 #include <glm/mat4x4.hpp>
 #include <imgui.h>
@@ -64,6 +65,7 @@ private:
     std::string defaultScreenshotPath() const;
     void modals();
     void preferencesWindow();
+    int viewportSamples() const;  // the preference, or 4 on a GPU and 1 on llvmpipe
     void recoverNow();
     void discardRecovery();
     void unsavedAnswer(int answer);  // 0 save, 1 don't save, 2 cancel

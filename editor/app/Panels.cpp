@@ -51,7 +51,7 @@ void App::menuBar() {
             mBrowserPurpose = 2;
         }
         ImGui::Separator();
-        if (ImGui::MenuItem("Screenshot", "F12")) takeScreenshot(defaultScreenshotPath(), int(mViewSize.x), int(mViewSize.y), mPrefs.viewportSamples);
+        if (ImGui::MenuItem("Screenshot", "F12")) takeScreenshot(defaultScreenshotPath(), int(mViewSize.x), int(mViewSize.y), viewportSamples());
         if (ImGui::MenuItem("Screenshot at a resolution...")) mShowShot = true;
         ImGui::Separator();
         if (ImGui::MenuItem("Preferences...")) mShowPrefs = true;

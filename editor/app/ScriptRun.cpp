@@ -370,7 +370,7 @@ Status App::execute(const ScriptCommand& c) {
         step();
     } else if (v == "screenshot") {  // screenshot PATH [W H [SAMPLES]]
         const int sw = c.args.size() >= 3 ? int(num(c, 1)) : int(mViewSize.x), sh = c.args.size() >= 3 ? int(num(c, 2)) : int(mViewSize.y);
-        const int samples = c.args.size() >= 4 ? int(num(c, 3)) : mPrefs.viewportSamples;
+        const int samples = c.args.size() >= 4 ? int(num(c, 3)) : viewportSamples();
         takeScreenshot(arg(c, 0), sw, sh, samples);
         check(fs::exists(arg(c, 0)), "no screenshot at " + arg(c, 0));
         step();
@@ -392,6 +392,8 @@ Status App::execute(const ScriptCommand& c) {
         const int n = int(num(c, 1));
         mRealTimeScript = true;
         std::vector<double> frames, renders;
+        int shadowMaps = 0, shelterMaps = 0;
+        double triangles = 0;
         double stopToRefined = -1.0;
         const auto stop = std::chrono::steady_clock::now();
         if (what == "orbit" || what == "fly") {
@@ -409,6 +411,9 @@ Status App::execute(const ScriptCommand& c) {
                 step();
                 frames.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 renders.push_back(mRenderMs);
+                shadowMaps += mFrameStats.shadowRefreshed ? 1 : 0;
+                shelterMaps += mFrameStats.shelterRefreshed;
+                triangles += double(mFrameStats.triangles) / n;
             }
             mIn.buttons[btn] = false;
             mIn.alt = false;
@@ -432,7 +437,8 @@ Status App::execute(const ScriptCommand& c) {
         const RenderTarget* t = mShown;
         std::printf("measure %s: %d frames, viewport %dx%d (shown %dx%d, %d samples): frame mean %.1f ms, median %.1f, p90 %.1f, max %.1f; render mean %.1f ms",
                     what.c_str(), n, int(mViewSize.x), int(mViewSize.y), t ? t->width() : 0, t ? t->height() : 0, t ? t->samples() : 0, f.mean, f.median, f.p90, f.max, r.mean);
-        if (stopToRefined >= 0) std::printf("; refined %.0f ms after letting go", stopToRefined);
+        std::printf("; last frame: rocks by LOD %zu/%zu/%zu, %zu terrain chunks, %d draw calls", mFrameStats.lodInstances[0], mFrameStats.lodInstances[1], mFrameStats.lodInstances[2], mFrameStats.terrainChunks, mFrameStats.drawCalls);
+        if (stopToRefined >= 0) std::printf("; refined %.0f ms after letting go; %.2f M triangles a frame, %d shadow and %d shelter map renders", stopToRefined, triangles / 1e6, shadowMaps, shelterMaps);
         std::printf("\n");
         std::fflush(stdout);
     } else if (v == "hang") {

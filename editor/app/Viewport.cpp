@@ -100,7 +100,7 @@ void App::renderViewport() {
         mDirtyView = true;
         mLastMove = mTime;
     }
-    const bool moving = (mTime - mLastMove) < 0.15 || mDrag != Handle::None;
+    const bool moving = (mTime - mLastMove) < 0.1 || mDrag != Handle::None;
     const bool low = moving && mDirtyView;
     const bool full = !moving && (!mRefined || mDirtyView);
     if (!low && !full) return;
@@ -108,7 +108,7 @@ void App::renderViewport() {
     std::unique_ptr<RenderTarget>& target = low ? mLow : mFull;
     const int tw = low ? std::max(16, int(float(w) * mPrefs.interactiveScale)) : w;
     const int th = low ? std::max(16, int(float(h) * mPrefs.interactiveScale)) : h;
-    const int samples = low ? 1 : mPrefs.viewportSamples;
+    const int samples = low ? 1 : viewportSamples();
     if (!target) {
         Result<std::unique_ptr<RenderTarget>> t = RenderTarget::create(tw, th, samples);
         if (!t) {
@@ -122,7 +122,12 @@ void App::renderViewport() {
             return;
         }
     }
-    if (Status s = mRenderer->render(world, mCam.toCamera(), {}, *target); !s) {
+    RenderOptions opts;
+    // While moving: coarser rock and terrain LODs too (llvmpipe is bound by vertices as much as
+    // by pixels here); the refined picture uses the renderer's own.
+    opts.lodScale = low ? 0.5f : 1.f;
+    opts.minPixels = low ? 2.f : 0.f;  // and no rock under two pixels of the smaller picture
+    if (Status s = mRenderer->render(world, mCam.toCamera(), opts, *target); !s) {
         message(s.error(), true);
         mDirtyView = false;
         return;

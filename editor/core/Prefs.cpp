@@ -64,7 +64,7 @@ Result<Prefs> loadPrefs(const std::string& path) {
     }
     float samples = float(p.viewportSamples);
     for (Status s : {number("autosave_seconds", 0.f, 86400.f, p.autosaveSeconds), number("ui_scale", 0.f, 4.f, p.uiScale),
-                     number("viewport_samples", 1.f, 16.f, samples), number("interactive_scale", 0.1f, 1.f, p.interactiveScale),
+                     number("viewport_samples", 0.f, 16.f, samples), number("interactive_scale", 0.1f, 1.f, p.interactiveScale),
                      number("left_width", 120.f, 2000.f, p.leftWidth), number("right_width", 120.f, 2000.f, p.rightWidth),
                      number("bottom_height", 60.f, 2000.f, p.bottomHeight)})
         if (!s) return s.takeError();

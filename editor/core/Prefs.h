@@ -15,8 +15,8 @@ struct Prefs {
     Navigation navigation = Navigation::Unreal;
     float autosaveSeconds = 120.f;  // 0: off
     float uiScale = 0.f;            // 0: the monitor's content scale
-    int viewportSamples = 4;        // MSAA of the refined (still) viewport picture
-    float interactiveScale = 0.5f;  // fraction of the viewport's pixels per side while the view moves
+    int viewportSamples = 0;        // MSAA of the refined (still) viewport picture; 0: 4 on a GPU, 1 on llvmpipe
+    float interactiveScale = 0.35f; // fraction of the viewport's pixels per side while the view moves
     float leftWidth = 290.f, rightWidth = 380.f, bottomHeight = 170.f;  // panel splitters, in points
     std::vector<std::string> recent;  // most recent first, at most 10
 

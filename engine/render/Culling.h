@@ -36,7 +36,9 @@ void selectInstances(const std::vector<glm::vec4>& spheres, const Frustum& frust
         if (hidden && i < hidden->size() && (*hidden)[i]) continue;
         const glm::vec4& s = spheres[i];
         if (cull && !frustum.sphere(glm::vec3(s), s.w)) continue;
-        int lod = cull ? std::clamp(lodOf(s), 0, lods - 1) : 0;
+        int lod = cull ? lodOf(s) : 0;
+        if (lod < 0) continue;  // lodOf's way of leaving an instance out (too small to draw)
+        lod = std::min(lod, lods - 1);
         byLod[lod].push_back(uint32_t(i));
     }
     out.clear();

@@ -296,6 +296,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     auto rockLod = [&](const glm::vec4& s) {
         float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
         float px = s.w / d * pixelsPerRadian * o.lodScale;  // projected radius in pixels
+        if (o.minPixels > 0.f && s.w / d * pixelsPerRadian < o.minPixels) return -1;
         return gpu::rockLodForPixels(px);
     };
     auto chunkLod = [&](const gpu::TerrainChunk& c) {

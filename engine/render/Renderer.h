@@ -56,6 +56,8 @@ struct RenderOptions {
     int shadowMapSize = 2048;
     float shadowDistance = 0.f; // metres of view covered by the shadow map; 0: the camera's far plane, at most 400 m
     float lodScale = 1.f;       // >1 keeps finer LODs further away
+    float minPixels = 0.f;      // rocks whose projected radius is under this many pixels are not drawn
+                                // (the editor's picture while the view moves); 0: all
     bool cull = true;           // frustum culling (off: every instance at LOD 0, for tests)
     int pixelParamsFromLod = 2; // rocks drawn at this LOD or coarser read their parameters per pixel,
                                 // finer ones per vertex (3: none); the picture is the same either way
