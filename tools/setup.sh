@@ -13,6 +13,7 @@ PKGS=(
   libimgui-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth python3
+  fonts-dejavu-core  # the editor's UI font (DejaVu Sans)
   ffmpeg  # scree-render --video (and its test)
 )
 if [[ "${1:-}" == "--dev" ]]; then

@@ -291,6 +291,7 @@ void App::shortcuts() {
         mBrowserPurpose = 1;
     }
     if (ctrl && pressed(key::N)) requestClose(3);
+    if (ctrl && pressed(key::Q)) requestClose(1);
     if (pressed(key::F12)) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), viewportSamples());
     // Viewport keys: not while flying (right mouse held: W A S D move the camera).
     const bool flying = io.MouseDown[1] && mPrefs.navigation == Navigation::Unreal && mNavigating;

@@ -347,7 +347,10 @@ bool App::propertyWidget(const Section& s, const Property& p) {
         case PropType::Range: {
             glm::vec2 x = std::holds_alternative<glm::vec2>(v) ? std::get<glm::vec2>(v) : glm::vec2(0.f);
             const float speed = bounded ? (p.hi - p.lo) / 500.f : std::max(std::fabs(x.y - x.x) * 0.01f, 0.01f);
-            changed = ImGui::DragFloatRange2("##v", &x.x, &x.y, speed, p.lo, p.hi, numberFormat("min %.3g"), numberFormat("max %.3g"), ImGuiSliderFlags_AlwaysClamp);
+            char lo[48], hi[48];
+            std::snprintf(lo, sizeof lo, "%s", numberFormat("min %.3g"));
+            std::snprintf(hi, sizeof hi, "%s", numberFormat("max %.3g"));
+            changed = ImGui::DragFloatRange2("##v", &x.x, &x.y, speed, p.lo, p.hi, lo, hi, ImGuiSliderFlags_AlwaysClamp);
             v = x;
             break;
         }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <glm/gtc/quaternion.hpp>
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID
 #include <numeric>
 #include <thread>
 
@@ -441,6 +442,23 @@ Status App::execute(const ScriptCommand& c) {
         if (stopToRefined >= 0) std::printf("; refined %.0f ms after letting go; %.2f M triangles a frame, %d shadow and %d shelter map renders", stopToRefined, triangles / 1e6, shadowMaps, shelterMaps);
         std::printf("\n");
         std::fflush(stdout);
+    } else if (v == "show") {  // show prefs|open|save-as|screenshot: the dialogs the menus open
+        const std::string& what = arg(c, 0);
+        if (what == "prefs") mShowPrefs = true;
+        else if (what == "open") mBrowser.open("Open", mDoc->path(), {".json"}, false), mBrowserPurpose = 1;
+        else if (what == "save-as") mBrowser.open("Save As", mDoc->path(), {".json"}, true), mBrowserPurpose = 2;
+        else if (what == "screenshot") mShowShot = true;
+        else throw Failure{2, "show: \"" + what + "\" is not prefs, open, save-as or screenshot"};
+        step(2);
+    } else if (v == "close-dialogs") {
+        mShowPrefs = false;
+        mBrowser = FileBrowser{};
+        ImGui::ClearActiveID();
+        step();
+        mIn.keys.insert(key::Escape);
+        step();
+        mIn.keys.erase(key::Escape);
+        step(2);
     } else if (v == "hang") {
         for (;;) step();
     } else if (v == "exit") {

@@ -433,8 +433,15 @@ void App::endGizmoDrag() {
 
 void App::drawHighlights(ImDrawList* dl) {
     const World& w = mDoc->world();
-    const TriMesh& m = w.rock().lods.front();
-    const glm::vec3 lo = m.boundsMin, hi = m.boundsMax;
+    // The rock's box, from its finest mesh's vertices (computed once per asset).
+    static const RockAsset* boxOf = nullptr;
+    static glm::vec3 lo(0.f), hi(0.f);
+    if (boxOf != &w.rock()) {
+        boxOf = &w.rock();
+        lo = glm::vec3(1e30f);
+        hi = glm::vec3(-1e30f);
+        for (const Vertex& v : w.rock().lods.front().vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+    }
     const ImVec2 o(mViewPos.x, mViewPos.y);
     int drawn = 0;
     for (const Address& a : mSel.items()) {
