@@ -1,5 +1,6 @@
 #include "App.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -72,6 +73,10 @@ Status App::init() {
     applyTheme(mScale);
     mFont = loadFonts(mScale, &mFontBig);
     if (!mFont) message("the bundled font (DejaVu Sans, fonts-dejavu-core) is missing: using Dear ImGui's own", true);
+    // Our key listener first: ImGui's backend chains to the callback it finds installed.
+    mCtx->setKeyListener([this](int k, int action, int mods) {
+        if (action == 1) mKeyPresses.push_back({k, mods});
+    });
     ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(mCtx->nativeWindow()), true);
     ImGui_ImplOpenGL3_Init("#version 450");
 
@@ -273,47 +278,57 @@ void App::takeScreenshot(const std::string& path, int w, int h, int samples) {
 
 void App::shortcuts() {
     ImGuiIO& io = ImGui::GetIO();
+    std::vector<KeyPress> presses;
+    presses.swap(mKeyPresses);
     if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-    auto pressed = [](int k) { return ImGui::IsKeyPressed(k, false); };
-    if (ctrl && pressed(key::Z)) shift ? redo() : undo();
-    if (ctrl && pressed(key::Y)) redo();
-    if (ctrl && pressed(key::S)) {
-        if (shift) {
-            mBrowser.open("Save As", mDoc->path(), {".json"}, true);
-            mBrowserPurpose = 2;
-        } else {
-            saveDocument();
-        }
-    }
-    if (ctrl && pressed(key::O)) {
-        mBrowser.open("Open", mDoc->path(), {".json"}, false);
-        mBrowserPurpose = 1;
-    }
-    if (ctrl && pressed(key::N)) requestClose(3);
-    if (ctrl && pressed(key::Q)) requestClose(1);
-    if (pressed(key::F12)) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), viewportSamples());
-    // Viewport keys: not while flying (right mouse held: W A S D move the camera).
+    // The presses of this frame: the window's (with the modifiers held at the time), and those
+    // ImGui saw (a script's injected keys) that the window did not report.
+    static const int keys[] = {key::Z, key::Y, key::S, key::O, key::N, key::Q, key::D, key::W, key::E, key::R, key::F, key::Home, key::End, key::Delete, key::Escape, key::F12};
+    const int heldMods = (io.KeyShift ? 1 : 0) | (io.KeyCtrl ? 2 : 0) | (io.KeyAlt ? 4 : 0);
+    for (int k : keys)
+        if (ImGui::IsKeyPressed(k, false) && std::none_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == k; }))
+            presses.push_back({k, heldMods});
+    // Viewport keys are off while flying (right mouse held: W A S D Q E move the camera).
     const bool flying = io.MouseDown[1] && mPrefs.navigation == Navigation::Unreal && mNavigating;
-    if (flying || ctrl) {
-        if (ctrl && pressed(key::D) && !mSel.rocks().empty()) {
-            std::vector<Address> created;
-            Edit e = duplicateRocks(mDoc->world(), mSel.rocks(), glm::vec3(1.5f, 0.f, 0.f), &created);
-            if (applyEdit(e)) mSel.set(created);
+    for (const KeyPress& p : presses) {
+        const bool ctrl = p.mods & 2, shift = p.mods & 1;
+        const int k = p.key;
+        if (ctrl) {
+            if (k == key::Z) shift ? redo() : undo();
+            else if (k == key::Y) redo();
+            else if (k == key::S && shift) {
+                mBrowser.open("Save As", mDoc->path(), {".json"}, true);
+                mBrowserPurpose = 2;
+            } else if (k == key::S) {
+                saveDocument();
+            } else if (k == key::O) {
+                mBrowser.open("Open", mDoc->path(), {".json"}, false);
+                mBrowserPurpose = 1;
+            } else if (k == key::N) {
+                requestClose(3);
+            } else if (k == key::Q) {
+                requestClose(1);
+            } else if (k == key::D && !mSel.rocks().empty()) {
+                std::vector<Address> created;
+                if (applyEdit(duplicateRocks(mDoc->world(), mSel.rocks(), glm::vec3(1.5f, 0.f, 0.f), &created))) mSel.set(created);
+            }
+            continue;
         }
-        return;
+        if (k == key::F12) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), viewportSamples());
+        if (flying) continue;
+        if (k == key::W) mGizmo = GizmoMode::Translate;
+        else if (k == key::E) mGizmo = GizmoMode::Rotate;
+        else if (k == key::R) mGizmo = GizmoMode::Scale;
+        else if (k == key::Q && !shift) mLocal = !mLocal;
+        else if (k == key::F) frameSelection();
+        else if (k == key::Home) frameAll();
+        else if (k == key::End && !mSel.rocks().empty()) applyEdit(snapToGround(mDoc->world(), mSel.rocks()));
+        else if (k == key::Delete && !mSel.rocks().empty()) {
+            if (applyEdit(deleteRocks(mDoc->world(), mSel.rocks()))) mSel.clear();
+        } else if (k == key::Escape) {
+            mSel.clear();
+        }
     }
-    if (pressed(key::W)) mGizmo = GizmoMode::Translate;
-    if (pressed(key::E)) mGizmo = GizmoMode::Rotate;
-    if (pressed(key::R)) mGizmo = GizmoMode::Scale;
-    if (pressed(key::Q) && !shift) mLocal = !mLocal;
-    if (pressed(key::F)) frameSelection();
-    if (pressed(key::Home)) frameAll();
-    if (pressed(key::End) && !mSel.rocks().empty()) applyEdit(snapToGround(mDoc->world(), mSel.rocks()));
-    if (pressed(key::Delete) && !mSel.rocks().empty()) {
-        if (applyEdit(deleteRocks(mDoc->world(), mSel.rocks()))) mSel.clear();
-    }
-    if (pressed(key::Escape)) mSel.clear();
 }
 
 void App::frame() {

@@ -179,6 +179,12 @@ private:
     std::string mWindowShot;         // read the window back after this frame's UI
     ImVec4 mShotCrop{0, 0, 0, 0};    // x, y, w, h of a panel (0: the whole window)
     std::vector<std::pair<std::string, ImVec4>> mPanels;  // name, rect (this frame's layout)
+    // Key presses since the last frame, with their modifiers, from the window's key listener:
+    // Dear ImGui 1.86 misses a press released within the same frame (a quick tap, xdotool).
+    struct KeyPress {
+        int key, mods;
+    };
+    std::vector<KeyPress> mKeyPresses;
 };
 
 }  // namespace scree::editor

@@ -384,7 +384,7 @@ void App::updateGizmoDrag(glm::vec2 mouse, bool snap) {
                 p.position += delta;
             }
         }
-        label = (h == Handle::Ground ? "Move along the ground " : "Move ") + what;
+        label = "Move " + what + (h == Handle::Ground ? " along the ground" : "");
         fields = posefield::kPosition;
     } else if (h == Handle::RX || h == Handle::RY || h == Handle::RZ) {
         glm::vec3 hit;
@@ -432,41 +432,44 @@ void App::endGizmoDrag() {
 }
 
 void App::drawHighlights(ImDrawList* dl) {
+    // Each selected rock outlined: the convex hull of its extreme points (RockAsset::supportPoints,
+    // on the rock's surface) as the view projects them, which hugs its silhouette.
     const World& w = mDoc->world();
-    // The rock's box, from its finest mesh's vertices (computed once per asset).
-    static const RockAsset* boxOf = nullptr;
-    static glm::vec3 lo(0.f), hi(0.f);
-    if (boxOf != &w.rock()) {
-        boxOf = &w.rock();
-        lo = glm::vec3(1e30f);
-        hi = glm::vec3(-1e30f);
-        for (const Vertex& v : w.rock().lods.front().vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
-    }
+    const std::vector<glm::vec3>& pts = w.rock().supportPoints;
     const ImVec2 o(mViewPos.x, mViewPos.y);
     int drawn = 0;
+    std::vector<glm::vec2> p, hull;
     for (const Address& a : mSel.items()) {
         if (!isRock(a) || ++drawn > 4000) continue;
         const long r = w.rowOf(a);
         if (r < 0) continue;
         const glm::mat4& M = w.table().model[size_t(r)];
-        ImVec2 c[8];
+        p.clear();
         bool front = true;
-        for (int k = 0; k < 8; ++k) {
-            const glm::vec3 q((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+        for (const glm::vec3& q : pts) {
             bool f = true;
-            const glm::vec2 s = project(glm::vec3(M * glm::vec4(q, 1.f)), &f);
+            p.push_back(project(glm::vec3(M * glm::vec4(q, 1.f)), &f));
             front = front && f;
-            c[k] = ImVec2(o.x + s.x, o.y + s.y);
         }
-        if (!front) continue;
-        // Corner brackets (a third of each edge from each corner), as Godot draws a selection.
-        static const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-        for (const auto& e : edges) {
-            const ImVec2 A = c[e[0]], B = c[e[1]];
-            const ImVec2 d(B.x - A.x, B.y - A.y);
-            dl->AddLine(A, ImVec2(A.x + d.x * 0.3f, A.y + d.y * 0.3f), kAccent, 2.f * mScale);
-            dl->AddLine(B, ImVec2(B.x - d.x * 0.3f, B.y - d.y * 0.3f), kAccent, 2.f * mScale);
+        if (!front || p.size() < 3) continue;
+        // Andrew's monotone chain.
+        std::sort(p.begin(), p.end(), [](const glm::vec2& x, const glm::vec2& y) { return x.x < y.x || (x.x == y.x && x.y < y.y); });
+        hull.assign(2 * p.size(), glm::vec2(0.f));
+        size_t k = 0;
+        auto cross = [](glm::vec2 O, glm::vec2 A, glm::vec2 B) { return (A.x - O.x) * (B.y - O.y) - (A.y - O.y) * (B.x - O.x); };
+        for (size_t i = 0; i < p.size(); ++i) {
+            while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+            hull[k++] = p[i];
         }
+        for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+            while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
+            hull[k++] = p[i - 1];
+        }
+        if (k < 4) continue;
+        std::vector<ImVec2> line(k - 1);
+        for (size_t i = 0; i + 1 < k; ++i) line[i] = ImVec2(o.x + hull[i].x, o.y + hull[i].y);
+        dl->AddPolyline(line.data(), int(line.size()), IM_COL32(20, 12, 0, 200), ImDrawFlags_Closed, 4.f * mScale);
+        dl->AddPolyline(line.data(), int(line.size()), kAccent, ImDrawFlags_Closed, 2.f * mScale);
     }
 }
 

@@ -11,6 +11,7 @@
 //   printf("%s\n", (*ctx)->renderer().c_str());
 #pragma once
 #include <glm/vec2.hpp>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -46,6 +47,10 @@ public:
     virtual void setTitle(const std::string&) {}
     virtual float contentScale() const { return 1.f; }  // the monitor's DPI scale (1 on a 96-dpi screen)
     virtual void setSize(int, int) {}
+    // Every key press and release as it happens (key, action: 1 press, 0 release, 2 repeat; mods:
+    // 1 Shift, 2 Ctrl, 4 Alt), GLFW's codes: a press and its release within one frame (a quick
+    // tap) are both seen. Install before a UI backend that chains key callbacks (Dear ImGui's).
+    virtual void setKeyListener(std::function<void(int key, int action, int mods)>) {}
     static double seconds();  // a monotonic clock
 
     const std::string& renderer() const { return mRenderer; }  // GL_RENDERER

@@ -42,6 +42,15 @@ public:
         return std::max(x, y);
     }
     void setSize(int w, int h) override { glfwSetWindowSize(mWindow, w, h); }
+    void setKeyListener(std::function<void(int, int, int)> f) override {
+        mKeys = std::move(f);
+        glfwSetWindowUserPointer(mWindow, this);
+        glfwSetKeyCallback(mWindow, [](GLFWwindow* w, int key, int, int action, int mods) {
+            auto* self = static_cast<GlfwContext*>(glfwGetWindowUserPointer(w));
+            if (self && self->mKeys) self->mKeys(key, action, mods);
+        });
+    }
+    std::function<void(int, int, int)> mKeys;
     GLFWwindow* mWindow = nullptr;
     using GlContext::queryCurrent;
 };
