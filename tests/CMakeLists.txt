@@ -113,5 +113,5 @@ if(TARGET scree-editor)
   add_test(NAME editor_script COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor_test.sh
     $<TARGET_FILE:scree-editor> $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_image_check> ${SCREE_CONTENT_DIR}/scenes/default.json
     ${CMAKE_CURRENT_BINARY_DIR}/editor)
-  set_tests_properties(editor_script PROPERTIES LABELS "gl;editor" TIMEOUT 900 ENVIRONMENT "${GL_ENV}")
+  set_tests_properties(editor_script PROPERTIES LABELS "gl;editor" TIMEOUT 900 COST 1000 ENVIRONMENT "${GL_ENV}")  # long: start it first
 endif()

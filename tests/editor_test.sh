@@ -62,6 +62,23 @@ expect-moved layers/1/instances/60 rotated 0.3
 key End
 expect-on-ground layers/1/instances/60
 expect-history 4
+key A shift
+expect-count instances 1
+expect-selected-kind placed
+expect-on-ground instances/1
+key Z ctrl
+expect-count instances 0
+key Z ctrl shift
+expect-count instances 1
+key Y ctrl
+vclick-rock instances/1
+expect-selected-address instances/1
+key Delete
+expect-count instances 0
+expect-history 6
+key Z ctrl
+key Z ctrl
+expect-history 4
 select layers/2
 set-selected deposit preset moss
 expect layers/2/deposit/preset moss

@@ -283,7 +283,7 @@ void App::shortcuts() {
     if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     // The presses of this frame: the window's (with the modifiers held at the time), and those
     // ImGui saw (a script's injected keys) that the window did not report.
-    static const int keys[] = {key::Z, key::Y, key::S, key::O, key::N, key::Q, key::D, key::W, key::E, key::R, key::F, key::Home, key::End, key::Delete, key::Escape, key::F12};
+    static const int keys[] = {key::A, key::Z, key::Y, key::S, key::O, key::N, key::Q, key::D, key::W, key::E, key::R, key::F, key::Home, key::End, key::Delete, key::Escape, key::F12};
     const int heldMods = (io.KeyShift ? 1 : 0) | (io.KeyCtrl ? 2 : 0) | (io.KeyAlt ? 4 : 0);
     for (int k : keys)
         if (ImGui::IsKeyPressed(k, false) && std::none_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == k; }))
@@ -312,6 +312,10 @@ void App::shortcuts() {
                 std::vector<Address> created;
                 if (applyEdit(duplicateRocks(mDoc->world(), mSel.rocks(), glm::vec3(1.5f, 0.f, 0.f), &created))) mSel.set(created);
             }
+            continue;
+        }
+        if (k == key::A && shift && !flying) {
+            addRock();
             continue;
         }
         if (k == key::F12) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), viewportSamples());
@@ -453,6 +457,20 @@ void App::modals() {
             if (!mDoc->dirty() && mPendingAction) doPending();
         } else if (mBrowserPurpose == 3) {
             mShotPath = chosen;
+        } else if (mBrowserPurpose == 4) {
+            // A path property: relative to the scene's folder when the scene has one.
+            std::string v = chosen;
+            if (!mDoc->path().empty()) {
+                const fs::path rel = fs::path(chosen).lexically_relative(fs::absolute(mDoc->path()).parent_path());
+                if (!rel.empty()) v = rel.string();
+            }
+            auto set = [&](Edit& e, auto& self) -> void {
+                if (auto* sp = std::get_if<SetProperty>(&e.op)) sp->value = v;
+                else if (auto* b = std::get_if<EditBatch>(&e.op))
+                    for (Edit& x : b->edits) self(x, self);
+            };
+            set(mPathEdit, set);
+            applyEdit(mPathEdit);
         }
     }
     if (mAskUnsaved) {
@@ -552,6 +570,22 @@ void App::discardRecovery() {
     mRecoveryOffered = false;
     std::remove(Document::recoveryPathFor(mPendingPath).c_str());
     message("Discarded the autosave of " + mPendingPath);
+}
+
+void App::addRock() {
+    // Where the view's centre meets the ground (else 10 m ahead), resting on it: one step.
+    glm::vec3 o, d;
+    ray(glm::vec2(mViewSize.x * 0.5f, mViewSize.y * 0.5f), o, d);
+    const World& w = mDoc->world();
+    std::optional<glm::vec3> hit = w.terrain() ? raycastTerrain(*w.terrain(), o, d) : std::nullopt;
+    Instance inst;
+    inst.position = hit ? *hit + glm::vec3(0.f, restHeight(w, glm::quat(1.f, 0.f, 0.f, 0.f), glm::vec3(1.f)), 0.f) : o + d * 10.f;
+    Edit e = addInstance(mDoc->scene(), inst);
+    e.label = "Add rock";
+    const uint32_t id = std::get<InsertInstance>(e.op).instance.id;
+    if (!applyEdit(e)) return;
+    mSel.set({Address::instance(id)});
+    message("Added rock " + std::to_string(id));
 }
 
 int App::viewportSamples() const {

@@ -154,7 +154,9 @@ private:
     std::string mRenameText;
     bool mRenameFocus = false;
     FileBrowser mBrowser;
-    int mBrowserPurpose = 0;  // 1 open, 2 save as, 3 screenshot
+    int mBrowserPurpose = 0;  // 1 open, 2 save as, 3 screenshot, 4 a path property
+    Edit mPathEdit;           // purpose 4: the edit to make with the chosen file (its value replaced)
+    void addRock();           // a hand-placed rock where the view's centre meets the ground
     int mPendingAction = 0;   // 1 quit, 2 open mPendingPath, 3 new
     std::string mPendingPath;
     bool mAskUnsaved = false, mOfferRecovery = false, mShowPrefs = false, mShowShot = false;

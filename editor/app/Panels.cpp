@@ -73,6 +73,7 @@ void App::menuBar() {
         }
         if (ImGui::MenuItem("Delete", "Delete", false, rocks) && applyEdit(deleteRocks(mDoc->world(), mSel.rocks()))) mSel.clear();
         if (ImGui::MenuItem("Snap to ground", "End", false, rocks)) applyEdit(snapToGround(mDoc->world(), mSel.rocks()));
+        if (ImGui::MenuItem("Add rock", "Shift+A")) addRock();
         ImGui::Separator();
         if (ImGui::MenuItem("Deselect", "Esc", false, !mSel.empty())) mSel.clear();
         ImGui::EndMenu();
@@ -298,7 +299,8 @@ bool App::propertyWidget(const Section& s, const Property& p) {
                           inherited ? "\n(inherited: set it to override)" : s.deposit ? "\n(set here)" : "");
     ImGui::TableSetColumnIndex(1);
     const bool canReset = (s.deposit && f.anySet) || (p.type == PropType::OptVec3 && f.anySet);
-    ImGui::SetNextItemWidth(canReset ? -ImGui::GetFrameHeight() - 4 : -1);
+    const float side = (canReset ? ImGui::GetFrameHeight() + 4 : 0.f) + (p.type == PropType::Path ? ImGui::CalcTextSize("...").x + 16 : 0.f);
+    ImGui::SetNextItemWidth(side > 0.f ? -side : -1);
     PropValue v = f.value;
     bool changed = false;
     char fmt[48];
@@ -407,6 +409,15 @@ bool App::propertyWidget(const Section& s, const Property& p) {
                 if (edit != cur) v = edit, changed = true;
             }
             if (p.type == PropType::Path && ImGui::IsItemHovered()) ImGui::SetTooltip("relative to the scene file; Enter to apply");
+            if (p.type == PropType::Path) {
+                ImGui::SameLine(0, 4);
+                if (ImGui::Button("...")) {
+                    const std::string start = cur.empty() ? mDoc->path() : mDoc->scene().resolve(cur);
+                    mBrowser.open(std::string("Choose ") + p.name, start, {".png", ".exr", ".tif", ".tiff", ".jpg", ".obj"}, false);
+                    mBrowserPurpose = 4;
+                    mPathEdit = setField(s, p, std::string());
+                }
+            }
             break;
         }
     }
