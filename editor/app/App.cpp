@@ -106,26 +106,30 @@ void App::updateTitle() {
     }
 }
 
+void App::adoptDocument(std::unique_ptr<Document> d) {
+    mDoc = std::move(d);
+    mSel.clear();
+    mHiddenLayers.clear();
+    mLockedLayers.clear();
+    updateHiddenRows();
+    mRefined = false;
+    mDirtyView = true;
+    mAutosaveClock = 0.0;
+}
+
 void App::openDocument(const std::string& path, bool offerRecovery) {
     Result<std::unique_ptr<Document>> d = Document::open(path);
     if (!d) {
         message(d.error(), true);
         return;
     }
-    mDoc = std::move(*d);
-    mSel.clear();
-    mHiddenLayers.clear();
-    mLockedLayers.clear();
-    updateHiddenRows();
+    adoptDocument(std::move(*d));
     const Scene& s = mDoc->scene();
     mCam = s.cameras.empty() ? ViewCamera{} : ViewCamera::fromCamera(s.cameras.front());
     if (s.cameras.empty()) {
         const Bounds b = worldBounds(mDoc->world());
         mCam.frame(b.center, b.radius);
     }
-    mRefined = false;
-    mDirtyView = true;
-    mAutosaveClock = 0.0;
     mPrefs.addRecent(path);
     if (!mScript) (void)savePrefs(mPrefs, prefsPath());
     message("Opened " + path);
@@ -161,13 +165,7 @@ void App::newDocument() {
         message(d.error(), true);
         return;
     }
-    mDoc = std::move(*d);
-    mSel.clear();
-    mHiddenLayers.clear();
-    mLockedLayers.clear();
-    updateHiddenRows();
-    mRefined = false;
-    mDirtyView = true;
+    adoptDocument(std::move(*d));
     message("New level");
 }
 
@@ -558,11 +556,7 @@ void App::recoverNow() {
         message(d.error(), true);
         return;
     }
-    mDoc = std::move(*d);
-    mSel.clear();
-    updateHiddenRows();
-    mDirtyView = true;
-    mRefined = false;
+    adoptDocument(std::move(*d));
     message("Recovered the autosave of " + mPendingPath + " (not saved yet)");
 }
 

@@ -52,6 +52,7 @@ private:
     void shortcuts();
     void message(const std::string& text, bool error = false);
     void openDocument(const std::string& path, bool offerRecovery = true);
+    void adoptDocument(std::unique_ptr<Document> d);  // the new current document: a fresh selection and view state
     void newDocument();
     bool saveDocument();  // false: cancelled or failed
     void saveDocumentAs(const std::string& path);
