@@ -161,6 +161,10 @@ printf 'wiggle 3\n' >"$out/bad.txt"
 run "an unknown script command" 2 "$out/bad.txt:1: wiggle: unknown command \"wiggle\"" -- xrun "$editor" --script "$out/bad.txt"
 run "a missing script" 2 "error: $out/none.txt: file not found" -- xrun "$editor" --script "$out/none.txt"
 run "a bad size" 2 "error: --size: expected WIDTHxHEIGHT (at least 320x240), got \"12\"" -- "$editor" --size 12
+python3 -c 'import json,sys; j=json.load(open(sys.argv[1])); j["sun"]["intensity"]=-1; json.dump(j,open(sys.argv[2],"w"))' "$scene" "$out/bad.json"
+run "a bad scene" 2 "error: $out/bad.json: \$.sun.intensity: value -1 is outside the allowed range [0, 100000]" -- xrun "$editor" "$out/bad.json" --script "$out/bad.txt"
+printf 'open %s\nexit 0\n' "$out/missing.json" >"$out/open.txt"
+run "opening a missing scene in a script" 2 "$out/open.txt:1: open: $out/missing.json: file not found" -- xrun "$editor" --script "$out/open.txt"
 printf 'expect-selected 3\n' >"$out/fail.txt"
 run "a failed expectation" 1 "$out/fail.txt:1: expect-selected: 0 selected, expected 3" -- xrun "$editor" --script "$out/fail.txt"
 [[ $fails -eq 0 ]]

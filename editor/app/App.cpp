@@ -81,9 +81,7 @@ Status App::init() {
     ImGui_ImplOpenGL3_Init("#version 450");
 
     std::string path = mOpt.scene.empty() ? std::string(SCREE_DEFAULT_SCENE) : mOpt.scene;
-    openDocument(path);
-    if (!mDoc) return makeError("cannot open " + path);
-    return okStatus();
+    return openDocument(path);
 }
 
 void App::message(const std::string& text, bool error) {
@@ -117,11 +115,11 @@ void App::adoptDocument(std::unique_ptr<Document> d) {
     mAutosaveClock = 0.0;
 }
 
-void App::openDocument(const std::string& path, bool offerRecovery) {
+Status App::openDocument(const std::string& path, bool offerRecovery, bool report) {
     Result<std::unique_ptr<Document>> d = Document::open(path);
     if (!d) {
-        message(d.error(), true);
-        return;
+        if (mDoc && report) message(d.error(), true);  // at start (and in scripts) the caller reports it: one line
+        return d.takeError();
     }
     adoptDocument(std::move(*d));
     const Scene& s = mDoc->scene();
@@ -138,6 +136,7 @@ void App::openDocument(const std::string& path, bool offerRecovery) {
         mOfferRecovery = true;
         mPendingPath = path;
     }
+    return okStatus();
 }
 
 void App::newDocument() {

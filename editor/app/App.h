@@ -51,7 +51,7 @@ private:
     void updateTitle();
     void shortcuts();
     void message(const std::string& text, bool error = false);
-    void openDocument(const std::string& path, bool offerRecovery = true);
+    Status openDocument(const std::string& path, bool offerRecovery = true, bool report = true);
     void adoptDocument(std::unique_ptr<Document> d);  // the new current document: a fresh selection and view state
     void newDocument();
     bool saveDocument();  // false: cancelled or failed

@@ -164,8 +164,7 @@ Status App::execute(const ScriptCommand& c) {
         std::printf("%s\n", t.c_str());
         std::fflush(stdout);
     } else if (v == "open") {
-        openDocument(arg(c, 0));
-        check(mDoc && mDoc->path() == arg(c, 0), "could not open " + arg(c, 0));
+        if (Status s = openDocument(arg(c, 0), true, false); !s) throw Failure{2, s.error()};  // bad input
         step();
     } else if (v == "new") {
         newDocument();
