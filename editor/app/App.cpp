@@ -34,6 +34,10 @@ int key::fromName(const std::string& n) {
     if (n == "[") return LeftBracket;
     if (n == "]") return RightBracket;
     if (n == "Space") return Space;
+    if (n == "Left") return Left;
+    if (n == "Right") return Right;
+    if (n == "Up") return Up;
+    if (n == "Down") return Down;
     return -1;
 }
 
@@ -280,7 +284,8 @@ void App::shortcuts() {
     if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     // The presses of this frame: the window's (with the modifiers held at the time), and those
     // ImGui saw (a script's injected keys) that the window did not report.
-    static const int keys[] = {key::A, key::Z, key::Y, key::S, key::O, key::N, key::Q, key::D, key::W, key::E, key::R, key::F, key::Home, key::End, key::Delete, key::Escape, key::F12};
+    static const int keys[] = {key::A, key::Z, key::Y, key::S, key::O, key::N, key::Q, key::D, key::W, key::E, key::R, key::F, key::Home, key::End, key::Delete, key::Escape, key::F12,
+                               key::B, key::X, key::G, key::K, key::L, key::LeftBracket, key::RightBracket, key::Space, key::Left, key::Right};
     const int heldMods = (io.KeyShift ? 1 : 0) | (io.KeyCtrl ? 2 : 0) | (io.KeyAlt ? 4 : 0);
     for (int k : keys)
         if (ImGui::IsKeyPressed(k, false) && std::none_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == k; }))
@@ -317,17 +322,30 @@ void App::shortcuts() {
         }
         if (k == key::F12) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), viewportSamples());
         if (flying) continue;
-        if (k == key::W) mGizmo = GizmoMode::Translate;
-        else if (k == key::E) mGizmo = GizmoMode::Rotate;
-        else if (k == key::R) mGizmo = GizmoMode::Scale;
+        if (k == key::W) mGizmo = GizmoMode::Translate, setTool(Tool::Select);
+        else if (k == key::E) mGizmo = GizmoMode::Rotate, setTool(Tool::Select);
+        else if (k == key::R) mGizmo = GizmoMode::Scale, setTool(Tool::Select);
+        else if (k == key::B) setTool(Tool::Paint);
+        else if (k == key::X) setTool(Tool::Erase);
+        else if (k == key::G) setTool(Tool::Deposit);
+        else if (k == key::LeftBracket) mBrush.radius = std::max(0.25f, mBrush.radius / 1.25f);
+        else if (k == key::RightBracket) mBrush.radius = std::min(50.f, mBrush.radius * 1.25f);
+        else if (k == key::Space) togglePlay();
+        else if (k == key::Left) stepFrames(shift ? -10 : -1);
+        else if (k == key::Right) stepFrames(shift ? 10 : 1);
+        else if (k == key::K && !mSel.empty()) keySelection();
         else if (k == key::Q && !shift) mLocal = !mLocal;
         else if (k == key::F) frameSelection();
         else if (k == key::Home) frameAll();
         else if (k == key::End && !mSel.rocks().empty()) applyEdit(snapToGround(mDoc->world(), mSel.rocks()));
-        else if (k == key::Delete && !mSel.rocks().empty()) {
+        else if (k == key::Delete && mTimelineHovered && !mKeySel.empty()) {
+            applyTimeline(withoutKeys(mDoc->scene().timeline, std::vector<KeyRef>(mKeySel.begin(), mKeySel.end())), "Delete keys");
+            mKeySel.clear();
+        } else if (k == key::Delete && !mSel.rocks().empty()) {
             if (applyEdit(deleteRocks(mDoc->world(), mSel.rocks()))) mSel.clear();
         } else if (k == key::Escape) {
-            mSel.clear();
+            if (mTool != Tool::Select) setTool(Tool::Select);
+            else mSel.clear();
         }
     }
 }
@@ -363,6 +381,7 @@ void App::frame() {
         if (mScript) io.DeltaTime = float(mDt);
     }
     mTime += mDt;
+    playbackTick();
     ImGui::NewFrame();
     if (mFont) ImGui::PushFont(mFont);
     layout();
@@ -420,7 +439,22 @@ void App::layout() {
     };
     place(0, top, L, bottom - top);
     mPanels.back().first = "outliner";
-    if (ImGui::Begin("Outliner", nullptr, fixed)) outliner();
+    if (ImGui::Begin("Outliner", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
+        if (ImGui::BeginTabBar("left")) {
+            const char* names[] = {"Outliner", "Presets"};
+            for (int t = 0; t < 2; ++t) {
+                const ImGuiTabItemFlags f = mLeftTabRequest == t ? ImGuiTabItemFlags_SetSelected : 0;
+                if (ImGui::BeginTabItem(names[t], nullptr, f)) {
+                    mLeftTab = t;
+                    if (t == 0) outliner();
+                    else presetPanel();
+                    ImGui::EndTabItem();
+                }
+            }
+            mLeftTabRequest = -1;
+            ImGui::EndTabBar();
+        }
+    }
     ImGui::End();
     place(W - R, top, R, bottom - top);
     mPanels.back().first = "inspector";
@@ -428,6 +462,7 @@ void App::layout() {
     ImGui::End();
     place(L + split, bottom - B, W - L - R - 2 * split, B);
     mPanels.back().first = "history";
+    mPanels.push_back({"timeline", mPanels.back().second});
     if (ImGui::Begin("History", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) historyPanel();
     ImGui::End();
     place(L + split, top, W - L - R - 2 * split, bottom - B - top - split);

@@ -10,20 +10,26 @@
 #pragma once
 #include <glm/mat4x4.hpp>
 #include <imgui.h>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "../core/Brush.h"
 #include "../core/CameraNav.h"
 #include "../core/Document.h"
+#include "../core/PresetOps.h"
 #include "../core/Prefs.h"
+#include "../core/Repetition.h"
 #include "../core/Script.h"
 #include "../core/Selection.h"
+#include "../core/TimelineEdit.h"
 #include "../core/Tools.h"
 #include "FileBrowser.h"
 #include "render/GlContext.h"
 #include "render/Renderer.h"
+#include "render/UiImage.h"
 
 namespace scree::editor {
 
@@ -35,6 +41,7 @@ struct AppOptions {
 };
 
 enum class GizmoMode { Translate, Rotate, Scale };
+enum class Tool { Select, Paint, Erase, Deposit };  // the viewport's left button: select and the gizmo, or a brush
 enum class Handle { None, X, Y, Z, XY, XZ, YZ, Ground, RX, RY, RZ, SX, SY, SZ, SUniform };
 
 class App {
@@ -103,6 +110,41 @@ private:
     void endGizmoDrag();
     glm::vec2 handlePoint(Handle h) const;  // where a script grabs a handle
 
+    // [Brushes.cpp] the rock and deposit brushes
+    uint32_t currentLayer() const;  // the selection's layer, else the one chosen in the brush options, else the first
+    void setTool(Tool t);
+    void brushInput(glm::vec2 mouse);
+    void endStroke();
+    void drawBrushCursor(ImDrawList* dl);
+    void brushOptions();  // the inspector's section while a brush is on
+    bool groundUnder(glm::vec2 mouse, glm::vec3& at) const;
+
+    // [TimelinePanel.cpp] the timeline: transport, tracks and keys, the curve view, spreads
+    void timelinePanel();
+    void togglePlay();
+    void stepFrames(int frames);
+    void setPlayhead(float t);          // the world at t (the document does not change)
+    void playbackTick();                // every frame: the playhead while playing
+    void keySelection();                // K: key the selection's animated properties (or its coverage) at the playhead
+    Status applyTimeline(Timeline t, const std::string& label, bool merge = false);
+    // The inspector's key button for one object's property: keys its value at the playhead.
+    void keyButton(const Address& a, const PropValue& value);
+    void drawRockOverlay(ImDrawList* dl);  // the spread or repetition colours over the rocks
+    const std::vector<Address>& visibleRocks();  // the rocks with a pixel in the viewport (id pass, cached)
+
+    // [PresetPanel.cpp] the preset library: thumbnails, the live preview, library operations
+    void presetPanel();
+    void presetPreview(const std::string& name);  // the inspector's large preview of a selected preset
+    Status ensurePreview();
+    void refreshThumbnails();                      // renders stale thumbnails (a few per frame)
+    Status renderPresetInto(const std::string& preset, float coverage, float yaw, float pitch, RenderTarget& target);
+    void textureThumbnail(const std::string& path);
+    void applyPresetOp(Result<Edit> e);
+
+    // [Overlay.cpp] the repetition view and decorrelate
+    void repetitionSection(uint32_t layer);        // in the layer's inspector
+    void refreshRepetition();
+
     // [Script.cpp]
     int runScript();
     Status execute(const ScriptCommand& c);
@@ -149,6 +191,63 @@ private:
     glm::vec2 mDragMouse0{0.f};
     float mDragT0 = 0.f;
     glm::mat3 mDragAxes{1.f};
+    // Brushes
+    Tool mTool = Tool::Select;
+    BrushSettings mBrush;
+    uint32_t mLayerChoice = 0;
+    std::unique_ptr<BrushStroke> mStroke;
+    glm::vec3 mBrushAt{0.f};
+    bool mBrushOnGround = false;
+    glm::vec2 mLastDab{0.f};
+    struct StrokeStats {
+        int frames = 0, dabs = 0;
+        size_t added = 0;
+        double seconds = 0.0, worstMs = 0.0, start = 0.0;
+    } mStrokeStats;
+    // The timeline
+    Playback mPlay;
+    double mPlayExact = 0.0;            // the unquantised playhead while playing
+    std::set<KeyRef> mKeySel;
+    bool mCurveView = false, mTracksAll = true, mTimelineHovered = false;
+    int mTlDrag = 0;                    // 1 keys, 2 box, 3 scrub, 4 a key's value, 5 a tangent (in), 6 (out)
+    ImVec2 mTlPress{0, 0};
+    Timeline mTlStart;                  // the timeline when the drag began
+    std::vector<KeyRef> mTlDragKeys;
+    KeyRef mTlCurveKey;
+    int mCurveTrack = -1;               // the track the curve view shows
+    ImVec4 mTimelineKeyArea{0, 0, 0, 0};  // x, y (the first row's top), width of the key area (scripts)
+    int mPlayFrames = 0;                // frames shown while playing (the status bar's fps)
+    double mPlayClock = 0.0;
+    // Overlays over the rocks: 0 none, 1 the spread of the curve's track, 2 repetition
+    int mOverlay = 0;
+    std::vector<Address> mVisible;
+    uint64_t mVisibleRevision = 0;
+    ViewCamera mVisibleCam;
+    std::map<std::string, size_t> mRemembered;  // scripts: remember-count
+    float mRememberedFigure = 0.f;               // scripts: repetition
+    // Presets
+    std::unique_ptr<World> mPreviewWorld;
+    std::unique_ptr<Renderer> mPreviewRenderer;
+    bool mPreviewFailed = false;
+    struct Thumb {
+        std::string key;
+        std::unique_ptr<RenderTarget> target;
+    };
+    std::map<std::string, Thumb> mThumbs;
+    std::unique_ptr<RenderTarget> mPreviewTarget;
+    std::string mPreviewKey;
+    float mPreviewYaw = 0.7f, mPreviewPitch = 0.32f, mPreviewCoverage = -1.f;  // -1: the preset's own
+    bool mSweep = false;
+    double mSweepStart = 0.0;
+    std::string mPresetNameEdit;
+    std::vector<Address> mPresetTargets;  // what was selected before a preset was picked
+    int mPresetRenaming = 0;  // 1 rename, 2 duplicate (the name field is open)
+    std::map<std::string, std::unique_ptr<UiImage>> mTexThumbs;  // by path ("" value: failed)
+    int mLeftTab = 0, mLeftTabRequest = -1, mBottomTabRequest = -1;
+    // Repetition
+    RepetitionReport mRepetition;
+    uint32_t mRepetitionLayer = 0;
+    uint64_t mRepetitionRevision = 0;
     // Panels and modals
     std::string mFilter;
     uint32_t mRenaming = 0;

@@ -286,9 +286,23 @@ bool App::propertyWidget(const Section& s, const Property& p) {
     const std::string key = s.title + "/" + p.name;
     FieldState f = readField(w, s, p);
     if (auto it = pending.find(key); it != pending.end()) f.value = it->second, f.mixed = false;
+    // Animatable on one object: a key button, and an animated property shows (and keys) its
+    // value at the playhead.
+    std::optional<Address> animAddr;
+    int animTrack = -1;
+    if (s.objects.size() == 1 && p.interp != Interp::None) {
+        const Address a = fieldAddress(s.objects.front(), s, p.name);
+        if (trackTarget(a.str(), w.scene())) {
+            animAddr = a;
+            animTrack = findTrack(w.scene().timeline, a.str());
+            if (animTrack >= 0)
+                if (Result<PropValue> v = readAddress(a, w.evaluated(), &w.presets()); v && !std::holds_alternative<std::monostate>(*v)) f.value = *v;
+        }
+    }
     ImGui::PushID(p.name);
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
+    if (animAddr) keyButton(*animAddr, f.value);
     ImGui::AlignTextToFramePadding();
     const bool inherited = s.deposit && !f.anySet;
     if (inherited) ImGui::TextDisabled("%s", p.name);
@@ -422,6 +436,13 @@ bool App::propertyWidget(const Section& s, const Property& p) {
         }
     }
     bool applied = false;
+    if (changed && animTrack >= 0) {
+        // An animated property: the change keys it at the playhead (one undo step per drag).
+        const Timeline& tl = w.scene().timeline;
+        applied = bool(applyTimeline(withKey(tl, w.scene(), animAddr->str(), snapToFrame(tl, w.time()), v), "Key " + std::string(p.name), ImGui::IsItemActive()));
+        changed = false;
+        if (!ImGui::IsItemActive()) mDoc->seal();
+    }
     if (changed) {
         if (s.background) {
             pending[key] = v;
@@ -439,6 +460,10 @@ bool App::propertyWidget(const Section& s, const Property& p) {
             mDoc->seal();
         }
     }
+    if (p.type == PropType::Path && s.block == "textures" && s.objects.size() == 1 && s.objects.front().kind == ObjectKind::Preset) {
+        const std::string cur = std::holds_alternative<std::string>(f.value) ? std::get<std::string>(f.value) : std::string();
+        if (const DepositPreset* pr = w.presets().find(s.objects.front().name); pr && !cur.empty()) textureThumbnail(pr->resolve(cur));
+    }
     if (canReset) {
         ImGui::SameLine(0, 4);
         if (ImGui::Button("x", ImVec2(ImGui::GetFrameHeight(), 0))) applyEdit(resetField(s, p));
@@ -450,6 +475,7 @@ bool App::propertyWidget(const Section& s, const Property& p) {
 
 void App::inspector() {
     World& w = mDoc->world();
+    if (mTool != Tool::Select) brushOptions();
     if (mDoc->busy()) {
         ImGui::TextUnformatted(mDoc->busyLabel().c_str());
         char pct[32];
@@ -519,6 +545,13 @@ void App::inspector() {
             applyEdit(batch(std::move(edits), "Release " + std::to_string(edits.size()) + " rocks"));
         }
     }
+    if (sel.size() == 1 && sel.front().kind == ObjectKind::Preset) {
+        const DepositPreset* pr = w.presets().find(sel.front().name);
+        if (pr) {
+            ImGui::TextDisabled("%s%s", pr->origin == PresetOrigin::Builtin ? "built-in" : "user", mDoc->presetUnsaved(pr->name) && pr->origin != PresetOrigin::Builtin ? ", unsaved" : "");
+            presetPreview(pr->name);
+        }
+    }
     ImGui::Spacing();
     const std::vector<Section> sections = sectionsFor(w, sel);
     for (const Section& sec : sections) {
@@ -534,6 +567,10 @@ void App::inspector() {
                 const std::string cur = std::get<std::string>(f.value);
                 ImGui::TableNextRow();
                 ImGui::TableSetColumnIndex(0);
+                if (sec.objects.size() == 1 && !cur.empty()) {
+                    const Address pa = fieldAddress(sec.objects.front(), sec, "preset");
+                    if (trackTarget(pa.str(), s)) keyButton(pa, PropValue(cur));
+                }
                 ImGui::AlignTextToFramePadding();
                 if (cur.empty()) ImGui::TextDisabled("preset");
                 else ImGui::TextColored(ImVec4(1.f, 0.72f, 0.35f, 1.f), "preset");
@@ -553,11 +590,20 @@ void App::inspector() {
         }
         ImGui::PopID();
     }
+    if (sel.size() == 1 && sel.front().kind == ObjectKind::Layer) repetitionSection(sel.front().id);
 }
 
 void App::historyPanel() {
     if (ImGui::BeginTabBar("bottom")) {
-        if (ImGui::BeginTabItem("History")) {
+        if (ImGui::BeginTabItem("Timeline", nullptr, mBottomTabRequest == 0 ? ImGuiTabItemFlags_SetSelected : 0)) {
+            mBottomTab = 0;
+            timelinePanel();
+            ImGui::EndTabItem();
+        } else {
+            mTimelineHovered = false;
+        }
+        if (ImGui::BeginTabItem("History", nullptr, mBottomTabRequest == 1 ? ImGuiTabItemFlags_SetSelected : 0)) {
+            mBottomTab = 1;
             const History& h = mDoc->history();
             const size_t done = h.undoSteps().size();
             ImGui::BeginChild("##steps");
@@ -586,7 +632,8 @@ void App::historyPanel() {
             ImGui::EndChild();
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Messages")) {
+        if (ImGui::BeginTabItem("Messages", nullptr, mBottomTabRequest == 2 ? ImGuiTabItemFlags_SetSelected : 0)) {
+            mBottomTab = 2;
             ImGui::BeginChild("##messages");
             for (const auto& [text, error] : mMessages) {
                 if (error) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", text.c_str());
@@ -596,7 +643,8 @@ void App::historyPanel() {
             ImGui::EndChild();
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Keys")) {
+        if (ImGui::BeginTabItem("Keys", nullptr, mBottomTabRequest == 3 ? ImGuiTabItemFlags_SetSelected : 0)) {
+            mBottomTab = 3;
             ImGui::BeginChild("##keys");
             const bool u = mPrefs.navigation == Navigation::Unreal;
             ImGui::TextWrapped("%s", u ? "Camera (Unreal): right mouse drag looks, with W A S D to fly and Q E down/up (wheel: speed); Alt + left drag orbits; middle drag pans; wheel dollies."
@@ -606,6 +654,7 @@ void App::historyPanel() {
             ImGui::EndChild();
             ImGui::EndTabItem();
         }
+        mBottomTabRequest = -1;
         ImGui::EndTabBar();
     }
 }

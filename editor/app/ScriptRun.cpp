@@ -396,7 +396,38 @@ Status App::execute(const ScriptCommand& c) {
         double triangles = 0;
         double stopToRefined = -1.0;
         const auto stop = std::chrono::steady_clock::now();
-        if (what == "orbit" || what == "fly") {
+        if (what == "paint" || what == "play") {
+            // paint: a brush stroke back and forth across the view's centre; play: playback.
+            if (what == "paint") {
+                setTool(Tool::Paint);
+                mIn.mouse = ImVec2(mViewPos.x + mViewSize.x * 0.35f, mViewPos.y + mViewSize.y * 0.55f);
+                step();
+                mIn.buttons[0] = true;
+            } else {
+                setPlayhead(0.f);
+                if (!mPlay.playing) togglePlay();
+            }
+            step();
+            for (int i = 0; i < n; ++i) {
+                if (what == "paint") mIn.mouse.x += ((i / 60) % 2 ? -1.f : 1.f) * mViewSize.x * 0.005f;
+                const auto t0 = std::chrono::steady_clock::now();
+                step();
+                frames.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                renders.push_back(mRenderMs);
+                shadowMaps += mFrameStats.shadowRefreshed ? 1 : 0;
+                shelterMaps += mFrameStats.shelterRefreshed;
+            }
+            if (what == "paint") {
+                mIn.buttons[0] = false;
+                step();
+                std::printf("measure paint: %d dabs, layer %u now %zu rocks; ", mStrokeStats.dabs, currentLayer(), layerRockCount(mDoc->world(), currentLayer()));
+                setTool(Tool::Select);
+            } else {
+                std::printf("measure play: %d frames of the scene shown in %.2f s (%.1f fps; the scene runs at %.0f fps); ", mPlayFrames, mPlayClock,
+                            mPlayFrames / std::max(mPlayClock, 1e-6), double(mDoc->scene().timeline.fps));
+                if (mPlay.playing) togglePlay();
+            }
+        } else if (what == "orbit" || what == "fly") {
             const bool unreal = mPrefs.navigation == Navigation::Unreal;
             mIn.mouse = ImVec2(mViewPos.x + mViewSize.x * 0.5f, mViewPos.y + mViewSize.y * 0.5f);
             step();
@@ -441,6 +472,192 @@ Status App::execute(const ScriptCommand& c) {
         if (stopToRefined >= 0) std::printf("; refined %.0f ms after letting go; %.2f M triangles a frame, %d shadow and %d shelter map renders", stopToRefined, triangles / 1e6, shadowMaps, shelterMaps);
         std::printf("\n");
         std::fflush(stdout);
+    } else if (v == "tool") {  // tool select|paint|erase|deposit
+        const std::string& t = arg(c, 0);
+        if (t == "select") setTool(Tool::Select);
+        else if (t == "paint") setTool(Tool::Paint);
+        else if (t == "erase") setTool(Tool::Erase);
+        else if (t == "deposit") setTool(Tool::Deposit);
+        else throw Failure{2, "tool: \"" + t + "\" is not select, paint, erase or deposit"};
+        step();
+    } else if (v == "brush") {  // brush NAME VALUE ...: radius strength falloff ignore-rules coverage preset mode layer
+        for (size_t i = 0; i + 1 < c.args.size(); i += 2) {
+            const std::string& k = c.args[i];
+            if (k == "radius") mBrush.radius = num(c, i + 1);
+            else if (k == "strength") mBrush.strength = num(c, i + 1);
+            else if (k == "falloff") mBrush.falloff = num(c, i + 1);
+            else if (k == "ignore-rules") mBrush.ignoreRules = c.args[i + 1] == "on" || c.args[i + 1] == "true";
+            else if (k == "coverage") mBrush.coverage = num(c, i + 1);
+            else if (k == "preset") mBrush.preset = c.args[i + 1];
+            else if (k == "mode") mBrush.depositMode = c.args[i + 1] == "preset" ? DepositBrushMode::Preset : DepositBrushMode::Coverage;
+            else if (k == "layer") mLayerChoice = uint32_t(num(c, i + 1)), mSel.clear();
+            else throw Failure{2, "brush: unknown setting \"" + k + "\""};
+        }
+        if (c.args.size() % 2) throw Failure{2, "brush: settings come in NAME VALUE pairs"};
+        step();
+    } else if (v == "ground-stroke") {
+        // ground-stroke X0 Z0 X1 Z1 [steps=N] [ctrl]: the left button dragged over the ground from
+        // (x0, z0) to (x1, z1) (world metres), through the viewport as a user would.
+        int steps = 12;
+        for (size_t i = 4; i < c.args.size(); ++i)
+            if (c.args[i].rfind("steps=", 0) == 0) steps = std::max(1, std::stoi(c.args[i].substr(6)));
+        const Heightfield* T = w.terrain();
+        check(T != nullptr, "the scene has no terrain");
+        auto at = [&](float x, float z) {
+            bool front = false;
+            const glm::vec2 p = project(glm::vec3(x, T->height(x, z), z), &front);
+            check(front && p.x >= 0 && p.y >= 0 && p.x < mViewSize.x && p.y < mViewSize.y, "ground-stroke: (" + std::to_string(x) + ", " + std::to_string(z) + ") is not in the view");
+            return ImVec2(mViewPos.x + p.x, mViewPos.y + p.y);
+        };
+        mods(4);
+        const glm::vec2 a(num(c, 0), num(c, 1)), b(num(c, 2), num(c, 3));
+        mIn.mouse = at(a.x, a.y);
+        step();
+        mIn.buttons[0] = true;
+        step();
+        for (int k = 1; k <= steps; ++k) {
+            const glm::vec2 p = a + (b - a) * (float(k) / float(steps));
+            mIn.mouse = at(p.x, p.y);
+            step();
+        }
+        mIn.buttons[0] = false;
+        step();
+        mIn.ctrl = mIn.shift = mIn.alt = false;
+        step();
+    } else if (v == "remember-count") {  // remember-count LAYER: the layer's rocks now (expect-added compares)
+        mRemembered[arg(c, 0)] = layerRockCount(w, uint32_t(num(c, 0)));
+    } else if (v == "expect-added") {  // expect-added LAYER MIN MAX: rocks added since remember-count
+        const long now = long(layerRockCount(w, uint32_t(num(c, 0))));
+        const long before = long(mRemembered[arg(c, 0)]);
+        const long d = now - before;
+        std::printf("expect-added: layer %s %ld -> %ld (%+ld)\n", arg(c, 0).c_str(), before, now, d);
+        check(d >= long(num(c, 1)) && d <= long(num(c, 2)), "layer " + arg(c, 0) + " gained " + std::to_string(d) + " rocks, expected " + arg(c, 1) + " to " + arg(c, 2));
+    } else if (v == "expect-rules") {  // expect-rules LAYER: every placed rock meets the layer's rules
+        const std::vector<std::string> bad = ruleViolations(w, uint32_t(num(c, 0)));
+        check(bad.empty(), std::to_string(bad.size()) + " rule violations, the first: " + (bad.empty() ? "" : bad.front()));
+    } else if (v == "playhead") {  // playhead T
+        mPlay.playing = false;
+        setPlayhead(num(c, 0));
+        step();
+    } else if (v == "play") {  // play [SECONDS]: plays (the script's clock: 60 frames a second)
+        if (!mPlay.playing) togglePlay();
+        if (!c.args.empty()) step(int(std::lround(num(c, 0) / mDt)));
+    } else if (v == "pause") {
+        if (mPlay.playing) togglePlay();
+        step();
+    } else if (v == "loop") {
+        mPlay.loop = arg(c, 0) == "on";
+    } else if (v == "speed") {
+        mPlay.speed = num(c, 0);
+    } else if (v == "step-frames") {
+        stepFrames(int(num(c, 0)));
+        step();
+    } else if (v == "expect-time") {  // expect-time T [TOL]
+        const float tol = c.args.size() > 1 ? num(c, 1) : 1e-4f;
+        check(std::fabs(w.time() - num(c, 0)) <= tol, "the playhead is at " + std::to_string(w.time()) + ", expected " + arg(c, 0));
+    } else if (v == "expect-playing") {
+        check(mPlay.playing == (arg(c, 0) == "yes"), std::string("playback is ") + (mPlay.playing ? "on" : "off"));
+    } else if (v == "keyframe") {  // keyframe ADDRESS VALUE...: keys the value at the playhead (the inspector's key button)
+        const Address a = address(w, arg(c, 0));
+        Result<const Property*> p = propertyOf(a);
+        if (!p) throw Failure{2, p.error()};
+        const PropValue value = parseValue(*p, c, 1);
+        const Timeline& tl = w.scene().timeline;
+        must(applyTimeline(withKey(tl, w.scene(), a.str(), snapToFrame(tl, w.time()), value), "Key " + a.property));
+        step();
+    } else if (v == "spread") {  // spread ADDRESS FIELD DURATION [reverse]: the track's spread
+        const Timeline& tl = w.scene().timeline;
+        const int ti = findTrack(tl, address(w, arg(c, 0)).str());
+        check(ti >= 0, "no track on " + arg(c, 0));
+        Timeline n = tl;
+        Spread& sp = n.tracks[size_t(ti)].spread;
+        bool found = false;
+        for (const EnumName& e : spreadFieldNames())
+            if (arg(c, 1) == e.name) sp.field = SpreadField(e.value), found = true;
+        if (!found) throw Failure{2, "spread: \"" + arg(c, 1) + "\" is not a spread field"};
+        sp.duration = num(c, 2);
+        sp.reverse = c.args.size() > 3 && c.args[3] == "reverse";
+        must(applyTimeline(n, "Spread"));
+        mCurveTrack = ti;
+        step();
+    } else if (v == "expect-keys") {  // expect-keys ADDRESS N
+        const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
+        const size_t n = ti < 0 ? 0 : w.scene().timeline.tracks[size_t(ti)].keys.size();
+        check(n == size_t(num(c, 1)), arg(c, 0) + " has " + std::to_string(n) + " keys, expected " + arg(c, 1));
+    } else if (v == "drag-key") {  // drag-key ADDRESS INDEX SECONDS: drags a key in the timeline panel
+        const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
+        check(ti >= 0, "no track on " + arg(c, 0));
+        mTracksAll = true;
+        mCurveView = false;
+        mBottomTabRequest = 0;
+        step(2);
+        const std::vector<size_t> shown = tracksOf(w.scene().timeline, {}, true);
+        const size_t row = size_t(std::find(shown.begin(), shown.end(), size_t(ti)) - shown.begin());
+        const Key& key = w.scene().timeline.tracks[size_t(ti)].keys.at(size_t(num(c, 1)));
+        check(mTimelineKeyArea.z > 0, "the timeline panel is not shown");
+        const float span = std::max(w.scene().timeline.duration, 0.1f);
+        const float px = mTimelineKeyArea.x + key.time / span * mTimelineKeyArea.z;
+        const float py = mTimelineKeyArea.y + (float(row) + 0.5f) * ImGui::GetFrameHeight();
+        const float dx = num(c, 2) / span * mTimelineKeyArea.z;
+        dragFromTo(ImVec2(px, py), ImVec2(px + dx, py), 0, 10);
+    } else if (v == "tab") {  // tab left outliner|presets, tab bottom timeline|history|messages|keys
+        const std::string& where = arg(c, 0), &what = arg(c, 1);
+        if (where == "left") mLeftTabRequest = what == "presets" ? 1 : 0;
+        else mBottomTabRequest = what == "timeline" ? 0 : what == "history" ? 1 : what == "messages" ? 2 : 3;
+        step(3);
+    } else if (v == "overlay") {  // overlay none|spread|repetition
+        const std::string& what = arg(c, 0);
+        mOverlay = what == "spread" ? 1 : what == "repetition" ? 2 : 0;
+        mDirtyView = true;
+        step(2);
+    } else if (v == "curves") {
+        mCurveView = arg(c, 0) == "on";
+        step(2);
+    } else if (v == "select-preset") {
+        Address a = Address::of(ObjectKind::Preset);
+        a.name = arg(c, 0);
+        check(w.presets().find(a.name) != nullptr, "no preset " + a.name);
+        mSel.set({a});
+        step(2);
+    } else if (v == "preset-duplicate") {
+        must(applyEdit(*duplicatePresetEdit(w, arg(c, 0), arg(c, 1))));
+        step();
+    } else if (v == "preset-rename") {
+        Result<Edit> e = renamePresetEdit(w, arg(c, 0), arg(c, 1));
+        if (!e) throw Failure{1, e.error()};
+        must(applyEdit(*e));
+        step();
+    } else if (v == "preset-delete") {
+        Result<Edit> e = deletePresetEdit(w, arg(c, 0));
+        if (!e) throw Failure{1, e.error()};
+        must(applyEdit(*e));
+        step();
+    } else if (v == "preset-save") {
+        must(mDoc->savePreset(arg(c, 0)));
+        step();
+    } else if (v == "preset-give") {  // preset-give NAME layer ID | selection
+        if (arg(c, 1) == "layer") must(applyEdit(assignPresetEdit({Address::layer(uint32_t(num(c, 2)))}, arg(c, 0))));
+        else must(applyEdit(assignPresetEdit(mSel.items(), arg(c, 0))));
+        step();
+    } else if (v == "expect-preset-refused") {  // expect-preset-refused delete NAME: the operation is refused with a message
+        Result<Edit> e = deletePresetEdit(w, arg(c, 1));
+        check(!e, "deleting " + arg(c, 1) + " was not refused");
+        std::printf("refused: %s\n", e.error().c_str());
+    } else if (v == "repetition") {  // repetition LAYER [remember]: prints the figure
+        const RepetitionReport r = measureRepetition(w, uint32_t(num(c, 0)));
+        std::printf("repetition: layer %s, %zu rocks: %.4f (%.1f%% over 0.5)\n", arg(c, 0).c_str(), r.rocks, double(r.figure), double(r.worstShare * 100.f));
+        std::fflush(stdout);
+        mRememberedFigure = r.figure;
+    } else if (v == "decorrelate") {
+        size_t n = 0;
+        Edit e = decorrelate(w, uint32_t(num(c, 0)), c.args.size() > 1 ? num(c, 1) : 0.25f, 0.5f, &n);
+        must(applyEdit(e));
+        std::printf("decorrelate: %zu rocks changed\n", n);
+        step();
+    } else if (v == "expect-repetition-below") {  // expect-repetition-below LAYER FACTOR: the figure under FACTOR x the remembered one
+        const RepetitionReport r = measureRepetition(w, uint32_t(num(c, 0)));
+        std::printf("repetition: layer %s now %.4f (was %.4f)\n", arg(c, 0).c_str(), double(r.figure), double(mRememberedFigure));
+        check(r.figure < mRememberedFigure * num(c, 1), "the repetition figure is " + std::to_string(r.figure) + ", not under " + arg(c, 1) + " x " + std::to_string(mRememberedFigure));
     } else if (v == "show") {  // show prefs|open|save-as|screenshot: the dialogs the menus open
         const std::string& what = arg(c, 0);
         if (what == "prefs") mShowPrefs = true;

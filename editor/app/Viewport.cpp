@@ -100,7 +100,7 @@ void App::renderViewport() {
         mDirtyView = true;
         mLastMove = mTime;
     }
-    const bool moving = (mTime - mLastMove) < 0.1 || mDrag != Handle::None;
+    const bool moving = (mTime - mLastMove) < 0.1 || mDrag != Handle::None || mStroke != nullptr || mPlay.playing;
     const bool low = moving && mDirtyView;
     const bool full = !moving && (!mRefined || mDirtyView);
     if (!low && !full) return;
@@ -127,6 +127,7 @@ void App::renderViewport() {
     // by pixels here); the refined picture uses the renderer's own.
     opts.lodScale = low ? 0.5f : 1.f;
     opts.minPixels = low ? 2.f : 0.f;  // and no rock under two pixels of the smaller picture
+    opts.keepDepthMaps = mStroke != nullptr;  // a stroke's new rocks cast once it ends
     if (Status s = mRenderer->render(world, mCam.toCamera(), opts, *target); !s) {
         message(s.error(), true);
         mDirtyView = false;
@@ -510,6 +511,10 @@ void App::viewportInput() {
     in.viewportHeight = mViewSize.y;
     if (navigate(mCam, mPrefs.navigation, in)) mLastMove = mTime;
     if (mNavigating) return;
+    if (mTool != Tool::Select) {
+        brushInput(mouse);
+        return;
+    }
 
     // Selection and the gizmo: the left button.
     if (mDrag == Handle::None && !mPressing) mHover = mViewHovered ? hitGizmo(mouse) : Handle::None;
@@ -564,8 +569,10 @@ void App::viewportPanel() {
     renderViewport();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     if (mShown) dl->AddImage((ImTextureID)(intptr_t)mShown->uiTexture(), pos, ImVec2(pos.x + size.x, pos.y + size.y), ImVec2(0, 1), ImVec2(1, 0));  // GL rows run bottom-up
+    drawRockOverlay(dl);
     drawHighlights(dl);
-    drawGizmo(dl);
+    if (mTool == Tool::Select) drawGizmo(dl);
+    drawBrushCursor(dl);
     if (mBoxing) {
         const ImVec2 a(pos.x + mPressAt.x, pos.y + mPressAt.y), b(pos.x + mMouse.x, pos.y + mMouse.y);
         dl->AddRectFilled(a, b, IM_COL32(255, 160, 40, 40));
@@ -581,9 +588,14 @@ void App::viewportPanel() {
         ImGui::SameLine(0, 3);
         return clicked;
     };
-    if (tool("Move", mGizmo == GizmoMode::Translate, "W: move along an axis, a plane, or the centre disc along the ground")) mGizmo = GizmoMode::Translate;
-    if (tool("Rotate", mGizmo == GizmoMode::Rotate, "E: rotate about an axis (Ctrl: 15 degree steps)")) mGizmo = GizmoMode::Rotate;
-    if (tool("Scale", mGizmo == GizmoMode::Scale, "R: scale along an axis, or the centre square uniformly")) mGizmo = GizmoMode::Scale;
+    const bool sel = mTool == Tool::Select;
+    if (tool("Move", sel && mGizmo == GizmoMode::Translate, "W: move along an axis, a plane, or the centre disc along the ground")) mGizmo = GizmoMode::Translate, setTool(Tool::Select);
+    if (tool("Rotate", sel && mGizmo == GizmoMode::Rotate, "E: rotate about an axis (Ctrl: 15 degree steps)")) mGizmo = GizmoMode::Rotate, setTool(Tool::Select);
+    if (tool("Scale", sel && mGizmo == GizmoMode::Scale, "R: scale along an axis, or the centre square uniformly")) mGizmo = GizmoMode::Scale, setTool(Tool::Select);
+    ImGui::SameLine(0, 10);
+    if (tool("Paint", mTool == Tool::Paint, "B: paint rocks of the current layer ([ ] radius; Ctrl erases)")) setTool(Tool::Paint);
+    if (tool("Erase", mTool == Tool::Erase, "X: erase rocks of the current layer (kept erased by id)")) setTool(Tool::Erase);
+    if (tool("Deposit", mTool == Tool::Deposit, "G: paint a coverage offset or a preset onto the rocks under the brush")) setTool(Tool::Deposit);
     ImGui::SameLine(0, 10);
     if (tool(mLocal ? "Local" : "World", mLocal, "Q: the gizmo's axes: the world's or the first rock's")) mLocal = !mLocal;
     ImGui::SameLine(0, 10);

@@ -1,5 +1,6 @@
 #include "Document.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <sys/stat.h>
@@ -63,6 +64,15 @@ Status Document::apply(const Edit& e, bool merge) {
     return okStatus();
 }
 
+Status Document::applyGrouped(const Edit& e, const std::string& label) {
+    Result<Edit> inverse = mWorld->apply(e);
+    if (!inverse) return inverse.takeError();
+    const size_t before = mHistory.undoSteps().size();
+    mHistory.pushGrouped(e, std::move(*inverse), label);
+    pushed(mHistory.undoSteps().size() == before);
+    return okStatus();
+}
+
 Status Document::undo() {
     if (!mHistory.canUndo()) return makeError("nothing to undo");
     if (Status s = mHistory.undo([&](const Edit& e) { return mWorld->apply(e); }); !s) return s;
@@ -92,6 +102,7 @@ Status Document::jumpTo(size_t undoCount) {
 Status Document::save() {
     if (mPath.empty()) return makeError("the document has no file yet: use Save As");
     if (Status s = saveScene(mWorld->scene(), mPath); !s) return s;
+    if (Status s = saveUserPresets(mPath); !s) return s;
     mSavedState = mState;
     removeRecovery();
     return okStatus();
@@ -125,6 +136,7 @@ Status Document::saveAs(const std::string& path) {
     const std::string oldRecovery = mPath.empty() ? std::string() : recoveryPath();
     rebaseScenePaths(copy, path);
     if (Status s = saveScene(copy, path); !s) return s;
+    if (Status s = saveUserPresets(path); !s) return s;
     // The world follows the file (its paths now relative to the new folder); the history keeps
     // its steps, which name addresses, not paths.
     if (Status s = mWorld->reset(std::move(copy)); !s) return s;
@@ -133,6 +145,58 @@ Status Document::saveAs(const std::string& path) {
     mSavedState = mState;
     removeRecovery();
     return okStatus();
+}
+
+bool Document::presetUnsaved(const std::string& name) const {
+    const DepositPreset* p = mWorld->presets().find(name);
+    if (!p) return false;
+    const std::string folder = mPath.empty() ? std::string() : userPresetDirectory(mPath);
+    if (p->origin != PresetOrigin::Builtin && (folder.empty() || p->path.empty() ||
+                                               fs::absolute(fs::path(p->path)).parent_path().lexically_normal() != fs::absolute(fs::path(folder)).lexically_normal()))
+        return true;
+    if (p->path.empty()) return true;
+    Result<DepositPreset> disk = loadPreset(p->path);
+    return !disk || serializePreset(*disk) != serializePreset(*p);
+}
+
+Status Document::saveUserPresets(const std::string& scenePath) {
+    const std::string folder = userPresetDirectory(scenePath);
+    const fs::path dir = fs::absolute(fs::path(folder)).lexically_normal();
+    std::vector<std::string> names;
+    for (const DepositPreset& p : mWorld->presets().presets()) {
+        names.push_back(p.name);
+        bool need = false;
+        if (p.origin == PresetOrigin::Builtin) {
+            Result<DepositPreset> disk = p.path.empty() ? Result<DepositPreset>(makeError("")) : loadPreset(p.path);
+            need = !disk || serializePreset(*disk) != serializePreset(p);
+        } else {
+            const bool here = !p.path.empty() && fs::absolute(fs::path(p.path)).parent_path().lexically_normal() == dir;
+            if (!here) need = true;
+            else {
+                Result<DepositPreset> disk = loadPreset(p.path);
+                need = !disk || serializePreset(*disk) != serializePreset(p);
+            }
+        }
+        if (need)
+            if (Status s = mWorld->savePreset(p.name, folder); !s) return s;
+    }
+    // Deleted user presets: their files step aside (renamed, not removed).
+    std::error_code ec;
+    if (fs::is_directory(dir, ec))
+        for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+            if (!e.is_regular_file() || e.path().extension() != ".json") continue;
+            const std::string stem = e.path().stem().string();
+            if (std::find(names.begin(), names.end(), stem) != names.end()) continue;
+            std::error_code rc;
+            fs::rename(e.path(), fs::path(e.path().string() + ".deleted"), rc);
+            if (rc) return makeError(e.path().string() + ": cannot set the deleted preset's file aside (" + rc.message() + ")");
+        }
+    return okStatus();
+}
+
+Status Document::savePreset(const std::string& name) {
+    if (mPath.empty()) return makeError("save the scene first: presets go into the \"presets\" folder beside it");
+    return mWorld->savePreset(name, userPresetDirectory(mPath));
 }
 
 std::string Document::recoveryPathFor(const std::string& scenePath) {

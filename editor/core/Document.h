@@ -38,7 +38,10 @@ public:
 
     // Applies an edit and records it for undo. The error leaves the document as it was.
     Status apply(const Edit& e, bool merge = false);
-    void seal() { mHistory.seal(); }  // the end of a drag
+    // Applies an edit as part of a group that is one undo step (a brush stroke's dabs); seal()
+    // ends the group.
+    Status applyGrouped(const Edit& e, const std::string& label);
+    void seal() { mHistory.seal(); }  // the end of a drag or a stroke
     Status undo();
     Status redo();
     // Undoes or redoes until `undoCount` steps are done (the history panel's click).
@@ -48,6 +51,13 @@ public:
     bool dirty() const { return mState != mSavedState; }
     Status save();
     Status saveAs(const std::string& path);  // relative paths in the scene are rewritten for the new folder
+    // The presets the scene's "presets" folder must hold for `scenePath`: user presets that are
+    // new, changed or from another folder, and built-ins that were edited (saved as the user's,
+    // which replace the built-ins). Files of deleted user presets are renamed <name>.json.deleted
+    // (nothing is lost). save() and saveAs() call it; the preset panel's Save calls savePreset().
+    Status saveUserPresets(const std::string& scenePath);
+    Status savePreset(const std::string& name);  // into the scene's presets folder (the scene needs a file)
+    bool presetUnsaved(const std::string& name) const;  // differs from its file, or has none in the scene's folder
 
     // Recovery: the file autosave writes, and whether one is waiting from a crashed session.
     std::string recoveryPath() const;

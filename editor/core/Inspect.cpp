@@ -34,6 +34,9 @@ DepositParams effectiveDeposit(const World& w, const Address& a) {
             break;
         }
         case ObjectKind::Terrain: return s.terrainDepositParams(lib).params;
+        case ObjectKind::Preset:
+            if (const DepositPreset* p = lib.find(a.name)) return p->params;
+            break;
         default: break;
     }
     return s.resolveDeposit(lib, {&s.deposit}).params;
@@ -78,6 +81,12 @@ std::vector<Section> sectionsFor(const World& w, const std::vector<Address>& sel
         case ObjectKind::Sky: out.push_back(section("Sky", skyProperties(), "", sel)); break;
         case ObjectKind::Render: out.push_back(section("Render", renderProperties(), "", sel)); break;
         case ObjectKind::Camera: out.push_back(section("Camera", cameraProperties(), "", sel)); break;
+        case ObjectKind::Preset:
+            out.push_back(section("Preset", presetProperties(), "", sel));
+            out.push_back(section("Parameters", depositProperties(), "", sel));
+            out.push_back(section("Textures", presetTextureProperties(), "textures", sel));
+            out.push_back(section("On the terrain", depositProperties(), "terrain", sel, true));
+            break;
         default: break;
     }
     return out;

@@ -150,6 +150,18 @@ void PresetLibrary::add(DepositPreset preset) {
     mPresets.push_back(std::move(preset));
 }
 
+void PresetLibrary::insert(DepositPreset preset, size_t index) {
+    index = std::min(index, mPresets.size());
+    mPresets.insert(mPresets.begin() + std::ptrdiff_t(index), std::move(preset));
+}
+
+bool PresetLibrary::remove(const std::string& name) {
+    const int i = indexOf(name);
+    if (i < 0) return false;
+    mPresets.erase(mPresets.begin() + i);
+    return true;
+}
+
 DepositPreset* PresetLibrary::findMutable(const std::string& name) {
     int i = indexOf(name);
     return i < 0 ? nullptr : &mPresets[size_t(i)];
@@ -201,7 +213,7 @@ Status PresetLibrary::savePreset(const std::string& name, const std::string& fol
     // Re-read what was written: the saved file is what later loads see (and it is validated).
     Result<DepositPreset> back = loadPreset(path);
     if (!back) return back.takeError();
-    back->origin = p.origin;
+    back->origin = p.origin == PresetOrigin::Builtin ? PresetOrigin::User : p.origin;  // saved next to a scene: the user's
     p = std::move(*back);
     return okStatus();
 }

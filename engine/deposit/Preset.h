@@ -76,6 +76,10 @@ public:
     Status addFolder(const std::string& folder, PresetOrigin origin);
     // Adds or replaces (by name).
     void add(DepositPreset preset);
+    // Inserts at `index` (clamped), and removes by name (false when absent): the editor's
+    // undoable preset edits.
+    void insert(DepositPreset preset, size_t index);
+    bool remove(const std::string& name);
     const DepositPreset* find(const std::string& name) const;
     int indexOf(const std::string& name) const;  // -1 when absent
     const std::vector<DepositPreset>& presets() const { return mPresets; }

@@ -267,7 +267,8 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
         const gpu::DirectionalFit fit = gpu::fitDirectional(sunDir, o.shadowDistance, S.shadowSize, cam, f.view, aspect, S.terrain);
         f.shadowViewProj = fit.viewProj;
         f.shadowParams = glm::vec4(1.f / float(S.shadowSize), 1.5f * fit.texel, 0.0005f, 0.75f);
-        if (!S.shadowCache.matches(fit.viewProj, S.castersGeneration, S.terrainGeneration, sunDir)) {
+        if (!S.shadowCache.matches(fit.viewProj, S.castersGeneration, S.terrainGeneration, sunDir) &&
+            !(o.keepDepthMaps && S.shadowCache.sameView(fit.viewProj, S.terrainGeneration, sunDir))) {
             const int d = gpu::renderDepthPass(S, fit.viewProj, fit.texel, S.shadowFbo.id(), S.shadowSize, true);
             mStats.shadowDrawCalls = d;
             mStats.drawCalls += d;
@@ -283,6 +284,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
             f.shelterParams[k] = glm::vec4(1.f / float(S.shelterSize), 1.f * fit.texel, 0.0002f, 0.f);
             // Only rocks cast: a heightfield has no overhangs, and its LOD would shelter its own crests.
             if (S.shelterCache[k].matches(fit.viewProj, S.castersGeneration, 0, shelterDirs[k])) continue;
+            if (o.keepDepthMaps && S.shelterCache[k].sameView(fit.viewProj, 0, shelterDirs[k])) continue;
             mStats.drawCalls += gpu::renderDepthPass(S, fit.viewProj, fit.texel, S.shelterFbo[k].id(), S.shelterSize, false);
             S.shelterCache[k].set(fit.viewProj, S.castersGeneration, 0, shelterDirs[k]);
             ++mStats.shelterRefreshed;

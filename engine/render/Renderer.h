@@ -58,6 +58,8 @@ struct RenderOptions {
     float lodScale = 1.f;       // >1 keeps finer LODs further away
     float minPixels = 0.f;      // rocks whose projected radius is under this many pixels are not drawn
                                 // (the editor's picture while the view moves); 0: all
+    bool keepDepthMaps = false; // keep the shadow and shelter maps when only their casters changed (the
+                                // editor while a brush paints: they catch up when the stroke ends)
     bool cull = true;           // frustum culling (off: every instance at LOD 0, for tests)
     int pixelParamsFromLod = 2; // rocks drawn at this LOD or coarser read their parameters per pixel,
                                 // finer ones per vertex (3: none); the picture is the same either way

@@ -33,6 +33,10 @@ struct DepthMapCache {
     bool matches(const glm::mat4& vp, uint64_t c, uint64_t t, const glm::vec3& d) const {
         return valid && viewProj == vp && casters == c && terrain == t && direction == d;
     }
+    // The same view and direction, whatever the casters (RenderOptions::keepDepthMaps).
+    bool sameView(const glm::mat4& vp, uint64_t t, const glm::vec3& d) const {
+        return valid && viewProj == vp && terrain == t && direction == d;
+    }
     void set(const glm::mat4& vp, uint64_t c, uint64_t t, const glm::vec3& d) {
         valid = true, viewProj = vp, casters = c, terrain = t, direction = d;
     }

@@ -56,6 +56,10 @@ const Property kOverride[] = {
     Property{"id", PropType::UInt, SCREE_FIELD(InstanceOverride, id), 0.f, 0.f, "", Interp::None, {}, prop::kRequired, "The instance (candidate id)"},
     Property{"deleted", PropType::Bool, SCREE_FIELD(InstanceOverride, deleted), 0.f, 0.f, "", Interp::None, {}, prop::kSkipIfDefault,
              "Removed; regeneration keeps it removed"},
+    Property{"painted", PropType::Bool, SCREE_FIELD(InstanceOverride, painted), 0.f, 0.f, "", Interp::None, {}, prop::kSkipIfDefault,
+             "Painted: placed whatever the density; the other rules still hold"},
+    Property{"ignore_rules", PropType::Bool, SCREE_FIELD(InstanceOverride, ignoreRules), 0.f, 0.f, "", Interp::None, {}, prop::kSkipIfDefault,
+             "Painted with the rules off: no slope, altitude or overlap test"},
     O("position", OptVec3, position, -1e6f, 1e6f, prop::kSkipIfEmpty, "m", "World position (the instance is then pinned)"),
     O("rotation", OptVec3, rotation, -36000.f, 36000.f, prop::kSkipIfEmpty, "deg", "Degrees about X, then Y, then Z"),
     O("scale", OptVec3, scale, 1e-4f, 1e4f, prop::kSkipIfEmpty | prop::kScalarOk, "", "Scale (a number or per axis)"),
@@ -469,6 +473,13 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         auto it = std::lower_bound(byId.begin(), byId.end(), std::pair<uint32_t, int>{id, -1});
         return it != byId.end() && it->first == id ? it->second : -1;
     };
+    bool anyPainted = false;
+    for (const InstanceOverride& o : L.overrides) anyPainted |= o.painted && !o.deleted;
+    auto paintedOf = [&](uint32_t id) -> int {
+        if (!anyPainted) return -1;
+        const int ov = overrideOf(id);
+        return ov >= 0 && L.overrides[size_t(ov)].painted && !L.overrides[size_t(ov)].deleted ? ov : -1;
+    };
 
     // Rest the instance on the terrain's tangent plane: its lowest point along the normal touches
     // the ground at the candidate point, then sink a fraction of its height.
@@ -536,6 +547,17 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         for (size_t id = range.begin(); id != range.end(); ++id) {
             if (verdict[id] == kPinned) continue;
             const glm::vec2 p = cand[id];
+            const int pov = paintedOf(uint32_t(id));
+            if (pov >= 0) {  // painted: no density test; with ignore_rules no rule at all
+                const InstanceOverride& o = L.overrides[size_t(pov)];
+                const glm::vec3 n = T.normal(p.x, p.y);
+                normals[id] = n;
+                if (o.ignoreRules) continue;
+                const float h = T.height(p.x, p.y);
+                if (h < L.altitude.x || h > L.altitude.y) verdict[id] = kAltitude;
+                else if (n.y < cosMax || n.y > cosMin) verdict[id] = kSlope;
+                continue;
+            }
             const float m = mask ? std::clamp(sampleMask(*mask, size, p.x, p.y), 0.f, 1.f) : 1.f;
             if (byCount) {
                 weight[id] = m;
@@ -570,14 +592,24 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
             default: break;
         }
     }
+    // Painted candidates go first (they are what the designer asked for), and do not count
+    // against an exact count.
+    size_t paintedCount = 0;
+    if (anyPainted) {
+        std::stable_partition(order.begin(), order.end(), [&](uint32_t id) { return paintedOf(id) >= 0; });
+        while (paintedCount < order.size() && paintedOf(order[paintedCount]) >= 0) ++paintedCount;
+    }
     if (byCount) {
         // Exact count: weighted sampling without replacement (Efraimidis & Spirakis 2006),
         // key = ln(u) / w, largest first; overlap-rejected candidates make room for the next.
         std::vector<std::pair<float, uint32_t>> keys;
         keys.reserve(order.size());
-        for (uint32_t id : order) keys.push_back({std::log(std::max(acceptanceOf(L, id), 1e-9f)) / weight[id], id});
+        for (size_t i = paintedCount; i < order.size(); ++i) {
+            const uint32_t id = order[i];
+            keys.push_back({std::log(std::max(acceptanceOf(L, id), 1e-9f)) / weight[id], id});
+        }
         std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
-        for (size_t i = 0; i < keys.size(); ++i) order[i] = keys[i].second;
+        for (size_t i = 0; i < keys.size(); ++i) order[paintedCount + i] = keys[i].second;
     }
     // Their own random attributes and footprints, in parallel.
     std::vector<Attributes> attrs(order.size());
@@ -612,7 +644,8 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
     size_t placedCount = pinned.size();
     for (size_t i = 0; i < order.size(); ++i) {
         const uint32_t id = order[i];
-        if (byCount && placedCount >= size_t(L.count)) {
+        const bool painted = i < paintedCount;
+        if (byCount && !painted && placedCount >= size_t(L.count)) {
             st.rejectedDensity++;
             continue;
         }
@@ -623,14 +656,16 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         }
         const glm::vec2 p = cand[id];
         const float r = radius[i];
-        if (!cannotOverlap && grid.overlaps(p, r)) {
+        const bool free = painted && L.overrides[size_t(ov)].ignoreRules;
+        if (!cannotOverlap && !free && grid.overlaps(p, r)) {
             st.rejectedOverlap++;
             continue;
         }
         if (insert) grid.insert(p, r);
         accepted.push_back({uint32_t(i), ov});
         out.footprints.push_back({p.x, p.y, r});
-        ++placedCount;
+        if (!painted) ++placedCount;
+        else st.painted++;
     }
     if (byCount) st.saturated = placedCount < size_t(L.count);
     else st.saturated = prob > 1.0;
@@ -667,6 +702,16 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
                          std::to_string(kMaxScatterInstances));
     return okStatus();
 }
+
+}  // namespace
+
+float candidateAcceptance(const ScatterLayer& layer, uint32_t id) { return acceptanceOf(layer, id); }
+float candidateFootprint(const ScatterLayer& layer, uint32_t id, float assetRadius) {
+    const InstanceOverride* o = layer.findOverride(id);
+    return footprintRadius(layer, o && o->scale ? *o->scale : attributesOf(layer, id).scale, assetRadius);
+}
+
+namespace {
 
 // The footprint grid's cell: about the diameter of the smallest instance, bounded to 2048² cells.
 // (Its size changes only how fast the no-overlap test runs, never its answer.)

@@ -52,12 +52,17 @@ enum class PoissonMode : int { Sweep, Tiles };
 struct InstanceOverride {
     uint32_t id = 0;
     bool deleted = false;
+    // Painted with the editor's brush: placed even where the density (and its mask) would not
+    // place it; the slope, altitude and no-overlap rules still apply unless ignoreRules is set.
+    // (Its position is the candidate's: the layer's spacing holds between painted rocks too.)
+    bool painted = false;
+    bool ignoreRules = false;
     std::optional<glm::vec3> position;  // world position (replaces the generated one)
     std::optional<glm::vec3> rotation;  // degrees, about X then Y then Z (like explicit instances)
     std::optional<glm::vec3> scale;
     DepositOverride deposit;            // on top of the layer's parameters
     bool operator==(const InstanceOverride&) const = default;
-    bool empty() const { return !deleted && !position && !rotation && !scale && deposit.empty(); }
+    bool empty() const { return !deleted && !painted && !ignoreRules && !position && !rotation && !scale && deposit.empty(); }
 };
 
 struct ScatterLayer {
@@ -109,6 +114,7 @@ static_assert(sizeof(ScatterInstance) == 48);
 struct ScatterLayerStats {
     size_t candidates = 0, rejectedSlope = 0, rejectedAltitude = 0, rejectedDensity = 0, rejectedOverlap = 0;
     size_t placed = 0, deleted = 0;
+    size_t painted = 0;  // of the placed, painted with the brush
     bool saturated = false;  // the density asked for more than the spacing allows
     bool operator==(const ScatterLayerStats&) const = default;
 };
@@ -163,6 +169,14 @@ Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, con
 // changed.
 Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput& in, size_t first, ScatterResult& result,
                      std::vector<bool>* changed = nullptr, bool laterUnchanged = true);
+
+// Candidate `id`'s acceptance number in [0, 1): the density rule places it when this is under
+// density / (candidates per 100 m²) x mask. The editor's brush uses the same number, so painting
+// to a density adds exactly the candidates the layer would place at that density.
+float candidateAcceptance(const ScatterLayer& layer, uint32_t id);
+// The radius of candidate `id`'s footprint (its generated scale, or the override's), as the
+// no-overlap rule sees it.
+float candidateFootprint(const ScatterLayer& layer, uint32_t id, float assetRadius);
 
 // Bilinear lookup of a density mask at world (x, z) over a terrain square of side `size`.
 float sampleMask(const Image& mask, float size, float x, float z);

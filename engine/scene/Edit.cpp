@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "core/Json.h"
+#include "scene/TimelineJson.h"
+
 namespace scree {
 
 namespace {
@@ -194,6 +197,46 @@ Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
             }
         return makeError("cameras/" + er->name + ": no camera named \"" + er->name + "\"");
     }
+    if (const auto* st = std::get_if<SetTimeline>(&e.op)) {
+        // The reader's checks, all of them: the timeline written out and read back.
+        Scene check;
+        check.layers = scene.layers;  // what the targets may name
+        check.instances = scene.instances;
+        check.cameras = scene.cameras;
+        check.hasTerrain = scene.hasTerrain;
+        check.path = scene.path;
+        OrderedJson root = OrderedJson::object();
+        root["timeline"] = writeTimeline(st->timeline, scene);
+        Result<Json> parsed = parseJsonStrict(root.dump(), "timeline");
+        if (!parsed) return parsed.takeError();
+        JsonErrors errs{"timeline", {}};
+        JsonObject o(*parsed, "$", errs);
+        readTimeline(o, check, errs);
+        if (errs.failed()) return makeError(errs.message());
+        Timeline old = std::move(scene.timeline);
+        scene.timeline = st->timeline;
+        return Edit{SetTimeline{std::move(old)}, label};
+    }
+    if (const auto* ins = std::get_if<InsertPreset>(&e.op)) {
+        const std::string& n = ins->preset.name;
+        if (!presets) return makeError("presets/" + n + ": no preset library");
+        if (!validPresetName(n)) return makeError("presets/" + n.substr(0, 64) + ": not a preset name (1-64 of a-z, 0-9, _ and -)");
+        if (presets->find(n)) return makeError("presets/" + n + ": a preset named \"" + n + "\" exists already");
+        if (presets->size() >= kMaxPresets) return makeError("presets/" + n + ": more than " + std::to_string(kMaxPresets) + " presets");
+        presets->insert(ins->preset, ins->index);
+        return Edit{ErasePreset{n}, label};
+    }
+    if (const auto* er = std::get_if<ErasePreset>(&e.op)) {
+        if (!presets) return makeError("presets/" + er->name + ": no preset library");
+        const int i = presets->indexOf(er->name);
+        if (i < 0) return makeError("presets/" + er->name + ": no preset named \"" + er->name + "\"");
+        if (presets->presets()[size_t(i)].origin == PresetOrigin::Builtin) return makeError("presets/" + er->name + ": a built-in preset cannot be deleted");
+        if (std::string user = presetUser(scene, er->name); !user.empty())
+            return makeError("presets/" + er->name + ": " + user + " uses it (give it another preset first)");
+        InsertPreset back{presets->presets()[size_t(i)], size_t(i)};
+        presets->remove(er->name);
+        return Edit{std::move(back), label};
+    }
     const EditBatch& b = std::get<EditBatch>(e.op);
     EditBatch inverse;
     for (const Edit& x : b.edits) {
@@ -265,7 +308,32 @@ Edit addCamera(const Scene& scene, Camera camera) {
     return Edit{InsertCamera{std::move(camera), scene.cameras.size()}, std::move(label)};
 }
 
+bool touchesTimeline(const Edit& e) {
+    if (std::holds_alternative<SetTimeline>(e.op)) return true;
+    if (const auto* b = std::get_if<EditBatch>(&e.op))
+        for (const Edit& x : b->edits)
+            if (touchesTimeline(x)) return true;
+    return false;
+}
+
+std::string presetUser(const Scene& s, const std::string& name) {
+    if (s.deposit.preset == name) return "deposit/preset";
+    if (s.terrainDeposit.preset == name) return "terrain/deposit/preset";
+    for (const ScatterLayer& L : s.layers) {
+        if (L.deposit.preset == name) return "layers/" + std::to_string(L.id) + "/deposit/preset";
+        for (const InstanceOverride& o : L.overrides)
+            if (o.deposit.preset == name) return "layers/" + std::to_string(L.id) + "/instances/" + std::to_string(o.id) + "/deposit/preset";
+    }
+    for (const Instance& i : s.instances)
+        if (i.deposit.preset == name) return "instances/" + std::to_string(i.id) + "/deposit/preset";
+    for (const Track& t : s.timeline.tracks)
+        for (const Key& k : t.keys)
+            if (const std::string* v = std::get_if<std::string>(&k.value); v && *v == name) return "a key of the track " + t.target;
+    return "";
+}
+
 bool sameTargets(const Edit& a, const Edit& b) {
+    if (std::holds_alternative<SetTimeline>(a.op)) return std::holds_alternative<SetTimeline>(b.op);
     if (const auto* x = std::get_if<SetProperty>(&a.op)) {
         const auto* y = std::get_if<SetProperty>(&b.op);
         return y && x->address == y->address;
@@ -294,8 +362,14 @@ void editTargets(const Edit& e, std::vector<Address>& out) {
                 if constexpr (std::is_same_v<T, InsertCamera>) c.name = op.camera.name;
                 else c.name = op.name;
                 out.push_back(c);
-            }
-            else
+            } else if constexpr (std::is_same_v<T, InsertPreset> || std::is_same_v<T, ErasePreset>) {
+                Address p = Address::of(ObjectKind::Preset);
+                if constexpr (std::is_same_v<T, InsertPreset>) p.name = op.preset.name;
+                else p.name = op.name;
+                out.push_back(p);
+            } else if constexpr (std::is_same_v<T, SetTimeline>) {
+                // No object: the world sees touchesTimeline().
+            } else
                 for (const Edit& x : op.edits) editTargets(x, out);
         },
         e.op);
@@ -311,8 +385,21 @@ void History::push(Edit forward, Edit inverse, bool merge) {
     mUndo.push_back({std::move(forward), std::move(inverse), merge});
 }
 
+void History::pushGrouped(Edit forward, Edit inverse, const std::string& label) {
+    mRedo.clear();
+    if (!mUndo.empty() && mUndo.back().group) {
+        Step& s = mUndo.back();
+        std::get<EditBatch>(s.forward.op).edits.push_back(std::move(forward));
+        auto& inv = std::get<EditBatch>(s.inverse.op).edits;
+        inv.insert(inv.begin(), std::move(inverse));
+        return;
+    }
+    Step s{batch({std::move(forward)}, label), batch({std::move(inverse)}, "undo " + label), false, true};
+    mUndo.push_back(std::move(s));
+}
+
 void History::seal() {
-    if (!mUndo.empty()) mUndo.back().mergeable = false;
+    if (!mUndo.empty()) mUndo.back().mergeable = false, mUndo.back().group = false;
 }
 
 Status History::undo(const Apply& apply) {

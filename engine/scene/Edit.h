@@ -65,13 +65,23 @@ struct InsertCamera {  // a camera (a bookmark of the editor's view)
 struct EraseCamera {
     std::string name;
 };
+struct SetTimeline {  // the whole timeline (keys, tracks, settings): the editor's timeline panel
+    Timeline timeline;
+};
+struct InsertPreset {  // a user preset into the library (duplicate, rename)
+    DepositPreset preset;
+    size_t index = 0;  // position in the library
+};
+struct ErasePreset {  // refused while a deposit block or a timeline key names it
+    std::string name;
+};
 struct EditBatch {
     std::vector<Edit> edits;  // applied in order; the inverse is the inverses in reverse order
 };
 
 struct Edit {
     std::variant<SetProperty, InsertInstance, EraseInstance, InsertLayer, EraseLayer, MoveLayer, InsertOverride, EraseOverride, InsertCamera,
-                 EraseCamera, EditBatch>
+                 EraseCamera, SetTimeline, InsertPreset, ErasePreset, EditBatch>
         op;
     std::string label;  // for the history panel: "coverage", "Move 3 rocks", ...
 };
@@ -86,6 +96,11 @@ Edit duplicateInstance(const Scene& scene, uint32_t id);       // a copy with a 
 Edit addLayer(const Scene& scene, ScatterLayer layer);         // appended, next free id and a unique name
 Edit batch(std::vector<Edit> edits, std::string label);
 Edit addCamera(const Scene& scene, Camera camera);             // appended; a unique name ("view 1", ...) when taken or empty
+
+// Whether an edit (or one inside a batch) replaces the timeline.
+bool touchesTimeline(const Edit& e);
+// Who names preset `name` ("layers/1/deposit/preset"); empty when nobody does.
+std::string presetUser(const Scene& scene, const std::string& name);
 
 // Whether two edits set the same properties (a SetProperty of one address, or batches of such sets
 // over the same addresses in the same order): what may merge into one undo step.
@@ -102,11 +117,15 @@ public:
     struct Step {
         Edit forward, inverse;
         bool mergeable = false;
+        bool group = false;  // an open group (a brush stroke): later grouped pushes join it
     };
     // Records an edit that was applied (and its inverse). With `merge`, it joins the last step
     // when that one was a mergeable set of the same address, or a batch of sets of the same
     // addresses (a gizmo drag of several rocks); the step keeps the oldest inverse.
     void push(Edit forward, Edit inverse, bool merge = false);
+    // Records an edit as part of an open group (a brush stroke: many dabs, one undo step): it joins
+    // the last step when that is an open group, else it opens one labelled `label`. seal() closes it.
+    void pushGrouped(Edit forward, Edit inverse, const std::string& label);
     bool canUndo() const { return !mUndo.empty(); }
     bool canRedo() const { return !mRedo.empty(); }
     Status undo(const Apply& apply);

@@ -29,10 +29,10 @@
 namespace scree {
 
 constexpr const char* kSceneFormat = "scree-scene";
-// 5: the timeline; 4: layer ids and the Poisson generator per layer; 3: deposit presets and variation;
-// 2: scatter layers, erosion, heightmaps. 1 to 4 are still read; 1 to 3 (their layers get ids 1, 2, ...
+// 6: painted rocks (a layer override's "painted" and "ignore_rules"); 5: the timeline; 4: layer ids and the Poisson generator per layer; 3: deposit presets and variation;
+// 2: scatter layers, erosion, heightmaps. 1 to 5 are still read; 1 to 3 (their layers get ids 1, 2, ...
 // in order and keep the sweep generator they were laid out with).
-constexpr int kSceneVersion = 5;
+constexpr int kSceneVersion = 6;
 constexpr const char* kDefaultPreset = "snow";  // when the scene names none
 constexpr const char* kScenePreset = "scene";   // the preset a legacy "deposit_textures" block defines
 constexpr size_t kMaxSceneFileBytes = 32u << 20;

@@ -185,6 +185,17 @@ void World::computeSpreadOffsets() {
     }
 }
 
+std::vector<float> World::spreadOffsets(uint32_t layerId, const std::string& property) const {
+    if (!mAnim) return {};
+    const int li = mScene.layerIndex(layerId);
+    if (li < 0 || size_t(li) >= mAnim->spreadByLayer.size()) return {};
+    for (int ti : mAnim->spreadByLayer[size_t(li)]) {
+        const Animation::Compiled& c = mAnim->tracks[size_t(ti)];
+        if (property.empty() || c.address.property == property) return c.offsets;
+    }
+    return {};
+}
+
 void World::layerLevelValues(size_t li, size_t k, DepositParams& p) const {
     for (int ti : mAnim->spreadByLayer[li]) {
         const Animation::Compiled& c = mAnim->tracks[size_t(ti)];

@@ -324,6 +324,28 @@ InstanceTable World::rebuiltTable() const {
 }
 
 // [SECTION] Addresses
+Status World::replacePresets(PresetLibrary presets) {
+    Result<std::shared_ptr<const std::vector<PresetImages>>> maps = mCache.presetMaps(presets);
+    if (!maps) return maps.takeError();
+    mPresets = std::move(presets);
+    mPending.presetMaps |= *maps != mPresetMaps;
+    mPresetMaps = *maps;
+    if (mAnim || !mScene.timeline.empty())
+        if (Status s = prepareAnimation(); !s) return s;
+    for (size_t i = 0; i < mScene.layers.size(); ++i) refreshLayerBase(i);
+    buildTable(mTable);
+    note({0, mTable.size(), rowfield::kDeposit | rowfield::kPreset | rowfield::kShelter});
+    logPending();
+    return okStatus();
+}
+
+const std::vector<glm::vec2>* World::candidatesOf(size_t layer) const {
+    if (layer >= mScene.layers.size() || !mTerrain) return nullptr;
+    const ScatterLayer& L = mScene.layers[layer];
+    const auto it = mScatterCache.candidates.find({L.seed, L.spacing, mTerrain->size(), int(L.poisson)});
+    return it == mScatterCache.candidates.end() ? nullptr : &it->second;
+}
+
 Address World::addressOf(size_t row) const {
     const RowId& id = mTable.ids[row];
     switch (id.kind) {
@@ -454,9 +476,10 @@ void World::logPending() {
     mPending = {};
 }
 
-Status World::update(const Edit&, const std::vector<Address>& targets) {
+Status World::update(const Edit& e, const std::vector<Address>& targets) {
     const size_t placed = mScene.instances.size();
     bool all = false;              // rebuild the whole table
+    bool presetList = false;       // presets added or removed: every row's preset index may move
     size_t relayer = SIZE_MAX;     // re-thin from this layer (later layers unchanged)
     size_t relist = SIZE_MAX;      // the layer list changed from here
     bool placedChanged = false;    // hand-placed instances added or removed
@@ -487,6 +510,7 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
                     if (b < e) note({b, e, f});
                     break;
                 }
+                if (a.kind == ObjectKind::Preset && a.property.empty() && a.block.empty()) presetList = true;
                 reloadAssets = true;
                 break;
             case ObjectKind::Terrain:
@@ -580,6 +604,21 @@ Status World::update(const Edit&, const std::vector<Address>& targets) {
         mPending.presetMaps |= mPresetMaps != oldPresetMaps;
         if (mRock != oldRock || mTerrain != oldTerrain) all = true;
         if (mPresetMaps != oldPresetMaps) note({0, mTable.size(), rowfield::kPreset});
+    }
+    if (presetList || touchesTimeline(e)) {
+        // Every row again from the document (at the current time); the layout stays.
+        for (size_t i = 0; i < mScene.layers.size(); ++i) refreshLayerBase(i), refreshDraws(i);
+        InstanceTable t;
+        buildTable(t);
+        uint64_t fields = rowfield::kDeposit | rowfield::kPreset | rowfield::kShelter;
+        for (size_t r = 0; r < t.size() && r < mTable.size(); ++r)
+            if (t.model[r] != mTable.model[r]) {
+                fields |= rowfield::kTransform;
+                break;
+            }
+        mTable = std::move(t);
+        note({0, mTable.size(), fields});
+        if (touchesTimeline(e)) mPending.sun = mPending.sky = mPending.cameras = mPending.render = true;
     }
     if (all || relist != SIZE_MAX) {
         if (Status s = placeLayers(0, false, nullptr); !s) return s;

@@ -107,8 +107,15 @@ public:
     // settings when a track animates them. A world starts at the timeline's "time".
     void evaluate(float t);
     const PresetLibrary& presets() const { return mPresets; }
+    // When each rock of a layer starts the layer's spread track (seconds after the track's own
+    // time; per rock in the layer's row order), for the editor's overlay: the track on `property`
+    // (a deposit parameter), or the layer's first spread track when empty. Empty: no spread.
+    std::vector<float> spreadOffsets(uint32_t layerId, const std::string& property = "") const;
     const InstanceTable& table() const { return mTable; }
     const ScatterResult& scatter() const { return mScatter; }
+    // The Poisson candidates layer `layer` (an index) thins (candidate k at [k]); null when the
+    // layer has none (no terrain). What the editor's brush chooses among.
+    const std::vector<glm::vec2>* candidatesOf(size_t layer) const;
     // Assets (shared with the cache; never null once created, but the terrain without one).
     const RockAsset& rock() const { return *mRock; }
     const Heightfield* terrain() const { return mTerrain.get(); }
@@ -124,6 +131,11 @@ public:
     // Hands the world a terrain built for `like`'s terrain settings (off the main thread), so that
     // the edit that makes the document's settings equal to those finds it in the cache.
     void adoptTerrain(const Scene& like, std::shared_ptr<const Heightfield> terrain) { mCache.adoptTerrain(like, std::move(terrain)); }
+    // Replaces the preset library (the editor's preset preview takes the document's presets, edits
+    // included): every row resolves again; not an edit (no inverse).
+    Status replacePresets(PresetLibrary presets);
+    // Saves preset `name` as <folder>/<name>.json (atomically) and remembers its new file.
+    Status savePreset(const std::string& name, const std::string& folder) { return mPresets.savePreset(name, folder); }
     // Replaces the whole document (a file opened, a test's scene): assets come from the cache.
     Status reset(Scene scene);
 

@@ -1,0 +1,217 @@
+#include "TimelineEdit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace scree::editor {
+
+namespace {
+float halfFrame(const Timeline& t) { return 0.5f / std::max(t.fps, 1.f); }
+bool steppedTarget(const Scene& scene, const std::string& target) {
+    Result<TrackTarget> tt = trackTarget(target, scene);
+    if (!tt || !tt->property) return true;
+    const Property& p = *tt->property;
+    return p.interp == Interp::Step || p.type == PropType::Bool || p.type == PropType::Int || p.type == PropType::UInt || p.type == PropType::Enum ||
+           p.type == PropType::String || p.type == PropType::Path;
+}
+}  // namespace
+
+int findTrack(const Timeline& t, const std::string& target) {
+    for (size_t i = 0; i < t.tracks.size(); ++i)
+        if (t.tracks[i].target == target) return int(i);
+    return -1;
+}
+
+int keyNear(const Timeline& t, size_t track, float time) {
+    if (track >= t.tracks.size()) return -1;
+    const auto& keys = t.tracks[track].keys;
+    for (size_t k = 0; k < keys.size(); ++k)
+        if (std::fabs(keys[k].time - time) < halfFrame(t)) return int(k);
+    return -1;
+}
+
+float snapToFrame(const Timeline& t, float time) {
+    const float fps = std::max(t.fps, 1.f);
+    return std::round(time * fps) / fps;
+}
+
+Timeline withKey(const Timeline& t, const Scene& scene, const std::string& target, float time, const PropValue& value) {
+    Timeline out = t;
+    const bool stepped = steppedTarget(scene, target);
+    int ti = findTrack(out, target);
+    if (ti < 0) {
+        Track tr;
+        tr.target = target;
+        out.tracks.push_back(tr);
+        ti = int(out.tracks.size() - 1);
+    }
+    Track& tr = out.tracks[size_t(ti)];
+    const int k = keyNear(out, size_t(ti), time);
+    if (k >= 0) {
+        tr.keys[size_t(k)].value = value;
+        return out;
+    }
+    Key key;
+    key.time = time;
+    key.value = value;
+    key.interp = stepped ? KeyInterp::Constant : KeyInterp::Bezier;
+    auto it = std::lower_bound(tr.keys.begin(), tr.keys.end(), time, [](const Key& a, float v) { return a.time < v; });
+    tr.keys.insert(it, key);
+    return out;
+}
+
+Timeline withoutKeys(const Timeline& t, const std::vector<KeyRef>& keys) {
+    Timeline out = t;
+    std::vector<KeyRef> sorted = keys;
+    std::sort(sorted.begin(), sorted.end());
+    for (auto it = sorted.rbegin(); it != sorted.rend(); ++it)
+        if (it->track < out.tracks.size() && it->key < out.tracks[it->track].keys.size())
+            out.tracks[it->track].keys.erase(out.tracks[it->track].keys.begin() + std::ptrdiff_t(it->key));
+    out.tracks.erase(std::remove_if(out.tracks.begin(), out.tracks.end(), [](const Track& tr) { return tr.keys.empty(); }), out.tracks.end());
+    return out;
+}
+
+Timeline movedKeys(const Timeline& t, const std::vector<KeyRef>& keys, float dt, bool snap, std::vector<KeyRef>* moved) {
+    Timeline out = t;
+    std::map<size_t, std::vector<size_t>> byTrack;
+    for (const KeyRef& r : keys)
+        if (r.track < t.tracks.size() && r.key < t.tracks[r.track].keys.size()) byTrack[r.track].push_back(r.key);
+    if (moved) moved->clear();
+    for (auto& [ti, ks] : byTrack) {
+        std::sort(ks.begin(), ks.end());
+        ks.erase(std::unique(ks.begin(), ks.end()), ks.end());
+        const auto& src = t.tracks[ti].keys;
+        std::vector<std::pair<Key, bool>> all;  // key, moved
+        for (size_t k = 0; k < src.size(); ++k) {
+            Key key = src[k];
+            const bool m = std::binary_search(ks.begin(), ks.end(), k);
+            if (m) {
+                float nt = std::clamp(key.time + dt, 0.f, std::max(t.duration, 0.f));
+                if (snap) nt = std::clamp(snapToFrame(t, nt), 0.f, std::max(t.duration, 0.f));
+                key.time = nt;
+            }
+            all.push_back({key, m});
+        }
+        // A moved key that lands on another: the moved one stays (two moved keys: the later one).
+        std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first.time < b.first.time; });
+        std::vector<std::pair<Key, bool>> kept;
+        for (auto& e : all) {
+            if (!kept.empty() && std::fabs(kept.back().first.time - e.first.time) < 1e-6f) {
+                if (e.second || !kept.back().second) kept.back() = e;
+                continue;
+            }
+            kept.push_back(e);
+        }
+        Track& tr = out.tracks[ti];
+        tr.keys.clear();
+        for (size_t k = 0; k < kept.size(); ++k) {
+            tr.keys.push_back(kept[k].first);
+            if (kept[k].second && moved) moved->push_back({ti, k});
+        }
+    }
+    return out;
+}
+
+Timeline withKeyValue(const Timeline& t, KeyRef key, const PropValue& value) {
+    Timeline out = t;
+    if (key.track < out.tracks.size() && key.key < out.tracks[key.track].keys.size()) out.tracks[key.track].keys[key.key].value = value;
+    return out;
+}
+
+Timeline withInterp(const Timeline& t, const std::vector<KeyRef>& keys, KeyInterp interp, const Scene& scene) {
+    Timeline out = t;
+    for (const KeyRef& r : keys) {
+        if (r.track >= out.tracks.size() || r.key >= out.tracks[r.track].keys.size()) continue;
+        if (steppedTarget(scene, out.tracks[r.track].target)) continue;  // stepped properties stay constant
+        out.tracks[r.track].keys[r.key].interp = interp;
+    }
+    return out;
+}
+
+Timeline withSlopes(const Timeline& t, KeyRef key, std::optional<float> in, std::optional<float> out) {
+    Timeline o = t;
+    if (key.track >= o.tracks.size() || key.key >= o.tracks[key.track].keys.size()) return o;
+    Key& k = o.tracks[key.track].keys[key.key];
+    auto set = [](std::optional<glm::vec3>& slot, std::optional<float> v) {
+        if (!v) {
+            slot.reset();
+            return;
+        }
+        glm::vec3 s = slot.value_or(glm::vec3(0.f));
+        s.x = *v;
+        slot = s;
+    };
+    set(k.inSlope, in);
+    set(k.outSlope, out);
+    return o;
+}
+
+std::vector<size_t> tracksOf(const Timeline& t, const std::vector<Address>& selection, bool all) {
+    std::vector<size_t> out;
+    for (size_t i = 0; i < t.tracks.size(); ++i) {
+        Result<Address> a = parseAddress(t.tracks[i].target);
+        if (!a) continue;
+        const Address obj = a->object();
+        bool mine = all && selection.empty();
+        for (const Address& s : selection) {
+            if (s.object() == obj) mine = true;
+            if (s.kind == ObjectKind::LayerInstance && obj.kind == ObjectKind::Layer && obj.id == s.id) mine = true;  // the rock's layer
+            if (s.kind == ObjectKind::Layer && obj.kind == ObjectKind::LayerInstance && obj.id == s.id) mine = true;  // the layer's rocks
+        }
+        if (all) mine = true;
+        if (mine) out.push_back(i);
+    }
+    return out;
+}
+
+std::string trackLabel(const Scene& scene, const Track& track) {
+    Result<Address> a = parseAddress(track.target);
+    if (!a) return track.target;
+    std::string who;
+    switch (a->kind) {
+        case ObjectKind::Layer: {
+            const int li = scene.layerIndex(a->id);
+            who = li >= 0 ? scene.layers[size_t(li)].name : "layer " + std::to_string(a->id);
+            break;
+        }
+        case ObjectKind::LayerInstance: {
+            const int li = scene.layerIndex(a->id);
+            who = (li >= 0 ? scene.layers[size_t(li)].name : "layer " + std::to_string(a->id)) + " #" + std::to_string(a->candidate);
+            break;
+        }
+        case ObjectKind::Instance: who = "rock " + std::to_string(a->id); break;
+        case ObjectKind::Camera: who = "camera " + a->name; break;
+        case ObjectKind::SceneDeposit: who = "scene"; break;
+        case ObjectKind::Terrain: who = "terrain"; break;
+        case ObjectKind::Sun: who = "sun"; break;
+        case ObjectKind::Sky: who = "sky"; break;
+        case ObjectKind::Render: who = "render"; break;
+        default: who = a->object().str(); break;
+    }
+    std::string what = a->property;
+    if (a->block == "variation") what = "variation " + what;
+    std::replace(what.begin(), what.end(), '_', ' ');
+    return who + " \xC2\xB7 " + what + (track.spread.field != SpreadField::None ? " (spread)" : "");
+}
+
+float advancePlayhead(Playback& p, const Timeline& t, double exact, double dt, double* exactOut) {
+    double lo = 0.0, hi = std::max(double(t.duration), 0.0);
+    if (t.loop.y > t.loop.x) lo = t.loop.x, hi = t.loop.y;
+    double next = exact;
+    if (p.playing) {
+        next = exact + dt * double(p.speed);
+        if (p.speed >= 0.f && next >= hi) {
+            if (p.loop && hi > lo) next = lo + std::fmod(next - lo, hi - lo);
+            else next = hi, p.playing = false;
+        } else if (p.speed < 0.f && next <= lo) {
+            if (p.loop && hi > lo) next = hi - std::fmod(hi - next, hi - lo);
+            else next = lo, p.playing = false;
+        }
+    }
+    if (exactOut) *exactOut = next;
+    const double fps = std::max(double(t.fps), 1.0);
+    return float(std::floor(next * fps + 1e-6) / fps);
+}
+
+}  // namespace scree::editor

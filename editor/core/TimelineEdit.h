@@ -1,0 +1,61 @@
+// The timeline panel's operations, as pure functions of the scene's timeline (anim/Timeline.h):
+// each returns the new timeline, which the editor applies as one SetTimeline edit (undoable; a
+// key drag merges into one step). And playback: the playhead's next time from the wall clock,
+// quantised to the scene's frames (a slow frame drops frames rather than slowing time).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "anim/Timeline.h"
+#include "scene/Address.h"
+#include "scene/Scene.h"
+
+namespace scree::editor {
+
+struct KeyRef {
+    size_t track = 0, key = 0;
+    auto operator<=>(const KeyRef&) const = default;
+};
+
+// The track on `target` (its canonical address text); -1 when none.
+int findTrack(const Timeline& t, const std::string& target);
+// The key of track `track` within half a frame of `time`; -1 when none.
+int keyNear(const Timeline& t, size_t track, float time);
+// `value` keyed on `target` at `time` (a new track when it has none; the key within half a
+// frame of `time` replaced, keeping its interpolation and slopes). Stepped properties get
+// constant keys.
+Timeline withKey(const Timeline& t, const Scene& scene, const std::string& target, float time, const PropValue& value);
+// The keys removed; a track left without keys goes too.
+Timeline withoutKeys(const Timeline& t, const std::vector<KeyRef>& keys);
+// The keys moved by `dt` seconds (snapped to whole frames unless `snap` is false), kept inside
+// [0, duration]. A key that lands on another key of its track replaces it. `moved` receives
+// where the keys went (for the panel's selection).
+Timeline movedKeys(const Timeline& t, const std::vector<KeyRef>& keys, float dt, bool snap, std::vector<KeyRef>* moved = nullptr);
+// A numeric key's value changed by `delta` on component `comp` (the curve view's vertical drag).
+Timeline withKeyValue(const Timeline& t, KeyRef key, const PropValue& value);
+Timeline withInterp(const Timeline& t, const std::vector<KeyRef>& keys, KeyInterp interp, const Scene& scene);
+// The Bezier slopes of a key (value units per second, the first component; others keep theirs);
+// nullopt returns them to automatic.
+Timeline withSlopes(const Timeline& t, KeyRef key, std::optional<float> in, std::optional<float> out);
+
+// The tracks that belong to the selection: those on a selected object's properties (and, for a
+// scattered rock, on its layer's); all of them when `selection` is empty and `all` is set.
+std::vector<size_t> tracksOf(const Timeline& t, const std::vector<Address>& selection, bool all);
+
+// A short label for a track: "stones · coverage", "sun · direction".
+std::string trackLabel(const Scene& scene, const Track& track);
+
+struct Playback {
+    bool playing = false;
+    bool loop = true;
+    float speed = 1.f;
+};
+// The playhead after `dt` seconds of wall clock at `time`: moved by dt x speed, wrapped inside
+// the loop range (the timeline's loop, or [0, duration]) when looping, else stopped at its end
+// (playing becomes false); then quantised down to a whole frame. `exact` receives the
+// unquantised time (what the next call starts from, so frames are dropped, not slowed).
+float advancePlayhead(Playback& p, const Timeline& t, double exact, double dt, double* exactOut);
+float snapToFrame(const Timeline& t, float time);
+
+}  // namespace scree::editor
