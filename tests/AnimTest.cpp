@@ -267,7 +267,7 @@ TEST(SceneTimeline, TheDefaultSceneIsAnimatedAndItsTimelineRoundTripsFieldByFiel
     // A scene of version 4 (no timeline) still loads.
     std::string v4 = serializeScene(*s);
     v4 = v4.substr(0, v4.find(",\n  \"timeline\"")) + "\n}\n";
-    v4.replace(v4.find("\"version\": 5"), 12, "\"version\": 4");
+    v4.replace(v4.find("\"version\": " + std::to_string(kSceneVersion)), 12, "\"version\": 4");
     Result<Scene> old = parseScene(v4, "old.json");
     ASSERT_TRUE(old) << old.error();
     EXPECT_TRUE(old->timeline.empty());

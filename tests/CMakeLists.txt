@@ -114,4 +114,9 @@ if(TARGET scree-editor)
     $<TARGET_FILE:scree-editor> $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_image_check> ${SCREE_CONTENT_DIR}/scenes/default.json
     ${CMAKE_CURRENT_BINARY_DIR}/editor)
   set_tests_properties(editor_script PROPERTIES LABELS "gl;editor" TIMEOUT 900 COST 1000 ENVIRONMENT "${GL_ENV}")  # long: start it first
+  # The authoring tools scripted: brush, presets, timeline playback against scree-render, repetition.
+  add_test(NAME editor_authoring COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/editor_authoring_test.sh
+    $<TARGET_FILE:scree-editor> $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_image_check> ${SCREE_CONTENT_DIR}/scenes/default.json
+    ${CMAKE_CURRENT_BINARY_DIR}/editor_authoring)
+  set_tests_properties(editor_authoring PROPERTIES LABELS "gl;editor" TIMEOUT 900 COST 900 ENVIRONMENT "${GL_ENV}")
 endif()

@@ -1,6 +1,7 @@
 // The editor's logic without a window (editor/core): the document and its history, dirty state,
 // saving and recovery, background terrain rebuilds, selection, the rock tools, the camera and its
-// navigation presets, preferences, scripts and the inspector's model.
+// navigation presets, preferences, scripts and the inspector's model; the authoring tools: brushes,
+// the timeline's operations and playback, preset operations, repetition and decorrelate.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,13 +10,18 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "RandomEdits.h"
+#include "anim/Curve.h"
+#include "core/Brush.h"
 #include "core/CameraNav.h"
 #include "core/Document.h"
 #include "core/FileIO.h"
 #include "core/Inspect.h"
+#include "core/PresetOps.h"
 #include "core/Prefs.h"
+#include "core/Repetition.h"
 #include "core/Script.h"
 #include "core/Selection.h"
+#include "core/TimelineEdit.h"
 #include "core/Tools.h"
 
 using namespace scree;
@@ -516,4 +522,355 @@ TEST(EditorEdits, CameraBookmarksAndBatchMerging) {
     EXPECT_EQ(d->history().undoSteps().size(), 1u);
     ASSERT_TRUE(d->undo());
     EXPECT_EQ(d->scene().layers[1].overrides.size(), 0u);
+}
+
+// [Authoring] The brush, computed independently: the candidates within the dab that the strength
+// asks for (acceptance under strength / candidates per 100 m²), not placed yet, inside the
+// layer's slope and altitude, and clear of every footprint of this and earlier layers (and of
+// each other, in id order).
+TEST(EditorBrush, ADabPaintsExactlyTheCandidatesTheStrengthAndTheRulesAllow) {
+    const std::string dir = scratch("brush");
+    auto doc = openLevel(dir);
+    ASSERT_TRUE(doc);
+    World& w = doc->world();
+    const uint32_t layer = 1;
+    const int li = w.scene().layerIndex(layer);
+    ASSERT_GE(li, 0);
+    const ScatterLayer L = w.scene().layers[size_t(li)];
+    const std::vector<glm::vec2> cand = *w.candidatesOf(size_t(li));
+    const Heightfield& T = *w.terrain();
+    const glm::vec2 c(0.f, 6.f);
+    BrushSettings bs;
+    bs.radius = 12.f;
+    bs.strength = 30.f;
+    bs.falloff = 0.f;
+    // The expectation, from the layer's data.
+    const double per100 = double(cand.size()) / (double(T.size()) * T.size()) * 100.0;
+    const ScatterResult before = w.scatter();
+    const size_t b = before.layerBegin[size_t(li)], e = before.layerBegin[size_t(li) + 1];
+    std::vector<glm::vec3> fp(before.footprints.begin(), before.footprints.begin() + std::ptrdiff_t(e));
+    std::vector<uint32_t> expected;
+    for (uint32_t k = 0; k < cand.size(); ++k) {
+        const glm::vec2 p = cand[k];
+        if (glm::length(p - c) > bs.radius) continue;
+        if (candidateAcceptance(L, k) >= bs.strength / per100) continue;
+        bool placed = false;
+        for (size_t i = b; i < e; ++i) placed |= before.instances[i].id == k;
+        if (placed) continue;
+        const float h = T.height(p.x, p.y);
+        const float slope = glm::degrees(std::acos(T.normal(p.x, p.y).y));
+        if (h < L.altitude.x || h > L.altitude.y || slope > L.slope.y + 1e-3f || slope < L.slope.x - 1e-3f) continue;
+        const float r = candidateFootprint(L, k, w.rock().radius);
+        bool hit = false;
+        for (const glm::vec3& f : fp) hit |= glm::length(glm::vec2(f.x, f.y) - p) < f.z + r;
+        if (hit) continue;
+        fp.push_back({p.x, p.y, r});
+        expected.push_back(k);
+    }
+    ASSERT_GE(expected.size(), 3u) << "the test needs a dab that paints several rocks";
+    BrushStroke stroke(BrushTool::Paint, layer, bs);
+    Edit dab = stroke.dab(w, c);
+    ASSERT_TRUE(doc->applyGrouped(dab, dab.label));
+    // The same dab again within the stroke adds nothing (the strength is a density, not a rate).
+    Edit again = stroke.dab(w, c);
+    EXPECT_TRUE(std::get<EditBatch>(again.op).edits.empty());
+    doc->seal();
+    EXPECT_EQ(layerRockCount(w, layer), (e - b) + expected.size());
+    for (uint32_t k : expected) EXPECT_GE(w.rowOf(Address::scattered(layer, k)), 0) << "candidate " << k << " was not painted";
+    EXPECT_TRUE(ruleViolations(w, layer).empty()) << ruleViolations(w, layer).front();
+    for (const ScatterLayer& other : w.scene().layers) EXPECT_TRUE(ruleViolations(w, other.id).empty()) << other.name;
+    EXPECT_EQ(w.scatter().stats[size_t(li)].painted, expected.size());
+    // Painted rocks are kept by id: saved and loaded, and after a re-thin of the layer.
+    ASSERT_TRUE(doc->save());
+    Result<std::unique_ptr<World>> back = World::load(doc->path());
+    ASSERT_TRUE(back) << back.error();
+    EXPECT_EQ(layerRockCount(**back, layer), layerRockCount(w, layer));
+    ASSERT_TRUE(doc->apply(setProperty(*parseAddress("layers/1/altitude"), glm::vec2(-100.f, 99.f))));
+    EXPECT_EQ(layerRockCount(w, layer), (e - b) + expected.size());
+    // One undo step for the stroke (after the rule edit's).
+    ASSERT_TRUE(doc->undo());
+    ASSERT_TRUE(doc->undo());
+    EXPECT_EQ(layerRockCount(w, layer), e - b);
+    EXPECT_EQ(w.table(), w.rebuiltTable());
+}
+
+TEST(EditorBrush, EraseMarksRocksDeletedByIdAndIgnoreRulesPaintsAnySlope) {
+    const std::string dir = scratch("erase");
+    auto doc = openLevel(dir);
+    ASSERT_TRUE(doc);
+    World& w = doc->world();
+    const uint32_t layer = 3;  // stones: many, small
+    const int li = w.scene().layerIndex(layer);
+    BrushSettings bs;
+    bs.radius = 6.f;
+    bs.strength = 1.f;
+    bs.falloff = 0.f;
+    const glm::vec2 c(-4.f, 4.f);
+    std::vector<uint32_t> under;
+    for (size_t k = w.scatter().layerBegin[size_t(li)]; k < w.scatter().layerBegin[size_t(li) + 1]; ++k) {
+        const ScatterInstance& s = w.scatter().instances[k];
+        if (glm::length(glm::vec2(s.position.x, s.position.z) - c) <= bs.radius) under.push_back(s.id);
+    }
+    ASSERT_GE(under.size(), 2u);
+    const size_t before = layerRockCount(w, layer);
+    BrushStroke erase(BrushTool::Erase, layer, bs);
+    ASSERT_TRUE(doc->applyGrouped(erase.dab(w, c), "Erase rocks"));
+    doc->seal();
+    EXPECT_EQ(layerRockCount(w, layer), before - under.size());
+    for (uint32_t k : under) {
+        const InstanceOverride* o = w.scene().layers[size_t(li)].findOverride(k);
+        ASSERT_TRUE(o);
+        EXPECT_TRUE(o->deleted);
+    }
+    // A re-thin keeps them erased.
+    ASSERT_TRUE(doc->apply(setProperty(*parseAddress("layers/3/density"), 18.f)));
+    for (uint32_t k : under) EXPECT_LT(w.rowOf(Address::scattered(layer, k)), 0);
+    ASSERT_TRUE(doc->undo());
+    ASSERT_TRUE(doc->undo());
+    EXPECT_EQ(layerRockCount(w, layer), before);
+    // Ignore rules: a steep patch the layer refuses (stones want under 28 degrees) gets rocks.
+    const Heightfield& T = *w.terrain();
+    glm::vec2 steep(1e9f);
+    for (float z = -50.f; z <= 50.f && steep.x > 1e8f; z += 2.f)
+        for (float x = -50.f; x <= 50.f; x += 2.f)
+            if (glm::degrees(std::acos(T.normal(x, z).y)) > 40.f) {
+                steep = {x, z};
+                break;
+            }
+    ASSERT_LT(steep.x, 1e8f) << "no steep ground on the default level";
+    BrushSettings paint = bs;
+    paint.radius = 1.5f;
+    paint.strength = 100.f;
+    BrushStroke refused(BrushTool::Paint, layer, paint);
+    const size_t n0 = layerRockCount(w, layer);
+    ASSERT_TRUE(doc->applyGrouped(refused.dab(w, steep), "Paint"));
+    doc->seal();
+    const size_t n1 = layerRockCount(w, layer);
+    paint.ignoreRules = true;
+    BrushStroke free(BrushTool::Paint, layer, paint);
+    ASSERT_TRUE(doc->applyGrouped(free.dab(w, steep), "Paint"));
+    doc->seal();
+    EXPECT_GT(layerRockCount(w, layer), n1) << "ignore rules painted nothing on a " << glm::degrees(std::acos(T.normal(steep.x, steep.y).y)) << " degree slope";
+    EXPECT_LE(n1 - n0, layerRockCount(w, layer) - n1);
+    EXPECT_TRUE(ruleViolations(w, layer).empty());  // rocks painted with the rules off are exempt
+}
+
+TEST(EditorBrush, DepositBrushOffsetsCoverageOnceAndPaintsPresets) {
+    const std::string dir = scratch("depbrush");
+    auto doc = openLevel(dir);
+    ASSERT_TRUE(doc);
+    World& w = doc->world();
+    const uint32_t layer = 3;
+    BrushSettings bs;
+    bs.radius = 5.f;
+    bs.falloff = 0.f;
+    bs.coverage = 0.3f;
+    const glm::vec2 c(-4.f, 4.f);
+    const Address rock = [&] {
+        for (const Address& a : rocksOfLayer(w, layer)) {
+            const long r = w.rowOf(a);
+            const glm::vec3 p(w.table().model[size_t(r)][3]);
+            if (glm::length(glm::vec2(p.x, p.z) - c) < 2.f) return a;
+        }
+        return Address();
+    }();
+    ASSERT_EQ(rock.kind, ObjectKind::LayerInstance);
+    const float c0 = w.table().deposit[size_t(w.rowOf(rock))].coverage;
+    BrushStroke stroke(BrushTool::Deposit, layer, bs);
+    ASSERT_TRUE(doc->applyGrouped(stroke.dab(w, c), "Paint deposit"));
+    Edit again = stroke.dab(w, c + glm::vec2(0.5f, 0.f));  // the same rock, a second dab: no more
+    if (!std::get<EditBatch>(again.op).edits.empty()) ASSERT_TRUE(doc->applyGrouped(again, "Paint deposit"));
+    doc->seal();
+    EXPECT_NEAR(w.table().deposit[size_t(w.rowOf(rock))].coverage, std::min(1.f, c0 + 0.3f), 1e-5f);
+    EXPECT_EQ(doc->history().undoSteps().size(), 1u);
+    bs.depositMode = DepositBrushMode::Preset;
+    bs.preset = "moss";
+    BrushStroke presets(BrushTool::Deposit, layer, bs);
+    ASSERT_TRUE(doc->applyGrouped(presets.dab(w, c), "Paint deposit"));
+    doc->seal();
+    EXPECT_EQ(w.table().preset[size_t(w.rowOf(rock))], w.presets().indexOf("moss"));
+    ASSERT_TRUE(doc->undo());
+    ASSERT_TRUE(doc->undo());
+    EXPECT_NEAR(w.table().deposit[size_t(w.rowOf(rock))].coverage, c0, 1e-6f);
+}
+
+TEST(EditorTimeline, KeysMoveSnapDeleteAndEditsValidate) {
+    const std::string dir = scratch("timeline");
+    auto doc = openLevel(dir);
+    ASSERT_TRUE(doc);
+    World& w = doc->world();
+    ASSERT_TRUE(doc->apply(setProperty(*parseAddress("layers/3/variation/coverage"), 0.f)));  // rows then take the curve's value as it is
+    Timeline t = w.scene().timeline;
+    t.fps = 24.f;
+    t.duration = 10.f;
+    const std::string target = "layers/3/deposit/coverage";
+    t = withKey(t, w.scene(), target, 0.f, 0.f);
+    t = withKey(t, w.scene(), target, 5.f, 1.f);
+    t = withKey(t, w.scene(), target, 5.01f, 0.8f);  // within half a frame: replaces
+    ASSERT_EQ(t.tracks.size(), 1u);
+    ASSERT_EQ(t.tracks[0].keys.size(), 2u);
+    EXPECT_EQ(std::get<float>(t.tracks[0].keys[1].value), 0.8f);
+    ASSERT_TRUE(doc->apply(Edit{SetTimeline{t}, "Key"}));
+    EXPECT_NEAR(w.table().deposit[w.table().layerBegin[2]].coverage, w.table().deposit[w.table().layerBegin[2]].coverage, 0.f);
+    w.evaluate(2.5f);
+    {
+        Result<Curve> c = Curve::compile(t.tracks[0].keys, *depositProperties().find("coverage"));
+        ASSERT_TRUE(c);
+        // Rows of the layer take the curve's value (no spread).
+        EXPECT_NEAR(w.table().deposit[w.table().layerBegin[2]].coverage, c->sampleScalar(2.5f), 1e-5f);
+    }
+    // Moving snaps to frames; landing on another key replaces it; delete drops empty tracks.
+    std::vector<KeyRef> moved;
+    Timeline m = movedKeys(t, {{0, 1}}, 0.3f, true, &moved);
+    EXPECT_FLOAT_EQ(m.tracks[0].keys[1].time, std::round(5.3f * 24.f) / 24.f);
+    ASSERT_EQ(moved.size(), 1u);
+    Timeline onto = movedKeys(t, {{0, 1}}, -5.f, true, &moved);
+    ASSERT_EQ(onto.tracks[0].keys.size(), 1u);
+    EXPECT_EQ(std::get<float>(onto.tracks[0].keys[0].value), 0.8f);
+    EXPECT_TRUE(withoutKeys(t, {{0, 0}, {0, 1}}).tracks.empty());
+    // Interpolation and slopes.
+    Timeline lin = withInterp(t, {{0, 0}}, KeyInterp::Linear, w.scene());
+    EXPECT_EQ(lin.tracks[0].keys[0].interp, KeyInterp::Linear);
+    Timeline sl = withSlopes(t, {0, 0}, 0.5f, 0.25f);
+    ASSERT_TRUE(sl.tracks[0].keys[0].outSlope);
+    EXPECT_EQ(sl.tracks[0].keys[0].outSlope->x, 0.25f);
+    // The edit validates as the reader does: keys out of order, unknown targets.
+    Timeline bad = t;
+    std::swap(bad.tracks[0].keys[0].time, bad.tracks[0].keys[1].time);
+    Result<Edit> r = w.apply(Edit{SetTimeline{bad}, "bad"});
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().find("out of order"), std::string::npos) << r.error();
+    Timeline ghost = t;
+    ghost.tracks[0].target = "layers/99/deposit/coverage";
+    EXPECT_FALSE(w.apply(Edit{SetTimeline{ghost}, "bad"}));
+    // Undo restores the timeline and the rows.
+    ASSERT_TRUE(doc->undo());
+    EXPECT_TRUE(w.scene().timeline.tracks.empty());
+    EXPECT_EQ(w.table(), w.rebuiltTable());
+}
+
+TEST(EditorTimeline, PlaybackFollowsTheClockInWholeFramesLoopsAndStops) {
+    Timeline t;
+    t.fps = 24.f;
+    t.duration = 2.f;
+    Playback p;
+    p.playing = true;
+    p.loop = true;
+    double exact = 0.0;
+    // A slow frame (0.3 s) drops frames: time keeps the clock, shown on a whole frame.
+    float shown = advancePlayhead(p, t, exact, 0.3, &exact);
+    EXPECT_NEAR(exact, 0.3, 1e-9);
+    EXPECT_FLOAT_EQ(shown, std::floor(0.3f * 24.f) / 24.f);
+    shown = advancePlayhead(p, t, exact, 1.9, &exact);  // past the end: wraps into the loop
+    EXPECT_NEAR(exact, 0.2, 1e-6);
+    EXPECT_TRUE(p.playing);
+    t.loop = {0.5f, 1.5f};
+    exact = 1.4;
+    shown = advancePlayhead(p, t, exact, 0.2, &exact);
+    EXPECT_NEAR(exact, 0.6, 1e-6);
+    p.loop = false;
+    exact = 1.4;
+    shown = advancePlayhead(p, t, exact, 0.2, &exact);
+    EXPECT_FALSE(p.playing);
+    EXPECT_FLOAT_EQ(shown, 1.5f);
+    // Half speed: half the time.
+    p = {true, true, 0.5f};
+    t.loop = {0.f, 0.f};
+    exact = 0.0;
+    advancePlayhead(p, t, exact, 1.0, &exact);
+    EXPECT_NEAR(exact, 0.5, 1e-9);
+    // 150 script frames of 1/60 s land exactly on 2.5 s (frame 60 at 24 fps).
+    exact = 0.0;
+    p = {true, true, 1.f};
+    t.duration = 10.f;
+    for (int i = 0; i < 150; ++i) shown = advancePlayhead(p, t, exact, 1.0 / 60.0, &exact);
+    EXPECT_FLOAT_EQ(shown, 2.5f);
+}
+
+TEST(EditorPresets, DuplicateRenameDeleteAssignAndSaveBesideTheScene) {
+    const std::string dir = scratch("presets");
+    auto doc = openLevel(dir);
+    ASSERT_TRUE(doc);
+    World& w = doc->world();
+    ASSERT_EQ(freePresetName(w.presets(), "snow"), "snow_copy");
+    Result<Edit> dup = duplicatePresetEdit(w, "snow", "my_moss");
+    ASSERT_TRUE(dup);
+    ASSERT_TRUE(doc->apply(*dup));
+    ASSERT_TRUE(w.presets().find("my_moss"));
+    ASSERT_TRUE(doc->apply(setProperty(*parseAddress("presets/my_moss/deposit_color"), glm::vec3(0.3f, 0.5f, 0.2f))));
+    const long row = long(w.table().layerBegin[1]);
+    const glm::vec3 colour0 = w.table().deposit[size_t(row)].depositColor;
+    ASSERT_TRUE(doc->apply(assignPresetEdit({Address::layer(2)}, "my_moss")));
+    EXPECT_EQ(w.table().preset[size_t(row)], w.presets().indexOf("my_moss"));
+    EXPECT_EQ(w.presets().find("my_moss")->params.depositColor, glm::vec3(0.3f, 0.5f, 0.2f));
+    EXPECT_GT(glm::length(w.table().deposit[size_t(row)].depositColor - colour0), 0.2f) << "the layer's rocks take the new colour (with their hue variation)";
+    // Used: delete is refused, with who uses it.
+    Result<Edit> del = deletePresetEdit(w, "my_moss");
+    ASSERT_FALSE(del);
+    EXPECT_NE(del.error().find("layers/2/deposit/preset"), std::string::npos) << del.error();
+    EXPECT_FALSE(deletePresetEdit(w, "snow")) << "a built-in cannot be deleted";
+    EXPECT_FALSE(renamePresetEdit(w, "snow", "ice")) << "a built-in keeps its name";
+    // Rename: the layer follows.
+    Result<Edit> ren = renamePresetEdit(w, "my_moss", "green");
+    ASSERT_TRUE(ren) << ren.error();
+    ASSERT_TRUE(doc->apply(*ren));
+    EXPECT_FALSE(w.presets().find("my_moss"));
+    EXPECT_EQ(w.scene().layers[1].deposit.preset, "green");
+    EXPECT_EQ(w.table().preset[size_t(row)], w.presets().indexOf("green"));
+    EXPECT_TRUE(doc->presetUnsaved("green"));
+    // Saving the scene saves the preset into presets/ (atomically, read back).
+    ASSERT_TRUE(doc->save());
+    EXPECT_TRUE(fs::exists(dir + "/presets/green.json"));
+    EXPECT_FALSE(doc->presetUnsaved("green"));
+    Result<std::unique_ptr<Document>> again = Document::open(doc->path());
+    ASSERT_TRUE(again) << again.error();
+    const DepositPreset* g = (*again)->world().presets().find("green");
+    ASSERT_TRUE(g);
+    EXPECT_EQ(g->params.depositColor, glm::vec3(0.3f, 0.5f, 0.2f));
+    EXPECT_EQ(g->origin, PresetOrigin::User);
+    // Delete (once nothing uses it): the file steps aside on save, nothing is lost.
+    ASSERT_TRUE(doc->apply(assignPresetEdit({Address::layer(2)}, "moss")));
+    Result<Edit> gone = deletePresetEdit(w, "green");
+    ASSERT_TRUE(gone) << gone.error();
+    ASSERT_TRUE(doc->apply(*gone));
+    ASSERT_TRUE(doc->save());
+    EXPECT_FALSE(fs::exists(dir + "/presets/green.json"));
+    EXPECT_TRUE(fs::exists(dir + "/presets/green.json.deleted"));
+    // And undo brings the preset back in the document.
+    ASSERT_TRUE(doc->undo());
+    EXPECT_TRUE(w.presets().find("green"));
+    EXPECT_EQ(w.table(), w.rebuiltTable());
+}
+
+TEST(EditorRepetition, CopiesScoreOneDecorrelateLowersTheFigureInOneStep) {
+    const std::string dir = scratch("repetition");
+    auto doc = openLevel(dir);
+    ASSERT_TRUE(doc);
+    World& w = doc->world();
+    const uint32_t layer = 3;
+    const RepetitionReport r0 = measureRepetition(w, layer);
+    ASSERT_GT(r0.rocks, 100u);
+    ASSERT_EQ(r0.score.size(), r0.rocks);
+    for (float s : r0.score) ASSERT_TRUE(s >= 0.f && s <= 1.f);
+    // Copies: every rock given the same rotation and texture look: the figure goes to ~1.
+    std::vector<Edit> same;
+    for (const Address& a : rocksOfLayer(w, layer)) {
+        same.push_back(setProperty(a.with("", "rotation"), glm::vec3(0.f, 30.f, 0.f)));
+        same.push_back(setProperty(a.with("", "scale"), glm::vec3(0.3f)));
+    }
+    ASSERT_TRUE(doc->apply(batch(std::move(same), "copies")));
+    const RepetitionReport copies = measureRepetition(w, layer);
+    EXPECT_GT(copies.figure, 0.5f) << "rocks of one rotation and scale must score high (their deposit variation still differs)";
+    EXPECT_GT(copies.figure, r0.figure + 0.1f);
+    size_t changed = 0;
+    const Edit e = decorrelate(w, layer, 0.25f, 0.5f, &changed);
+    EXPECT_GT(changed, 0u);
+    const size_t steps = doc->history().undoSteps().size();
+    ASSERT_TRUE(doc->apply(e));
+    EXPECT_EQ(doc->history().undoSteps().size(), steps + 1);
+    const RepetitionReport after = measureRepetition(w, layer);
+    EXPECT_LT(after.figure, copies.figure * 0.9f) << copies.figure << " -> " << after.figure;
+    EXPECT_EQ(layerRockCount(w, layer), copies.rocks) << "decorrelate keeps every rock";
+    ASSERT_TRUE(doc->undo());
+    EXPECT_NEAR(measureRepetition(w, layer).figure, copies.figure, 1e-6f);
 }

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 cmake --build build -j2 --target scree-editor
 export XDG_CONFIG_HOME=$(mktemp -d) XDG_STATE_HOME=$(mktemp -d)
 xvfb-run -a -s "-screen 0 1600x900x24" ./build/editor/scree-editor --script tools/editor-docs.txt --size 1600x900
-for f in editor editor-gizmo-move editor-gizmo-rotate editor-gizmo-scale editor-selection editor-menu-file editor-preferences editor-file-browser editor-unsaved; do
+for f in editor editor-gizmo-move editor-gizmo-rotate editor-gizmo-scale editor-selection editor-menu-file editor-preferences editor-file-browser editor-unsaved \
+         editor-brush editor-presets editor-timeline editor-repetition; do
     oiiotool docs/$f.png --ch R,G,B --attrib Compression jpeg:88 -o docs/$f.jpg && rm docs/$f.png
 done
 ls -la docs/editor*

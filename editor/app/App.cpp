@@ -234,7 +234,7 @@ Status App::applyEdit(const Edit& e, bool merge) {
 }
 
 void App::undo() {
-    if (mDrag != Handle::None) return;
+    if (mDrag != Handle::None || mStroke || mTlDrag) return;
     if (!mDoc->history().canUndo()) return;
     const std::string label = mDoc->history().undoSteps().back().forward.label;
     if (Status s = mDoc->undo(); !s) message(s.error(), true);
@@ -243,7 +243,7 @@ void App::undo() {
 }
 
 void App::redo() {
-    if (mDrag != Handle::None) return;
+    if (mDrag != Handle::None || mStroke || mTlDrag) return;
     if (!mDoc->history().canRedo()) return;
     const std::string label = mDoc->history().redoSteps().back().forward.label;
     if (Status s = mDoc->redo(); !s) message(s.error(), true);

@@ -214,7 +214,8 @@ private:
     Timeline mTlStart;                  // the timeline when the drag began
     std::vector<KeyRef> mTlDragKeys;
     KeyRef mTlCurveKey;
-    int mCurveTrack = -1;               // the track the curve view shows
+    int mCurveTrack = -1;
+    int mTlScroll = 0;                  // the first track row shown               // the track the curve view shows
     ImVec4 mTimelineKeyArea{0, 0, 0, 0};  // x, y (the first row's top), width of the key area (scripts)
     int mPlayFrames = 0;                // frames shown while playing (the status bar's fps)
     double mPlayClock = 0.0;

@@ -70,17 +70,18 @@ void App::repetitionSection(uint32_t layer) {
 void App::drawRockOverlay(ImDrawList* dl) {
     if (mOverlay == 0) return;
     const World& w = mDoc->world();
-    const uint32_t layer = currentLayer();
+    uint32_t layer = currentLayer();
+    std::string prop;
+    // The spread shown is the curve view's track's, when it is a layer's.
+    if (mOverlay == 1 && mCurveTrack >= 0 && size_t(mCurveTrack) < w.scene().timeline.tracks.size()) {
+        Result<Address> a = parseAddress(w.scene().timeline.tracks[size_t(mCurveTrack)].target);
+        if (a && a->kind == ObjectKind::Layer && w.scene().layerIndex(a->id) >= 0) layer = a->id, prop = a->property;
+    }
     const int li = w.scene().layerIndex(layer);
     if (li < 0) return;
     std::vector<float> value;  // per rock of the layer, 0..1
     std::string legendA, legendB;
     if (mOverlay == 1) {
-        std::string prop;
-        if (mCurveTrack >= 0 && size_t(mCurveTrack) < w.scene().timeline.tracks.size()) {
-            Result<Address> a = parseAddress(w.scene().timeline.tracks[size_t(mCurveTrack)].target);
-            if (a && a->kind == ObjectKind::Layer && a->id == layer) prop = a->property;
-        }
         std::vector<float> off = w.spreadOffsets(layer, prop);
         if (off.empty()) {
             legendA = "this layer has no spread track";
@@ -145,8 +146,8 @@ void App::drawRockOverlay(ImDrawList* dl) {
     const float W = 210 * mScale, H = ImGui::GetTextLineHeight() * 2.f + 18 * mScale;
     const ImVec2 a(o.x + mViewSize.x - W - 10 * mScale, o.y + 40 * mScale);
     dl->AddRectFilled(a, ImVec2(a.x + W, a.y + H), IM_COL32(15, 15, 18, 200), 4.f);
-    const char* title = mOverlay == 1 ? "Spread: when each rock starts" : "Repetition view";
-    dl->AddText(ImVec2(a.x + 6, a.y + 3), IM_COL32(235, 235, 235, 255), title);
+    const std::string title = (mOverlay == 1 ? "Spread of " : "Repetition of ") + w.scene().layers[size_t(li)].name;
+    dl->AddText(ImVec2(a.x + 6, a.y + 3), IM_COL32(235, 235, 235, 255), title.c_str());
     if (!legendB.empty()) {
         const float y = a.y + ImGui::GetTextLineHeight() + 6;
         for (int i = 0; i < 32; ++i) {

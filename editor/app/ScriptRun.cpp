@@ -532,6 +532,14 @@ Status App::execute(const ScriptCommand& c) {
         const long d = now - before;
         std::printf("expect-added: layer %s %ld -> %ld (%+ld)\n", arg(c, 0).c_str(), before, now, d);
         check(d >= long(num(c, 1)) && d <= long(num(c, 2)), "layer " + arg(c, 0) + " gained " + std::to_string(d) + " rocks, expected " + arg(c, 1) + " to " + arg(c, 2));
+    } else if (v == "expect-none-in") {  // expect-none-in LAYER X Z R: no rock of the layer has its centre within R m of (x, z)
+        const int li = w.scene().layerIndex(uint32_t(num(c, 0)));
+        check(li >= 0, "no layer " + arg(c, 0));
+        const glm::vec2 p(num(c, 1), num(c, 2));
+        size_t n = 0;
+        for (size_t k = w.scatter().layerBegin[size_t(li)]; k < w.scatter().layerBegin[size_t(li) + 1]; ++k)
+            n += glm::length(glm::vec2(w.scatter().instances[k].position.x, w.scatter().instances[k].position.z) - p) < num(c, 3);
+        check(n == 0, std::to_string(n) + " rocks of layer " + arg(c, 0) + " within " + arg(c, 3) + " m of (" + arg(c, 1) + ", " + arg(c, 2) + ")");
     } else if (v == "expect-rules") {  // expect-rules LAYER: every placed rock meets the layer's rules
         const std::vector<std::string> bad = ruleViolations(w, uint32_t(num(c, 0)));
         check(bad.empty(), std::to_string(bad.size()) + " rule violations, the first: " + (bad.empty() ? "" : bad.front()));
@@ -580,6 +588,14 @@ Status App::execute(const ScriptCommand& c) {
         must(applyTimeline(n, "Spread"));
         mCurveTrack = ti;
         step();
+    } else if (v == "delete-keys") {  // delete-keys ADDRESS: every key of its track (the track goes)
+        const Timeline& tl = w.scene().timeline;
+        const int ti = findTrack(tl, address(w, arg(c, 0)).str());
+        check(ti >= 0, "no track on " + arg(c, 0));
+        std::vector<KeyRef> all;
+        for (size_t k = 0; k < tl.tracks[size_t(ti)].keys.size(); ++k) all.push_back({size_t(ti), k});
+        must(applyTimeline(withoutKeys(tl, all), "Delete keys"));
+        step();
     } else if (v == "expect-keys") {  // expect-keys ADDRESS N
         const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
         const size_t n = ti < 0 ? 0 : w.scene().timeline.tracks[size_t(ti)].keys.size();
@@ -592,7 +608,9 @@ Status App::execute(const ScriptCommand& c) {
         mBottomTabRequest = 0;
         step(2);
         const std::vector<size_t> shown = tracksOf(w.scene().timeline, {}, true);
-        const size_t row = size_t(std::find(shown.begin(), shown.end(), size_t(ti)) - shown.begin());
+        mTlScroll = int(std::find(shown.begin(), shown.end(), size_t(ti)) - shown.begin());  // its row first
+        step(2);
+        const size_t row = size_t(std::find(shown.begin(), shown.end(), size_t(ti)) - shown.begin()) - size_t(mTlScroll);
         const Key& key = w.scene().timeline.tracks[size_t(ti)].keys.at(size_t(num(c, 1)));
         check(mTimelineKeyArea.z > 0, "the timeline panel is not shown");
         const float span = std::max(w.scene().timeline.duration, 0.1f);

@@ -304,12 +304,21 @@ void App::timelinePanel() {
     const float rowsTop = y0 + rulerH;
     mTimelineKeyArea = ImVec4(x0, rowsTop, x1 - x0, 0.f);
     const float keyR = 5.5f * mScale;
+    // Rows scroll with the wheel when there are more than fit.
+    const int fit = std::max(1, int((y1 - rowsTop) / rowH));
+    if (hovered && !mCurveView && io.MouseWheel != 0.f) mTlScroll -= int(io.MouseWheel);
+    mTlScroll = std::clamp(mTlScroll, 0, std::max(0, int(shown.size()) - fit));
     if (!mCurveView) {
-        for (size_t r = 0; r < shown.size(); ++r) {
+        if (int(shown.size()) > fit) {
+            const float h = (y1 - rowsTop) * float(fit) / float(shown.size());
+            const float top = rowsTop + (y1 - rowsTop - h) * float(mTlScroll) / float(std::max(1, int(shown.size()) - fit));
+            dl->AddRectFilled(ImVec2(x1 + 2, top), ImVec2(x1 + 6, top + h), IM_COL32(120, 120, 128, 255), 2.f);
+        }
+        for (size_t r = size_t(mTlScroll); r < shown.size(); ++r) {
             const size_t ti = shown[r];
             const Track& tr = tl.tracks[ti];
-            const float ry = rowsTop + float(r) * rowH;
-            if (ry > y1) break;
+            const float ry = rowsTop + float(r - size_t(mTlScroll)) * rowH;
+            if (ry + rowH > y1 + 1) break;
             const bool current = int(ti) == mCurveTrack;
             if (r % 2) dl->AddRectFilled(ImVec2(x0, ry), ImVec2(x1, ry + rowH), IM_COL32(30, 30, 34, 255));
             dl->AddRectFilled(ImVec2(origin.x, ry), ImVec2(x0 - 4, ry + rowH), current ? IM_COL32(70, 52, 28, 255) : IM_COL32(34, 34, 38, 255));
@@ -494,7 +503,7 @@ void App::timelinePanel() {
     }
     // Double click on a row: a key there with the value at that time.
     if (area && ImGui::IsMouseDoubleClicked(0) && !mCurveView && mouse.y >= rowsTop && mouse.x >= x0) {
-        const size_t r = size_t((mouse.y - rowsTop) / rowH);
+        const size_t r = size_t(mTlScroll) + size_t((mouse.y - rowsTop) / rowH);
         if (r < shown.size()) {
             const Track& tr = tl.tracks[shown[r]];
             Result<Address> a = parseAddress(tr.target);

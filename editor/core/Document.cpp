@@ -99,9 +99,15 @@ Status Document::jumpTo(size_t undoCount) {
     return okStatus();
 }
 
+Scene Document::forFile(const Scene& s) const {
+    Scene copy = s;
+    copy.timeline.time = std::clamp(mWorld->time(), 0.f, std::max(copy.timeline.duration, 0.f));
+    return copy;
+}
+
 Status Document::save() {
     if (mPath.empty()) return makeError("the document has no file yet: use Save As");
-    if (Status s = saveScene(mWorld->scene(), mPath); !s) return s;
+    if (Status s = saveScene(forFile(mWorld->scene()), mPath); !s) return s;
     if (Status s = saveUserPresets(mPath); !s) return s;
     mSavedState = mState;
     removeRecovery();
@@ -132,7 +138,7 @@ void rebaseScenePaths(Scene& s, const std::string& newPath) {
 
 Status Document::saveAs(const std::string& path) {
     if (path.empty()) return makeError("Save As: no file name");
-    Scene copy = mWorld->scene();
+    Scene copy = forFile(mWorld->scene());
     const std::string oldRecovery = mPath.empty() ? std::string() : recoveryPath();
     rebaseScenePaths(copy, path);
     if (Status s = saveScene(copy, path); !s) return s;
@@ -211,8 +217,7 @@ Status Document::autosave() {
     const std::string p = recoveryPath();
     std::error_code ec;
     fs::create_directories(fs::path(p).parent_path(), ec);
-    Scene copy = mWorld->scene();
-    return writeFileAtomic(p, serializeScene(copy));
+    return writeFileAtomic(p, serializeScene(forFile(mWorld->scene())));
 }
 
 void Document::removeRecovery() const {

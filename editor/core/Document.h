@@ -81,6 +81,10 @@ public:
 
 private:
     Document() = default;
+    // The document as a file holds it: with the playhead as the timeline's "time" (what a render
+    // without --time shows, and where the editor opens), like a DCC's current frame. Moving the
+    // playhead is not an edit (the document does not change with time).
+    Scene forFile(const Scene& s) const;
     struct Job;
     std::unique_ptr<World> mWorld;
     History mHistory;

@@ -27,8 +27,12 @@ struct Look {
 
 float like(float d, float tol) { return std::exp(-(d / tol) * (d / tol)); }
 
+// The weights and tolerances of what a viewer sees (Repetition.h).
+constexpr float kWeightOrientation = 0.30f, kWeightScale = 0.20f, kWeightCoverage = 0.10f, kWeightDirection = 0.05f, kWeightColor = 0.10f,
+                kWeightTexture = 0.25f;
+constexpr float kOtherPreset = 0.25f;
+
 float similarity(const Look& a, const Look& b) {
-    if (a.preset != b.preset) return 0.f;
     const float dq = std::min(1.f, std::fabs(glm::dot(a.q, b.q)));
     const float angle = glm::degrees(2.f * std::acos(dq));
     const glm::vec3 ls = glm::abs(glm::log(glm::max(a.s, glm::vec3(1e-6f)) / glm::max(b.s, glm::vec3(1e-6f))));
@@ -40,8 +44,10 @@ float similarity(const Look& a, const Look& b) {
     dt = glm::min(dt, glm::vec2(1.f) - dt);
     float dr = std::fmod(std::fabs(a.texRot - b.texRot), 360.f);
     dr = std::min(dr, 360.f - dr);
-    return like(angle, 20.f) * like(ds, 0.12f) * like(std::fabs(a.coverage - b.coverage), 0.08f) * like(dd, 8.f) *
-           like(std::max({dc.x, dc.y, dc.z}), 0.08f) * like(std::max(dt.x, dt.y), 0.12f) * like(dr, 15.f);
+    const float s = kWeightOrientation * like(angle, 30.f) + kWeightScale * like(ds, 0.15f) + kWeightCoverage * like(std::fabs(a.coverage - b.coverage), 0.1f) +
+                    kWeightDirection * like(dd, 10.f) + kWeightColor * like(std::max({dc.x, dc.y, dc.z}), 0.1f) +
+                    kWeightTexture * like(std::max(dt.x, dt.y), 0.2f) * like(dr, 25.f);
+    return a.preset == b.preset ? s : s * kOtherPreset;
 }
 
 struct LayerLooks {

@@ -1,22 +1,22 @@
 // How repeated a layer looks: one rock mesh placed thousands of times reads as copies where
-// neighbours share what a viewer sees of it. For each rock, its similarity to each of its k
-// nearest neighbours (on the ground) is the product of per-attribute likenesses, each
-// exp(-(difference / tolerance)^2) in (0, 1]:
+// neighbours share what a viewer sees of it. The likeness of two rocks is a weighted sum of
+// per-attribute likenesses, each exp(-(difference / tolerance)^2) in (0, 1]:
 //
-//   orientation   the angle between the two rotations          tolerance 20 deg
-//   scale         the largest per-axis |ln(s_a / s_b)|          0.12 (about 12 %)
-//   coverage      |c_a - c_b|                                   0.08
-//   direction     the angle between the deposit directions      8 deg
-//   colour        the largest channel difference of the deposit colours   0.08
-//   texture       the deposit texture's offset (toroidal, tiles) and rotation   0.12 tile, 15 deg
-//   preset        the same preset, or 0 (another material does not look alike)
+//   weight  attribute     difference                                        tolerance
+//   0.30    orientation   the angle between the two rotations               30 deg
+//   0.20    scale         the largest per-axis |ln(s_a / s_b)|               0.15 (about 15 %)
+//   0.10    coverage      |c_a - c_b|                                        0.1
+//   0.05    direction     the angle between the deposit directions           10 deg
+//   0.10    colour        the largest channel difference of the deposit colours   0.1
+//   0.25    texture       the deposit texture's offset (toroidal, tiles) x its rotation   0.2 tile, 25 deg
 //
-// so two rocks look alike only when every one of these is alike. A rock's score is its largest
-// similarity to a neighbour (the pair the eye catches); the layer's figure is the mean score, 0
-// (every rock unlike its neighbours) to 1 (copies side by side). Decorrelate changes the worst
-// offenders — their yaw about their own up axis and their deposit texture's offset and
-// rotation, as override records (one undo step) — choosing, among a few deterministic
-// candidates, the one least like its neighbours. Placement (where and how big) is kept.
+// times 0.25 when the two have different presets (another material). It is 1 for copies and
+// never 0 (the mesh is the same). A rock's score is its largest likeness to one of its k nearest
+// neighbours on the ground (the pair the eye catches); the layer's figure is the mean score.
+// Decorrelate changes the worst offenders — their yaw about their own up axis and their deposit
+// texture's offset and rotation, as override records (one undo step) — choosing, among twelve
+// deterministic candidates, the one least like its neighbours. Placement (where and how big) is
+// kept.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -394,7 +394,7 @@ void History::pushGrouped(Edit forward, Edit inverse, const std::string& label) 
         inv.insert(inv.begin(), std::move(inverse));
         return;
     }
-    Step s{batch({std::move(forward)}, label), batch({std::move(inverse)}, "undo " + label), false, true};
+    Step s{batch({std::move(forward)}, label), batch({std::move(inverse)}, label), false, true};
     mUndo.push_back(std::move(s));
 }
 
