@@ -176,6 +176,8 @@ private:
     std::vector<uint8_t> mHidden;
     std::set<uint32_t> mHiddenLayers, mLockedLayers;
     double mRenderMs = 0.0, mUiMs = 0.0;
+    long mRenders = 0;
+    bool mDabApplied = false;  // a brush dab changed the world this frame (measure)  // viewport pictures rendered (measure: updates per second)
     FrameStats mFrameStats;
     bool mLowShown = false;
     // Mouse interaction in the viewport

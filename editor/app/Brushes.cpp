@@ -106,6 +106,7 @@ void App::brushInput(glm::vec2 mouse) {
         mLastDab = p;
         if (!std::get<EditBatch>(e.op).edits.empty()) {
             const std::string label = e.label;
+            mDabApplied = true;
             if (Status s = mDoc->applyGrouped(e, label); !s) {
                 message(s.error(), true);
                 endStroke();

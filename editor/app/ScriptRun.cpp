@@ -408,23 +408,38 @@ Status App::execute(const ScriptCommand& c) {
                 if (!mPlay.playing) togglePlay();
             }
             step();
+            const long renders0 = mRenders;
+            std::vector<double> changed;
+            const auto start = std::chrono::steady_clock::now();
             for (int i = 0; i < n; ++i) {
-                if (what == "paint") mIn.mouse.x += ((i / 60) % 2 ? -1.f : 1.f) * mViewSize.x * 0.005f;
+                // Fast enough that every frame dabs (and so changes the world): the worst case.
+                if (what == "paint") mIn.mouse.x += ((i / 30) % 2 ? -1.f : 1.f) * mViewSize.x * 0.012f;
                 const auto t0 = std::chrono::steady_clock::now();
+                mDabApplied = false;
+                const long r0 = mRenders;
                 step();
                 frames.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 renders.push_back(mRenderMs);
+                if (mDabApplied && mRenders > r0) changed.push_back(frames.back());
                 shadowMaps += mFrameStats.shadowRefreshed ? 1 : 0;
                 shelterMaps += mFrameStats.shelterRefreshed;
             }
             if (what == "paint") {
+                const Stats ch = stats(changed);
+                std::printf("measure paint: %zu frames where a dab changed the rocks and the viewport redrew: mean %.1f ms, p90 %.1f, max %.1f (%.1f updates a second at the mean, %.1f at p90); ",
+                            changed.size(), ch.mean, ch.p90, ch.max, ch.mean > 0 ? 1000.0 / ch.mean : 0.0, ch.p90 > 0 ? 1000.0 / ch.p90 : 0.0);
+            }
+            const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::printf("measure %s: the viewport updated %ld times in %.2f s (%.1f a second); ", what.c_str(), mRenders - renders0, secs, double(mRenders - renders0) / secs);
+            if (what == "paint") {
+                const int dabs = mStrokeStats.dabs;
                 mIn.buttons[0] = false;
                 step();
-                std::printf("measure paint: %d dabs, layer %u now %zu rocks; ", mStrokeStats.dabs, currentLayer(), layerRockCount(mDoc->world(), currentLayer()));
+                std::printf("%d dabs, layer %u now %zu rocks; ", dabs, currentLayer(), layerRockCount(mDoc->world(), currentLayer()));
                 setTool(Tool::Select);
             } else {
-                std::printf("measure play: %d frames of the scene shown in %.2f s (%.1f fps; the scene runs at %.0f fps); ", mPlayFrames, mPlayClock,
-                            mPlayFrames / std::max(mPlayClock, 1e-6), double(mDoc->scene().timeline.fps));
+                std::printf("measure play: %d frames of the scene shown in %.2f s (%.1f fps; the scene runs at %.0f fps), %d shadow and %d shelter map renders; ", mPlayFrames, mPlayClock,
+                            mPlayFrames / std::max(mPlayClock, 1e-6), double(mDoc->scene().timeline.fps), shadowMaps, shelterMaps);
                 if (mPlay.playing) togglePlay();
             }
         } else if (what == "orbit" || what == "fly") {

@@ -128,6 +128,10 @@ void App::renderViewport() {
     opts.lodScale = low ? 0.5f : 1.f;
     opts.minPixels = low ? 2.f : 0.f;  // and no rock under two pixels of the smaller picture
     opts.keepDepthMaps = mStroke != nullptr;  // a stroke's new rocks cast once it ends
+    // Playing: an animated deposit direction would re-render the shelter maps every frame (a
+    // third of a frame on llvmpipe); they follow it in 3 degree steps while it plays (the paused
+    // picture is exact).
+    if (low && mPlay.playing) opts.shelterAngleStep = 3.f;
     if (Status s = mRenderer->render(world, mCam.toCamera(), opts, *target); !s) {
         message(s.error(), true);
         mDirtyView = false;
@@ -139,6 +143,7 @@ void App::renderViewport() {
     mFrameStats = mRenderer->lastStats();
     mRenderMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     mShown = target.get();
+    ++mRenders;
     mLowShown = low;
     mRefined = full;
     mDirtyView = false;

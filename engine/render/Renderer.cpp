@@ -285,8 +285,17 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
             // Only rocks cast: a heightfield has no overhangs, and its LOD would shelter its own crests.
             if (S.shelterCache[k].matches(fit.viewProj, S.castersGeneration, 0, shelterDirs[k])) continue;
             if (o.keepDepthMaps && S.shelterCache[k].sameView(fit.viewProj, 0, shelterDirs[k])) continue;
+            const DepthMapCache& c = S.shelterCache[k];
+            if (o.shelterAngleStep > 0.f && c.valid && (c.casters == S.castersGeneration || o.keepDepthMaps) &&
+                glm::dot(glm::normalize(c.direction), glm::normalize(shelterDirs[k])) > std::cos(glm::radians(o.shelterAngleStep))) {
+                // Close enough: the map as it was rendered, read through its own projection.
+                f.shelterViewProj[k] = c.viewProj;
+                f.shelterParams[k] = glm::vec4(1.f / float(S.shelterSize), 1.f * c.texel, 0.0002f, 0.f);
+                continue;
+            }
             mStats.drawCalls += gpu::renderDepthPass(S, fit.viewProj, fit.texel, S.shelterFbo[k].id(), S.shelterSize, false);
             S.shelterCache[k].set(fit.viewProj, S.castersGeneration, 0, shelterDirs[k]);
+            S.shelterCache[k].texel = fit.texel;
             ++mStats.shelterRefreshed;
         }
     }

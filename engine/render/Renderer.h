@@ -60,6 +60,9 @@ struct RenderOptions {
                                 // (the editor's picture while the view moves); 0: all
     bool keepDepthMaps = false; // keep the shadow and shelter maps when only their casters changed (the
                                 // editor while a brush paints: they catch up when the stroke ends)
+    float shelterAngleStep = 0.f;  // degrees: a shelter map is kept (with the projection it was rendered with)
+                                // while its direction is within this angle of the wanted one (the editor's
+                                // playback of an animated direction); 0: re-rendered on any change
     bool cull = true;           // frustum culling (off: every instance at LOD 0, for tests)
     int pixelParamsFromLod = 2; // rocks drawn at this LOD or coarser read their parameters per pixel,
                                 // finer ones per vertex (3: none); the picture is the same either way

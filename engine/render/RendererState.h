@@ -40,6 +40,7 @@ struct DepthMapCache {
     void set(const glm::mat4& vp, uint64_t c, uint64_t t, const glm::vec3& d) {
         valid = true, viewProj = vp, casters = c, terrain = t, direction = d;
     }
+    float texel = 0.f;  // the rendered map's texel (its bias)
 };
 
 struct Renderer::State {
