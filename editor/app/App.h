@@ -210,7 +210,7 @@ private:
     Playback mPlay;
     double mPlayExact = 0.0;            // the unquantised playhead while playing
     std::set<KeyRef> mKeySel;
-    bool mCurveView = false, mTracksAll = true, mTimelineHovered = false;
+    bool mCurveView = false, mTracksAll = false, mTimelineHovered = false;
     int mTlDrag = 0;                    // 1 keys, 2 box, 3 scrub, 4 a key's value, 5 a tangent (in), 6 (out)
     ImVec2 mTlPress{0, 0};
     Timeline mTlStart;                  // the timeline when the drag began

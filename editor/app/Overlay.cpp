@@ -97,8 +97,8 @@ void App::drawRockOverlay(ImDrawList* dl) {
     } else {
         if (mRepetitionLayer != layer || mRepetitionRevision != w.revision()) refreshRepetition();
         value = mRepetition.score;
-        legendA = "unlike its neighbours";
-        legendB = "a copy of one";
+        legendA = "unlike";
+        legendB = "a copy";
     }
     const ImVec2 o(mViewPos.x, mViewPos.y);
     if (!value.empty()) {
@@ -150,10 +150,11 @@ void App::drawRockOverlay(ImDrawList* dl) {
     dl->AddText(ImVec2(a.x + 6, a.y + 3), IM_COL32(235, 235, 235, 255), title.c_str());
     if (!legendB.empty()) {
         const float y = a.y + ImGui::GetTextLineHeight() + 6;
+        const float step = (W - 12) / 32.f;
         for (int i = 0; i < 32; ++i) {
-            const float u = float(i) / 31.f;
-            const float x = a.x + 6 + u * (W - 12);
-            dl->AddRectFilled(ImVec2(x, y), ImVec2(x + (W - 12) / 31.f + 1, y + 6), mOverlay == 1 ? ramp(u, 255) : heat(u, 255));
+            const float u = (float(i) + 0.5f) / 32.f;
+            const float x = a.x + 6 + float(i) * step;
+            dl->AddRectFilled(ImVec2(x, y), ImVec2(x + step + 0.5f, y + 6), mOverlay == 1 ? ramp(u, 255) : heat(u, 255));
         }
         dl->AddText(ImVec2(a.x + 6, y + 7), IM_COL32(200, 200, 205, 255), legendA.c_str());
         const ImVec2 ts = ImGui::CalcTextSize(legendB.c_str());

@@ -529,6 +529,7 @@ void App::inspector() {
             ImGui::SameLine();
             ImGui::TextDisabled("%zu placed of %zu candidates%s", st.placed, st.candidates, st.saturated ? " (saturated)" : "");
         }
+        repetitionSection(id);
     }
     if (sel.size() >= 1 && sel.front().kind == ObjectKind::LayerInstance) {
         bool anyRecord = false;
@@ -590,7 +591,6 @@ void App::inspector() {
         }
         ImGui::PopID();
     }
-    if (sel.size() == 1 && sel.front().kind == ObjectKind::Layer) repetitionSection(sel.front().id);
 }
 
 void App::historyPanel() {

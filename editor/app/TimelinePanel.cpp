@@ -72,6 +72,7 @@ void App::playbackTick() {
 }
 
 void App::keySelection() {
+    if (mSel.empty()) return;
     const Timeline& tl = mDoc->scene().timeline;
     const float t = snapToFrame(tl, mDoc->world().time());
     Timeline out = tl;
@@ -181,6 +182,7 @@ void App::timelinePanel() {
     }
     ImGui::SameLine(0, 14);
     if (ImGui::RadioButton("Selection", !mTracksAll)) mTracksAll = false;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The tracks of what is selected (every track when nothing is)");
     ImGui::SameLine();
     if (ImGui::RadioButton("All", mTracksAll)) mTracksAll = true;
     ImGui::SameLine(0, 14);

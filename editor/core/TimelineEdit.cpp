@@ -153,7 +153,7 @@ std::vector<size_t> tracksOf(const Timeline& t, const std::vector<Address>& sele
         Result<Address> a = parseAddress(t.tracks[i].target);
         if (!a) continue;
         const Address obj = a->object();
-        bool mine = all && selection.empty();
+        bool mine = selection.empty();  // nothing selected: every track
         for (const Address& s : selection) {
             if (s.object() == obj) mine = true;
             if (s.kind == ObjectKind::LayerInstance && obj.kind == ObjectKind::Layer && obj.id == s.id) mine = true;  // the rock's layer

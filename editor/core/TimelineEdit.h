@@ -40,7 +40,7 @@ Timeline withInterp(const Timeline& t, const std::vector<KeyRef>& keys, KeyInter
 Timeline withSlopes(const Timeline& t, KeyRef key, std::optional<float> in, std::optional<float> out);
 
 // The tracks that belong to the selection: those on a selected object's properties (and, for a
-// scattered rock, on its layer's); all of them when `selection` is empty and `all` is set.
+// scattered rock, on its layer's); all of them when `all` is set or nothing is selected.
 std::vector<size_t> tracksOf(const Timeline& t, const std::vector<Address>& selection, bool all);
 
 // A short label for a track: "stones · coverage", "sun · direction".
