@@ -603,7 +603,7 @@ TEST(EditorBrush, EraseMarksRocksDeletedByIdAndIgnoreRulesPaintsAnySlope) {
     const int li = w.scene().layerIndex(layer);
     BrushSettings bs;
     bs.radius = 6.f;
-    bs.strength = 1.f;
+    bs.eraseShare = 1.f;
     bs.falloff = 0.f;
     const glm::vec2 c(-4.f, 4.f);
     std::vector<uint32_t> under;

@@ -47,7 +47,7 @@ expect-added 1 0 0
 redo
 expect-added 1 5 60
 tool erase
-brush strength 1
+brush share 1
 remember-count 1
 ground-stroke -12 6 12 6 steps=24
 settle

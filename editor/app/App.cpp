@@ -117,6 +117,20 @@ void App::adoptDocument(std::unique_ptr<Document> d) {
     mRefined = false;
     mDirtyView = true;
     mAutosaveClock = 0.0;
+    // The new document's tools: no stroke, no key selection, the preview built from its rock.
+    mStroke.reset();
+    mKeySel.clear();
+    mPlay.playing = false;
+    mPlayExact = mDoc->world().time();
+    mCurveTrack = -1;
+    mTlScroll = 0;
+    mPreviewWorld.reset();
+    mPreviewFailed = false;
+    mThumbs.clear();
+    mPreviewKey.clear();
+    mTexThumbs.clear();
+    mRepetitionRevision = 0;
+    mUnsaved.clear();
 }
 
 Status App::openDocument(const std::string& path, bool offerRecovery, bool report) {
@@ -173,6 +187,7 @@ void App::newDocument() {
 }
 
 bool App::saveDocument() {
+    mUnsaved.clear();  // saving writes the changed presets too
     if (mDoc->path().empty()) {
         mBrowser.open("Save As", fs::current_path().string() + "/level.json", {".json"}, true);
         mBrowserPurpose = 2;
@@ -187,6 +202,7 @@ bool App::saveDocument() {
 }
 
 void App::saveDocumentAs(const std::string& path) {
+    mUnsaved.clear();
     if (Status s = mDoc->saveAs(path); !s) {
         message(s.error(), true);
         return;

@@ -140,6 +140,7 @@ private:
     Status renderPresetInto(const std::string& preset, float coverage, float yaw, float pitch, RenderTarget& target);
     void textureThumbnail(const std::string& path);
     void applyPresetOp(Result<Edit> e);
+    bool presetUnsaved(const std::string& name);  // the document's answer, cached per revision (it reads the file)
 
     // [Overlay.cpp] the repetition view and decorrelate
     void repetitionSection(uint32_t layer);        // in the layer's inspector
@@ -243,7 +244,8 @@ private:
     bool mSweep = false;
     double mSweepStart = 0.0;
     std::string mPresetNameEdit;
-    std::vector<Address> mPresetTargets;  // what was selected before a preset was picked
+    std::vector<Address> mPresetTargets;
+    std::map<std::string, std::pair<uint64_t, bool>> mUnsaved;  // name -> (revision, unsaved)  // what was selected before a preset was picked
     int mPresetRenaming = 0;  // 1 rename, 2 duplicate (the name field is open)
     std::map<std::string, std::unique_ptr<UiImage>> mTexThumbs;  // by path ("" value: failed)
     int mLeftTab = 0, mLeftTabRequest = -1, mBottomTabRequest = -1;

@@ -65,10 +65,9 @@ void App::brushInput(glm::vec2 mouse) {
         BrushTool t = mTool == Tool::Paint ? BrushTool::Paint : mTool == Tool::Erase ? BrushTool::Erase : BrushTool::Deposit;
         BrushSettings s = mBrush;
         // Ctrl inverts: painting erases, erasing paints, the deposit's offset changes sign.
-        if (io.KeyCtrl && t == BrushTool::Paint) t = BrushTool::Erase, s.strength = 1.f;
+        if (io.KeyCtrl && t == BrushTool::Paint) t = BrushTool::Erase;
         else if (io.KeyCtrl && t == BrushTool::Erase) t = BrushTool::Paint;
         else if (io.KeyCtrl && t == BrushTool::Deposit) s.coverage = -s.coverage;
-        if (t == BrushTool::Erase && mTool == Tool::Paint) s.strength = 1.f;
         if (layer == 0 && t != BrushTool::Deposit) {
             message("The brush paints a layer's rocks: add a layer first", true);
             return;
@@ -170,9 +169,9 @@ void App::brushOptions() {
             ImGui::SetTooltip("The density the stroke paints to, where the layer's candidates allow (%s: spacing %.2f m)", current.c_str(),
                               li >= 0 ? double(scene.layers[size_t(li)].spacing) : 0.0);
     } else if (mTool == Tool::Erase) {
-        float share = std::clamp(mBrush.strength, 0.f, 1.f) * 100.f;
-        if (mBrush.strength > 1.f) share = 100.f;
-        if (ImGui::SliderFloat("Strength", &share, 1.f, 100.f, "%.0f%% removed")) mBrush.strength = share / 100.f;
+        float share = std::clamp(mBrush.eraseShare, 0.f, 1.f) * 100.f;
+        if (ImGui::SliderFloat("Strength", &share, 1.f, 100.f, "%.0f%% removed")) mBrush.eraseShare = share / 100.f;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("The share of the rocks under the brush that a stroke removes (evenly spread)");
     }
     ImGui::SliderFloat("Falloff", &mBrush.falloff, 0.f, 1.f, "%.2f");
     if (mTool == Tool::Paint) {

@@ -29,6 +29,8 @@ ImU32 heat(float u, int alpha) {  // repetition: green (unique) to red (copies)
 void App::refreshRepetition() {
     const uint32_t layer = currentLayer();
     if (layer == mRepetitionLayer && mRepetitionRevision == mDoc->world().revision()) return;
+    // While playing every frame is a new revision: keep the figure (it is of the design, not a frame).
+    if (layer == mRepetitionLayer && mPlay.playing && mRepetitionRevision != 0) return;
     mRepetitionLayer = layer;
     mRepetitionRevision = mDoc->world().revision();
     mRepetition = measureRepetition(mDoc->world(), layer);

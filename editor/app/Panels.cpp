@@ -549,7 +549,7 @@ void App::inspector() {
     if (sel.size() == 1 && sel.front().kind == ObjectKind::Preset) {
         const DepositPreset* pr = w.presets().find(sel.front().name);
         if (pr) {
-            ImGui::TextDisabled("%s%s", pr->origin == PresetOrigin::Builtin ? "built-in" : "user", mDoc->presetUnsaved(pr->name) && pr->origin != PresetOrigin::Builtin ? ", unsaved" : "");
+            ImGui::TextDisabled("%s%s", pr->origin == PresetOrigin::Builtin ? "built-in" : "user", pr->origin != PresetOrigin::Builtin && presetUnsaved(pr->name) ? ", unsaved" : "");
             presetPreview(pr->name);
         }
     }

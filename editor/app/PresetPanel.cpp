@@ -135,6 +135,15 @@ void App::refreshThumbnails() {
         else ++it;
 }
 
+bool App::presetUnsaved(const std::string& name) {
+    const uint64_t rev = mDoc->world().revision();
+    auto it = mUnsaved.find(name);
+    if (it != mUnsaved.end() && it->second.first == rev) return it->second.second;
+    const bool u = mDoc->presetUnsaved(name);
+    mUnsaved[name] = {rev, u};
+    return u;
+}
+
 void App::applyPresetOp(Result<Edit> e) {
     if (!e) {
         message(e.error(), true);
@@ -165,6 +174,7 @@ void App::presetPanel() {
     if (ImGui::Button("Save")) {
         if (Status s = mDoc->savePreset(selected); !s) message(s.error(), true);
         else message("Saved preset " + selected + " in " + userPresetDirectory(mDoc->path()));
+        mUnsaved.clear();
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Write it into the scene's \"presets\" folder (atomically)");
     if (mPresetRenaming) {
@@ -244,7 +254,7 @@ void App::presetPanel() {
         }
         ImDrawList* dl = ImGui::GetWindowDrawList();
         if (isSel) dl->AddRect(at, ImVec2(at.x + sz.x, at.y + sz.y), kAccent, 0.f, 0, 3.f);
-        const bool unsaved = mDoc->presetUnsaved(p.name) && p.origin != PresetOrigin::Builtin;
+        const bool unsaved = p.origin != PresetOrigin::Builtin && presetUnsaved(p.name);
         const char* origin = p.origin == PresetOrigin::Builtin ? "built-in" : unsaved ? "unsaved" : "user";
         dl->AddRectFilled(ImVec2(at.x + 2, at.y + 2), ImVec2(at.x + ImGui::CalcTextSize(origin).x + 8, at.y + ImGui::GetTextLineHeight() + 4), IM_COL32(15, 15, 18, 170), 3.f);
         dl->AddText(ImVec2(at.x + 5, at.y + 3), unsaved ? kAccent : IM_COL32(200, 200, 205, 230), origin);

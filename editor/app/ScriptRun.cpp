@@ -495,11 +495,12 @@ Status App::execute(const ScriptCommand& c) {
         else if (t == "deposit") setTool(Tool::Deposit);
         else throw Failure{2, "tool: \"" + t + "\" is not select, paint, erase or deposit"};
         step();
-    } else if (v == "brush") {  // brush NAME VALUE ...: radius strength falloff ignore-rules coverage preset mode layer
+    } else if (v == "brush") {  // brush NAME VALUE ...: radius strength share falloff ignore-rules coverage preset mode layer
         for (size_t i = 0; i + 1 < c.args.size(); i += 2) {
             const std::string& k = c.args[i];
             if (k == "radius") mBrush.radius = num(c, i + 1);
             else if (k == "strength") mBrush.strength = num(c, i + 1);
+            else if (k == "share") mBrush.eraseShare = num(c, i + 1);
             else if (k == "falloff") mBrush.falloff = num(c, i + 1);
             else if (k == "ignore-rules") mBrush.ignoreRules = c.args[i + 1] == "on" || c.args[i + 1] == "true";
             else if (k == "coverage") mBrush.coverage = num(c, i + 1);

@@ -553,7 +553,10 @@ void App::timelinePanel() {
 
 const std::vector<Address>& App::visibleRocks() {
     const World& w = mDoc->world();
-    if (mVisibleRevision != w.revision() || !(mVisibleCam == mCam)) {
+    // Playing changes the revision every frame but not which rocks show (an id pass a frame
+    // would halve the frame rate): the set is kept while the view stays.
+    const bool stale = !(mVisibleCam == mCam) || (mVisibleRevision != w.revision() && !mPlay.playing);
+    if (stale) {
         mVisibleRevision = w.revision();
         mVisibleCam = mCam;
         const int W = int(mViewSize.x), H = int(mViewSize.y);

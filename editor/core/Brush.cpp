@@ -133,7 +133,7 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
         wm = std::max(wm, wt);
         const Address a = Address::scattered(mLayer, s.id);
         if (mTool == BrushTool::Erase) {
-            if (eraseNumber(L, s.id) < std::clamp(mS.strength, 0.f, 1.f) * wm) edits.push_back(setProperty(a.with("", "deleted"), true));
+            if (eraseNumber(L, s.id) < std::clamp(mS.eraseShare, 0.f, 1.f) * wm) edits.push_back(setProperty(a.with("", "deleted"), true));
             continue;
         }
         const InstanceOverride* o = s.overrideIndex >= 0 ? &L.overrides[size_t(s.overrideIndex)] : nullptr;

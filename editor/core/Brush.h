@@ -31,7 +31,8 @@ enum class DepositBrushMode { Coverage, Preset };
 
 struct BrushSettings {
     float radius = 4.f;      // m
-    float strength = 10.f;   // paint: rocks per 100 m² at the centre; erase: the share removed (0-1)
+    float strength = 10.f;   // paint: rocks per 100 m² at the centre
+    float eraseShare = 1.f;  // erase: the share of the rocks under the brush removed (0-1)
     float falloff = 0.5f;    // 0: a hard edge; 1: the weight falls from the centre to the rim
     bool ignoreRules = false;// paint: skip the slope, altitude and no-overlap rules
     DepositBrushMode depositMode = DepositBrushMode::Coverage;
