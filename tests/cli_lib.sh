@@ -15,3 +15,14 @@ run() {  # name expected_rc expected_stderr (exact line for rc != 0, "" to only 
     elif [[ -n $text && $err != *"$text"* ]]; then bad "$name: stderr '$err' lacks '$text'"; return; fi
     ok "$name"
 }
+# An X server (Xvfb) of our own for the editor's tests: -displayfd picks a free display; sets
+# DISPLAY and kills the server when the test exits. Usage: start_xvfb OUT_DIR
+start_xvfb() {
+    local out=$1
+    Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$out/display" 2>"$out/xvfb.log" &
+    xvfb_pid=$!
+    trap 'kill $xvfb_pid 2>/dev/null' EXIT
+    for _ in $(seq 1 100); do [[ -s $out/display ]] && break; sleep 0.05; done
+    [[ -s $out/display ]] || { echo "FAIL Xvfb did not start: $(cat "$out/xvfb.log")"; exit 1; }
+    export DISPLAY=:$(head -1 "$out/display")
+}

@@ -16,12 +16,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/cli_lib.sh"
 rm -rf "$out"; mkdir -p "$out"
 export XDG_CONFIG_HOME=$out/config XDG_STATE_HOME=$out/state
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$out/display" 2>"$out/xvfb.log" &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null' EXIT
-for _ in $(seq 1 100); do [[ -s $out/display ]] && break; sleep 0.05; done
-[[ -s $out/display ]] || { echo "FAIL Xvfb did not start: $(cat "$out/xvfb.log")"; exit 1; }
-export DISPLAY=:$(head -1 "$out/display")
+start_xvfb "$out"
 
 # 1. The brush.
 cat >"$out/brush.txt" <<SCRIPT

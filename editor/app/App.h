@@ -98,6 +98,7 @@ private:
     glm::vec2 project(glm::vec3 p, bool* inFront = nullptr) const;  // viewport pixels
     void ray(glm::vec2 pixel, glm::vec3& origin, glm::vec3& dir) const;
     void drawHighlights(ImDrawList* dl);
+    std::vector<ImVec2> rockOutline(const glm::mat4& model) const;  // a rock's silhouette hull, window pixels
     void updateHiddenRows();
     // The gizmo
     glm::vec3 gizmoPivot() const;

@@ -107,37 +107,13 @@ void App::drawRockOverlay(ImDrawList* dl) {
         const std::vector<Address>& vis = visibleRocks();
         const InstanceTable& t = w.table();
         const size_t rb = t.layerBegin[size_t(li)];
-        const std::vector<glm::vec3>& pts = w.rock().supportPoints;
-        std::vector<glm::vec2> p, hull;
         int drawn = 0;
         for (const Address& a : vis) {
             if (a.kind != ObjectKind::LayerInstance || a.id != layer) continue;
             const long r = w.rowOf(a);
             if (r < 0 || size_t(r) < rb || size_t(r) - rb >= value.size() || ++drawn > 20000) continue;
-            const glm::mat4& M = t.model[size_t(r)];
-            p.clear();
-            bool front = true;
-            for (const glm::vec3& q : pts) {
-                bool f = true;
-                p.push_back(project(glm::vec3(M * glm::vec4(q, 1.f)), &f));
-                front = front && f;
-            }
-            if (!front || p.size() < 3) continue;
-            std::sort(p.begin(), p.end(), [](const glm::vec2& x, const glm::vec2& y) { return x.x < y.x || (x.x == y.x && x.y < y.y); });
-            hull.assign(2 * p.size(), glm::vec2(0.f));
-            size_t k = 0;
-            auto cross = [](glm::vec2 O, glm::vec2 A, glm::vec2 B) { return (A.x - O.x) * (B.y - O.y) - (A.y - O.y) * (B.x - O.x); };
-            for (size_t i = 0; i < p.size(); ++i) {
-                while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-                hull[k++] = p[i];
-            }
-            for (size_t i = p.size() - 1, tt = k + 1; i > 0; --i) {
-                while (k >= tt && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
-                hull[k++] = p[i - 1];
-            }
-            if (k < 4) continue;
-            std::vector<ImVec2> poly(k - 1);
-            for (size_t i = 0; i + 1 < k; ++i) poly[i] = ImVec2(o.x + hull[i].x, o.y + hull[i].y);
+            const std::vector<ImVec2> poly = rockOutline(t.model[size_t(r)]);
+            if (poly.empty()) continue;
             const float v = value[size_t(r) - rb];
             const ImU32 c = mOverlay == 1 ? ramp(v, 150) : heat(v, 150);
             dl->AddConvexPolyFilled(poly.data(), int(poly.size()), c);

@@ -437,43 +437,48 @@ void App::endGizmoDrag() {
     mDrag = Handle::None;
 }
 
+std::vector<ImVec2> App::rockOutline(const glm::mat4& M) const {
+    // The convex hull of the rock's extreme points (RockAsset::supportPoints, on its surface) as
+    // the view projects them, which hugs its silhouette; in window pixels. Empty when any point
+    // is behind the eye.
+    const std::vector<glm::vec3>& pts = mDoc->world().rock().supportPoints;
+    std::vector<glm::vec2> p;
+    p.reserve(pts.size());
+    for (const glm::vec3& q : pts) {
+        bool f = true;
+        p.push_back(project(glm::vec3(M * glm::vec4(q, 1.f)), &f));
+        if (!f) return {};
+    }
+    if (p.size() < 3) return {};
+    // Andrew's monotone chain.
+    std::sort(p.begin(), p.end(), [](const glm::vec2& x, const glm::vec2& y) { return x.x < y.x || (x.x == y.x && x.y < y.y); });
+    std::vector<glm::vec2> hull(2 * p.size(), glm::vec2(0.f));
+    size_t k = 0;
+    auto cross = [](glm::vec2 O, glm::vec2 A, glm::vec2 B) { return (A.x - O.x) * (B.y - O.y) - (A.y - O.y) * (B.x - O.x); };
+    for (size_t i = 0; i < p.size(); ++i) {
+        while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+        hull[k++] = p[i];
+    }
+    for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+        while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
+        hull[k++] = p[i - 1];
+    }
+    if (k < 4) return {};
+    std::vector<ImVec2> line(k - 1);
+    for (size_t i = 0; i + 1 < k; ++i) line[i] = ImVec2(mViewPos.x + hull[i].x, mViewPos.y + hull[i].y);
+    return line;
+}
+
 void App::drawHighlights(ImDrawList* dl) {
-    // Each selected rock outlined: the convex hull of its extreme points (RockAsset::supportPoints,
-    // on the rock's surface) as the view projects them, which hugs its silhouette.
+    // Each selected rock outlined (rockOutline).
     const World& w = mDoc->world();
-    const std::vector<glm::vec3>& pts = w.rock().supportPoints;
-    const ImVec2 o(mViewPos.x, mViewPos.y);
     int drawn = 0;
-    std::vector<glm::vec2> p, hull;
     for (const Address& a : mSel.items()) {
         if (!isRock(a) || ++drawn > 4000) continue;
         const long r = w.rowOf(a);
         if (r < 0) continue;
-        const glm::mat4& M = w.table().model[size_t(r)];
-        p.clear();
-        bool front = true;
-        for (const glm::vec3& q : pts) {
-            bool f = true;
-            p.push_back(project(glm::vec3(M * glm::vec4(q, 1.f)), &f));
-            front = front && f;
-        }
-        if (!front || p.size() < 3) continue;
-        // Andrew's monotone chain.
-        std::sort(p.begin(), p.end(), [](const glm::vec2& x, const glm::vec2& y) { return x.x < y.x || (x.x == y.x && x.y < y.y); });
-        hull.assign(2 * p.size(), glm::vec2(0.f));
-        size_t k = 0;
-        auto cross = [](glm::vec2 O, glm::vec2 A, glm::vec2 B) { return (A.x - O.x) * (B.y - O.y) - (A.y - O.y) * (B.x - O.x); };
-        for (size_t i = 0; i < p.size(); ++i) {
-            while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-            hull[k++] = p[i];
-        }
-        for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-            while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
-            hull[k++] = p[i - 1];
-        }
-        if (k < 4) continue;
-        std::vector<ImVec2> line(k - 1);
-        for (size_t i = 0; i + 1 < k; ++i) line[i] = ImVec2(o.x + hull[i].x, o.y + hull[i].y);
+        const std::vector<ImVec2> line = rockOutline(w.table().model[size_t(r)]);
+        if (line.empty()) continue;
         dl->AddPolyline(line.data(), int(line.size()), IM_COL32(20, 12, 0, 200), ImDrawFlags_Closed, 4.f * mScale);
         dl->AddPolyline(line.data(), int(line.size()), kAccent, ImDrawFlags_Closed, 2.f * mScale);
     }
