@@ -11,4 +11,5 @@ for f in editor editor-gizmo-move editor-gizmo-rotate editor-gizmo-scale editor-
          editor-brush editor-presets editor-timeline editor-repetition; do
     oiiotool docs/$f.png --ch R,G,B --attrib Compression jpeg:88 -o docs/$f.jpg && rm docs/$f.png
 done
+rm -f docs/*.bak  # the atomic writes' previous versions
 ls -la docs/editor*

@@ -506,10 +506,18 @@ void App::modals() {
         } else if (mBrowserPurpose == 3) {
             mShotPath = chosen;
         } else if (mBrowserPurpose == 4) {
-            // A path property: relative to the scene's folder when the scene has one.
+            // A path property: relative to the file that holds it — the scene, or for a preset's
+            // texture slot the preset's file (absolute while the preset has none).
             std::string v = chosen;
-            if (!mDoc->path().empty()) {
-                const fs::path rel = fs::path(chosen).lexically_relative(fs::absolute(mDoc->path()).parent_path());
+            std::string holder = mDoc->path();
+            const SetProperty* first = std::get_if<SetProperty>(&mPathEdit.op);
+            if (const auto* b = std::get_if<EditBatch>(&mPathEdit.op); b && !b->edits.empty()) first = std::get_if<SetProperty>(&b->edits.front().op);
+            if (first && first->address.kind == ObjectKind::Preset) {
+                const DepositPreset* p = mDoc->world().presets().find(first->address.name);
+                holder = p ? p->path : std::string();
+            }
+            if (!holder.empty()) {
+                const fs::path rel = fs::path(chosen).lexically_relative(fs::absolute(holder).parent_path());
                 if (!rel.empty()) v = rel.string();
             }
             auto set = [&](Edit& e, auto& self) -> void {

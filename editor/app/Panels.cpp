@@ -513,6 +513,7 @@ void App::inspector() {
                 break;
             }
             case ObjectKind::Camera: title = "Camera " + a.name; break;
+            case ObjectKind::Preset: title = "Preset " + a.name; break;
             default: title = a.str(); break;
         }
     }
