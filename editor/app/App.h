@@ -247,7 +247,8 @@ private:
     std::string mPresetNameEdit;
     std::vector<Address> mPresetTargets;
     std::map<std::string, std::pair<uint64_t, bool>> mUnsaved;  // name -> (revision, unsaved)  // what was selected before a preset was picked
-    int mPresetRenaming = 0;  // 1 rename, 2 duplicate (the name field is open)
+    int mPresetRenaming = 0;
+    bool mPresetNameFocus = false;  // 1 rename, 2 duplicate (the name field is open)
     std::map<std::string, std::unique_ptr<UiImage>> mTexThumbs;  // by path ("" value: failed)
     int mLeftTab = 0, mLeftTabRequest = -1, mBottomTabRequest = -1;
     // Repetition

@@ -160,10 +160,10 @@ void App::presetPanel() {
     // The operations on the selected preset.
     const DepositPreset* sp = selected.empty() ? nullptr : lib.find(selected);
     ImGui::BeginDisabled(!sp);
-    if (ImGui::Button("Duplicate")) mPresetRenaming = 2, mPresetNameEdit = freePresetName(lib, selected);
+    if (ImGui::Button("Duplicate")) mPresetRenaming = 2, mPresetNameEdit = freePresetName(lib, selected), mPresetNameFocus = true;
     ImGui::SameLine();
     ImGui::BeginDisabled(sp && sp->origin == PresetOrigin::Builtin);
-    if (ImGui::Button("Rename")) mPresetRenaming = 1, mPresetNameEdit = selected;
+    if (ImGui::Button("Rename")) mPresetRenaming = 1, mPresetNameEdit = selected, mPresetNameFocus = true;
     ImGui::SameLine();
     if (ImGui::Button("Delete")) {
         applyPresetOp(deletePresetEdit(mDoc->world(), selected));
@@ -179,6 +179,7 @@ void App::presetPanel() {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Write it into the scene's \"presets\" folder (atomically)");
     if (mPresetRenaming) {
         ImGui::SetNextItemWidth(-70 * mScale);
+        if (mPresetNameFocus) ImGui::SetKeyboardFocusHere(), mPresetNameFocus = false;  // type the name at once
         const bool enter = ImGui::InputText("##presetname", &mPresetNameEdit, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
         ImGui::SameLine();
         if (enter || ImGui::Button("OK")) {
