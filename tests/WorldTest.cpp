@@ -172,3 +172,104 @@ TEST(World, AddressesOfRowsAndRowsOfAddresses) {
     ASSERT_FALSE(far);
     EXPECT_NE(far.error().find("has no candidate 99999999"), std::string::npos) << far.error();
 }
+
+// The editor's edits at the engine's level (built without editor/, so they run under the
+// sanitizers too): a painted override places a candidate the density refused and the layer's
+// rules still decide; a painted rock with the rules off ignores them; a whole timeline set and
+// undone; a preset inserted, given to a layer, refused deletion while used, erased; every step
+// checked against a table built from scratch, and undone to the byte.
+TEST(World, PaintedRocksTimelinesAndPresetEditsMatchARebuildAndUndoToTheByte) {
+    std::unique_ptr<World> w = quickWorld(false);
+    ASSERT_TRUE(w);
+    const std::string original = documentText(*w);
+    std::vector<Edit> undo;
+    auto apply = [&](const Edit& e) {
+        Result<Edit> inv = w->apply(e);
+        EXPECT_TRUE(inv) << (inv ? "" : inv.error());
+        if (inv) undo.push_back(*inv);
+        EXPECT_EQ(w->table(), w->rebuiltTable());
+        return bool(inv);
+    };
+    // A candidate of layer 3 the density refused, on ground its rules allow, clear of others.
+    const int li = w->scene().layerIndex(3);
+    const ScatterLayer& L = w->scene().layers[size_t(li)];
+    const std::vector<glm::vec2>& cand = *w->candidatesOf(size_t(li));
+    const double per100 = double(cand.size()) / (double(w->terrain()->size()) * w->terrain()->size()) * 100.0;
+    uint32_t pick = UINT32_MAX;
+    for (uint32_t k = 0; k < cand.size() && pick == UINT32_MAX; ++k) {
+        if (candidateAcceptance(L, k) < L.density / per100) continue;  // the density places it already
+        const glm::vec2 p = cand[k];
+        const float slope = glm::degrees(std::acos(w->terrain()->normal(p.x, p.y).y));
+        if (slope > L.slope.y - 2.f) continue;
+        const float r = candidateFootprint(L, k, w->rock().radius);
+        bool clear = true;
+        const size_t e = w->scatter().layerBegin[size_t(li) + 1];
+        for (size_t i = 0; i < e && clear; ++i)
+            clear = glm::length(glm::vec2(w->scatter().footprints[i].x, w->scatter().footprints[i].y) - p) >= w->scatter().footprints[i].z + r;
+        if (clear) pick = k;
+    }
+    ASSERT_NE(pick, UINT32_MAX);
+    const size_t before = w->scatter().stats[size_t(li)].placed;
+    InstanceOverride rec;
+    rec.id = pick;
+    rec.painted = true;
+    ASSERT_TRUE(apply(Edit{InsertOverride{3, rec, L.overrides.size()}, "paint"}));
+    EXPECT_EQ(w->scatter().stats[size_t(li)].placed, before + 1);
+    EXPECT_EQ(w->scatter().stats[size_t(li)].painted, 1u);
+    EXPECT_GE(w->rowOf(Address::scattered(3, pick)), 0);
+    // Saved and read back, it is still painted.
+    Result<Scene> back = parseScene(serializeScene(w->scene()), w->scene().path);
+    ASSERT_TRUE(back) << back.error();
+    ASSERT_TRUE(back->layers[size_t(li)].findOverride(pick));
+    EXPECT_TRUE(back->layers[size_t(li)].findOverride(pick)->painted);
+    // On a slope the layer refuses, painting places nothing unless the rules are off.
+    uint32_t steep = UINT32_MAX;
+    for (uint32_t k = 0; k < cand.size() && steep == UINT32_MAX; ++k) {
+        const glm::vec2 p = cand[k];
+        if (glm::degrees(std::acos(w->terrain()->normal(p.x, p.y).y)) > L.slope.y + 5.f && !w->scene().layers[size_t(li)].findOverride(k)) steep = k;
+    }
+    ASSERT_NE(steep, UINT32_MAX);
+    rec.id = steep;
+    ASSERT_TRUE(apply(Edit{InsertOverride{3, rec, w->scene().layers[size_t(li)].overrides.size()}, "paint"}));
+    EXPECT_LT(w->rowOf(Address::scattered(3, steep)), 0) << "the slope rule still holds for a painted rock";
+    ASSERT_TRUE(apply(setProperty(Address::scattered(3, steep).with("", "ignore_rules"), true)));
+    EXPECT_GE(w->rowOf(Address::scattered(3, steep)), 0) << "ignore_rules places it";
+    // A timeline set as a whole; what the reader refuses is refused.
+    Timeline t;
+    Track tr;
+    tr.target = "layers/3/deposit/coverage";
+    Key k0, k1;
+    k0.time = 0.f, k0.value = 0.f;
+    k1.time = 4.f, k1.value = 1.f;
+    tr.keys = {k0, k1};
+    tr.spread.field = SpreadField::Altitude;
+    tr.spread.duration = 1.f;
+    t.tracks.push_back(tr);
+    ASSERT_TRUE(apply(Edit{SetTimeline{t}, "keys"}));
+    w->evaluate(2.f);
+    EXPECT_EQ(w->table(), w->rebuiltTable());
+    EXPECT_EQ(w->spreadOffsets(3).size(), w->scatter().stats[size_t(li)].placed);
+    Timeline bad = t;
+    bad.tracks[0].keys[1].time = 0.f;  // a duplicate time
+    EXPECT_FALSE(w->apply(Edit{SetTimeline{bad}, "bad"}));
+    // A preset: inserted, given to the layer, refused deletion while used.
+    DepositPreset p = *w->presets().find("snow");
+    p.name = "ice";
+    p.origin = PresetOrigin::User;
+    p.params.depositColor = glm::vec3(0.7f, 0.85f, 1.f);
+    ASSERT_TRUE(apply(Edit{InsertPreset{p, w->presets().size()}, "preset"}));
+    ASSERT_TRUE(apply(setProperty(Address::layer(3).with("deposit", "preset"), std::string("ice"))));
+    EXPECT_EQ(w->table().preset[w->table().layerBegin[size_t(li)]], w->presets().indexOf("ice"));
+    Result<Edit> refused = w->apply(Edit{ErasePreset{"ice"}, "erase"});
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().find("layers/3/deposit/preset"), std::string::npos) << refused.error();
+    EXPECT_FALSE(w->apply(Edit{ErasePreset{"snow"}, "erase"})) << "a built-in cannot be deleted";
+    // Undo everything: the document as it was, the table as built from scratch.
+    for (auto it = undo.rbegin(); it != undo.rend(); ++it) {
+        Result<Edit> r = w->apply(*it);
+        ASSERT_TRUE(r) << r.error();
+    }
+    EXPECT_EQ(documentText(*w), original);
+    EXPECT_EQ(w->table(), w->rebuiltTable());
+    EXPECT_FALSE(w->presets().find("ice"));
+}
