@@ -76,29 +76,31 @@ add_dependencies(scree_window_test content)
 add_test(NAME window_context COMMAND xvfb-run -a -s "-screen 0 640x480x24" $<TARGET_FILE:scree_window_test>)
 set_tests_properties(window_context PROPERTIES LABELS gl ENVIRONMENT "${GL_ENV}")
 
+# COST (the seconds a run takes under the sanitizers) starts the long tests first in a fresh
+# build, which has no timing history yet, so the last minutes do not run on one core.
 add_test(NAME cli_render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli $<TARGET_FILE:scree_image_check>)
-set_tests_properties(cli_render PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
+set_tests_properties(cli_render PROPERTIES LABELS cli COST 170 ENVIRONMENT "${GL_ENV}")
 
 add_test(NAME cli_sequence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sequence_test.sh
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_sequence)
-set_tests_properties(cli_sequence PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
+set_tests_properties(cli_sequence PROPERTIES LABELS cli COST 150 ENVIRONMENT "${GL_ENV}")
 
 add_test(NAME cli_terrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_terrain_test.sh
   $<TARGET_FILE:scree-terrain> $<TARGET_FILE:scree-render> ${Python3_EXECUTABLE} ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_terrain
   $<TARGET_FILE:scree_image_check>)
-set_tests_properties(cli_terrain PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
+set_tests_properties(cli_terrain PROPERTIES LABELS cli COST 40 ENVIRONMENT "${GL_ENV}")
 
 add_executable(scree_layout_dump layout_dump.cpp)
 target_link_libraries(scree_layout_dump PRIVATE scree_engine TBB::tbb)
 add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
   $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_layout_dump> ${SCREE_CONTENT_DIR}/scenes/default.json
   ${CMAKE_CURRENT_BINARY_DIR}/determinism)
-set_tests_properties(determinism PROPERTIES LABELS cli ENVIRONMENT "${GL_ENV}")
+set_tests_properties(determinism PROPERTIES LABELS cli COST 70 ENVIRONMENT "${GL_ENV}")
 
 # The bad-input corpus: generated into the build tree, every file fed through scree-render.
 add_test(NAME bad_input_corpus COMMAND sh -c "\"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/generate.py\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\" \"${SCREE_CONTENT_DIR}\" && \"${Python3_EXECUTABLE}\" \"${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py\" \"$<TARGET_FILE:scree-render>\" \"${CMAKE_CURRENT_BINARY_DIR}/corpus\"")
-set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900 ENVIRONMENT "${SAN_ENV}")
+set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900 COST 180 ENVIRONMENT "${SAN_ENV}")
 
 # The editor's logic, without a window (the engine-only build, CI's sanitizer copy, has no editor/).
 if(TARGET scree_editor_core)

@@ -227,3 +227,49 @@ TEST(Subdivision, NonManifoldCageIsSmoothedIntoAFiniteSurface) {
         EXPECT_NEAR(glm::length(v.normal), 1.f, 1e-3f);
     }
 }
+
+TEST(Subdivision, NonFiniteOrHugeCageCoordinatesAreRefusedByName) {
+    // A cage built in code (not read from an OBJ, whose reader already refuses these) is checked
+    // by the subdivision itself: a NaN, an infinity or a coordinate past 1e6 would make the limit
+    // derivatives overflow and the renderer draw NaN.
+    const float bad[] = {std::nanf(""), INFINITY, -INFINITY, 3e30f, -1.5e6f};
+    for (float x : bad) {
+        PolyMesh c = cube(true);
+        c.positions[6].y = x;
+        Result<TriMesh> m = subdivide(c, {.level = 1}, "cage.obj");
+        ASSERT_FALSE(m) << x;
+        EXPECT_EQ(m.error(), "cage.obj: vertex 7 is not a finite position within +-1e6") << x;
+        c = cube(true);
+        c.uvs[2].x = x;
+        m = subdivide(c, {.level = 1}, "cage.obj");
+        ASSERT_FALSE(m) << x;
+        EXPECT_EQ(m.error(), "cage.obj: texture coordinate 3 is not finite within +-1e6") << x;
+    }
+    // The limit itself is fine at 1e6.
+    PolyMesh c = cube(true);
+    for (glm::vec3& p : c.positions) p *= 1e6f;
+    Result<TriMesh> m = subdivide(c, {.level = 2}, "big.obj");
+    ASSERT_TRUE(m) << m.error();
+    EXPECT_NEAR(m->boundsMax.x, 1e6f * 0.8f, 1e6f * 0.2f);  // the limit of a cube lies inside it
+}
+
+TEST(Subdivision, NearlyDegenerateUvsStillGiveAUnitTangentFrame) {
+    // One face's texture chart squeezed to 1e-6 by 1e-11, on a cage at the largest allowed scale:
+    // dP/du is about 1e12 there, the UV determinant about 1e-17. (The cage limits keep dP/du far
+    // from float overflow: below 1e36.) The tangent must still be a finite unit vector in the
+    // surface plane, on every vertex.
+    Result<PolyMesh> c = parseObj(
+        "v -1e6 -1e6 -1e6\nv 1e6 -1e6 -1e6\nv 1e6 1e6 -1e6\nv -1e6 1e6 -1e6\nv -1e6 -1e6 1e6\nv 1e6 -1e6 1e6\nv 1e6 1e6 1e6\nv -1e6 1e6 1e6\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0 0\nvt 0.000001 0\nvt 0.000001 0.00000000001\nvt 0 0.00000000001\n"
+        "f 5/5 6/6 7/7 8/8\nf 2/1 1/2 4/3 3/4\nf 6/1 2/2 3/3 7/4\nf 1/1 5/2 8/3 4/4\nf 8/1 7/2 3/3 4/4\nf 1/1 2/2 6/3 5/4\n",
+        "thin.obj");
+    ASSERT_TRUE(c) << c.error();
+    Result<TriMesh> m = subdivide(*c, {.level = 2}, "thin.obj");
+    ASSERT_TRUE(m) << m.error();
+    for (const Vertex& v : m->vertices) {
+        const glm::vec3 t(v.tangent);
+        ASSERT_TRUE(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z));
+        EXPECT_NEAR(glm::length(t), 1.f, 1e-3f);
+        EXPECT_NEAR(glm::dot(t, v.normal), 0.f, 1e-3f);
+    }
+}

@@ -8,6 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 budget=${1:-60}
 bash tools/setup.sh --dev
+export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true  # hits across checkouts, as in tools/test.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_FUZZ=ON >/dev/null
 cmake --build build-fuzz -j2
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1

@@ -28,6 +28,11 @@ run_ctest() {  # build-dir ctest-args...
     return $rc
 }
 
+# ccache hits across checkouts (CI builds a fresh clone at another path): paths are hashed
+# relative to the checkout, and the working directory is left out of the hash (it only names
+# the compile directory in the debug information).
+export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true
+
 echo "== normal build" >&2
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j2
@@ -44,7 +49,6 @@ if [[ $full -eq 1 ]]; then
         tar --exclude='./build*' --exclude=./editor -cf - . | tar -C build-asan-src -xf -
     fi
     [[ ! -e build-asan-src/editor ]] || { echo "test.sh: editor/ was copied" >&2; exit 1; }
-    export CCACHE_BASEDIR=$PWD
     cmake -S build-asan-src -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_SANITIZE=ON >/dev/null
     cmake --build build-asan -j2
     # The sanitizer options (and tests/lsan.supp) are set per test by tests/CMakeLists.txt.

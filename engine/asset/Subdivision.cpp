@@ -33,6 +33,17 @@ Status validateCage(const PolyMesh& cage, const std::string& name) {
         total += static_cast<size_t>(n);
     }
     if (total != cage.faceIndices.size()) return makeError(name + ": face index count mismatch");
+    auto inRange = [](float x) { return std::isfinite(x) && std::fabs(x) <= kMaxCageCoordinate; };
+    for (size_t i = 0; i < cage.positions.size(); ++i) {
+        const glm::vec3& p = cage.positions[i];
+        if (!inRange(p.x) || !inRange(p.y) || !inRange(p.z))
+            return makeError(name + ": vertex " + std::to_string(i + 1) + " is not a finite position within +-1e6");
+    }
+    for (size_t i = 0; i < cage.uvs.size(); ++i) {
+        const glm::vec2& t = cage.uvs[i];
+        if (!inRange(t.x) || !inRange(t.y))
+            return makeError(name + ": texture coordinate " + std::to_string(i + 1) + " is not finite within +-1e6");
+    }
     for (int i : cage.faceIndices)
         if (i < 0 || static_cast<size_t>(i) >= cage.positions.size()) return makeError(name + ": vertex index out of range");
     if (cage.hasUvs()) {
@@ -235,6 +246,18 @@ Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& d, const 
                     out.indices.insert(out.indices.end(), {a, b, c, a, c, e});
                 }
         }
+    }
+    // The guarantee the renderer relies on (a NaN would blank a whole instance, or its shadow):
+    // checked here once rather than trusted to every corner of the patch evaluation above.
+    for (size_t i = 0; i < out.vertices.size(); ++i) {
+        const Vertex& v = out.vertices[i];
+        const float* f = &v.position.x;
+        static_assert(sizeof(Vertex) == 12 * sizeof(float), "position, normal, tangent, uv: 12 floats");
+        bool finite = true;
+        for (int k = 0; k < 12; ++k) finite = finite && std::isfinite(f[k]);
+        if (!finite || std::fabs(glm::length(v.normal) - 1.f) > 1e-3f)
+            return makeError(name + ": the limit surface has no finite position or frame at vertex " + std::to_string(i + 1) +
+                             " of " + std::to_string(out.vertices.size()) + " (degenerate cage?)");
     }
     out.computeBounds();
     return out;

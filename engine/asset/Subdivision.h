@@ -16,11 +16,17 @@ namespace scree {
 
 constexpr int kMaxSubdivisionLevel = 6;
 constexpr size_t kMaxSubdividedQuads = 4u << 20;
+// Cage positions and texture coordinates beyond this are refused (the OBJ reader's limit too):
+// the limit derivatives and their products stay well inside float range.
+constexpr float kMaxCageCoordinate = 1e6f;
 
 struct SubdivisionDesc {
     int level = 2;
 };
 
+// Every attribute of every vertex it returns is finite, the normals of unit length; a cage on
+// which that cannot be had (non-finite or out-of-range coordinates, or a limit surface that
+// evaluates to no number) is an error naming `name`.
 Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& desc, const std::string& name);
 
 // The number of faces after `level` uniform Catmull-Clark steps, from Far's uniform refiner.

@@ -381,7 +381,11 @@ int main(int argc, char** argv) {
             Scene s = withRocks(*scene, 100000);
             Track tr;
             tr.target = "layers/1/deposit/coverage";
-            tr.keys = {Key{0.f, PropValue(0.f)}, Key{4.f, PropValue(0.8f)}};
+            Key k0, k1;
+            k0.value = PropValue(0.f);
+            k1.time = 4.f;
+            k1.value = PropValue(0.8f);
+            tr.keys = {k0, k1};
             tr.spread.field = SpreadField::Random;
             tr.spread.duration = 2.f;
             s.timeline.duration = 6.f;
