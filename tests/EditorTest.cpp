@@ -139,7 +139,7 @@ TEST(EditorDocument, AutosaveWritesARecoveryFileThatBringsTheEditsBack) {
     ASSERT_TRUE(d->autosave());  // clean: nothing to write
     EXPECT_FALSE(fs::exists(d->recoveryPath()));
     ASSERT_TRUE(d->apply(setProperty(Address::layer(1).with("deposit", "coverage"), 0.9f)));
-    ASSERT_TRUE(d->apply(Edit{InsertInstance{Instance{.id = 77, .position = {1, 2, 3}}, 0}, "Add"}));
+    ASSERT_TRUE(d->apply(Edit{InsertInstance{Instance{.id = 77, .position = {1, 2, 3}, .deposit = {}}, 0}, "Add"}));
     ASSERT_TRUE(d->autosave());
     EXPECT_EQ(d->recoveryPath(), d->path() + ".recovery");
     EXPECT_TRUE(Document::hasRecovery(d->path()));
@@ -475,7 +475,7 @@ TEST(EditorInspector, SectionsMixedValuesMultiEditAndReset) {
     EXPECT_TRUE(secs[0].background);
     EXPECT_TRUE(secs[1].background);
     // Rocks of both kinds share their deposit only.
-    ASSERT_TRUE(d->apply(Edit{InsertInstance{Instance{.id = 5}, 0}, "Add"}));
+    ASSERT_TRUE(d->apply(Edit{InsertInstance{Instance{.id = 5, .deposit = {}}, 0}, "Add"}));
     secs = sectionsFor(w, {a, Address::instance(5)});
     ASSERT_EQ(secs.size(), 1u);
     EXPECT_TRUE(secs[0].deposit);
@@ -679,7 +679,9 @@ TEST(EditorBrush, DepositBrushOffsetsCoverageOnceAndPaintsPresets) {
     BrushStroke stroke(BrushTool::Deposit, layer, bs);
     ASSERT_TRUE(doc->applyGrouped(stroke.dab(w, c), "Paint deposit"));
     Edit again = stroke.dab(w, c + glm::vec2(0.5f, 0.f));  // the same rock, a second dab: no more
-    if (!std::get<EditBatch>(again.op).edits.empty()) ASSERT_TRUE(doc->applyGrouped(again, "Paint deposit"));
+    if (!std::get<EditBatch>(again.op).edits.empty()) {
+        ASSERT_TRUE(doc->applyGrouped(again, "Paint deposit"));
+    }
     doc->seal();
     EXPECT_NEAR(w.table().deposit[size_t(w.rowOf(rock))].coverage, std::min(1.f, c0 + 0.3f), 1e-5f);
     EXPECT_EQ(doc->history().undoSteps().size(), 1u);
@@ -785,6 +787,36 @@ TEST(EditorTimeline, PlaybackFollowsTheClockInWholeFramesLoopsAndStops) {
     t.duration = 10.f;
     for (int i = 0; i < 150; ++i) shown = advancePlayhead(p, t, exact, 1.0 / 60.0, &exact);
     EXPECT_FLOAT_EQ(shown, 2.5f);
+}
+
+TEST(EditorTimeline, TheRulerZoomsAboutTheCursorAndPansInsideTheDuration) {
+    Timeline t;
+    t.fps = 24.f;
+    t.duration = 10.f;
+    // Empty: the whole duration.
+    EXPECT_EQ(resolvedView({}, t), (TimeView{0.f, 10.f}));
+    // Zooming in twice about 7.5 s keeps 7.5 s at the same place across the ruler (75 %).
+    TimeView v = zoomedView({}, t, 7.5f, 0.5f);
+    EXPECT_FLOAT_EQ(v.t1 - v.t0, 5.f);
+    EXPECT_NEAR((7.5f - v.t0) / (v.t1 - v.t0), 0.75f, 1e-5f);
+    v = zoomedView(v, t, 7.5f, 0.5f);
+    EXPECT_FLOAT_EQ(v.t1 - v.t0, 2.5f);
+    EXPECT_NEAR((7.5f - v.t0) / (v.t1 - v.t0), 0.75f, 1e-5f);
+    // Panning stops at the ends and keeps the width.
+    TimeView p = pannedView(v, t, 100.f);
+    EXPECT_EQ(p, (TimeView{7.5f, 10.f}));
+    p = pannedView(v, t, -100.f);
+    EXPECT_EQ(p, (TimeView{0.f, 2.5f}));
+    // Never narrower than two frames, never wider than the duration, whatever the factor.
+    for (int i = 0; i < 40; ++i) v = zoomedView(v, t, 9.99f, 0.5f);
+    EXPECT_NEAR(v.t1 - v.t0, 2.f / 24.f, 1e-5f);
+    EXPECT_LE(v.t1, 10.f);
+    for (int i = 0; i < 40; ++i) v = zoomedView(v, t, 3.f, 2.f);
+    EXPECT_EQ(v, (TimeView{0.f, 10.f}));
+    // A view made for a longer timeline is clamped into a shorter one.
+    t.duration = 4.f;
+    EXPECT_EQ(resolvedView({6.f, 9.f}, t), (TimeView{1.f, 4.f}));
+    EXPECT_EQ(zoomedView({2.f, 3.f}, t, 2.5f, std::nanf("")), (TimeView{2.f, 3.f}));
 }
 
 TEST(EditorPresets, DuplicateRenameDeleteAssignAndSaveBesideTheScene) {

@@ -126,6 +126,23 @@ if [[ -f $out/editor_t2.5.png ]]; then
     "$check" matches "$out/editor_t2.5.png" "$out/render_t0.png" >/dev/null 2>&1 && bad "the picture at 2.5 s is the one at 0 s: the keys did nothing" || ok "the picture at 2.5 s differs from the one at 0 s"
 else bad "no editor screenshot at 2.5 s"; fi
 
+# 3b. Keys dragged with the mouse in a zoomed ruler land on whole frames; undo puts them back.
+cat >"$out/keydrag.txt" <<SCRIPT
+open $out/level.json
+tab bottom timeline
+timeline-view 4 6
+drag-key layers/3/deposit/coverage 1 -0.5
+expect-key-time layers/3/deposit/coverage 1 4.5
+expect-history 1
+undo
+expect-key-time layers/3/deposit/coverage 1 5
+timeline-view all
+drag-key layers/3/deposit/coverage 1 -1.01
+expect-key-time layers/3/deposit/coverage 1 4
+exit 0
+SCRIPT
+"$editor" --script "$out/keydrag.txt" >"$out/keydrag.log" 2>&1 && ok "key drag: zoomed and whole ruler, snapped to frames, one undo step" || bad "key drag: $(tail -3 "$out/keydrag.log")"
+
 # 4. Repetition: decorrelate lowers the figure; undo restores it.
 cat >"$out/repetition.txt" <<SCRIPT
 open $out/level.json

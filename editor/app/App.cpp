@@ -227,7 +227,7 @@ void App::doPending() {
         mQuit = true;
     } else if (a == 2) {
         if (mDoc) mDoc->removeRecovery();
-        openDocument(mPendingPath);
+        static_cast<void>(openDocument(mPendingPath));  // a refusal is in the messages already
     } else if (a == 3) {
         if (mDoc) mDoc->removeRecovery();
         newDocument();
@@ -243,7 +243,7 @@ void App::autosaveTick(double dt) {
     else message("Autosaved to " + mDoc->recoveryPath());
 }
 
-Status App::applyEdit(const Edit& e, bool merge) {
+Status App::tryEdit(const Edit& e, bool merge) {
     Status s = Document::needsBackground(e) ? mDoc->applyInBackground(e) : mDoc->apply(e, merge);
     if (!s) message(s.error(), true);
     return s;
@@ -352,6 +352,7 @@ void App::shortcuts() {
         else if (k == key::K && !mSel.empty()) keySelection();
         else if (k == key::Q && !shift) mLocal = !mLocal;
         else if (k == key::F) frameSelection();
+        else if (k == key::Home && mTimelineHovered) mTlView = {};  // over the timeline: its whole duration
         else if (k == key::Home) frameAll();
         else if (k == key::End && !mSel.rocks().empty()) applyEdit(snapToGround(mDoc->world(), mSel.rocks()));
         else if (k == key::Delete && mTimelineHovered && !mKeySel.empty()) {

@@ -68,7 +68,10 @@ private:
     void autosaveTick(double dt);
     void undo();
     void redo();
-    Status applyEdit(const Edit& e, bool merge = false);
+    // Applies and says why not in the messages when refused. tryEdit gives the refusal too (the
+    // scripts fail with it); applyEdit is true when the document changed.
+    Status tryEdit(const Edit& e, bool merge = false);
+    bool applyEdit(const Edit& e, bool merge = false) { return bool(tryEdit(e, merge)); }
     void takeScreenshot(const std::string& path, int w, int h, int samples);
     std::string defaultScreenshotPath() const;
     void modals();
@@ -127,7 +130,8 @@ private:
     void setPlayhead(float t);          // the world at t (the document does not change)
     void playbackTick();                // every frame: the playhead while playing
     void keySelection();                // K: key the selection's animated properties (or its coverage) at the playhead
-    Status applyTimeline(Timeline t, const std::string& label, bool merge = false);
+    Status tryTimeline(Timeline t, const std::string& label, bool merge = false);
+    bool applyTimeline(Timeline t, const std::string& label, bool merge = false) { return bool(tryTimeline(std::move(t), label, merge)); }
     // The inspector's key button for one object's property: keys its value at the playhead.
     void keyButton(const Address& a, const PropValue& value);
     void drawRockOverlay(ImDrawList* dl);  // the spread or repetition colours over the rocks
@@ -218,8 +222,9 @@ private:
     Timeline mTlStart;                  // the timeline when the drag began
     std::vector<KeyRef> mTlDragKeys;
     KeyRef mTlCurveKey;
-    int mCurveTrack = -1;
-    int mTlScroll = 0;                  // the first track row shown               // the track the curve view shows
+    int mCurveTrack = -1;               // the track the curve view shows
+    int mTlScroll = 0;                  // the first track row shown
+    TimeView mTlView;                   // the ruler's visible range (empty: the whole duration)
     ImVec4 mTimelineKeyArea{0, 0, 0, 0};  // x, y (the first row's top), width of the key area (scripts)
     int mPlayFrames = 0;                // frames shown while playing (the status bar's fps)
     double mPlayClock = 0.0;

@@ -318,7 +318,7 @@ Status App::execute(const ScriptCommand& c) {
         Result<const Property*> p = propertyOf(a);
         if (!p) throw Failure{2, p.error()};
         const Edit e = setProperty(a, parseValue(*p, c, 1));
-        must(applyEdit(e));
+        must(tryEdit(e));
         step();
     } else if (v == "set-selected") {  // set-selected BLOCK PROPERTY VALUE... (the inspector, over the selection)
         const std::vector<Section> secs = sectionsFor(w, mSel.items());
@@ -327,12 +327,12 @@ Status App::execute(const ScriptCommand& c) {
         for (const Section& s : secs) {
             if (s.block != block) continue;
             if (arg(c, 1) == "preset") {
-                must(applyEdit(setPresetField(s, arg(c, 2))));
+                must(tryEdit(setPresetField(s, arg(c, 2))));
                 done = true;
                 break;
             }
             if (const Property* p = s.table->find(arg(c, 1))) {
-                must(applyEdit(setField(s, *p, parseValue(p, c, 2))));
+                must(tryEdit(setField(s, *p, parseValue(p, c, 2))));
                 done = true;
                 break;
             }
@@ -341,10 +341,10 @@ Status App::execute(const ScriptCommand& c) {
         step();
     } else if (v == "rename-layer") {
         const Address a = address(w, "layers/" + arg(c, 0));
-        must(applyEdit(setProperty(a.with("", "name"), arg(c, 1), "Rename layer")));
+        must(tryEdit(setProperty(a.with("", "name"), arg(c, 1), "Rename layer")));
         step();
     } else if (v == "move-layer") {
-        must(applyEdit(Edit{MoveLayer{uint32_t(num(c, 0)), size_t(num(c, 1))}, "Move layer"}));
+        must(tryEdit(Edit{MoveLayer{uint32_t(num(c, 0)), size_t(num(c, 1))}, "Move layer"}));
         step();
     } else if (v == "undo" || v == "redo") {
         const int n = c.args.empty() ? 1 : int(num(c, 0));
@@ -357,7 +357,7 @@ Status App::execute(const ScriptCommand& c) {
         while (mDoc->history().canRedo()) redo();
         step();
     } else if (v == "delete") {
-        must(applyEdit(deleteRocks(w, mSel.rocks())));
+        must(tryEdit(deleteRocks(w, mSel.rocks())));
         mSel.clear();
         step();
     } else if (v == "duplicate") {
@@ -587,7 +587,7 @@ Status App::execute(const ScriptCommand& c) {
         if (!p) throw Failure{2, p.error()};
         const PropValue value = parseValue(*p, c, 1);
         const Timeline& tl = w.scene().timeline;
-        must(applyTimeline(withKey(tl, w.scene(), a.str(), snapToFrame(tl, w.time()), value), "Key " + a.property));
+        must(tryTimeline(withKey(tl, w.scene(), a.str(), snapToFrame(tl, w.time()), value), "Key " + a.property));
         step();
     } else if (v == "spread") {  // spread ADDRESS FIELD DURATION [reverse]: the track's spread
         const Timeline& tl = w.scene().timeline;
@@ -601,7 +601,7 @@ Status App::execute(const ScriptCommand& c) {
         if (!found) throw Failure{2, "spread: \"" + arg(c, 1) + "\" is not a spread field"};
         sp.duration = num(c, 2);
         sp.reverse = c.args.size() > 3 && c.args[3] == "reverse";
-        must(applyTimeline(n, "Spread"));
+        must(tryTimeline(n, "Spread"));
         mCurveTrack = ti;
         step();
     } else if (v == "delete-keys") {  // delete-keys ADDRESS: every key of its track (the track goes)
@@ -610,12 +610,19 @@ Status App::execute(const ScriptCommand& c) {
         check(ti >= 0, "no track on " + arg(c, 0));
         std::vector<KeyRef> all;
         for (size_t k = 0; k < tl.tracks[size_t(ti)].keys.size(); ++k) all.push_back({size_t(ti), k});
-        must(applyTimeline(withoutKeys(tl, all), "Delete keys"));
+        must(tryTimeline(withoutKeys(tl, all), "Delete keys"));
         step();
     } else if (v == "expect-keys") {  // expect-keys ADDRESS N
         const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
         const size_t n = ti < 0 ? 0 : w.scene().timeline.tracks[size_t(ti)].keys.size();
         check(n == size_t(num(c, 1)), arg(c, 0) + " has " + std::to_string(n) + " keys, expected " + arg(c, 1));
+    } else if (v == "expect-key-time") {  // expect-key-time ADDRESS INDEX SECONDS (to a thousandth)
+        const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
+        check(ti >= 0, "no track on " + arg(c, 0));
+        const std::vector<Key>& keys = w.scene().timeline.tracks[size_t(ti)].keys;
+        check(size_t(num(c, 1)) < keys.size(), arg(c, 0) + " has " + std::to_string(keys.size()) + " keys");
+        const float t = keys[size_t(num(c, 1))].time;
+        check(std::fabs(t - num(c, 2)) < 1e-3f, arg(c, 0) + " key " + arg(c, 1) + " is at " + std::to_string(t) + " s, expected " + arg(c, 2));
     } else if (v == "drag-key") {  // drag-key ADDRESS INDEX SECONDS: drags a key in the timeline panel
         const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
         check(ti >= 0, "no track on " + arg(c, 0));
@@ -629,8 +636,10 @@ Status App::execute(const ScriptCommand& c) {
         const size_t row = size_t(std::find(shown.begin(), shown.end(), size_t(ti)) - shown.begin()) - size_t(mTlScroll);
         const Key& key = w.scene().timeline.tracks[size_t(ti)].keys.at(size_t(num(c, 1)));
         check(mTimelineKeyArea.z > 0, "the timeline panel is not shown");
-        const float span = std::max(w.scene().timeline.duration, 0.1f);
-        const float px = mTimelineKeyArea.x + key.time / span * mTimelineKeyArea.z;
+        const TimeView view = resolvedView(mTlView, w.scene().timeline);  // the ruler may be zoomed
+        const float span = view.t1 - view.t0;
+        check(key.time >= view.t0 && key.time <= view.t1, "the key at " + std::to_string(key.time) + " s is out of the timeline's view");
+        const float px = mTimelineKeyArea.x + (key.time - view.t0) / span * mTimelineKeyArea.z;
         const float py = mTimelineKeyArea.y + (float(row) + 0.5f) * ImGui::GetFrameHeight();
         const float dx = num(c, 2) / span * mTimelineKeyArea.z;
         dragFromTo(ImVec2(px, py), ImVec2(px + dx, py), 0, 10);
@@ -644,6 +653,9 @@ Status App::execute(const ScriptCommand& c) {
         mOverlay = what == "spread" ? 1 : what == "repetition" ? 2 : 0;
         mDirtyView = true;
         step(2);
+    } else if (v == "timeline-view") {  // timeline-view T0 T1 | all: the ruler's visible range
+        mTlView = arg(c, 0) == "all" ? TimeView{} : resolvedView({num(c, 0), num(c, 1)}, w.scene().timeline);
+        step(2);
     } else if (v == "curves") {
         mCurveView = arg(c, 0) == "on";
         step(2);
@@ -654,24 +666,24 @@ Status App::execute(const ScriptCommand& c) {
         mSel.set({a});
         step(2);
     } else if (v == "preset-duplicate") {
-        must(applyEdit(*duplicatePresetEdit(w, arg(c, 0), arg(c, 1))));
+        must(tryEdit(*duplicatePresetEdit(w, arg(c, 0), arg(c, 1))));
         step();
     } else if (v == "preset-rename") {
         Result<Edit> e = renamePresetEdit(w, arg(c, 0), arg(c, 1));
         if (!e) throw Failure{1, e.error()};
-        must(applyEdit(*e));
+        must(tryEdit(*e));
         step();
     } else if (v == "preset-delete") {
         Result<Edit> e = deletePresetEdit(w, arg(c, 0));
         if (!e) throw Failure{1, e.error()};
-        must(applyEdit(*e));
+        must(tryEdit(*e));
         step();
     } else if (v == "preset-save") {
         must(mDoc->savePreset(arg(c, 0)));
         step();
     } else if (v == "preset-give") {  // preset-give NAME layer ID | selection
-        if (arg(c, 1) == "layer") must(applyEdit(assignPresetEdit({Address::layer(uint32_t(num(c, 2)))}, arg(c, 0))));
-        else must(applyEdit(assignPresetEdit(mSel.items(), arg(c, 0))));
+        if (arg(c, 1) == "layer") must(tryEdit(assignPresetEdit({Address::layer(uint32_t(num(c, 2)))}, arg(c, 0))));
+        else must(tryEdit(assignPresetEdit(mSel.items(), arg(c, 0))));
         step();
     } else if (v == "expect-preset-refused") {  // expect-preset-refused delete NAME: the operation is refused with a message
         Result<Edit> e = deletePresetEdit(w, arg(c, 1));
@@ -685,7 +697,7 @@ Status App::execute(const ScriptCommand& c) {
     } else if (v == "decorrelate") {
         size_t n = 0;
         Edit e = decorrelate(w, uint32_t(num(c, 0)), c.args.size() > 1 ? num(c, 1) : 0.25f, 0.5f, &n);
-        must(applyEdit(e));
+        must(tryEdit(e));
         std::printf("decorrelate: %zu rocks changed\n", n);
         step();
     } else if (v == "expect-repetition-below") {  // expect-repetition-below LAYER FACTOR: the figure under FACTOR x the remembered one

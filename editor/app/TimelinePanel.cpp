@@ -28,9 +28,9 @@ void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 edge) {
 }
 }  // namespace
 
-Status App::applyTimeline(Timeline t, const std::string& label, bool merge) {
+Status App::tryTimeline(Timeline t, const std::string& label, bool merge) {
     Edit e{SetTimeline{std::move(t)}, label};
-    return applyEdit(e, merge);
+    return tryEdit(e, merge);
 }
 
 void App::setPlayhead(float t) {
@@ -270,31 +270,55 @@ void App::timelinePanel() {
     const float labelW = 210.f * mScale, rulerH = 20.f * mScale, rowH = ImGui::GetFrameHeight();
     const float x0 = origin.x + labelW, x1 = origin.x + avail.x - 8.f * mScale;
     const float y0 = origin.y, y1 = origin.y + std::max(avail.y, rulerH + rowH);
-    const float span = std::max(tl.duration, 0.1f);
-    auto X = [&](float t) { return x0 + (t / span) * (x1 - x0); };
-    auto T = [&](float x) { return (x - x0) / std::max(x1 - x0, 1.f) * span; };
+    // The visible range: Ctrl+wheel zooms about the cursor, Shift+wheel or a middle drag pans,
+    // Home over the timeline frames the whole duration (App.cpp's shortcuts). The view is kept
+    // between frames, clamped to the duration.
+    const TimeView view = resolvedView(mTlView, tl);
+    const float v0 = view.t0, v1 = view.t1, vspan = v1 - v0;
+    const bool zoomed = vspan < std::max(tl.duration, 0.1f) - 1e-4f;
+    auto X = [&](float t) { return x0 + ((t - v0) / vspan) * (x1 - x0); };
+    auto Xc = [&](float t) { return std::clamp(X(t), x0, x1); };  // for spans that run out of view
+    auto inView = [&](float t) { const float x = X(t); return x >= x0 - 1.f && x <= x1 + 1.f; };
+    auto T = [&](float x) { return v0 + (x - x0) / std::max(x1 - x0, 1.f) * vspan; };
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y1), IM_COL32(24, 24, 27, 255));
     // The ruler: a tick per frame when they are far enough apart, labelled seconds.
     dl->AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y0 + rulerH), IM_COL32(40, 40, 44, 255));
-    const float pxPerSec = (x1 - x0) / span;
+    const float pxPerSec = (x1 - x0) / vspan;
     float major = 1.f;
-    for (float m : {0.1f, 0.25f, 0.5f, 1.f, 2.f, 5.f, 10.f, 30.f, 60.f, 120.f, 300.f})
+    for (float m : {0.02f, 0.05f, 0.1f, 0.25f, 0.5f, 1.f, 2.f, 5.f, 10.f, 30.f, 60.f, 120.f, 300.f})
         if (m * pxPerSec >= 60.f * mScale) {
             major = m;
             break;
         }
     if (pxPerSec / fps >= 5.f * mScale)
-        for (int f = 0; float(f) / fps <= span + 1e-4f; ++f) dl->AddLine(ImVec2(X(float(f) / fps), y0 + rulerH * 0.7f), ImVec2(X(float(f) / fps), y0 + rulerH), IM_COL32(110, 110, 115, 255));
-    for (float t = 0.f; t <= span + 1e-4f; t += major) {
+        for (int f = int(std::ceil(v0 * fps - 1e-3f)); float(f) / fps <= v1 + 1e-4f; ++f)
+            dl->AddLine(ImVec2(X(float(f) / fps), y0 + rulerH * 0.7f), ImVec2(X(float(f) / fps), y0 + rulerH), IM_COL32(110, 110, 115, 255));
+    for (float t = std::ceil(v0 / major - 1e-3f) * major; t <= v1 + 1e-4f; t += major) {
         dl->AddLine(ImVec2(X(t), y0 + rulerH * 0.35f), ImVec2(X(t), y1), IM_COL32(70, 70, 76, 255));
         char lab[16];
-        std::snprintf(lab, sizeof lab, "%gs", double(std::round(t * 100.f) / 100.f));
+        std::snprintf(lab, sizeof lab, "%gs", double(std::round(t * 100.f) / 100.f) + 0.0);  // + 0.0: never "-0s"
         dl->AddText(ImVec2(X(t) + 3, y0 + 1), IM_COL32(190, 190, 195, 255), lab);
     }
     if (tl.loop.y > tl.loop.x) {
-        dl->AddRectFilled(ImVec2(X(tl.loop.x), y0 + rulerH - 4), ImVec2(X(tl.loop.y), y0 + rulerH), IM_COL32(80, 160, 255, 160));
+        dl->AddRectFilled(ImVec2(Xc(tl.loop.x), y0 + rulerH - 4), ImVec2(Xc(tl.loop.y), y0 + rulerH), IM_COL32(80, 160, 255, 160));
     }
+    if (zoomed) {
+        // The shown range, and where it sits in the whole duration (a bar), in the ruler's row
+        // of the label column.
+        char lab[48];
+        std::snprintf(lab, sizeof lab, "%.2f-%.2f s", double(v0), double(v1));
+        dl->AddText(ImVec2(origin.x + 6.f, y0 + 1.f), IM_COL32(170, 170, 175, 255), lab);
+        const float d = std::max(tl.duration, 0.1f), bx0 = origin.x + 14.f * mScale + ImGui::CalcTextSize(lab).x, bx1 = x0 - 10.f;
+        const float by = y0 + rulerH * 0.5f - 2.f * mScale;
+        if (bx1 > bx0 + 20.f) {
+            dl->AddRectFilled(ImVec2(bx0, by), ImVec2(bx1, by + 4.f * mScale), IM_COL32(60, 60, 66, 255), 2.f);
+            dl->AddRectFilled(ImVec2(bx0 + (bx1 - bx0) * v0 / d, by), ImVec2(std::max(bx0 + (bx1 - bx0) * v1 / d, bx0 + (bx1 - bx0) * v0 / d + 3.f), by + 4.f * mScale),
+                              IM_COL32(160, 160, 168, 255), 2.f);
+        }
+    }
+    if (ImGui::IsWindowHovered() && io.MousePos.x >= origin.x && io.MousePos.x < x0 && io.MousePos.y >= y0 && io.MousePos.y < y0 + rulerH)
+        ImGui::SetTooltip("The part of the timeline shown. Ctrl+wheel zooms about the cursor, Shift+wheel or the middle button pans, Home shows it all.");
     // Rows.
     const ImVec2 mouse = io.MousePos;
     const bool hovered = ImGui::IsWindowHovered() && mouse.x >= origin.x && mouse.y >= y0 && mouse.y < y1 && mouse.x < x1 + 8;
@@ -308,7 +332,15 @@ void App::timelinePanel() {
     const float keyR = 5.5f * mScale;
     // Rows scroll with the wheel when there are more than fit.
     const int fit = std::max(1, int((y1 - rowsTop) / rowH));
-    if (hovered && !mCurveView && io.MouseWheel != 0.f) mTlScroll -= int(io.MouseWheel);
+    if (hovered && mouse.x >= x0 - 4.f && (io.KeyCtrl || (mCurveView && !io.KeyShift)) && io.MouseWheel != 0.f)
+        mTlView = zoomedView(view, tl, T(mouse.x), std::pow(0.8f, io.MouseWheel));
+    else if (hovered && io.KeyShift && io.MouseWheel != 0.f)
+        mTlView = pannedView(view, tl, -io.MouseWheel * 0.1f * vspan);
+    else if (hovered && !mCurveView && io.MouseWheel != 0.f)
+        mTlScroll -= int(io.MouseWheel);
+    if (hovered && io.MouseWheelH != 0.f) mTlView = pannedView(view, tl, -io.MouseWheelH * 0.1f * vspan);
+    if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.f) && io.MouseDelta.x != 0.f)
+        mTlView = pannedView(view, tl, -io.MouseDelta.x / std::max(pxPerSec, 1e-3f));
     mTlScroll = std::clamp(mTlScroll, 0, std::max(0, int(shown.size()) - fit));
     if (!mCurveView) {
         if (int(shown.size()) > fit) {
@@ -330,8 +362,9 @@ void App::timelinePanel() {
             if (hovered && mouse.y >= ry && mouse.y < ry + rowH && mouse.x < x0 && ImGui::IsMouseClicked(0)) mCurveTrack = int(ti);
             for (size_t k = 0; k + 1 < tr.keys.size(); ++k)
                 if (tr.keys[k].interp != KeyInterp::Constant)
-                    dl->AddLine(ImVec2(X(tr.keys[k].time), ry + rowH * 0.5f), ImVec2(X(tr.keys[k + 1].time), ry + rowH * 0.5f), IM_COL32(120, 100, 70, 200), 2.f);
+                    dl->AddLine(ImVec2(Xc(tr.keys[k].time), ry + rowH * 0.5f), ImVec2(Xc(tr.keys[k + 1].time), ry + rowH * 0.5f), IM_COL32(120, 100, 70, 200), 2.f);
             for (size_t k = 0; k < tr.keys.size(); ++k) {
+                if (!inView(tr.keys[k].time)) continue;
                 const ImVec2 c(X(tr.keys[k].time), ry + rowH * 0.5f);
                 const bool sel = mKeySel.count({ti, k}) > 0;
                 const KeyInterp in = tr.keys[k].interp;
@@ -359,7 +392,7 @@ void App::timelinePanel() {
                 std::vector<glm::vec3> samples(size_t(N) + 1);
                 float lo = 1e30f, hi = -1e30f;
                 for (int i = 0; i <= N; ++i) {
-                    samples[size_t(i)] = curve->sampleVec(span * float(i) / float(N));
+                    samples[size_t(i)] = curve->sampleVec(v0 + vspan * float(i) / float(N));
                     for (int c = 0; c < comps; ++c) lo = std::min(lo, samples[size_t(i)][c]), hi = std::max(hi, samples[size_t(i)][c]);
                 }
                 if (hi - lo < 1e-4f) lo -= 0.5f, hi += 0.5f;
@@ -377,12 +410,14 @@ void App::timelinePanel() {
                 const ImU32 cols[3] = {comps == 1 ? IM_COL32(240, 240, 240, 255) : kAxisX, kAxisY, kAxisZ};
                 for (int c = 0; c < comps; ++c) {
                     std::vector<ImVec2> pts(size_t(N) + 1);
-                    for (int i = 0; i <= N; ++i) pts[size_t(i)] = ImVec2(X(span * float(i) / float(N)), Y(samples[size_t(i)][c]));
+                    for (int i = 0; i <= N; ++i) pts[size_t(i)] = ImVec2(X(v0 + vspan * float(i) / float(N)), Y(samples[size_t(i)][c]));
                     dl->AddPolyline(pts.data(), int(pts.size()), cols[c], 0, 2.f);
                 }
                 const bool scalar = comps == 1 && target->property->type == PropType::Float;
+                dl->PushClipRect(ImVec2(x0, rowsTop), ImVec2(x1, y1), true);  // handles may reach out of view
                 for (size_t k = 0; k < tr.keys.size(); ++k) {
                     const Key& key = tr.keys[k];
+                    if (!inView(key.time)) continue;
                     const glm::vec3 v = curve->sampleVec(key.time);
                     const bool sel = mKeySel.count({size_t(mCurveTrack), k}) > 0;
                     // Tangent handles: a third of the way to the neighbouring key, along the slope.
@@ -415,6 +450,7 @@ void App::timelinePanel() {
                     const char* in = key.interp == KeyInterp::Constant ? "C" : key.interp == KeyInterp::Linear ? "L" : "B";
                     dl->AddText(ImVec2(X(key.time) + 5, cy1 - 14), IM_COL32(150, 150, 155, 255), in);
                 }
+                dl->PopClipRect();
                 // Dragging a scalar key vertically changes its value; a handle, its slope.
                 if (mTlDrag == 4 && scalar && io.MouseDown[0]) {
                     const float nv = std::clamp(V(mouse.y), target->property->lo, target->property->hi);
@@ -438,8 +474,10 @@ void App::timelinePanel() {
         }
     }
     // The playhead.
-    dl->AddLine(ImVec2(X(now), y0), ImVec2(X(now), y1), kAccent, 2.f);
-    dl->AddTriangleFilled(ImVec2(X(now) - 6, y0), ImVec2(X(now) + 6, y0), ImVec2(X(now), y0 + 8), kAccent);
+    if (inView(now)) {
+        dl->AddLine(ImVec2(X(now), y0), ImVec2(X(now), y1), kAccent, 2.f);
+        dl->AddTriangleFilled(ImVec2(X(now) - 6, y0), ImVec2(X(now) + 6, y0), ImVec2(X(now), y0 + 8), kAccent);
+    }
 
     // [Interaction]
     ImGui::SetCursorScreenPos(origin);

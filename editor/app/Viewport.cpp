@@ -15,7 +15,6 @@
 namespace scree::editor {
 
 namespace {
-ImVec2 iv(glm::vec2 v) { return ImVec2(v.x, v.y); }
 float segmentDistance(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
     const glm::vec2 ab = b - a;
     const float t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-6f), 0.f, 1.f);

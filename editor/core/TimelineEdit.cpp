@@ -36,6 +36,31 @@ float snapToFrame(const Timeline& t, float time) {
     return std::round(time * fps) / fps;
 }
 
+TimeView resolvedView(TimeView v, const Timeline& t) {
+    const float d = std::max(t.duration, 0.1f);
+    const float least = std::min(d, 2.f / std::max(t.fps, 1.f));
+    if (!(v.t1 > v.t0) || !std::isfinite(v.t0) || !std::isfinite(v.t1)) return {0.f, d};
+    float w = std::clamp(v.t1 - v.t0, least, d);
+    float t0 = std::clamp(v.t0, 0.f, d - w);
+    return {t0, t0 + w};
+}
+
+TimeView zoomedView(TimeView v, const Timeline& t, float anchor, float factor) {
+    const TimeView r = resolvedView(v, t);
+    if (!(factor > 0.f) || !std::isfinite(factor)) return r;
+    const float d = std::max(t.duration, 0.1f);
+    const float least = std::min(d, 2.f / std::max(t.fps, 1.f));
+    const float a = std::clamp(anchor, r.t0, r.t1);
+    const float w = std::clamp((r.t1 - r.t0) * factor, least, d);
+    const float share = (a - r.t0) / (r.t1 - r.t0);  // where the anchor sits across the view
+    return resolvedView({a - share * w, a - share * w + w}, t);
+}
+
+TimeView pannedView(TimeView v, const Timeline& t, float seconds) {
+    const TimeView r = resolvedView(v, t);
+    return resolvedView({r.t0 + seconds, r.t1 + seconds}, t);
+}
+
 Timeline withKey(const Timeline& t, const Scene& scene, const std::string& target, float time, const PropValue& value) {
     Timeline out = t;
     const bool stepped = steppedTarget(scene, target);

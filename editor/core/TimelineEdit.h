@@ -58,4 +58,15 @@ struct Playback {
 float advancePlayhead(Playback& p, const Timeline& t, double exact, double dt, double* exactOut);
 float snapToFrame(const Timeline& t, float time);
 
+// The part of the timeline the ruler shows, in seconds. An empty view (t1 <= t0) is the whole
+// duration. Zooming keeps the time under the cursor where it is; neither zoom nor pan leaves
+// [0, duration], and the view never gets narrower than two frames.
+struct TimeView {
+    float t0 = 0.f, t1 = 0.f;
+    bool operator==(const TimeView&) const = default;
+};
+TimeView resolvedView(TimeView v, const Timeline& t);                          // clamped, never empty
+TimeView zoomedView(TimeView v, const Timeline& t, float anchor, float factor);  // factor < 1: in
+TimeView pannedView(TimeView v, const Timeline& t, float seconds);
+
 }  // namespace scree::editor
