@@ -817,6 +817,15 @@ TEST(EditorTimeline, TheRulerZoomsAboutTheCursorAndPansInsideTheDuration) {
     t.duration = 4.f;
     EXPECT_EQ(resolvedView({6.f, 9.f}, t), (TimeView{1.f, 4.f}));
     EXPECT_EQ(zoomedView({2.f, 3.f}, t, 2.5f, std::nanf("")), (TimeView{2.f, 3.f}));
+    // Far along a very long timeline at a high frame rate (floats 1/16 s apart there), the view
+    // still has a width: the ruler never divides by zero.
+    t.duration = 6e5f;
+    t.fps = 1000.f;
+    v = {};
+    for (int i = 0; i < 200; ++i) v = zoomedView(v, t, 599999.f, 0.5f);
+    EXPECT_GT(v.t1 - v.t0, 1.f);
+    EXPECT_LE(v.t1, 6e5f);
+    EXPECT_GE(v.t0, 0.f);
 }
 
 TEST(EditorPresets, DuplicateRenameDeleteAssignAndSaveBesideTheScene) {

@@ -254,10 +254,29 @@ TEST(Subdivision, NonFiniteOrHugeCageCoordinatesAreRefusedByName) {
 }
 
 TEST(Subdivision, NearlyDegenerateUvsStillGiveAUnitTangentFrame) {
-    // One face's texture chart squeezed to 1e-6 by 1e-11, on a cage at the largest allowed scale:
-    // dP/du is about 1e12 there, the UV determinant about 1e-17. (The cage limits keep dP/du far
-    // from float overflow: below 1e36.) The tangent must still be a finite unit vector in the
-    // surface plane, on every vertex.
+    // One face's texture chart squeezed to 1e-6 by 1e-11, on a cage at the largest allowed scale
+    // (dP/du about 1e12 there, the UV determinant about 1e-17); then a chart 3e-20 wide on a unit
+    // cube, where dP/du is about 5e19 and its squared length overflows a float. The tangent must
+    // still be a finite unit vector in the surface plane, on every vertex.
+    Result<PolyMesh> thin = parseObj(
+        "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0 0\nvt 0.00000000000000000003 0\nvt 0.00000000000000000003 1\nvt 0 1\n"
+        "f 5/5 6/6 7/7 8/8\nf 2/1 1/2 4/3 3/4\nf 6/1 2/2 3/3 7/4\nf 1/1 5/2 8/3 4/4\nf 8/1 7/2 3/3 4/4\nf 1/1 2/2 6/3 5/4\n",
+        "thinner.obj");
+    ASSERT_TRUE(thin) << thin.error();
+    Result<TriMesh> tm = subdivide(*thin, {.level = 2}, "thinner.obj");
+    ASSERT_TRUE(tm) << tm.error();
+    int onChart = 0;
+    for (const Vertex& v : tm->vertices) {
+        const glm::vec3 t(v.tangent);
+        ASSERT_NEAR(glm::length(t), 1.f, 1e-3f) << v.position.x << " " << v.position.y << " " << v.position.z;
+        EXPECT_NEAR(glm::dot(t, v.normal), 0.f, 1e-3f);
+        if (v.normal.z > 0.99f) {
+            EXPECT_GT(std::fabs(t.x), 0.99f);  // u runs along x on the +Z face, however squeezed
+            ++onChart;
+        }
+    }
+    EXPECT_GT(onChart, 0);
     Result<PolyMesh> c = parseObj(
         "v -1e6 -1e6 -1e6\nv 1e6 -1e6 -1e6\nv 1e6 1e6 -1e6\nv -1e6 1e6 -1e6\nv -1e6 -1e6 1e6\nv 1e6 -1e6 1e6\nv 1e6 1e6 1e6\nv -1e6 1e6 1e6\n"
         "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0 0\nvt 0.000001 0\nvt 0.000001 0.00000000001\nvt 0 0.00000000001\n"

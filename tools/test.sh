@@ -33,14 +33,14 @@ run_ctest() {  # build-dir ctest-args...
 # the compile directory in the debug information).
 export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true
 
-echo "== normal build" >&2
+echo "== normal build ($(date -u +%T))" >&2
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j2
 run_ctest build "$@"
 
 if [[ $full -eq 1 ]]; then
     # Built from a copy of the tree without editor/: the engine and its tests must not need it.
-    echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (a copy without editor/)" >&2
+    echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (a copy without editor/) ($(date -u +%T))" >&2
     rm -rf build-asan-src
     mkdir -p build-asan-src
     if git rev-parse --git-dir >/dev/null 2>&1; then
@@ -53,6 +53,7 @@ if [[ $full -eq 1 ]]; then
     cmake --build build-asan -j2
     # The sanitizer options (and tests/lsan.supp) are set per test by tests/CMakeLists.txt.
     run_ctest build-asan "$@"
-    echo "== fuzzing" >&2
+    echo "== fuzzing ($(date -u +%T))" >&2
     bash tools/fuzz.sh "${SCREE_FUZZ_SECONDS:-60}"
 fi
+echo "== passed ($(date -u +%T))" >&2

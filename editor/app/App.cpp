@@ -124,6 +124,7 @@ void App::adoptDocument(std::unique_ptr<Document> d) {
     mPlayExact = mDoc->world().time();
     mCurveTrack = -1;
     mTlScroll = 0;
+    mTlView = {};  // the whole duration
     mPreviewWorld.reset();
     mPreviewFailed = false;
     mThumbs.clear();

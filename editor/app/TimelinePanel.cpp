@@ -285,20 +285,31 @@ void App::timelinePanel() {
     // The ruler: a tick per frame when they are far enough apart, labelled seconds.
     dl->AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y0 + rulerH), IM_COL32(40, 40, 44, 255));
     const float pxPerSec = (x1 - x0) / vspan;
-    float major = 1.f;
-    for (float m : {0.02f, 0.05f, 0.1f, 0.25f, 0.5f, 1.f, 2.f, 5.f, 10.f, 30.f, 60.f, 120.f, 300.f})
-        if (m * pxPerSec >= 60.f * mScale) {
-            major = m;
-            break;
+    if (x1 - x0 >= 1.f) {
+        if (pxPerSec / fps >= 5.f * mScale)  // at most a tick every 5 px
+            for (int f = int(std::ceil(v0 * fps - 1e-3f)); float(f) / fps <= v1 + 1e-4f; ++f)
+                dl->AddLine(ImVec2(X(float(f) / fps), y0 + rulerH * 0.7f), ImVec2(X(float(f) / fps), y0 + rulerH), IM_COL32(110, 110, 115, 255));
+        // Labelled ticks 1, 2 or 5 times a power of ten seconds apart, at least 60 px: counted
+        // by an integer (a float time stepping by a small step stalls far along a long timeline).
+        const double want = 60.0 * double(mScale) / double(pxPerSec);
+        const double p10 = std::pow(10.0, std::floor(std::log10(want)));
+        const double major = std::max(0.01, want <= p10 ? p10 : want <= 2 * p10 ? 2 * p10 : want <= 5 * p10 ? 5 * p10 : 10 * p10);
+        const int decimals = major >= 1.0 ? 0 : int(std::ceil(-std::log10(major) - 1e-9));
+        const long first = long(std::ceil(double(v0) / major - 1e-6)), last = long(std::floor(double(v1) / major + 1e-6));
+        for (long i = first; i <= last && i - first < 256; ++i) {
+            const float t = float(double(i) * major);
+            dl->AddLine(ImVec2(X(t), y0 + rulerH * 0.35f), ImVec2(X(t), y1), IM_COL32(70, 70, 76, 255));
+            char lab[32];
+            int n = std::snprintf(lab, sizeof lab, "%.*f", decimals, double(i) * major + 0.0);  // + 0.0: never "-0"
+            if (decimals > 0)
+                while (n > 0 && (lab[n - 1] == '0' || lab[n - 1] == '.')) {  // "1.50" -> "1.5", "2.00" -> "2"
+                    const bool dot = lab[n - 1] == '.';
+                    lab[--n] = 0;
+                    if (dot) break;
+                }
+            std::snprintf(lab + n, sizeof lab - size_t(n), "s");
+            dl->AddText(ImVec2(X(t) + 3, y0 + 1), IM_COL32(190, 190, 195, 255), lab);
         }
-    if (pxPerSec / fps >= 5.f * mScale)
-        for (int f = int(std::ceil(v0 * fps - 1e-3f)); float(f) / fps <= v1 + 1e-4f; ++f)
-            dl->AddLine(ImVec2(X(float(f) / fps), y0 + rulerH * 0.7f), ImVec2(X(float(f) / fps), y0 + rulerH), IM_COL32(110, 110, 115, 255));
-    for (float t = std::ceil(v0 / major - 1e-3f) * major; t <= v1 + 1e-4f; t += major) {
-        dl->AddLine(ImVec2(X(t), y0 + rulerH * 0.35f), ImVec2(X(t), y1), IM_COL32(70, 70, 76, 255));
-        char lab[16];
-        std::snprintf(lab, sizeof lab, "%gs", double(std::round(t * 100.f) / 100.f) + 0.0);  // + 0.0: never "-0s"
-        dl->AddText(ImVec2(X(t) + 3, y0 + 1), IM_COL32(190, 190, 195, 255), lab);
     }
     if (tl.loop.y > tl.loop.x) {
         dl->AddRectFilled(ImVec2(Xc(tl.loop.x), y0 + rulerH - 4), ImVec2(Xc(tl.loop.y), y0 + rulerH), IM_COL32(80, 160, 255, 160));
@@ -332,13 +343,16 @@ void App::timelinePanel() {
     const float keyR = 5.5f * mScale;
     // Rows scroll with the wheel when there are more than fit.
     const int fit = std::max(1, int((y1 - rowsTop) / rowH));
-    if (hovered && mouse.x >= x0 - 4.f && (io.KeyCtrl || (mCurveView && !io.KeyShift)) && io.MouseWheel != 0.f)
+    // The wheel zooms (Ctrl, or alone in the curve view), pans (Shift) or scrolls the rows; not
+    // while dragging, when the keys under the cursor would jump.
+    const bool wheel = hovered && mTlDrag == 0 && io.MouseWheel != 0.f;
+    if (wheel && mouse.x >= x0 - 4.f && (io.KeyCtrl || (mCurveView && !io.KeyShift)))
         mTlView = zoomedView(view, tl, T(mouse.x), std::pow(0.8f, io.MouseWheel));
-    else if (hovered && io.KeyShift && io.MouseWheel != 0.f)
+    else if (wheel && io.KeyShift)
         mTlView = pannedView(view, tl, -io.MouseWheel * 0.1f * vspan);
-    else if (hovered && !mCurveView && io.MouseWheel != 0.f)
+    else if (wheel && !mCurveView)
         mTlScroll -= int(io.MouseWheel);
-    if (hovered && io.MouseWheelH != 0.f) mTlView = pannedView(view, tl, -io.MouseWheelH * 0.1f * vspan);
+    if (hovered && mTlDrag == 0 && io.MouseWheelH != 0.f) mTlView = pannedView(view, tl, -io.MouseWheelH * 0.1f * vspan);
     if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0.f) && io.MouseDelta.x != 0.f)
         mTlView = pannedView(view, tl, -io.MouseDelta.x / std::max(pxPerSec, 1e-3f));
     mTlScroll = std::clamp(mTlScroll, 0, std::max(0, int(shown.size()) - fit));
@@ -429,14 +443,14 @@ void App::timelinePanel() {
                             const ImVec2 hp(X(key.time - hin), Y(v.x - curve->inSlope(k).x * hin));
                             dl->AddLine(c, hp, IM_COL32(200, 170, 90, 200), 1.2f);
                             dl->AddCircleFilled(hp, 3.5f * mScale, key.inSlope ? kAccent : IM_COL32(200, 170, 90, 255));
-                            if (hovered && ImGui::IsMouseClicked(0) && std::hypot(mouse.x - hp.x, mouse.y - hp.y) < 6 * mScale && !mTlDrag)
+                            if (hovered && ImGui::IsMouseClicked(0) && hp.x >= x0 && hp.x <= x1 && std::hypot(mouse.x - hp.x, mouse.y - hp.y) < 6 * mScale && !mTlDrag)
                                 mTlDrag = 5, mTlCurveKey = {size_t(mCurveTrack), k}, mTlStart = tl;
                         }
                         if (hout > 0) {
                             const ImVec2 hp(X(key.time + hout), Y(v.x + curve->outSlope(k).x * hout));
                             dl->AddLine(c, hp, IM_COL32(200, 170, 90, 200), 1.2f);
                             dl->AddCircleFilled(hp, 3.5f * mScale, key.outSlope ? kAccent : IM_COL32(200, 170, 90, 255));
-                            if (hovered && ImGui::IsMouseClicked(0) && std::hypot(mouse.x - hp.x, mouse.y - hp.y) < 6 * mScale && !mTlDrag)
+                            if (hovered && ImGui::IsMouseClicked(0) && hp.x >= x0 && hp.x <= x1 && std::hypot(mouse.x - hp.x, mouse.y - hp.y) < 6 * mScale && !mTlDrag)
                                 mTlDrag = 6, mTlCurveKey = {size_t(mCurveTrack), k}, mTlStart = tl;
                         }
                     }

@@ -36,9 +36,18 @@ float snapToFrame(const Timeline& t, float time) {
     return std::round(time * fps) / fps;
 }
 
+namespace {
+// The narrowest view: two frames, or (far along a very long timeline, where floats are coarse)
+// a width that still spans many representable times.
+float narrowestView(const Timeline& t) {
+    const float d = std::max(t.duration, 0.1f);
+    return std::min(d, std::max(2.f / std::max(t.fps, 1.f), d * 2e-6f));
+}
+}  // namespace
+
 TimeView resolvedView(TimeView v, const Timeline& t) {
     const float d = std::max(t.duration, 0.1f);
-    const float least = std::min(d, 2.f / std::max(t.fps, 1.f));
+    const float least = narrowestView(t);
     if (!(v.t1 > v.t0) || !std::isfinite(v.t0) || !std::isfinite(v.t1)) return {0.f, d};
     float w = std::clamp(v.t1 - v.t0, least, d);
     float t0 = std::clamp(v.t0, 0.f, d - w);
@@ -49,7 +58,7 @@ TimeView zoomedView(TimeView v, const Timeline& t, float anchor, float factor) {
     const TimeView r = resolvedView(v, t);
     if (!(factor > 0.f) || !std::isfinite(factor)) return r;
     const float d = std::max(t.duration, 0.1f);
-    const float least = std::min(d, 2.f / std::max(t.fps, 1.f));
+    const float least = narrowestView(t);
     const float a = std::clamp(anchor, r.t0, r.t1);
     const float w = std::clamp((r.t1 - r.t0) * factor, least, d);
     const float share = (a - r.t0) / (r.t1 - r.t0);  // where the anchor sits across the view

@@ -6,6 +6,7 @@
 #include <opensubdiv/far/ptexIndices.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <memory>
@@ -201,6 +202,10 @@ Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& d, const 
                 dPdV = (Dt * uvS.x - Ds * uvT.x) / det;
             }
         }
+        // dP/du is huge where the UV chart is squeezed (a 1e-19-wide chart: 2e19 on a unit cage,
+        // whose squared length overflows): scaled to its largest component, it keeps its direction.
+        const float big = std::max(std::fabs(dPdU.x), std::max(std::fabs(dPdU.y), std::fabs(dPdU.z)));
+        if (big > 1e15f) dPdU /= big;  // inf gives 0 or NaN: the fallback below
         glm::vec3 T = dPdU - n * glm::dot(n, dPdU);
         float tl = glm::length(T);
         if (!(tl > 1e-12f)) {
@@ -255,7 +260,7 @@ Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& d, const 
         static_assert(sizeof(Vertex) == 12 * sizeof(float), "position, normal, tangent, uv: 12 floats");
         bool finite = true;
         for (int k = 0; k < 12; ++k) finite = finite && std::isfinite(f[k]);
-        if (!finite || std::fabs(glm::length(v.normal) - 1.f) > 1e-3f)
+        if (!finite || std::fabs(glm::length(v.normal) - 1.f) > 1e-3f || std::fabs(glm::length(glm::vec3(v.tangent)) - 1.f) > 1e-3f)
             return makeError(name + ": the limit surface has no finite position or frame at vertex " + std::to_string(i + 1) +
                              " of " + std::to_string(out.vertices.size()) + " (degenerate cage?)");
     }
