@@ -202,7 +202,7 @@ Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& d, const 
                 dPdV = (Dt * uvS.x - Ds * uvT.x) / det;
             }
         }
-        // dP/du is huge where the UV chart is squeezed (a 1e-19-wide chart: 2e19 on a unit cage,
+        // dP/du is huge where the UV chart is squeezed (a chart 3e-20 wide: 5e19 on a unit cage,
         // whose squared length overflows): scaled to its largest component, it keeps its direction.
         const float big = std::max(std::fabs(dPdU.x), std::max(std::fabs(dPdU.y), std::fabs(dPdU.z)));
         if (big > 1e15f) dPdU /= big;  // inf gives 0 or NaN: the fallback below

@@ -24,7 +24,7 @@ struct SubdivisionDesc {
     int level = 2;
 };
 
-// Every attribute of every vertex it returns is finite, the normals of unit length; a cage on
+// Every attribute of every vertex it returns is finite, normals and tangents of unit length; a cage on
 // which that cannot be had (non-finite or out-of-range coordinates, or a limit surface that
 // evaluates to no number) is an error naming `name`.
 Result<TriMesh> subdivide(const PolyMesh& cage, const SubdivisionDesc& desc, const std::string& name);
