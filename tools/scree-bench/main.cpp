@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
 
     // [Edit rows] an edit to new pixels: apply (document + world), upload (sync), and a 960x540
     // one-sample frame, on the default level (still); medians over alternating values.
-    if (matches("edit", filter) || matches("timeline", filter)) {
+    if (matches("edit", filter) || matches("timeline", filter) || matches("key drag", filter)) {
         auto r = Renderer::create();
         if (!r) return fail(r.error(), 1);
         Result<std::unique_ptr<RenderTarget>> target = RenderTarget::create(960, 540, 1);
@@ -409,6 +409,61 @@ int main(int argc, char** argv) {
             char note[160];
             std::snprintf(note, sizeof note, "evaluate %.3f ms + upload %.3f ms (%zu bytes), 24 frames of playback", median(ev), median(up), bytes);
             rows.push_back({"timeline: 100 000 instances, a spread coverage track, evaluate + upload", median(ev) + median(up), "ms", note});
+        }
+        // A key drag in the timeline panel: one key of a layer's coverage track moved a frame at
+        // a time (the frames of a drag), apply + upload, with the playhead where the track plays.
+        if (matches("timeline", filter) || matches("key drag", filter)) {
+            auto drag = [&](World& w, const std::string& track, size_t keyIndex, float playhead, const std::string& name) -> int {
+                w.evaluate(playhead);
+                (void)(*r)->render(w, cam, o, **target);
+                (*r)->finish();
+                std::vector<double> ap, up;
+                size_t bytes = 0, resolved = 0;
+                for (int k = 0; k < 12; ++k) {
+                    const Timeline& tl = w.scene().timeline;
+                    size_t ti = 0;
+                    while (ti < tl.tracks.size() && tl.tracks[ti].target != track) ++ti;
+                    if (ti == tl.tracks.size()) return fail("bench: no track on " + track, 1);
+                    const float frame = 1.f / tl.fps;
+                    Timeline next = tl;
+                    next.tracks[ti].keys[keyIndex].time += (k % 2 ? -frame : frame);
+                    const Edit e{SetTimeline{std::move(next)}, "Move keys"};
+                    auto t0 = std::chrono::steady_clock::now();
+                    Result<Edit> inv = w.apply(e);
+                    if (!inv) return fail(inv.error(), 1);
+                    ap.push_back(msSince(t0));
+                    resolved = w.stats().rowsResolved;
+                    t0 = std::chrono::steady_clock::now();
+                    (void)(*r)->sync(w);
+                    (*r)->finish();
+                    up.push_back(msSince(t0));
+                    bytes = (*r)->lastSync().bytesUploaded;
+                }
+                char note[200];
+                std::snprintf(note, sizeof note, "apply %.3f ms + upload %.3f ms; %zu rows resolved, %zu bytes uploaded", median(ap), median(up), resolved, bytes);
+                rows.push_back({name, median(ap) + median(up), "ms", note});
+                return 0;
+            };
+            Result<std::unique_ptr<World>> level = World::create(*scene);
+            if (!level) return fail(level.error(), 1);
+            const ScatterLayer& stones = scene->layers.back();
+            const std::string stonesTrack = "layers/" + std::to_string(stones.id) + "/deposit/coverage";
+            if (int rc = drag(**level, stonesTrack, 1, 3.f, "key drag: the default level, a layer track (" + stones.name + "), apply + upload")) return rc;
+            Scene s = withRocks(*scene, 100000);
+            Track tr;
+            tr.target = "layers/1/deposit/coverage";
+            Key k0, k1;
+            k0.value = PropValue(0.f);
+            k1.time = 4.f;
+            k1.value = PropValue(0.8f);
+            tr.keys = {k0, k1};
+            tr.spread.field = SpreadField::Altitude;
+            tr.spread.duration = 2.f;
+            s.timeline.duration = 6.f;
+            s.timeline.tracks = {tr};
+            Result<std::unique_ptr<World>> big = World::create(std::move(s));
+            if (!big) return fail(big.error(), 1);
+            if (int rc = drag(**big, tr.target, 1, 2.f, "key drag: a 100 000-rock layer's spread track, apply + upload")) return rc;
         }
     }
     // [Viewport] the default level at 960x540, one sample, the camera orbiting its target.
