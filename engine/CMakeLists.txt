@@ -42,15 +42,15 @@ scree_module(anim SOURCES anim/Curve.cpp DEPS core)
 
 scree_module(scatter SOURCES scatter/Scatter.cpp DEPS core asset terrain deposit PRIVATE TBB::tbb)
 
-scree_module(scene SOURCES scene/Scene.cpp scene/Address.cpp scene/Edit.cpp scene/TimelineJson.cpp
+scree_module(scene SOURCES scene/Scene.cpp scene/Kinds.cpp scene/Address.cpp scene/Edit.cpp scene/TimelineJson.cpp
   DEPS core anim deposit terrain scatter PRIVATE nlohmann_json::nlohmann_json)
 
-scree_module(world SOURCES world/AssetCache.cpp world/World.cpp world/Animation.cpp DEPS anim scene asset terrain scatter deposit PRIVATE TBB::tbb)
+scree_module(world SOURCES world/AssetCache.cpp world/World.cpp world/WorldUpdate.cpp world/Animation.cpp DEPS anim scene asset terrain scatter deposit PRIVATE TBB::tbb)
 
 scree_module(render SOURCES
   render/GlContext.cpp render/GlfwContext.cpp render/ShaderLibrary.cpp render/ShaderVariants.cpp render/GpuResources.cpp
   render/InstanceBuffer.cpp render/TerrainPatches.cpp render/Culling.cpp render/DepthPasses.cpp render/RenderTarget.cpp
-  render/Picking.cpp render/Output.cpp render/FillProbe.cpp render/Renderer.cpp render/UiImage.cpp
+  render/Picking.cpp render/Output.cpp render/FillProbe.cpp render/InstanceLayout.cpp render/LayoutProbe.cpp render/Renderer.cpp render/UiImage.cpp
   DEPS world PRIVATE PkgConfig::EPOXY PkgConfig::EGL glfw)
 target_compile_definitions(scree_render PRIVATE SCREE_SHADER_DIR="${SCREE_SHADER_DIR}")
 

@@ -15,9 +15,9 @@ void main() {
     mat3 TBN = tangentFrame(v.normal, v.tangent);
     vec3 diffuse = texture(DiffuseMap, v.uv).rgb;
     vec3 N = normalize(TBN * unpackNormal(texture(NormalMap, v.uv).rgb));
-    float specular = P.rimLight.w * texture(SpecularMap, v.uv).r;
+    float specular = P.specularStrength * texture(SpecularMap, v.uv).r;
     vec3 V = normalize(frame.cameraPos.xyz - v.worldPos);
-    vec3 color = phongLighting(N, V, diffuse, diffuse * specular, P.gloss.x, sunShadow(v.worldPos, v.normal));
+    vec3 color = phongLighting(N, V, diffuse, diffuse * specular, P.glossiness, sunShadow(v.worldPos, v.normal));
     if (frame.options.x == 4) color = instanceColor(v.instance);
     outColor = vec4(color, 1.0);
 }

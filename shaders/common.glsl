@@ -1,5 +1,6 @@
 // Shared declarations: the per-frame uniform block and the per-instance data.
-// Keep in sync with FrameGpu and the instance columns in engine/render/GpuLayout.h.
+// The Frame block mirrors gpu::Frame (engine/render/GpuLayout.h); the instance rows' groups are
+// declared once in engine/render/InstanceLayout.cpp, which generates instance_layout.glsl.
 #pragma once
 
 layout(std140, binding = 0) uniform Frame {
@@ -22,21 +23,11 @@ layout(std140, binding = 0) uniform Frame {
 // that an edit uploads only the columns it changed (a coverage edit: one vec4 per row). The
 // buffer holds `capacity` rows (frame.options.z): rows[i*4 .. i*4+3] the model matrix's
 // columns, then 3 vec4 per row of the normal matrix (the inverse-transpose of the model's 3x3),
-// then one vec4 per row for each group (instanceGroup). Mirrors render/GpuLayout.h.
+// then one vec4 per row for each group of the instance layout (instanceGroup; what each group
+// holds: instance_layout.glsl, generated).
 layout(std430, binding = 1) readonly buffer Instances {
     vec4 rows[];
 };
-const int kCoverage = 0;        // x coverage, y transition, z thickness, w shadow width
-const int kDirection = 1;       // xyz deposit direction (normalised), w profile (0 dot, 1 smoothstep)
-const int kShadowColor = 2;     // rgb, w rim power
-const int kRimLight = 3;        // rgb, w specular strength
-const int kRimLightDeposit = 4; // rgb, w specular deposit strength
-const int kGloss = 5;           // x glossiness, y glossiness deposit, z normal deposit strength, w crevice
-const int kDepositXform = 6;    // DepositTiling * (cos, sin) of the texture rotation, then (cos, sin)
-const int kDepositOffset = 7;   // xy offset (tiles), z detail tiling, w preset (texture array layer)
-const int kDepositColor = 8;    // rgb multiplies DiffuseDeposit (8-texture form), w mapping (0 uv, 1 triplanar)
-const int kPackedColor = 9;     // rgb colourises the grey deposit (merged form), w unused
-const int kShelter = 10;        // x shelter map (-1: none), y shelter strength, z deposit line (m), w its band (m)
 
 mat4 instanceModel(int i) { return mat4(rows[i * 4], rows[i * 4 + 1], rows[i * 4 + 2], rows[i * 4 + 3]); }
 mat3 instanceNormalMatrix(int i) {

@@ -1,9 +1,9 @@
-// The deposit shader (../shared/reference/deposit-shader-article.txt; formulas in DESIGN.md §4).
+// The deposit shader (the article: docs/ARCHITECTURE.md, "The deposit shader", has its formulas).
 // Every parameter comes per instance, as flat varyings or (PIXEL_PARAMS, the coarsest rocks) read
 // per pixel, through P (varyings.glsl); the deposit textures of
 // every preset are layers of texture arrays, so one draw covers instances of any preset.
 //
-// Our reading where the article is ambiguous (as DESIGN.md §4):
+// Our reading where the article is ambiguous:
 //   cavity     = mix(1, CavityMap, sat(DepositThickness))   thin layers care less about crevices
 //   NormalMask = sat(Mask * DepositThickness)               no deposit normal where no deposit
 // Beyond the article:
@@ -59,16 +59,16 @@ DepositTexel fetchDeposit(vec2 st, float layer) {
     DepositTexel d;
 #ifdef MERGED
     vec4 p = texture(PackedDeposit, vec3(st, layer));
-    d.color = p.a * P.packedColor.rgb;
+    d.color = p.a * P.packedColor;
     d.specular = p.a;
     d.normal = unpackNormal(p.rgb);
 #else
     vec4 c = texture(DiffuseDeposit, vec3(st, layer));
-    d.color = c.rgb * P.depositColor.rgb;
+    d.color = c.rgb * P.depositColor;
     d.specular = c.a;
     d.normal = unpackNormal(texture(NormalDeposit, vec3(st, layer)).rgb);
 #endif
-    d.normal.xy *= P.gloss.z;  // NormalDepositStrength
+    d.normal.xy *= P.normalDepositStrength;
     return d;
 }
 
@@ -80,7 +80,7 @@ vec2 unrotate(vec2 xy) {
 
 // UV mapping: the article's, through the mesh's tangent frame.
 DepositTexel depositUv(mat3 TBN) {
-    DepositTexel d = fetchDeposit(v.depositUv, P.depositOffset.w);
+    DepositTexel d = fetchDeposit(v.depositUv, P.presetLayer);
     d.normal = TBN * vec3(unrotate(d.normal.xy), d.normal.z);
     return d;
 }
@@ -97,10 +97,10 @@ DepositTexel depositTriplanar(vec3 Ng) {
     vec2 pX = vec2(v.worldPos.z * sgn.x, v.worldPos.y), pY = vec2(v.worldPos.x * sgn.y, v.worldPos.z),
          pZ = vec2(-v.worldPos.x * sgn.z, v.worldPos.y);
     mat2 R = mat2(cs.x, cs.y, -cs.y, cs.x);  // rotation * tiling
-    float layer = P.depositOffset.w;
-    DepositTexel x = fetchDeposit(R * pX + P.depositOffset.xy, layer);
-    DepositTexel y = fetchDeposit(R * pY + P.depositOffset.xy, layer);
-    DepositTexel z = fetchDeposit(R * pZ + P.depositOffset.xy, layer);
+    float layer = P.presetLayer;
+    DepositTexel x = fetchDeposit(R * pX + P.textureOffset, layer);
+    DepositTexel y = fetchDeposit(R * pY + P.textureOffset, layer);
+    DepositTexel z = fetchDeposit(R * pZ + P.textureOffset, layer);
     DepositTexel d;
     d.color = x.color * w.x + y.color * w.y + z.color * w.z;
     d.specular = x.specular * w.x + y.specular * w.y + z.specular * w.z;
@@ -119,7 +119,7 @@ DepositTexel depositTriplanar(vec3 Ng) {
 // and a bias keep surfaces from sheltering themselves; four bilinear compare taps give the soft
 // edge (about three shelter-map texels wide).
 float exposure(vec3 Ng) {
-    int map = int(P.shelter.x);
+    int map = int(P.shelterMap);
     if (map < 0) return 1.0;
     vec4 prm = frame.shelterParams[map];
     vec3 p = v.worldPos + Ng * prm.y;
@@ -130,24 +130,24 @@ float exposure(vec3 Ng) {
     e += texture(ShelterMaps, vec4(s.xy + vec2(r, -r), float(map), z));
     e += texture(ShelterMaps, vec4(s.xy + vec2(-r, r), float(map), z));
     e += texture(ShelterMaps, vec4(s.xy + vec2(r, r), float(map), z));
-    return mix(1.0, e * 0.25, P.shelter.y);
+    return mix(1.0, e * 0.25, P.shelter);
 }
 #endif
 
 void main() {
     loadInstanceParams();
-    float DepositCoverage = P.coverage.x;
-    float DepositTransition = P.coverage.y;
-    float DepositThickness = P.coverage.z;
-    float ShadowWidth = P.coverage.w;
-    vec3 DepositDirection = P.direction.xyz;
-    vec3 ShadowColor = P.shadowColor.rgb;
-    float RimPower = P.shadowColor.w;
-    float SpecularStrength = P.rimLight.w;
-    float SpecularDepositStrength = P.rimLightDeposit.w;
-    float Glossiness = P.gloss.x;
-    float GlossinessDeposit = P.gloss.y;
-    float Crevice = P.gloss.w;
+    float DepositCoverage = P.coverage;
+    float DepositTransition = P.transition;
+    float DepositThickness = P.thickness;
+    float ShadowWidth = P.shadowWidth;
+    vec3 DepositDirection = P.direction;
+    vec3 ShadowColor = P.shadowColor;
+    float RimPower = P.rimPower;
+    float SpecularStrength = P.specularStrength;
+    float SpecularDepositStrength = P.specularDepositStrength;
+    float Glossiness = P.glossiness;
+    float GlossinessDeposit = P.glossinessDeposit;
+    float Crevice = P.crevice;
 
     mat3 TBN = tangentFrame(v.normal, v.tangent);
 
@@ -177,10 +177,10 @@ void main() {
     // The three masks.
     // Below the deposit line (a snow line) the coverage fades to none over its band; with the
     // default line, far below, the factor is exactly 1.
-    float lineFactor = sat((v.worldPos.y - P.shelter.z) / P.shelter.w);
+    float lineFactor = sat((v.worldPos.y - P.line) / P.lineBand);
     float coverage = 2.0 * (DepositCoverage * lineFactor) - 1.0;
     float facing;
-    if (P.direction.w < 0.5) {
+    if (P.profile < 0.5) {
         facing = dot(nBase, DepositDirection);
     } else {
         // The article's FAQ profile for wind-blown deposit.
@@ -203,7 +203,7 @@ void main() {
     DepositTexel dep = depositTriplanar(TBN[2]);
 #else
     DepositTexel dep;
-    if (P.depositColor.w > 0.5) dep = depositTriplanar(TBN[2]);
+    if (P.mapping > 0.5) dep = depositTriplanar(TBN[2]);
     else dep = depositUv(TBN);
 #endif
 
@@ -218,7 +218,7 @@ void main() {
     vec3 FinalDiffuse = mix(shadowed, dep.color, Mask);
     float FinalSpecStr = mix(SpecularStrength * specularMap, SpecularDepositStrength * dep.specular, Mask);
     float FinalGloss = mix(Glossiness, GlossinessDeposit, Mask);
-    vec3 FinalNormal = normalize(mix(nBase, dep.normal, NormalMask));  // as DESIGN.md §4: the scaled deposit normal, unnormalised, in the mix
+    vec3 FinalNormal = normalize(mix(nBase, dep.normal, NormalMask));  // the scaled deposit normal, unnormalised, in the mix
 
     // Lighting: Phong with specular colour FinalDiffuse * FinalSpecStr, plus the rim light as
     // an emissive term.
@@ -226,7 +226,7 @@ void main() {
     vec3 color = phongLighting(FinalNormal, V, FinalDiffuse, FinalDiffuse * FinalSpecStr, FinalGloss,
                                sunShadow(v.worldPos, v.normal));
     float rim = pow(1.0 - sat(dot(FinalNormal, V)), RimPower);
-    color += rim * FinalDiffuse * mix(P.rimLight.rgb, P.rimLightDeposit.rgb, Mask);
+    color += rim * FinalDiffuse * mix(P.rimLight, P.rimLightDeposit, Mask);
 
     int view = frame.options.x;
     if (view == 1) color = vec3(Mask, NormalMask, ShadowMask);

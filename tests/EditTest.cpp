@@ -116,14 +116,14 @@ TEST(Edit, EveryKindHasAnInverseThatRestoresTheDocument) {
         setProperty(*parseAddress("deposit/coverage"), 0.8f),
         setProperty(*parseAddress("deposit/crevice"), std::monostate{}),  // unset something not set: no change
         setProperty(*parseAddress("deposit/preset"), std::string("moss")),
-        setProperty(Address::layer(layer).with("deposit", "coverage"), 0.3f),
-        setProperty(Address::layer(layer).with("variation", "hue"), 20.f),
-        setProperty(Address::layer(layer).with("", "slope"), glm::vec2(3.f, 30.f)),
-        setProperty(Address::layer(layer).with("", "name"), std::string("cliffs")),
-        setProperty(Address::scattered(layer, 12).with("", "position"), glm::vec3(1.f, 2.f, 3.f)),  // makes a record
-        setProperty(Address::scattered(layer, 12).with("deposit", "coverage"), 0.9f),
-        setProperty(Address::scattered(layer, 30).with("", "deleted"), true),  // two more records
-        setProperty(Address::scattered(layer, 45).with("", "scale"), glm::vec3(1.5f)),
+        setProperty(Address::layer(layer).with(Block::Deposit, "coverage"), 0.3f),
+        setProperty(Address::layer(layer).with(Block::Variation, "hue"), 20.f),
+        setProperty(Address::layer(layer).with("slope"), glm::vec2(3.f, 30.f)),
+        setProperty(Address::layer(layer).with("name"), std::string("cliffs")),
+        setProperty(Address::scattered(layer, 12).with("position"), glm::vec3(1.f, 2.f, 3.f)),  // makes a record
+        setProperty(Address::scattered(layer, 12).with(Block::Deposit, "coverage"), 0.9f),
+        setProperty(Address::scattered(layer, 30).with("deleted"), true),  // two more records
+        setProperty(Address::scattered(layer, 45).with("scale"), glm::vec3(1.5f)),
         Edit{EraseOverride{layer, 30}, "Release"},  // the middle one: undo puts it back in its place
         addInstance(s, Instance{.position = {1.f, 2.f, 3.f}}),
         addLayer(s, ScatterLayer{.name = "new"}),
@@ -167,8 +167,8 @@ TEST(Edit, BadEditsAreRefusedAndChangeNothing) {
         {setProperty(*parseAddress("sun/direction"), glm::vec3(0.f)), "sun/direction: direction must not be the zero vector"},
         {setProperty(*parseAddress("deposit/preset"), std::string("slush")), "deposit/preset: unknown preset \"slush\""},
         {setProperty(*parseAddress("sun/intensity"), std::string("bright")), "sun/intensity: expected a number"},
-        {setProperty(Address::layer(layer).with("", "name"), std::string(s.layers[1].name)), "a layer named"},
-        {setProperty(Address::layer(layer).with("", "slope"), glm::vec2(40.f, 10.f)), "minimum is above maximum"},
+        {setProperty(Address::layer(layer).with("name"), std::string(s.layers[1].name)), "a layer named"},
+        {setProperty(Address::layer(layer).with("slope"), glm::vec2(40.f, 10.f)), "minimum is above maximum"},
         {setProperty(*parseAddress("cameras/main/near"), 900.f), "far must be greater than near"},
         {Edit{EraseInstance{77}, ""}, "instances/77: no instance with id 77"},
         {Edit{EraseOverride{layer, 99999}, ""}, "the instance has no override record"},

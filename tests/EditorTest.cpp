@@ -71,12 +71,12 @@ TEST(EditorDocument, UndoRedoDirtyStateAndMergedDrags) {
     ASSERT_TRUE(d);
     const std::string original = serializeScene(d->scene());
     EXPECT_FALSE(d->dirty());
-    const Address cov = Address::layer(1).with("deposit", "coverage");
+    const Address cov = Address::layer(1).with(Block::Deposit, "coverage");
     // A slider drag: three merged sets are one step; the seal ends it.
     for (float v : {0.2f, 0.4f, 0.6f}) ASSERT_TRUE(d->apply(setProperty(cov, v), true));
     d->seal();
     EXPECT_EQ(d->history().undoSteps().size(), 1u);
-    ASSERT_TRUE(d->apply(setProperty(Address::of(ObjectKind::Sun).with("", "intensity"), 2.f)));
+    ASSERT_TRUE(d->apply(setProperty(Address::of(ObjectKind::Sun).with("intensity"), 2.f)));
     EXPECT_EQ(d->history().undoSteps().size(), 2u);
     EXPECT_TRUE(d->dirty());
     const std::string edited = serializeScene(d->scene());
@@ -99,7 +99,7 @@ TEST(EditorDocument, SaveIsAtomicAndCleanAndSaveAsKeepsTheFilesFound) {
     const std::string dir = scratch("save");
     auto d = openLevel(dir);
     ASSERT_TRUE(d);
-    ASSERT_TRUE(d->apply(setProperty(Address::layer(2).with("", "spacing"), 2.5f)));
+    ASSERT_TRUE(d->apply(setProperty(Address::layer(2).with("spacing"), 2.5f)));
     ASSERT_TRUE(d->save());
     EXPECT_FALSE(d->dirty());
     Result<Scene> back = loadScene(d->path());
@@ -122,7 +122,7 @@ TEST(EditorDocument, SaveIsAtomicAndCleanAndSaveAsKeepsTheFilesFound) {
     EXPECT_TRUE(fs::exists(copy->resolve(copy->asset.mesh)));
     EXPECT_TRUE(Document::open(dir + "/elsewhere/deeper/copy.json"));
     // A failed save (a full disk) keeps the document dirty and the file as it was.
-    ASSERT_TRUE(d->apply(setProperty(Address::layer(2).with("", "spacing"), 3.f)));
+    ASSERT_TRUE(d->apply(setProperty(Address::layer(2).with("spacing"), 3.f)));
     setFileFaultHook([](FileStep s, const std::string&, size_t) { return s == FileStep::Write ? ENOSPC : 0; });
     const Status failed = d->save();
     setFileFaultHook({});
@@ -138,7 +138,7 @@ TEST(EditorDocument, AutosaveWritesARecoveryFileThatBringsTheEditsBack) {
     EXPECT_FALSE(Document::hasRecovery(d->path()));
     ASSERT_TRUE(d->autosave());  // clean: nothing to write
     EXPECT_FALSE(fs::exists(d->recoveryPath()));
-    ASSERT_TRUE(d->apply(setProperty(Address::layer(1).with("deposit", "coverage"), 0.9f)));
+    ASSERT_TRUE(d->apply(setProperty(Address::layer(1).with(Block::Deposit, "coverage"), 0.9f)));
     ASSERT_TRUE(d->apply(Edit{InsertInstance{Instance{.id = 77, .position = {1, 2, 3}, .deposit = {}}, 0}, "Add"}));
     ASSERT_TRUE(d->autosave());
     EXPECT_EQ(d->recoveryPath(), d->path() + ".recovery");
@@ -166,9 +166,9 @@ TEST(EditorDocument, TerrainEditsRebuildOnAWorkerThenApplyAsOneStep) {
     const std::string dir = scratch("terrain");
     auto d = openLevel(dir);
     ASSERT_TRUE(d);
-    const Edit e = setProperty(Address::of(ObjectKind::Terrain).with("erosion", "droplets"), 20000, "droplets");
+    const Edit e = setProperty(Address::of(ObjectKind::Terrain).with(Block::Erosion, "droplets"), 20000, "droplets");
     EXPECT_TRUE(Document::needsBackground(e));
-    EXPECT_FALSE(Document::needsBackground(setProperty(Address::of(ObjectKind::Terrain).with("deposit", "coverage"), 0.5f)));
+    EXPECT_FALSE(Document::needsBackground(setProperty(Address::of(ObjectKind::Terrain).with(Block::Deposit, "coverage"), 0.5f)));
     const size_t builds = d->world().cache().stats().terrainBuilds;
     const float before = d->world().terrain()->post(60, 60);
     ASSERT_TRUE(d->applyInBackground(e));
@@ -187,7 +187,7 @@ TEST(EditorDocument, TerrainEditsRebuildOnAWorkerThenApplyAsOneStep) {
     ASSERT_TRUE(d->undo());
     EXPECT_EQ(d->world().terrain()->post(60, 60), before);
     // Cancelled: nothing changes.
-    ASSERT_TRUE(d->applyInBackground(setProperty(Address::of(ObjectKind::Terrain).with("erosion", "droplets"), 400000)));
+    ASSERT_TRUE(d->applyInBackground(setProperty(Address::of(ObjectKind::Terrain).with(Block::Erosion, "droplets"), 400000)));
     d->cancelBackground();
     EXPECT_FALSE(d->busy());
     EXPECT_EQ(*d->pollBackground(), false);
@@ -237,7 +237,7 @@ TEST(EditorSelection, ClickShiftCtrlAndPrune) {
     s.apply({}, SelectMode::Replace);
     EXPECT_TRUE(s.empty());
     // A property address selects its object; adding rocks to a layer's selection starts a rock selection.
-    s.set({Address::layer(2).with("", "spacing")});
+    s.set({Address::layer(2).with("spacing")});
     EXPECT_TRUE(s.contains(Address::layer(2)));
     s.apply({a}, SelectMode::Add);
     EXPECT_EQ(s.size(), 1u);
@@ -287,7 +287,7 @@ TEST(EditorTools, PosesOverridesDeleteDuplicateAndSnap) {
     EXPECT_LT(w.rowOf(rock), 0);
     EXPECT_LT(w.rowOf(created[0]), 0);
     EXPECT_TRUE(L.findOverride(rock.candidate)->deleted);
-    ASSERT_TRUE(d->apply(setProperty(Address::layer(rock.id).with("", "spacing"), L.spacing * 1.01f)));  // regenerate
+    ASSERT_TRUE(d->apply(setProperty(Address::layer(rock.id).with("spacing"), L.spacing * 1.01f)));  // regenerate
     EXPECT_LT(w.rowOf(rock), 0);
     EXPECT_EQ(w.table(), w.rebuiltTable());
     // Undo everything: the document as opened.
@@ -448,7 +448,7 @@ TEST(EditorInspector, SectionsMixedValuesMultiEditAndReset) {
     EXPECT_FALSE(f.anySet);
     EXPECT_EQ(std::get<float>(f.value), w.table().deposit[size_t(w.rowOf(a))].coverage);
     // One rock set: mixed.
-    ASSERT_TRUE(d->apply(setProperty(a.with("deposit", "coverage"), 0.95f)));
+    ASSERT_TRUE(d->apply(setProperty(a.with(Block::Deposit, "coverage"), 0.95f)));
     f = readField(w, dep, cov);
     EXPECT_TRUE(f.mixed);
     EXPECT_TRUE(f.anySet);
@@ -469,7 +469,7 @@ TEST(EditorInspector, SectionsMixedValuesMultiEditAndReset) {
     // Kinds: a layer shows rules, deposit and variation; the terrain rebuilds in the background.
     secs = sectionsFor(w, {Address::layer(1)});
     ASSERT_EQ(secs.size(), 3u);
-    EXPECT_EQ(secs[2].block, "variation");
+    EXPECT_EQ(secs[2].block, Block::Variation);
     secs = sectionsFor(w, {Address::of(ObjectKind::Terrain)});
     ASSERT_GE(secs.size(), 2u);
     EXPECT_TRUE(secs[0].background);
@@ -896,8 +896,8 @@ TEST(EditorRepetition, CopiesScoreOneDecorrelateLowersTheFigureInOneStep) {
     // Copies: every rock given the same rotation and texture look: the figure goes to ~1.
     std::vector<Edit> same;
     for (const Address& a : rocksOfLayer(w, layer)) {
-        same.push_back(setProperty(a.with("", "rotation"), glm::vec3(0.f, 30.f, 0.f)));
-        same.push_back(setProperty(a.with("", "scale"), glm::vec3(0.3f)));
+        same.push_back(setProperty(a.with("rotation"), glm::vec3(0.f, 30.f, 0.f)));
+        same.push_back(setProperty(a.with("scale"), glm::vec3(0.3f)));
     }
     ASSERT_TRUE(doc->apply(batch(std::move(same), "copies")));
     const RepetitionReport copies = measureRepetition(w, layer);

@@ -75,15 +75,15 @@ public:
             const Property& p = depositProperties().properties[below(uint32_t(kDepositParamCount))];
             return setProperty(a.with(a.block, p.name), below(5) == 0 ? PropValue(std::monostate{}) : valueFor(p));
         };
-        if (pick < 12) return depositSet(Address::of(ObjectKind::SceneDeposit).with("", ""));
-        if (pick < 18 && s.hasTerrain) return depositSet(Address::of(ObjectKind::Terrain).with("deposit", ""));
+        if (pick < 12) return depositSet(Address::of(ObjectKind::SceneDeposit).with(""));
+        if (pick < 18 && s.hasTerrain) return depositSet(Address::of(ObjectKind::Terrain).with(Block::Deposit, ""));
         if (pick < 34 && !s.layers.empty()) {
             const ScatterLayer& L = s.layers[below(uint32_t(s.layers.size()))];
             const uint32_t k = below(10);
-            if (k < 4) return depositSet(Address::layer(L.id).with("deposit", ""));
+            if (k < 4) return depositSet(Address::layer(L.id).with(Block::Deposit, ""));
             if (k < 6) {
                 const Property& p = variationProperties().properties[below(uint32_t(variationProperties().size()))];
-                return setProperty(Address::layer(L.id).with("variation", p.name), valueFor(p));
+                return setProperty(Address::layer(L.id).with(Block::Variation, p.name), valueFor(p));
             }
             // A rule that keeps rebuilds quick: ranges, density, scale, sink, align, seed, rotation.
             const char* rules[] = {"slope", "altitude", "density", "scale", "sink", "align", "seed", "rotation", "avoid_overlap", "scale_jitter"};
@@ -93,7 +93,7 @@ public:
             if (std::string_view(name) == "density") v = uniform(0.1f, 6.f);
             if (std::string_view(name) == "altitude") v = glm::vec2(uniform(-20.f, 0.f), uniform(0.f, 30.f));
             if (std::string_view(name) == "scale") v = glm::vec2(uniform(0.2f, 0.6f), uniform(0.6f, 1.5f));
-            return setProperty(Address::layer(L.id).with("", name), v);
+            return setProperty(Address::layer(L.id).with(name), v);
         }
         if (pick < 50 && !s.layers.empty() && !w.scatter().instances.empty()) {
             // A scattered instance: moved, turned, scaled, deleted, its deposit, or released.
@@ -103,13 +103,13 @@ public:
             const uint32_t k = below(8);
             // Released: one of the layer's records, wherever it is in the list.
             if (k == 0 && !L.overrides.empty()) return Edit{EraseOverride{L.id, L.overrides[below(uint32_t(L.overrides.size()))].id}, "Release"};
-            if (k < 3) return depositSet(a.with("deposit", ""));
+            if (k < 3) return depositSet(a.with(Block::Deposit, ""));
             const char* fields[] = {"position", "rotation", "scale", "deleted"};
             const char* f = fields[below(4)];
-            if (std::string_view(f) == "position") return setProperty(a.with("", f), si.position + glm::vec3(uniform(-2.f, 2.f), 0.f, uniform(-2.f, 2.f)));
-            if (std::string_view(f) == "rotation") return setProperty(a.with("", f), glm::vec3(uniform(-180.f, 180.f), uniform(-180.f, 180.f), 0.f));
-            if (std::string_view(f) == "scale") return setProperty(a.with("", f), glm::vec3(uniform(0.3f, 1.5f)));
-            return setProperty(a.with("", f), below(2) == 1);
+            if (std::string_view(f) == "position") return setProperty(a.with(f), si.position + glm::vec3(uniform(-2.f, 2.f), 0.f, uniform(-2.f, 2.f)));
+            if (std::string_view(f) == "rotation") return setProperty(a.with(f), glm::vec3(uniform(-180.f, 180.f), uniform(-180.f, 180.f), 0.f));
+            if (std::string_view(f) == "scale") return setProperty(a.with(f), glm::vec3(uniform(0.3f, 1.5f)));
+            return setProperty(a.with(f), below(2) == 1);
         }
         if (pick < 62) {
             // Hand-placed instances: added, duplicated, removed, moved, turned, their deposit.
@@ -125,12 +125,12 @@ public:
             const uint32_t k = below(6);
             if (k == 0) return Edit{EraseInstance{inst.id}, "Delete"};
             if (k == 1) return duplicateInstance(s, inst.id);
-            if (k == 2) return depositSet(Address::instance(inst.id).with("deposit", ""));
+            if (k == 2) return depositSet(Address::instance(inst.id).with(Block::Deposit, ""));
             const char* fields[] = {"position", "rotation", "scale", "anchor"};
             const Property& p = *instanceProperties().find(fields[below(4)]);
             PropValue v = valueFor(p);
             if (std::string_view(p.name) == "position") v = glm::vec3(uniform(-40.f, 40.f), uniform(0.f, 3.f), uniform(-40.f, 40.f));
-            return setProperty(Address::instance(inst.id).with("", p.name), v);
+            return setProperty(Address::instance(inst.id).with(p.name), v);
         }
         if (pick < 68) {
             // Layers: added, removed, moved, renamed.
@@ -149,20 +149,20 @@ public:
             const ScatterLayer& L = s.layers[below(uint32_t(s.layers.size()))];
             if (k == 1 && s.layers.size() > 1) return Edit{EraseLayer{L.id}, "Delete layer"};
             if (k == 2) return Edit{MoveLayer{L.id, below(uint32_t(s.layers.size()))}, "Move layer"};
-            return setProperty(Address::layer(L.id).with("", "name"), std::string("renamed ") + std::to_string(below(1000)));
+            return setProperty(Address::layer(L.id).with("name"), std::string("renamed ") + std::to_string(below(1000)));
         }
         if (pick < 76) {
             const Property& p = sunProperties().properties[below(uint32_t(sunProperties().size()))];
-            return setProperty(Address::of(ObjectKind::Sun).with("", p.name), valueFor(p));
+            return setProperty(Address::of(ObjectKind::Sun).with(p.name), valueFor(p));
         }
         if (pick < 82) {
             const Property& p = skyProperties().properties[below(uint32_t(skyProperties().size()))];
-            return setProperty(Address::of(ObjectKind::Sky).with("", p.name), valueFor(p));
+            return setProperty(Address::of(ObjectKind::Sky).with(p.name), valueFor(p));
         }
         if (pick < 86) {
             const char* names[] = {"exposure", "tonemap", "samples"};
             const Property& p = *renderProperties().find(names[below(3)]);
-            return setProperty(Address::of(ObjectKind::Render).with("", p.name), valueFor(p));
+            return setProperty(Address::of(ObjectKind::Render).with(p.name), valueFor(p));
         }
         if (pick < 90 && !s.cameras.empty()) {
             const Camera& c = s.cameras[below(uint32_t(s.cameras.size()))];
@@ -170,7 +170,7 @@ public:
             a.name = c.name;
             const char* names[] = {"fov", "position", "target"};
             const Property& p = *cameraProperties().find(names[below(3)]);
-            return setProperty(a.with("", p.name), valueFor(p));
+            return setProperty(a.with(p.name), valueFor(p));
         }
         if (pick < 95) {
             // A preset's parameter (the world's presets are part of what undo restores).
@@ -178,12 +178,12 @@ public:
             Address a = Address::of(ObjectKind::Preset);
             a.name = p.name;
             const Property& q = depositProperties().properties[below(uint32_t(kDepositParamCount))];
-            return setProperty(a.with("", q.name), valueFor(q));
+            return setProperty(a.with(q.name), valueFor(q));
         }
         // A batch: a gizmo drag over a few instances, one step.
         std::vector<Edit> edits;
         for (const Instance& inst : s.instances)
-            if (edits.size() < 3) edits.push_back(setProperty(Address::instance(inst.id).with("", "position"), inst.position + glm::vec3(0.5f, 0.f, 0.f)));
+            if (edits.size() < 3) edits.push_back(setProperty(Address::instance(inst.id).with("position"), inst.position + glm::vec3(0.5f, 0.f, 0.f)));
         return batch(std::move(edits), "Move");
     }
 

@@ -438,9 +438,9 @@ TEST(Scene, ScatterOverrideRotationUsesTheInstanceConvention) {
     same.position = {1.f, 2.f, 3.f};
     same.rotation = {25.f, -60.f, 110.f};
     same.scale = {1.5f, 0.5f, 2.f};
-    ASSERT_TRUE((*w)->apply(setProperty(a.with("", "rotation"), same.rotation)));
-    ASSERT_TRUE((*w)->apply(setProperty(a.with("", "position"), same.position)));
-    ASSERT_TRUE((*w)->apply(setProperty(a.with("", "scale"), same.scale)));
+    ASSERT_TRUE((*w)->apply(setProperty(a.with("rotation"), same.rotation)));
+    ASSERT_TRUE((*w)->apply(setProperty(a.with("position"), same.position)));
+    ASSERT_TRUE((*w)->apply(setProperty(a.with("scale"), same.scale)));
     const long row = (*w)->rowOf(a);
     ASSERT_GE(row, 0);
     const glm::mat4 want = instanceMatrix(same, nullptr), got = (*w)->table().model[size_t(row)];

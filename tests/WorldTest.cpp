@@ -78,10 +78,10 @@ TEST(World, AnEditMarksOnlyTheRowsItChanges) {
     const size_t b = t.layerBegin[1], e = t.layerBegin[2];
     ASSERT_GT(e - b, 10u);
     const Address rock = w->addressOf(b + 3);
-    ASSERT_TRUE(w->apply(setProperty(rock.with("deposit", "coverage"), 0.25f)));  // makes the override record
+    ASSERT_TRUE(w->apply(setProperty(rock.with(Block::Deposit, "coverage"), 0.25f)));  // makes the override record
     uint64_t rev = w->revision();
     // One instance's coverage: its row, the coverage column.
-    ASSERT_TRUE(w->apply(setProperty(rock.with("deposit", "coverage"), 0.75f)));
+    ASSERT_TRUE(w->apply(setProperty(rock.with(Block::Deposit, "coverage"), 0.75f)));
     WorldChanges c = w->changesSince(rev);
     EXPECT_EQ(rowsMarked(c), 1u);
     EXPECT_FALSE(c.rowsMoved);
@@ -92,7 +92,7 @@ TEST(World, AnEditMarksOnlyTheRowsItChanges) {
     EXPECT_EQ(w->stats().rowsResolved, 1u);
     // One layer's coverage: its rows.
     rev = w->revision();
-    ASSERT_TRUE(w->apply(setProperty(Address::layer(layer).with("deposit", "coverage"), 0.4f)));
+    ASSERT_TRUE(w->apply(setProperty(Address::layer(layer).with(Block::Deposit, "coverage"), 0.4f)));
     c = w->changesSince(rev);
     EXPECT_EQ(rowsMarked(c), e - b);
     EXPECT_EQ(c.rows[0].begin, b);
@@ -108,7 +108,7 @@ TEST(World, AnEditMarksOnlyTheRowsItChanges) {
     EXPECT_TRUE(c.sky);
     // A rule: that layer is re-thinned (and the later ones only if their overlap changed).
     rev = w->revision();
-    ASSERT_TRUE(w->apply(setProperty(Address::layer(layer).with("", "slope"), glm::vec2(0.f, 12.f))));
+    ASSERT_TRUE(w->apply(setProperty(Address::layer(layer).with("slope"), glm::vec2(0.f, 12.f))));
     c = w->changesSince(rev);
     EXPECT_TRUE(c.rowsMoved);
     EXPECT_EQ(c.movedFrom, b) << "rows before the layer are untouched";
@@ -232,7 +232,7 @@ TEST(World, PaintedRocksTimelinesAndPresetEditsMatchARebuildAndUndoToTheByte) {
     rec.id = steep;
     ASSERT_TRUE(apply(Edit{InsertOverride{3, rec, w->scene().layers[size_t(li)].overrides.size()}, "paint"}));
     EXPECT_LT(w->rowOf(Address::scattered(3, steep)), 0) << "the slope rule still holds for a painted rock";
-    ASSERT_TRUE(apply(setProperty(Address::scattered(3, steep).with("", "ignore_rules"), true)));
+    ASSERT_TRUE(apply(setProperty(Address::scattered(3, steep).with("ignore_rules"), true)));
     EXPECT_GE(w->rowOf(Address::scattered(3, steep)), 0) << "ignore_rules places it";
     // A timeline set as a whole; what the reader refuses is refused.
     Timeline t;
@@ -258,7 +258,7 @@ TEST(World, PaintedRocksTimelinesAndPresetEditsMatchARebuildAndUndoToTheByte) {
     p.origin = PresetOrigin::User;
     p.params.depositColor = glm::vec3(0.7f, 0.85f, 1.f);
     ASSERT_TRUE(apply(Edit{InsertPreset{p, w->presets().size()}, "preset"}));
-    ASSERT_TRUE(apply(setProperty(Address::layer(3).with("deposit", "preset"), std::string("ice"))));
+    ASSERT_TRUE(apply(setProperty(Address::layer(3).with(Block::Deposit, "preset"), std::string("ice"))));
     EXPECT_EQ(w->table().preset[w->table().layerBegin[size_t(li)]], w->presets().indexOf("ice"));
     Result<Edit> refused = w->apply(Edit{ErasePreset{"ice"}, "erase"});
     ASSERT_FALSE(refused);

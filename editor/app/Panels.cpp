@@ -140,8 +140,8 @@ void App::outliner() {
                 if (ImGui::MenuItem("Look through it")) mCam = ViewCamera::fromCamera(c), mLastMove = mTime;
                 if (ImGui::MenuItem("Set it from the view")) {
                     const Camera v = mCam.toCamera(c.name);
-                    applyEdit(batch({setProperty(a.with("", "position"), v.position), setProperty(a.with("", "target"), v.target),
-                                     setProperty(a.with("", "fov"), v.fov)},
+                    applyEdit(batch({setProperty(a.with("position"), v.position), setProperty(a.with("target"), v.target),
+                                     setProperty(a.with("fov"), v.fov)},
                                     "Set " + c.name + " from the view"));
                 }
                 if (ImGui::MenuItem("Delete", nullptr, false, s.cameras.size() > 1)) applyEdit(Edit{EraseCamera{c.name}, "Delete camera " + c.name});
@@ -183,7 +183,7 @@ void App::outliner() {
                 const bool enter = ImGui::InputText("##rename", &mRenameText, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
                 if (enter || ImGui::IsItemDeactivated()) {
                     if (!ImGui::IsKeyPressed(key::Escape) && mRenameText != L.name)
-                        applyEdit(setProperty(a.with("", "name"), mRenameText, "Rename " + L.name + " to " + mRenameText));
+                        applyEdit(setProperty(a.with("name"), mRenameText, "Rename " + L.name + " to " + mRenameText));
                     mRenaming = 0;
                 }
             } else {
@@ -270,7 +270,7 @@ void App::outliner() {
                 if (!contains(label, mFilter)) continue;
                 const Address a = Address::scattered(L.id, o.id);
                 if (ImGui::Selectable(label, mSel.contains(a))) {
-                    if (o.deleted) applyEdit(setProperty(a.with("", "deleted"), false, "Restore rock"));
+                    if (o.deleted) applyEdit(setProperty(a.with("deleted"), false, "Restore rock"));
                     else mSel.apply({a}, modeFromKeys());
                 }
                 if (o.deleted && ImGui::IsItemHovered()) ImGui::SetTooltip("Click to restore it");
@@ -294,7 +294,7 @@ bool App::propertyWidget(const Section& s, const Property& p) {
         const Address a = fieldAddress(s.objects.front(), s, p.name);
         if (trackTarget(a.str(), w.scene())) {
             animAddr = a;
-            animTrack = findTrack(w.scene().timeline, a.str());
+            animTrack = trackIndex(w.scene().timeline, a.str());
             if (animTrack >= 0)
                 if (Result<PropValue> v = readAddress(a, w.evaluated(), &w.presets()); v && !std::holds_alternative<std::monostate>(*v)) f.value = *v;
         }
@@ -460,7 +460,7 @@ bool App::propertyWidget(const Section& s, const Property& p) {
             mDoc->seal();
         }
     }
-    if (p.type == PropType::Path && s.block == "textures" && s.objects.size() == 1 && s.objects.front().kind == ObjectKind::Preset) {
+    if (p.type == PropType::Path && s.block == Block::Textures && s.objects.size() == 1 && s.objects.front().kind == ObjectKind::Preset) {
         const std::string cur = std::holds_alternative<std::string>(f.value) ? std::get<std::string>(f.value) : std::string();
         if (const DepositPreset* pr = w.presets().find(s.objects.front().name); pr && !cur.empty()) textureThumbnail(pr->resolve(cur));
     }
@@ -500,22 +500,7 @@ void App::inspector() {
     if (sel.size() > 1) title = std::to_string(sel.size()) + " objects";
     else {
         const Address& a = sel.front();
-        switch (a.kind) {
-            case ObjectKind::Instance: title = "Rock " + std::to_string(a.id) + " (hand-placed)"; break;
-            case ObjectKind::LayerInstance: {
-                const int li = s.layerIndex(a.id);
-                title = (li >= 0 ? s.layers[size_t(li)].name : std::string("?")) + " #" + std::to_string(a.candidate) + " (scattered)";
-                break;
-            }
-            case ObjectKind::Layer: {
-                const int li = s.layerIndex(a.id);
-                title = "Layer " + (li >= 0 ? s.layers[size_t(li)].name : std::string("?"));
-                break;
-            }
-            case ObjectKind::Camera: title = "Camera " + a.name; break;
-            case ObjectKind::Preset: title = "Preset " + a.name; break;
-            default: title = a.str(); break;
-        }
+        title = a.desc().title(a, s);
     }
     if (mFontBig) ImGui::PushFont(mFontBig);
     ImGui::TextUnformatted(title.c_str());

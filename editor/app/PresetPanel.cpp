@@ -86,8 +86,8 @@ Status App::renderPresetInto(const std::string& preset, float coverage, float ya
     World& pw = *mPreviewWorld;
     std::vector<Edit> edits;
     const Address dep = Address::of(ObjectKind::SceneDeposit);
-    edits.push_back(setProperty(dep.with("", "preset"), preset));
-    edits.push_back(setProperty(dep.with("", "coverage"), coverage >= 0.f ? PropValue(coverage) : PropValue(std::monostate{})));
+    edits.push_back(setProperty(dep.with("preset"), preset));
+    edits.push_back(setProperty(dep.with("coverage"), coverage >= 0.f ? PropValue(coverage) : PropValue(std::monostate{})));
     if (Result<Edit> r = pw.apply(batch(std::move(edits), "preview")); !r) return r.takeError();
     Bounds b = boundsOf(pw, {Address::instance(1)});
     if (!b.valid) b.radius = 1.f;

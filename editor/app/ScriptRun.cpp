@@ -325,7 +325,7 @@ Status App::execute(const ScriptCommand& c) {
         const std::string block = arg(c, 0) == "-" ? std::string() : arg(c, 0);
         bool done = false;
         for (const Section& s : secs) {
-            if (s.block != block) continue;
+            if (blockName(s.block) != block) continue;
             if (arg(c, 1) == "preset") {
                 must(tryEdit(setPresetField(s, arg(c, 2))));
                 done = true;
@@ -341,7 +341,7 @@ Status App::execute(const ScriptCommand& c) {
         step();
     } else if (v == "rename-layer") {
         const Address a = address(w, "layers/" + arg(c, 0));
-        must(tryEdit(setProperty(a.with("", "name"), arg(c, 1), "Rename layer")));
+        must(tryEdit(setProperty(a.with("name"), arg(c, 1), "Rename layer")));
         step();
     } else if (v == "move-layer") {
         must(tryEdit(Edit{MoveLayer{uint32_t(num(c, 0)), size_t(num(c, 1))}, "Move layer"}));
@@ -591,7 +591,7 @@ Status App::execute(const ScriptCommand& c) {
         step();
     } else if (v == "spread") {  // spread ADDRESS FIELD DURATION [reverse]: the track's spread
         const Timeline& tl = w.scene().timeline;
-        const int ti = findTrack(tl, address(w, arg(c, 0)).str());
+        const int ti = trackIndex(tl, address(w, arg(c, 0)).str());
         check(ti >= 0, "no track on " + arg(c, 0));
         Timeline n = tl;
         Spread& sp = n.tracks[size_t(ti)].spread;
@@ -606,25 +606,25 @@ Status App::execute(const ScriptCommand& c) {
         step();
     } else if (v == "delete-keys") {  // delete-keys ADDRESS: every key of its track (the track goes)
         const Timeline& tl = w.scene().timeline;
-        const int ti = findTrack(tl, address(w, arg(c, 0)).str());
+        const int ti = trackIndex(tl, address(w, arg(c, 0)).str());
         check(ti >= 0, "no track on " + arg(c, 0));
         std::vector<KeyRef> all;
         for (size_t k = 0; k < tl.tracks[size_t(ti)].keys.size(); ++k) all.push_back({size_t(ti), k});
         must(tryTimeline(withoutKeys(tl, all), "Delete keys"));
         step();
     } else if (v == "expect-keys") {  // expect-keys ADDRESS N
-        const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
+        const int ti = trackIndex(w.scene().timeline, address(w, arg(c, 0)).str());
         const size_t n = ti < 0 ? 0 : w.scene().timeline.tracks[size_t(ti)].keys.size();
         check(n == size_t(num(c, 1)), arg(c, 0) + " has " + std::to_string(n) + " keys, expected " + arg(c, 1));
     } else if (v == "expect-key-time") {  // expect-key-time ADDRESS INDEX SECONDS (to a thousandth)
-        const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
+        const int ti = trackIndex(w.scene().timeline, address(w, arg(c, 0)).str());
         check(ti >= 0, "no track on " + arg(c, 0));
         const std::vector<Key>& keys = w.scene().timeline.tracks[size_t(ti)].keys;
         check(size_t(num(c, 1)) < keys.size(), arg(c, 0) + " has " + std::to_string(keys.size()) + " keys");
         const float t = keys[size_t(num(c, 1))].time;
         check(std::fabs(t - num(c, 2)) < 1e-3f, arg(c, 0) + " key " + arg(c, 1) + " is at " + std::to_string(t) + " s, expected " + arg(c, 2));
     } else if (v == "drag-key") {  // drag-key ADDRESS INDEX SECONDS: drags a key in the timeline panel
-        const int ti = findTrack(w.scene().timeline, address(w, arg(c, 0)).str());
+        const int ti = trackIndex(w.scene().timeline, address(w, arg(c, 0)).str());
         check(ti >= 0, "no track on " + arg(c, 0));
         mTracksAll = true;
         mCurveView = false;

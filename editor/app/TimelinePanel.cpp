@@ -89,7 +89,7 @@ void App::keySelection() {
         // Nothing animated yet: the deposit coverage of what is selected.
         for (const Address& obj : mSel.items()) {
             if (obj.kind != ObjectKind::Layer && obj.kind != ObjectKind::LayerInstance && obj.kind != ObjectKind::Instance && obj.kind != ObjectKind::Terrain) continue;
-            const Address a = obj.with("deposit", "coverage");
+            const Address a = obj.with(Block::Deposit, "coverage");
             const long row = mDoc->world().rowOf(obj.kind == ObjectKind::Layer ? Address() : obj);
             float value = 0.5f;
             if (Result<PropValue> v = readAddress(a, mDoc->world().evaluated(), &mDoc->world().presets()); v && std::holds_alternative<float>(*v)) value = std::get<float>(*v);
@@ -109,7 +109,7 @@ void App::keySelection() {
 void App::keyButton(const Address& a, const PropValue& value) {
     const Timeline& tl = mDoc->scene().timeline;
     const std::string target = a.str();
-    const int ti = findTrack(tl, target);
+    const int ti = trackIndex(tl, target);
     const float t = snapToFrame(tl, mDoc->world().time());
     const bool onKey = ti >= 0 && keyNear(tl, size_t(ti), t) >= 0;
     const float h = ImGui::GetFrameHeight();
@@ -221,7 +221,7 @@ void App::timelinePanel() {
     if (mCurveTrack >= 0) {
         const Track& tr = tl.tracks[size_t(mCurveTrack)];
         Result<Address> a = parseAddress(tr.target);
-        if (a && a->kind == ObjectKind::Layer && a->block == "deposit" && a->property != "preset") {
+        if (a && a->kind == ObjectKind::Layer && a->block == Block::Deposit && a->property != "preset") {
             ImGui::AlignTextToFramePadding();
             ImGui::TextDisabled("Spread of %s:", trackLabel(scene, tr).c_str());
             ImGui::SameLine();

@@ -106,9 +106,9 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
             }
             const Address a = Address::scattered(mLayer, id);
             if (o) {
-                if (o->deleted) edits.push_back(setProperty(a.with("", "deleted"), false));
-                if (!o->painted) edits.push_back(setProperty(a.with("", "painted"), true));
-                if (mS.ignoreRules && !o->ignoreRules) edits.push_back(setProperty(a.with("", "ignore_rules"), true));
+                if (o->deleted) edits.push_back(setProperty(a.with("deleted"), false));
+                if (!o->painted) edits.push_back(setProperty(a.with("painted"), true));
+                if (mS.ignoreRules && !o->ignoreRules) edits.push_back(setProperty(a.with("ignore_rules"), true));
             } else {
                 InstanceOverride rec;
                 rec.id = id;
@@ -133,13 +133,13 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
         wm = std::max(wm, wt);
         const Address a = Address::scattered(mLayer, s.id);
         if (mTool == BrushTool::Erase) {
-            if (eraseNumber(L, s.id) < std::clamp(mS.eraseShare, 0.f, 1.f) * wm) edits.push_back(setProperty(a.with("", "deleted"), true));
+            if (eraseNumber(L, s.id) < std::clamp(mS.eraseShare, 0.f, 1.f) * wm) edits.push_back(setProperty(a.with("deleted"), true));
             continue;
         }
         const InstanceOverride* o = s.overrideIndex >= 0 ? &L.overrides[size_t(s.overrideIndex)] : nullptr;
         if (mS.depositMode == DepositBrushMode::Preset) {
             if (mS.preset.empty() || (o && o->deposit.preset == mS.preset)) continue;
-            edits.push_back(setProperty(a.with("deposit", "preset"), mS.preset));
+            edits.push_back(setProperty(a.with(Block::Deposit, "preset"), mS.preset));
             continue;
         }
         // Coverage: the rock's coverage when the stroke first reached it, plus the offset times
@@ -150,7 +150,7 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
         if (!fresh && wm == before) continue;
         const float target = std::clamp(it->second + mS.coverage * wm, 0.f, 1.f);
         if (o && o->deposit.isSet(0) && o->deposit.values.coverage == target) continue;
-        edits.push_back(setProperty(a.with("deposit", "coverage"), target));
+        edits.push_back(setProperty(a.with(Block::Deposit, "coverage"), target));
     }
     return batch(std::move(edits), label);
 }

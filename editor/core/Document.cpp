@@ -250,7 +250,7 @@ bool Document::needsBackground(const Edit& e) {
     std::vector<Address> targets;
     editTargets(e, targets);
     for (const Address& a : targets)
-        if (a.kind == ObjectKind::Terrain && (a.block.empty() || a.block == "erosion" || a.block == "heightmap") && a.isProperty())
+        if (const BlockDesc* b = a.desc().block(a.block, a.property); b && b->background && a.isProperty())
             if (a.property != "texture_tiling") return true;
     return false;
 }

@@ -7,43 +7,8 @@
 
 namespace scree::editor {
 
-namespace {
-Section section(std::string title, const PropertyTable& t, std::string block, const std::vector<Address>& objs, bool deposit = false,
-                bool background = false) {
-    return Section{std::move(title), &t, std::move(block), objs, deposit, background};
-}
-
-// The deposit parameters an object has when it sets nothing itself.
-DepositParams effectiveDeposit(const World& w, const Address& a) {
-    const Scene& s = w.scene();
-    const PresetLibrary& lib = w.presets();
-    switch (a.kind) {
-        case ObjectKind::Instance: {
-            const int i = s.instanceIndex(a.id);
-            if (i >= 0) return s.instanceDeposit(s.instances[size_t(i)], lib).params;
-            break;
-        }
-        case ObjectKind::LayerInstance: {
-            const long r = w.rowOf(a);
-            if (r >= 0) return w.table().deposit[size_t(r)];
-            break;
-        }
-        case ObjectKind::Layer: {
-            const int li = s.layerIndex(a.id);
-            if (li >= 0) return s.resolveDeposit(lib, {&s.layers[size_t(li)].deposit}).params;
-            break;
-        }
-        case ObjectKind::Terrain: return s.terrainDepositParams(lib).params;
-        case ObjectKind::Preset:
-            if (const DepositPreset* p = lib.find(a.name)) return p->params;
-            break;
-        default: break;
-    }
-    return s.resolveDeposit(lib, {&s.deposit}).params;
-}
-}  // namespace
-
 std::vector<Section> sectionsFor(const World& w, const std::vector<Address>& sel) {
+    (void)w;
     std::vector<Section> out;
     if (sel.empty()) return out;
     const ObjectKind k = sel.front().kind;
@@ -53,42 +18,13 @@ std::vector<Section> sectionsFor(const World& w, const std::vector<Address>& sel
         rocks = rocks && isRock(a);
     }
     if (!same) {
-        if (rocks) out.push_back(section("Deposit", depositProperties(), "deposit", sel, true));
+        // Rocks of both kinds share their deposit.
+        if (rocks) out.push_back(Section{"Deposit", &depositProperties(), Block::Deposit, sel, true, false});
         return out;
     }
-    (void)w;
-    switch (k) {
-        case ObjectKind::Instance:
-            out.push_back(section("Transform", instanceProperties(), "", sel));
-            out.push_back(section("Deposit", depositProperties(), "deposit", sel, true));
-            break;
-        case ObjectKind::LayerInstance:
-            out.push_back(section("Scattered rock", overrideProperties(), "", sel));
-            out.push_back(section("Deposit", depositProperties(), "deposit", sel, true));
-            break;
-        case ObjectKind::Layer:
-            out.push_back(section("Layer rules", layerProperties(), "", sel));
-            out.push_back(section("Deposit", depositProperties(), "deposit", sel, true));
-            out.push_back(section("Variation", variationProperties(), "variation", sel));
-            break;
-        case ObjectKind::Terrain:
-            out.push_back(section("Terrain", terrainProperties(), "", sel, false, true));
-            out.push_back(section("Erosion", erosionProperties(), "erosion", sel, false, true));
-            out.push_back(section("Terrain deposit", depositProperties(), "deposit", sel, true));
-            break;
-        case ObjectKind::SceneDeposit: out.push_back(section("Scene deposit", depositProperties(), "", sel, true)); break;
-        case ObjectKind::Sun: out.push_back(section("Sun", sunProperties(), "", sel)); break;
-        case ObjectKind::Sky: out.push_back(section("Sky", skyProperties(), "", sel)); break;
-        case ObjectKind::Render: out.push_back(section("Render", renderProperties(), "", sel)); break;
-        case ObjectKind::Camera: out.push_back(section("Camera", cameraProperties(), "", sel)); break;
-        case ObjectKind::Preset:
-            out.push_back(section("Preset", presetProperties(), "", sel));
-            out.push_back(section("Parameters", depositProperties(), "", sel));
-            out.push_back(section("Textures", presetTextureProperties(), "textures", sel));
-            out.push_back(section("On the terrain", depositProperties(), "terrain", sel, true));
-            break;
-        default: break;
-    }
+    // The kind's blocks that the inspector shows, in the descriptor's order (scene/Kinds.h).
+    for (const BlockDesc& b : describe(k).blocks)
+        if (b.section) out.push_back(Section{b.section, &b.properties(), b.block, sel, b.deposit, b.background});
     return out;
 }
 
@@ -108,8 +44,9 @@ FieldState readField(const World& w, const Section& s, const Property& p) {
         PropValue value = v ? *v : PropValue{};
         const bool set = !std::holds_alternative<std::monostate>(value);
         if (s.deposit && !set) {
-            const DepositParams eff = effectiveDeposit(w, o);
-            value = getValue(p, &eff);
+            // Inherited: what the object is drawn with at the playhead.
+            Result<DepositParams> eff = w.depositOf(o);
+            value = eff ? getValue(p, &*eff) : getValue(p, s.table->defaults);
         } else if (!set && p.type != PropType::OptVec3) {
             value = getValue(p, s.table->defaults);  // a scattered rock without an override record
         } else if (!set && p.type == PropType::OptVec3 && isRock(o)) {

@@ -15,7 +15,7 @@ namespace scree::editor {
 struct Section {
     std::string title;                  // "Transform", "Deposit", "Layer rules", ...
     const PropertyTable* table = nullptr;
-    std::string block;                  // the address block: "", "deposit", "variation", "erosion", ...
+    Block block = Block::None;          // the address block (scene/Kinds.h)
     std::vector<Address> objects;       // what it edits
     bool deposit = false;               // an override block: values are set here or inherited
     bool background = false;            // terrain settings: rebuilt on a worker thread

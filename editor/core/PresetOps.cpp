@@ -13,15 +13,15 @@ std::string freePresetName(const PresetLibrary& lib, const std::string& base) {
 
 std::vector<Address> presetUsers(const Scene& s, const std::string& name) {
     std::vector<Address> out;
-    if (s.deposit.preset == name) out.push_back(Address::of(ObjectKind::SceneDeposit).with("", "preset"));
-    if (s.terrainDeposit.preset == name) out.push_back(Address::of(ObjectKind::Terrain).with("deposit", "preset"));
+    if (s.deposit.preset == name) out.push_back(Address::of(ObjectKind::SceneDeposit).with("preset"));
+    if (s.terrainDeposit.preset == name) out.push_back(Address::of(ObjectKind::Terrain).with(Block::Deposit, "preset"));
     for (const ScatterLayer& L : s.layers) {
-        if (L.deposit.preset == name) out.push_back(Address::layer(L.id).with("deposit", "preset"));
+        if (L.deposit.preset == name) out.push_back(Address::layer(L.id).with(Block::Deposit, "preset"));
         for (const InstanceOverride& o : L.overrides)
-            if (o.deposit.preset == name) out.push_back(Address::scattered(L.id, o.id).with("deposit", "preset"));
+            if (o.deposit.preset == name) out.push_back(Address::scattered(L.id, o.id).with(Block::Deposit, "preset"));
     }
     for (const Instance& i : s.instances)
-        if (i.deposit.preset == name) out.push_back(Address::instance(i.id).with("deposit", "preset"));
+        if (i.deposit.preset == name) out.push_back(Address::instance(i.id).with(Block::Deposit, "preset"));
     return out;
 }
 
@@ -68,14 +68,7 @@ Result<Edit> deletePresetEdit(const World& w, const std::string& name) {
 Edit assignPresetEdit(const std::vector<Address>& objects, const std::string& name) {
     std::vector<Edit> edits;
     for (const Address& o : objects) {
-        switch (o.kind) {
-            case ObjectKind::Instance:
-            case ObjectKind::LayerInstance:
-            case ObjectKind::Layer:
-            case ObjectKind::Terrain: edits.push_back(setProperty(o.object().with("deposit", "preset"), name)); break;
-            case ObjectKind::SceneDeposit: edits.push_back(setProperty(o.object().with("", "preset"), name)); break;
-            default: break;
-        }
+        if (const std::optional<Block> b = o.desc().ownDeposit) edits.push_back(setProperty(o.object().with(*b, "preset"), name));
     }
     const size_t n = edits.size();
     return batch(std::move(edits), "Give " + name + " to " + std::to_string(n) + (n == 1 ? " object" : " objects"));

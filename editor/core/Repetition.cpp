@@ -186,9 +186,9 @@ Edit decorrelate(const World& w, uint32_t layer, float share, float threshold, s
         if (bestScore >= score) continue;
         L.looks[i] = best;  // later offenders see the new look
         const Address a = Address::scattered(layer, s.id);
-        edits.push_back(setProperty(a.with("", "rotation"), eulerDegrees(best.q)));
-        edits.push_back(setProperty(a.with("deposit", "texture_offset"), best.tex));
-        edits.push_back(setProperty(a.with("deposit", "texture_rotation"), best.texRot));
+        edits.push_back(setProperty(a.with("rotation"), eulerDegrees(best.q)));
+        edits.push_back(setProperty(a.with(Block::Deposit, "texture_offset"), best.tex));
+        edits.push_back(setProperty(a.with(Block::Deposit, "texture_rotation"), best.texRot));
         ++touched;
     }
     if (changed) *changed = touched;

@@ -17,7 +17,7 @@ bool steppedTarget(const Scene& scene, const std::string& target) {
 }
 }  // namespace
 
-int findTrack(const Timeline& t, const std::string& target) {
+int trackIndex(const Timeline& t, const std::string& target) {
     for (size_t i = 0; i < t.tracks.size(); ++i)
         if (t.tracks[i].target == target) return int(i);
     return -1;
@@ -73,7 +73,7 @@ TimeView pannedView(TimeView v, const Timeline& t, float seconds) {
 Timeline withKey(const Timeline& t, const Scene& scene, const std::string& target, float time, const PropValue& value) {
     Timeline out = t;
     const bool stepped = steppedTarget(scene, target);
-    int ti = findTrack(out, target);
+    int ti = trackIndex(out, target);
     if (ti < 0) {
         Track tr;
         tr.target = target;
@@ -202,29 +202,9 @@ std::vector<size_t> tracksOf(const Timeline& t, const std::vector<Address>& sele
 std::string trackLabel(const Scene& scene, const Track& track) {
     Result<Address> a = parseAddress(track.target);
     if (!a) return track.target;
-    std::string who;
-    switch (a->kind) {
-        case ObjectKind::Layer: {
-            const int li = scene.layerIndex(a->id);
-            who = li >= 0 ? scene.layers[size_t(li)].name : "layer " + std::to_string(a->id);
-            break;
-        }
-        case ObjectKind::LayerInstance: {
-            const int li = scene.layerIndex(a->id);
-            who = (li >= 0 ? scene.layers[size_t(li)].name : "layer " + std::to_string(a->id)) + " #" + std::to_string(a->candidate);
-            break;
-        }
-        case ObjectKind::Instance: who = "rock " + std::to_string(a->id); break;
-        case ObjectKind::Camera: who = "camera " + a->name; break;
-        case ObjectKind::SceneDeposit: who = "scene"; break;
-        case ObjectKind::Terrain: who = "terrain"; break;
-        case ObjectKind::Sun: who = "sun"; break;
-        case ObjectKind::Sky: who = "sky"; break;
-        case ObjectKind::Render: who = "render"; break;
-        default: who = a->object().str(); break;
-    }
+    const std::string who = a->desc().name(*a, scene);
     std::string what = a->property;
-    if (a->block == "variation") what = "variation " + what;
+    if (a->block == Block::Variation) what = "variation " + what;
     std::replace(what.begin(), what.end(), '_', ' ');
     return who + " \xC2\xB7 " + what + (track.spread.field != SpreadField::None ? " (spread)" : "");
 }

@@ -19,7 +19,7 @@ struct KeyRef {
 };
 
 // The track on `target` (its canonical address text); -1 when none.
-int findTrack(const Timeline& t, const std::string& target);
+int trackIndex(const Timeline& t, const std::string& target);
 // The key of track `track` within half a frame of `time`; -1 when none.
 int keyNear(const Timeline& t, size_t track, float time);
 // `value` keyed on `target` at `time` (a new track when it has none; the key within half a

@@ -59,10 +59,10 @@ Edit setPoses(const World& w, const std::vector<std::pair<Address, Pose>>& poses
                 const Instance& inst = s.instances[size_t(s.instanceIndex(a.id))];
                 if (inst.anchor == Anchor::Terrain && w.terrain()) p.y -= w.terrain()->height(p.x, p.z);
             }
-            edits.push_back(setProperty(obj.with("", "position"), p, label));
+            edits.push_back(setProperty(obj.with("position"), p, label));
         }
-        if ((always & posefield::kRotation) || !near(old->rotation, pose.rotation)) edits.push_back(setProperty(obj.with("", "rotation"), eulerDegrees(pose.rotation), label));
-        if ((always & posefield::kScale) || !near(old->scale, pose.scale)) edits.push_back(setProperty(obj.with("", "scale"), pose.scale, label));
+        if ((always & posefield::kRotation) || !near(old->rotation, pose.rotation)) edits.push_back(setProperty(obj.with("rotation"), eulerDegrees(pose.rotation), label));
+        if ((always & posefield::kScale) || !near(old->scale, pose.scale)) edits.push_back(setProperty(obj.with("scale"), pose.scale, label));
     }
     return batch(std::move(edits), label);
 }
@@ -71,7 +71,7 @@ Edit deleteRocks(const World& w, const std::vector<Address>& rocks) {
     std::vector<Edit> edits;
     for (const Address& a : rocks) {
         if (a.kind == ObjectKind::Instance && w.scene().instanceIndex(a.id) >= 0) edits.push_back(Edit{EraseInstance{a.id}, "Delete"});
-        else if (a.kind == ObjectKind::LayerInstance && w.rowOf(a) >= 0) edits.push_back(setProperty(a.object().with("", "deleted"), true, "Delete"));
+        else if (a.kind == ObjectKind::LayerInstance && w.rowOf(a) >= 0) edits.push_back(setProperty(a.object().with("deleted"), true, "Delete"));
     }
     const std::string label = edits.size() == 1 ? "Delete rock" : "Delete " + std::to_string(edits.size()) + " rocks";
     return batch(std::move(edits), label);

@@ -34,7 +34,8 @@ struct Key {
     // second along its path). Absent: automatic and clamped (Blender's "auto clamped"), which
     // never overshoots between keys.
     std::optional<glm::vec3> inSlope, outSlope;
-    bool operator==(const Key& o) const;
+    uint32_t id = 0;    // stable in its track while the document is open (edits name keys by it); not saved
+    bool operator==(const Key& o) const;  // the time, value, interpolation and tangents (not the id)
 };
 
 // Where each instance of a layer starts the layer's track: its time offset is a field's value in

@@ -58,6 +58,7 @@ constexpr uint8_t kRequired = 1;         // reading fails when the key is missin
 constexpr uint8_t kSkipIfDefault = 2;    // written only when it differs from the default
 constexpr uint8_t kSkipIfEmpty = 4;      // strings and optionals: written only when set
 constexpr uint8_t kScalarOk = 8;         // an OptVec3 read from one number means (n, n, n)
+constexpr uint8_t kGpu = 16;             // deposit parameters: the shader reads it (it travels in the instance's GPU row)
 }  // namespace prop
 
 struct Property {

@@ -11,37 +11,42 @@
 
 namespace scree {
 namespace {
-#define P(key, type, member, lo, hi, unit, interp, help) \
-    Property { key, PropType::type, SCREE_FIELD(DepositParams, member), lo, hi, unit, Interp::interp, {}, 0, help }
+// G: the deposit shader reads it as it is, so it travels in every instance's GPU row
+// (render/InstanceLayout.cpp lays those rows out from these flags; a parameter the shader reads
+// only through a derived value, such as the texture's rotation, has none).
+#define G prop::kGpu
+#define P(key, type, member, lo, hi, unit, interp, flags, help) \
+    Property { key, PropType::type, SCREE_FIELD(DepositParams, member), lo, hi, unit, Interp::interp, {}, flags, help }
 
 // The article's parameters first, in its order, then ours. The order is the override mask's.
 const Property kDeposit[] = {
-    P("coverage", Float, coverage, 0.f, 1.f, "", Linear, "DepositCoverage: how far the deposit reaches down from the faces that meet it"),
-    P("transition", Float, transition, 0.01f, 1000.f, "", Linear, "DepositTransition: contrast of the deposit's edge"),
-    P("thickness", Float, thickness, 0.f, 100.f, "", Linear, "DepositThickness: how much the deposit hides crevices and bumps"),
-    P("shadow_width", Float, shadowWidth, -2.f, 2.f, "", Linear, "ShadowWidth: the band of drop shadow below the deposit's edge"),
-    P("shadow_color", Color, shadowColor, 0.f, 1.f, "", Color, "ShadowColor: the drop shadow's tint (linear; white hides it)"),
-    P("direction", Direction, direction, -1e6f, 1e6f, "", Slerp, "DepositDirection: where the deposit comes from (world)"),
-    P("profile", Int, profile, 0.f, 1.f, "", Step, "0: facing by dot product; 1: the FAQ's wind-blown smoothstep profile"),
-    P("specular_strength", Float, specularStrength, 0.f, 100.f, "", Linear, "SpecularStrength of the bare surface"),
-    P("specular_deposit_strength", Float, specularDepositStrength, 0.f, 100.f, "", Linear, "SpecularDepositStrength"),
-    P("glossiness", Float, glossiness, 1.f, 10000.f, "", Linear, "Glossiness (Phong exponent) of the bare surface"),
-    P("glossiness_deposit", Float, glossinessDeposit, 1.f, 10000.f, "", Linear, "GlossinessDeposit (Phong exponent)"),
-    P("deposit_tiling", Float, depositTiling, 0.001f, 1000.f, "1/uv", Linear, "DepositTiling: repeats per UV unit (per metre when triplanar)"),
-    P("normal_deposit_strength", Float, normalDepositStrength, 0.f, 10.f, "", Linear, "NormalDepositStrength"),
-    P("detail_tiling", Float, detailTiling, 0.001f, 1000.f, "1/uv", Linear, "DetailTiling of the detail maps"),
-    P("rim_light", Color, rimLight, 0.f, 100.f, "", Color, "RimLight of the bare surface"),
-    P("rim_light_deposit", Color, rimLightDeposit, 0.f, 100.f, "", Color, "RimLightDeposit"),
-    P("rim_power", Float, rimPower, 0.01f, 1000.f, "", Linear, "RimPower: how tight the rim light hugs the silhouette"),
-    P("deposit_color", Color, depositColor, 0.f, 10.f, "", Color, "Multiplies the deposit's colour (linear RGB)"),
-    P("crevice", Float, crevice, -4.f, 4.f, "", Linear, "Deposit that gathers in crevices (dark cavity map): moss"),
-    P("shelter", Float, shelter, 0.f, 1.f, "", Linear, "How much a surface hidden from the direction loses its deposit"),
-    P("texture_offset", Vec2, textureOffset, -1e6f, 1e6f, "tiles", Linear, "Offset of the deposit texture"),
-    P("texture_rotation", Float, textureRotation, -3600.f, 3600.f, "deg", Linear, "Rotation of the deposit texture"),
-    P("line", Float, line, -1e6f, 1e6f, "m", Linear, "Deposit line: no deposit below this height (a snow line); animate it down for snow settling from the peaks"),
-    P("line_band", Float, lineBand, 0.01f, 1e4f, "m", Linear, "Height over which the deposit fades in above the line"),
+    P("coverage", Float, coverage, 0.f, 1.f, "", Linear, G, "DepositCoverage: how far the deposit reaches down from the faces that meet it"),
+    P("transition", Float, transition, 0.01f, 1000.f, "", Linear, G, "DepositTransition: contrast of the deposit's edge"),
+    P("thickness", Float, thickness, 0.f, 100.f, "", Linear, G, "DepositThickness: how much the deposit hides crevices and bumps"),
+    P("shadow_width", Float, shadowWidth, -2.f, 2.f, "", Linear, G, "ShadowWidth: the band of drop shadow below the deposit's edge"),
+    P("shadow_color", Color, shadowColor, 0.f, 1.f, "", Color, G, "ShadowColor: the drop shadow's tint (linear; white hides it)"),
+    P("direction", Direction, direction, -1e6f, 1e6f, "", Slerp, G, "DepositDirection: where the deposit comes from (world)"),
+    P("profile", Int, profile, 0.f, 1.f, "", Step, G, "0: facing by dot product; 1: the FAQ's wind-blown smoothstep profile"),
+    P("specular_strength", Float, specularStrength, 0.f, 100.f, "", Linear, G, "SpecularStrength of the bare surface"),
+    P("specular_deposit_strength", Float, specularDepositStrength, 0.f, 100.f, "", Linear, G, "SpecularDepositStrength"),
+    P("glossiness", Float, glossiness, 1.f, 10000.f, "", Linear, G, "Glossiness (Phong exponent) of the bare surface"),
+    P("glossiness_deposit", Float, glossinessDeposit, 1.f, 10000.f, "", Linear, G, "GlossinessDeposit (Phong exponent)"),
+    P("deposit_tiling", Float, depositTiling, 0.001f, 1000.f, "1/uv", Linear, 0, "DepositTiling: repeats per UV unit (per metre when triplanar)"),
+    P("normal_deposit_strength", Float, normalDepositStrength, 0.f, 10.f, "", Linear, G, "NormalDepositStrength"),
+    P("detail_tiling", Float, detailTiling, 0.001f, 1000.f, "1/uv", Linear, G, "DetailTiling of the detail maps"),
+    P("rim_light", Color, rimLight, 0.f, 100.f, "", Color, G, "RimLight of the bare surface"),
+    P("rim_light_deposit", Color, rimLightDeposit, 0.f, 100.f, "", Color, G, "RimLightDeposit"),
+    P("rim_power", Float, rimPower, 0.01f, 1000.f, "", Linear, G, "RimPower: how tight the rim light hugs the silhouette"),
+    P("deposit_color", Color, depositColor, 0.f, 10.f, "", Color, G, "Multiplies the deposit's colour (linear RGB)"),
+    P("crevice", Float, crevice, -4.f, 4.f, "", Linear, G, "Deposit that gathers in crevices (dark cavity map): moss"),
+    P("shelter", Float, shelter, 0.f, 1.f, "", Linear, G, "How much a surface hidden from the direction loses its deposit"),
+    P("texture_offset", Vec2, textureOffset, -1e6f, 1e6f, "tiles", Linear, G, "Offset of the deposit texture"),
+    P("texture_rotation", Float, textureRotation, -3600.f, 3600.f, "deg", Linear, 0, "Rotation of the deposit texture"),
+    P("line", Float, line, -1e6f, 1e6f, "m", Linear, G, "Deposit line: no deposit below this height (a snow line); animate it down for snow settling from the peaks"),
+    P("line_band", Float, lineBand, 0.01f, 1e4f, "m", Linear, G, "Height over which the deposit fades in above the line"),
 };
 #undef P
+#undef G
 static_assert(std::size(kDeposit) == kDepositParamCount && kDepositParamCount <= 64, "override mask is 64 bits");
 const DepositParams kDepositDefaults{};
 const PropertyTable kDepositTable{"deposit", kDeposit, &kDepositDefaults};

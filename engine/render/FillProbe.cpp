@@ -55,7 +55,7 @@ Result<std::unique_ptr<FillProbe>> FillProbe::create(const World& w, int width, 
     const int snow = std::max(0, w.presets().indexOf("snow"));
     const DepositParams p = w.presets().presets()[size_t(snow)].params;
     constexpr size_t cap = 2;
-    std::vector<glm::vec4> cpu(cap * gpu::kVec4PerRow, glm::vec4(0.f));
+    std::vector<glm::vec4> cpu(cap * size_t(gpu::vec4PerRow()), glm::vec4(0.f));
     for (int row = 0; row < 2; ++row)
         gpu::packInstanceColumns({glm::mat4(1.f), p, snow, row == 0 ? DepositMapping::Uv : DepositMapping::Triplanar,
                                   w.presetMaps()[size_t(snow)].packedColor, 0},

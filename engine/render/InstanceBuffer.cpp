@@ -9,55 +9,12 @@
 namespace scree::gpu {
 
 namespace {
-// Which GPU columns a row field touches: bit g for group g, and kMatrices for the model and normal
-// matrices.
+// Which GPU columns a row field touches: bit g for group g (InstanceLayout), and kMatrices for the
+// model and normal matrices.
 constexpr uint32_t kMatrices = 1u << 30;
-constexpr uint32_t kAllGroups = (1u << kGroupCount) - 1;
-
-const std::array<uint32_t, kDepositParamCount>& groupsPerParam() {
-    static const std::array<uint32_t, kDepositParamCount> table = [] {
-        std::array<uint32_t, kDepositParamCount> g{};
-        auto set = [&](const char* name, std::initializer_list<int> groups) {
-            uint32_t b = 0;
-            for (int x : groups) b |= 1u << x;
-            g[size_t(depositProperties().indexOf(name))] = b;
-        };
-        set("coverage", {kCoverage});
-        set("transition", {kCoverage});
-        set("thickness", {kCoverage});
-        set("shadow_width", {kCoverage});
-        set("shadow_color", {kShadowColor});
-        set("direction", {kDirection});
-        set("profile", {kDirection});
-        set("specular_strength", {kRimLight});
-        set("specular_deposit_strength", {kRimLightDeposit});
-        set("glossiness", {kGloss});
-        set("glossiness_deposit", {kGloss});
-        set("deposit_tiling", {kDepositXform});
-        set("normal_deposit_strength", {kGloss});
-        set("detail_tiling", {kDepositOffset});
-        set("rim_light", {kRimLight});
-        set("rim_light_deposit", {kRimLightDeposit});
-        set("rim_power", {kShadowColor});
-        set("deposit_color", {kDepositColor, kPackedColor});
-        set("crevice", {kGloss});
-        set("shelter", {kShelter});
-        set("texture_offset", {kDepositOffset});
-        set("texture_rotation", {kDepositXform});
-        set("line", {kShelter});
-        set("line_band", {kShelter});
-        return g;
-    }();
-    return table;
-}
 
 uint32_t groupsOf(uint64_t fields) {
-    uint32_t g = 0;
-    const auto& per = groupsPerParam();
-    for (size_t i = 0; i < kDepositParamCount; ++i)
-        if ((fields >> i) & 1u) g |= per[i];
-    if (fields & rowfield::kPreset) g |= (1u << kDepositOffset) | (1u << kDepositColor) | (1u << kPackedColor);
-    if (fields & rowfield::kShelter) g |= 1u << kShelter;
+    uint32_t g = instanceLayout().groupsOf(fields);
     if (fields & rowfield::kTransform) g |= kMatrices;
     return g;
 }
@@ -71,27 +28,15 @@ void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu,
         const glm::mat3 n = glm::inverseTranspose(glm::mat3(m));
         for (int c = 0; c < 3; ++c) cpu[normalBase(capacity) + row * 3 + size_t(c)] = glm::vec4(n[c], 0.f);
     }
-    const DepositParams& p = in.params;
-    auto put = [&](int g, glm::vec4 v) {
-        if (groups & (1u << g)) cpu[groupBase(g, capacity) + row] = v;
-    };
-    put(kCoverage, {p.coverage, p.transition, p.thickness, p.shadowWidth});
-    if (groups & (1u << kDirection)) {
-        const glm::vec3 d = glm::length(p.direction) > 1e-6f ? glm::normalize(p.direction) : glm::vec3(0, 1, 0);
-        put(kDirection, {d, float(p.profile)});
-    }
-    put(kShadowColor, {p.shadowColor, p.rimPower});
-    put(kRimLight, {p.rimLight, p.specularStrength});
-    put(kRimLightDeposit, {p.rimLightDeposit, p.specularDepositStrength});
-    put(kGloss, {p.glossiness, p.glossinessDeposit, p.normalDepositStrength, p.crevice});
-    if (groups & (1u << kDepositXform)) {
-        const float a = glm::radians(p.textureRotation);
-        put(kDepositXform, {p.depositTiling * std::cos(a), p.depositTiling * std::sin(a), std::cos(a), std::sin(a)});
-    }
-    put(kDepositOffset, {p.textureOffset, p.detailTiling, float(in.preset)});
-    put(kDepositColor, {p.depositColor, in.mapping == DepositMapping::Triplanar ? 1.f : 0.f});
-    put(kPackedColor, {p.depositColor * in.packedColor, 0.f});
-    put(kShelter, {float(in.shelterMap), p.shelter, p.line, p.lineBand});
+    const InstanceLayout& L = instanceLayout();
+    std::array<glm::vec4, 32> g{};
+    const uint32_t mine = groups & ~kMatrices;
+    if (!mine) return;
+    for (int k = 0; k < L.groupCount(); ++k)
+        if ((mine >> k) & 1u) g[size_t(k)] = cpu[groupBase(k, capacity) + row];
+    L.pack(in, mine, g.data());
+    for (int k = 0; k < L.groupCount(); ++k)
+        if ((mine >> k) & 1u) cpu[groupBase(k, capacity) + row] = g[size_t(k)];
 }
 
 void InstanceBuffer::packRow(const World& w, size_t row, uint64_t fields) {
@@ -148,7 +93,7 @@ void InstanceBuffer::upload(size_t begin, size_t end, uint64_t fields, SyncResul
         sub(modelBase(), kModelVec4);
         sub(normalBase(mCapacity), kNormalVec4);
     }
-    for (int g = 0; g < kGroupCount; ++g)
+    for (int g = 0; g < instanceLayout().groupCount(); ++g)
         if (groups & (1u << g)) sub(groupBase(g, mCapacity), 1);
 }
 
@@ -159,8 +104,8 @@ InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChang
     if (!mBuffer || t.size() > mCapacity) {
         mCapacity = std::max<size_t>(t.size(), 256) * 3 / 2;
         mBuffer = gl::createBuffer();
-        glNamedBufferData(mBuffer.id(), GLsizeiptr(mCapacity * kVec4PerRow * sizeof(glm::vec4)), nullptr, GL_DYNAMIC_DRAW);
-        mCpu.assign(mCapacity * kVec4PerRow, glm::vec4(0.f));
+        glNamedBufferData(mBuffer.id(), GLsizeiptr(mCapacity * size_t(vec4PerRow()) * sizeof(glm::vec4)), nullptr, GL_DYNAMIC_DRAW);
+        mCpu.assign(mCapacity * size_t(vec4PerRow()), glm::vec4(0.f));
         r.recreated = full = true;
     }
     mRows = t.size();

@@ -9,19 +9,12 @@
 
 #include "render/GlObjects.h"
 #include "render/GpuLayout.h"
+#include "render/InstanceLayout.h"
 #include "world/World.h"
 
 namespace scree::gpu {
 
-// One row's inputs, and the packing of the columns that `fields` (rowfield bits) touch.
-struct InstanceColumns {
-    glm::mat4 model;
-    DepositParams params;
-    int preset = 0;                 // texture array layer
-    DepositMapping mapping = DepositMapping::Uv;
-    glm::vec3 packedColor{1.f};     // the preset's colouriser (merged form)
-    int shelterMap = -1;
-};
+// The columns of a row that `fields` (rowfield bits) touch, packed into the CPU mirror.
 void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint64_t fields);
 
 class InstanceBuffer {

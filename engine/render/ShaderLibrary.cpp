@@ -7,6 +7,7 @@
 
 #include "core/FileIO.h"
 #include "render/GlObjects.h"
+#include "render/InstanceLayout.h"
 
 namespace scree {
 
@@ -29,8 +30,11 @@ constexpr int kMaxIncludeDepth = 16;
 Status expand(const std::string& dir, const std::string& file, std::vector<std::string>& files, std::string& out,
               int depth, std::set<std::string>& once) {
     if (depth > kMaxIncludeDepth) return makeError(dir + "/" + file + ": #include nested too deeply");
-    std::string path = dir + "/" + file;
-    Result<std::string> text = readTextFile(path, 1u << 20);
+    // A generated include comes from its declaration, not from a file: instance_layout.glsl is
+    // render/InstanceLayout.h's.
+    const bool generated = file == "instance_layout.glsl";
+    std::string path = generated ? "(generated) " + file : dir + "/" + file;
+    Result<std::string> text = generated ? Result<std::string>(gpu::instanceLayout().glsl()) : readTextFile(path, 1u << 20);
     if (!text) return text.takeError();
     const int id = static_cast<int>(files.size());
     files.push_back(path);

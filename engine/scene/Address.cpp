@@ -1,3 +1,5 @@
+// Addresses, read and written through the kinds' descriptors (scene/Kinds.h): the syntax is
+// head/ident[/block]/property, where the ident is the kind's (an id, a candidate, a name).
 #include "scene/Address.h"
 
 #include <charconv>
@@ -34,96 +36,41 @@ std::string clip(std::string_view s) {
     return t;
 }
 
-const char* kindName(ObjectKind k) {
-    switch (k) {
-        case ObjectKind::SceneDeposit: return "the scene's deposit";
-        case ObjectKind::Terrain: return "the terrain";
-        case ObjectKind::Asset: return "the asset";
-        case ObjectKind::Layer: return "a layer";
-        case ObjectKind::LayerInstance: return "a scattered instance";
-        case ObjectKind::Instance: return "an instance";
-        case ObjectKind::Sun: return "the sun";
-        case ObjectKind::Sky: return "the sky";
-        case ObjectKind::Camera: return "a camera";
-        case ObjectKind::Render: return "the render settings";
-        case ObjectKind::Preset: return "a preset";
+std::string heads() {
+    std::string h;
+    for (const KindDesc& k : objectKinds()) {
+        if (k.ident == Ident::Candidate) continue;  // shares "layers"
+        h += (h.empty() ? "" : ", ") + std::string(k.head);
     }
-    return "it";
+    return h;
 }
 
-// The table of an address's object or block (nullptr: a deposit block, whose table is the
-// deposit's, with "preset" besides).
-struct TableOf {
-    const PropertyTable* table = nullptr;
-    bool deposit = false;   // a deposit block (depositProperties() + "preset")
-    bool presetRoot = false;  // presets/<name>/<p>: presetProperties() then depositProperties()
-};
-Result<TableOf> tableOf(const Address& a) {
-    const std::string& b = a.block;
-    auto bad = [&]() -> Result<TableOf> { return makeError(a.str() + ": " + kindName(a.kind) + " has no block \"" + b + "\""); };
-    switch (a.kind) {
-        case ObjectKind::SceneDeposit: return TableOf{nullptr, true};
-        case ObjectKind::Terrain:
-            if (b.empty()) return TableOf{&terrainProperties()};
-            if (b == "erosion") return TableOf{&erosionProperties()};
-            if (b == "heightmap") return TableOf{&heightmapProperties()};
-            if (b == "textures") return TableOf{&surfaceTextureProperties()};
-            if (b == "deposit") return TableOf{nullptr, true};
-            return bad();
-        case ObjectKind::Asset:
-            if (b.empty()) return TableOf{&assetProperties()};
-            if (b == "textures") return TableOf{&surfaceTextureProperties()};
-            return bad();
-        case ObjectKind::Layer:
-            if (b.empty()) return TableOf{&layerProperties()};
-            if (b == "deposit") return TableOf{nullptr, true};
-            if (b == "variation") return TableOf{&variationProperties()};
-            return bad();
-        case ObjectKind::LayerInstance:
-            if (b.empty()) return TableOf{&overrideProperties()};
-            if (b == "deposit") return TableOf{nullptr, true};
-            return bad();
-        case ObjectKind::Instance:
-            if (b.empty()) return TableOf{&instanceProperties()};
-            if (b == "deposit") return TableOf{nullptr, true};
-            return bad();
-        case ObjectKind::Sun: return b.empty() ? Result<TableOf>(TableOf{&sunProperties()}) : bad();
-        case ObjectKind::Sky: return b.empty() ? Result<TableOf>(TableOf{&skyProperties()}) : bad();
-        case ObjectKind::Render: return b.empty() ? Result<TableOf>(TableOf{&renderProperties()}) : bad();
-        case ObjectKind::Camera: return b.empty() ? Result<TableOf>(TableOf{&cameraProperties()}) : bad();
-        case ObjectKind::Preset:
-            if (b.empty()) return TableOf{&presetProperties(), false, true};
-            if (b == "terrain") return TableOf{nullptr, true};
-            if (b == "textures") return TableOf{&presetTextureProperties()};
-            return bad();
-    }
-    return bad();
+// The block of an address, checked against its kind (any block of that name when the property
+// is empty).
+Result<const BlockDesc*> blockOf(const Address& a) {
+    const KindDesc& k = a.desc();
+    if (const BlockDesc* b = k.block(a.block)) return b;
+    return makeError(a.str() + ": " + k.noun + " has no block \"" + blockName(a.block) + "\"");
 }
 }  // namespace
 
 std::string Address::str() const {
-    std::string s;
-    switch (kind) {
-        case ObjectKind::SceneDeposit: s = "deposit"; break;
-        case ObjectKind::Terrain: s = "terrain"; break;
-        case ObjectKind::Asset: s = "asset"; break;
-        case ObjectKind::Layer: s = "layers/" + std::to_string(id); break;
-        case ObjectKind::LayerInstance: s = "layers/" + std::to_string(id) + "/instances/" + std::to_string(candidate); break;
-        case ObjectKind::Instance: s = "instances/" + std::to_string(id); break;
-        case ObjectKind::Sun: s = "sun"; break;
-        case ObjectKind::Sky: s = "sky"; break;
-        case ObjectKind::Render: s = "render"; break;
-        case ObjectKind::Camera: s = "cameras/" + name; break;
-        case ObjectKind::Preset: s = "presets/" + name; break;
+    const KindDesc& k = desc();
+    std::string s = k.head;
+    switch (k.ident) {
+        case Ident::Single: break;
+        case Ident::Id: s += "/" + std::to_string(id); break;
+        case Ident::Candidate: s += "/" + std::to_string(id) + "/instances/" + std::to_string(candidate); break;
+        case Ident::Name: s += "/" + name; break;
     }
-    if (!block.empty()) s += "/" + block;
+    if (block != Block::None) s += "/" + std::string(blockName(block));
     if (!property.empty()) s += "/" + property;
     return s;
 }
 
 Address Address::object() const {
     Address o = *this;
-    o.block.clear();
+    o.block = Block::None;
     o.property.clear();
     return o;
 }
@@ -134,107 +81,76 @@ Result<Address> parseAddress(std::string_view text) {
     std::vector<std::string_view> seg = split(text);
     for (std::string_view s : seg)
         if (s.empty()) return bad("empty part in the address");
+    // The kind: by its head, the candidate form before the id form ("layers/1/instances/4").
+    const KindDesc* kind = nullptr;
+    for (const KindDesc& k : objectKinds()) {
+        if (seg[0] != k.head) continue;
+        if (k.ident == Ident::Candidate && !(seg.size() >= 3 && seg[2] == "instances")) continue;
+        if (!kind || k.ident == Ident::Candidate) kind = &k;
+    }
+    if (!kind) return bad("no such object (" + heads() + ")");
     Address a;
+    a.kind = kind->kind;
     size_t i = 1;
-    const std::string_view head = seg[0];
-    auto rest = [&](std::initializer_list<const char*> blocks) -> Result<Address> {
-        // [block] property, or nothing (the object itself)
-        if (i >= seg.size()) return a;
-        for (const char* b : blocks)
-            if (seg[i] == b && i + 1 < seg.size()) {
-                a.block = b;
-                ++i;
-                break;
-            }
-        if (i + 1 != seg.size()) return bad("too many parts");
-        a.property = std::string(seg[i]);
+    switch (kind->ident) {
+        case Ident::Single: break;
+        case Ident::Id:
+            if (seg.size() < 2 || !parseId(seg[1], a.id)) return bad(std::string("expected ") + kind->head + "/<id>");
+            i = 2;
+            break;
+        case Ident::Candidate:
+            if (!parseId(seg[1], a.id)) return bad("expected layers/<id>");
+            if (seg.size() < 4 || !parseId(seg[3], a.candidate)) return bad("expected layers/<id>/instances/<candidate>");
+            i = 4;
+            break;
+        case Ident::Name:
+            if (seg.size() < 2) return bad(std::string("expected ") + kind->head + "/<name>");
+            a.name = std::string(seg[1]);
+            i = 2;
+            break;
+    }
+    if (i >= seg.size()) {
+        // A single object with nothing after its head names one of its properties: "deposit"
+        // alone is not an address (the scene's deposit has no object of its own to select).
+        if (kind->propertyOnly) return bad(std::string("expected ") + kind->head + "/<parameter>");
         return a;
-    };
-    if (head == "deposit") {
-        a.kind = ObjectKind::SceneDeposit;
-        if (seg.size() != 2) return bad("expected deposit/<parameter>");
-        a.property = std::string(seg[1]);
-        return a;
     }
-    if (head == "terrain") {
-        a.kind = ObjectKind::Terrain;
-        return rest({"erosion", "heightmap", "textures", "deposit"});
-    }
-    if (head == "asset") {
-        a.kind = ObjectKind::Asset;
-        return rest({"textures"});
-    }
-    if (head == "sun" || head == "sky" || head == "render") {
-        a.kind = head == "sun" ? ObjectKind::Sun : head == "sky" ? ObjectKind::Sky : ObjectKind::Render;
-        return rest({});
-    }
-    if (head == "layers") {
-        if (seg.size() < 2 || !parseId(seg[1], a.id)) return bad("expected layers/<id>");
-        a.kind = ObjectKind::Layer;
-        i = 2;
-        if (i < seg.size() && seg[i] == "instances") {
-            if (i + 1 >= seg.size() || !parseId(seg[i + 1], a.candidate)) return bad("expected layers/<id>/instances/<candidate>");
-            a.kind = ObjectKind::LayerInstance;
-            i += 2;
-            return rest({"deposit"});
+    // [block] property: a block only when a property follows it.
+    if (i + 1 < seg.size()) {
+        std::optional<Block> b = blockNamed(seg[i]);
+        if (b && kind->block(*b)) {
+            a.block = *b;
+            ++i;
         }
-        return rest({"deposit", "variation"});
     }
-    if (head == "instances") {
-        if (seg.size() < 2 || !parseId(seg[1], a.id)) return bad("expected instances/<id>");
-        a.kind = ObjectKind::Instance;
-        i = 2;
-        return rest({"deposit"});
+    if (i + 1 != seg.size()) {
+        if (kind->propertyOnly) return bad(std::string("expected ") + kind->head + "/<parameter>");
+        return bad("too many parts");
     }
-    if (head == "cameras" || head == "presets") {
-        if (seg.size() < 2) return bad(std::string("expected ") + std::string(head) + "/<name>");
-        a.kind = head == "cameras" ? ObjectKind::Camera : ObjectKind::Preset;
-        a.name = std::string(seg[1]);
-        i = 2;
-        return head == "cameras" ? rest({}) : rest({"terrain", "textures"});
-    }
-    return bad("no such object (terrain, deposit, asset, layers, instances, sun, sky, render, cameras, presets)");
+    a.property = std::string(seg[i]);
+    return a;
 }
 
 Result<const Property*> propertyOf(const Address& a) {
     if (a.property.empty()) return makeError(a.str() + ": names an object, not a property");
-    Result<TableOf> t = tableOf(a);
-    if (!t) return t.takeError();
-    if (t->deposit) {
-        if (a.property == "preset") return static_cast<const Property*>(nullptr);
-        if (const Property* p = depositProperties().find(a.property)) return p;
-    } else if (t->presetRoot) {
-        if (const Property* p = presetProperties().find(a.property)) return p;
-        if (const Property* p = depositProperties().find(a.property)) return p;
-    } else if (const Property* p = t->table->find(a.property)) {
+    Result<const BlockDesc*> b = blockOf(a);
+    if (!b) return b.takeError();
+    const KindDesc& k = a.desc();
+    const BlockDesc* d = k.block(a.block, a.property);
+    if (d && d->deposit && a.property == "preset") return static_cast<const Property*>(nullptr);
+    if (d) {
+        const Property* p = d->properties().find(a.property);
         if (std::string_view(p->name) == "id") return makeError(a.str() + ": ids are fixed (they are what addresses name)");
         return p;
     }
-    return makeError(a.str() + ": " + kindName(a.kind) + (a.block.empty() ? "" : "'s " + a.block) + " has no property \"" + clip(a.property) + "\"");
+    const std::string blockPart = a.block == Block::None ? "" : std::string("'s ") + blockName(a.block);
+    return makeError(a.str() + ": " + k.noun + blockPart + " has no property \"" + clip(a.property) + "\"");
 }
 
 Status checkAddress(const Address& a, const Scene& scene, const PresetLibrary* presets) {
-    const std::string s = a.str();
-    switch (a.kind) {
-        case ObjectKind::Terrain:
-            if (!scene.hasTerrain) return makeError(s + ": the scene has no terrain");
-            break;
-        case ObjectKind::Layer:
-        case ObjectKind::LayerInstance:
-            if (scene.layerIndex(a.id) < 0) return makeError(s + ": no layer with id " + std::to_string(a.id));
-            break;
-        case ObjectKind::Instance:
-            if (scene.instanceIndex(a.id) < 0) return makeError(s + ": no instance with id " + std::to_string(a.id));
-            break;
-        case ObjectKind::Camera:
-            if (!scene.findCamera(a.name) || a.name.empty()) return makeError(s + ": no camera named \"" + clip(a.name) + "\"");
-            break;
-        case ObjectKind::Preset:
-            if (!presets || !presets->find(a.name)) return makeError(s + ": no preset named \"" + clip(a.name) + "\"");
-            break;
-        default: break;
-    }
-    if (a.property.empty()) return a.block.empty() ? okStatus() : makeError(s + ": names a block, not a property");
+    const KindDesc& k = a.desc();
+    if (Status s = k.exists(a, scene, presets); !s) return s;
+    if (a.property.empty()) return a.block == Block::None ? okStatus() : makeError(a.str() + ": names a block, not a property");
     Result<const Property*> p = propertyOf(a);
     if (!p) return p.takeError();
     return okStatus();
@@ -252,63 +168,23 @@ Result<PropertyRef> findProperty(const Address& a, Scene& scene, PresetLibrary* 
     if (a.property.empty()) return makeError(a.str() + ": names an object, not a property");
     Result<const Property*> prop = propertyOf(a);
     if (!prop) return prop.takeError();
+    const BlockDesc* b = a.desc().block(a.block, a.property);
     PropertyRef r;
     r.property = *prop;
-    Result<TableOf> t = tableOf(a);
-    auto depositBlock = [&](DepositOverride& o) {
-        r.override = &o;
-        r.object = &o.values;
+    r.block = b;
+    void* storage = b->storage(a, scene, presets);
+    r.missing = storage == nullptr;
+    if (b->deposit) {
         r.presetName = *prop == nullptr;
         if (*prop) r.index = size_t(depositProperties().indexOf(a.property));
-    };
-    switch (a.kind) {
-        case ObjectKind::SceneDeposit: depositBlock(scene.deposit); break;
-        case ObjectKind::Terrain:
-            if (a.block.empty()) r.object = &scene.terrain;
-            else if (a.block == "erosion") r.object = &scene.terrain.erosion;
-            else if (a.block == "heightmap") r.object = &scene;
-            else if (a.block == "textures") r.object = &scene.terrainTextures;
-            else depositBlock(scene.terrainDeposit);
-            break;
-        case ObjectKind::Asset: r.object = a.block.empty() ? static_cast<void*>(&scene.asset) : &scene.asset.textures; break;
-        case ObjectKind::Layer: {
-            ScatterLayer& L = scene.layers[size_t(scene.layerIndex(a.id))];
-            if (a.block.empty()) r.object = &L;
-            else if (a.block == "variation") r.object = &L.variation;
-            else depositBlock(L.deposit);
-            break;
+        if (storage) {
+            r.override = static_cast<DepositOverride*>(storage);
+            r.object = &r.override->values;
         }
-        case ObjectKind::LayerInstance: {
-            ScatterLayer& L = scene.layers[size_t(scene.layerIndex(a.id))];
-            InstanceOverride* o = nullptr;
-            for (InstanceOverride& x : L.overrides)
-                if (x.id == a.candidate) o = &x;
-            r.instanceOverride = o;
-            if (a.block.empty()) r.object = o;
-            else if (o) depositBlock(o->deposit);
-            else r.presetName = *prop == nullptr, r.index = *prop ? size_t(depositProperties().indexOf(a.property)) : 0;
-            break;
-        }
-        case ObjectKind::Instance: {
-            Instance& inst = scene.instances[size_t(scene.instanceIndex(a.id))];
-            if (a.block.empty()) r.object = &inst;
-            else depositBlock(inst.deposit);
-            break;
-        }
-        case ObjectKind::Sun: r.object = &scene.sun; break;
-        case ObjectKind::Sky: r.object = &scene.sky; break;
-        case ObjectKind::Render: r.object = &scene.render; break;
-        case ObjectKind::Camera: r.object = scene.findCameraMutable(a.name); break;
-        case ObjectKind::Preset: {
-            DepositPreset* p = presets->findMutable(a.name);
-            if (a.block == "terrain") depositBlock(p->terrain);
-            else if (a.block == "textures") r.object = &p->textures;
-            else if (presetProperties().find(a.property)) r.object = p;
-            else r.object = &p->params;
-            break;
-        }
+    } else {
+        r.object = storage;
+        if (*prop) r.index = size_t(b->properties().indexOf(a.property));
     }
-    (void)t;
     return r;
 }
 

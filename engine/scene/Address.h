@@ -1,4 +1,4 @@
-// Addresses: the stable names of everything editable (DESIGN.md §9). Edits, undo records,
+// Addresses: the stable names of everything editable (docs/ARCHITECTURE.md, "Addresses"). Edits, undo records,
 // timeline tracks, picking results and the inspector all speak in addresses; they survive
 // renames, reordering and regeneration because they name ids, not positions:
 //
@@ -23,33 +23,34 @@
 
 #include "core/Property.h"
 #include "core/Result.h"
+#include "scene/Kinds.h"
 #include "scene/Scene.h"
 
 namespace scree {
-
-enum class ObjectKind : uint8_t { SceneDeposit, Terrain, Asset, Layer, LayerInstance, Instance, Sun, Sky, Camera, Render, Preset };
 
 struct Address {
     ObjectKind kind = ObjectKind::Sun;
     uint32_t id = 0;         // Layer, LayerInstance: the layer's id; Instance: the instance's id
     uint32_t candidate = 0;  // LayerInstance: the scattered instance's candidate id
     std::string name;        // Camera, Preset: its name
-    std::string block;       // "", or a sub-block: deposit, variation, erosion, heightmap, textures, terrain
+    Block block = Block::None;  // a sub-block: deposit, variation, erosion, heightmap, textures, terrain (scene/Kinds.h)
     std::string property;    // "" for the object (or block) itself
 
     static Address instance(uint32_t id) { return make(ObjectKind::Instance, id, 0); }
     static Address layer(uint32_t id) { return make(ObjectKind::Layer, id, 0); }
     static Address scattered(uint32_t layer, uint32_t candidate) { return make(ObjectKind::LayerInstance, layer, candidate); }
     static Address of(ObjectKind k) { return make(k, 0, 0); }
-    // The same object's property: Address::layer(3).with("deposit", "coverage").
-    Address with(std::string blockName, std::string propertyName) const {
+    // The same object's property: Address::layer(3).with(Block::Deposit, "coverage").
+    Address with(Block b, std::string propertyName) const {
         Address a = *this;
-        a.block = std::move(blockName);
+        a.block = b;
         a.property = std::move(propertyName);
         return a;
     }
+    Address with(std::string propertyName) const { return with(Block::None, std::move(propertyName)); }
 
     std::string str() const;    // the canonical text
+    const KindDesc& desc() const { return describe(kind); }
     Address object() const;     // the same object, without block and property
     bool isProperty() const { return !property.empty(); }
     auto operator<=>(const Address&) const = default;
@@ -80,7 +81,8 @@ struct PropertyRef {
     DepositOverride* override = nullptr; // set for deposit blocks: values by mask (monostate: inherited)
     size_t index = 0;                    // the property's index in its table (deposit: the mask bit)
     bool presetName = false;             // the "preset" of a deposit block
-    InstanceOverride* instanceOverride = nullptr;  // a scattered instance's record (may be null: none yet)
+    const BlockDesc* block = nullptr;    // the block's descriptor (scene/Kinds.h)
+    bool missing = false;                // the storage does not exist yet (a scattered instance without an override record)
 };
 
 // Finds a property address's value in the document. For a scattered instance without an

@@ -18,25 +18,55 @@ Status checkPresetName(const Address& a, const std::string& name, const PresetLi
     return okStatus();
 }
 
+// [SECTION] Keys and tracks
+Track* trackOf(Scene& scene, const std::string& target) {
+    for (Track& t : scene.timeline.tracks)
+        if (t.target == target) return &t;
+    return nullptr;
+}
+std::vector<Key>::iterator keyIt(Track& t, uint32_t id) {
+    return std::find_if(t.keys.begin(), t.keys.end(), [&](const Key& k) { return k.id == id; });
+}
+// Keys stay in time order; a batch checks the order is strict once it is applied.
+void sortKeys(Track& t) {
+    std::stable_sort(t.keys.begin(), t.keys.end(), [](const Key& a, const Key& b) { return a.time < b.time; });
+}
+Result<Edit> applyInsertKey(Scene& scene, const InsertKey& ins, const std::string& label) {
+    Track* tr = trackOf(scene, ins.track);
+    if (!tr) {
+        if (scene.timeline.tracks.size() >= kMaxTracks) return makeError(ins.track + ": the timeline has " + std::to_string(kMaxTracks) + " tracks, the limit");
+        Track made;
+        made.target = ins.track;
+        scene.timeline.tracks.push_back(std::move(made));
+        tr = &scene.timeline.tracks.back();
+    }
+    Key key = ins.key;
+    if (key.id == 0) key.id = nextKeyId(*tr);
+    if (keyIt(*tr, key.id) != tr->keys.end()) return makeError(ins.track + ": a key with id " + std::to_string(key.id) + " exists already");
+    if (tr->keys.size() >= kMaxKeysPerTrack) return makeError(ins.track + ": " + std::to_string(kMaxKeysPerTrack) + " keys, the limit");
+    const uint32_t id = key.id;
+    tr->keys.insert(std::upper_bound(tr->keys.begin(), tr->keys.end(), key.time, [](float t, const Key& k) { return t < k.time; }), std::move(key));
+    return Edit{EraseKey{ins.track, id}, label};
+}
+
 Result<Edit> applySet(Scene& scene, PresetLibrary* presets, const SetProperty& set, const std::string& label) {
     const Address& a = set.address;
     Result<PropertyRef> ref = findProperty(a, scene, presets);
     if (!ref) return ref.takeError();
-    Edit inverse;
-    inverse.label = label;
+    const KindDesc& kind = a.desc();
 
-    // A scattered instance without an override record: the record is made, and the inverse erases it.
-    if (a.kind == ObjectKind::LayerInstance && !ref->instanceOverride) {
+    // An object whose record does not exist yet (a scattered instance without an override
+    // record): the record is made, and the inverse erases it.
+    if (ref->missing) {
         if (std::holds_alternative<std::monostate>(set.value)) return Edit{SetProperty{a, std::monostate{}}, label};  // nothing to unset
-        ScatterLayer& L = scene.layers[size_t(scene.layerIndex(a.id))];
-        if (L.overrides.size() >= kMaxLayerOverrides)
+        if (!kind.makeRecord) return makeError(where(a) + "the object has no storage for it");
+        if (!kind.makeRecord(a, scene)) {
+            const ScatterLayer& L = scene.layers[size_t(scene.layerIndex(a.id))];
             return makeError(where(a) + "the layer has " + std::to_string(L.overrides.size()) + " overrides, the limit");
-        InstanceOverride rec;
-        rec.id = a.candidate;
-        L.overrides.push_back(rec);
+        }
         Result<Edit> inner = applySet(scene, presets, set, label);
         if (!inner) {
-            L.overrides.pop_back();
+            scene.layers[size_t(scene.layerIndex(a.id))].overrides.pop_back();
             return inner.takeError();
         }
         return Edit{EraseOverride{a.id, a.candidate}, label};
@@ -57,42 +87,17 @@ Result<Edit> applySet(Scene& scene, PresetLibrary* presets, const SetProperty& s
         if (Status s = ref->override->setValue(ref->index, set.value); !s) return makeError(where(a) + s.error());
         return Edit{SetProperty{a, old}, label};
     }
-    // Plain properties, with the few rules a table row cannot say.
-    const std::string_view name = p.name;
+    // Plain properties: the table row's checks, then the kind's own rules.
     PropValue value = set.value;
-    if (a.kind == ObjectKind::Layer && name == "count" && std::holds_alternative<std::monostate>(value))
-        value = int(-1);  // back to the density
     const PropValue old = getValue(p, ref->object);
+    Address inverseAddress = a;
+    bool accepted = false;
+    if (kind.checkSet)
+        if (Status s = kind.checkSet(a, p, value, inverseAddress, accepted, scene); !s) return s.takeError();
     if (std::holds_alternative<std::monostate>(value) && p.type != PropType::OptVec3)
         return makeError(where(a) + "this property cannot be unset");
-    if (!(a.kind == ObjectKind::Layer && name == "count" && value == PropValue(int(-1))))
+    if (!accepted)
         if (Status s = checkValue(p, value); !s) return makeError(where(a) + s.error());
-    Address inverseAddress = a;
-    if (a.kind == ObjectKind::Layer && name == "name") {
-        const std::string& n = std::get<std::string>(value);
-        if (n.empty()) return makeError(where(a) + "a layer's name must not be empty");
-        const ScatterLayer* other = scene.findLayer(n);
-        if (other && other->id != a.id) return makeError(where(a) + "a layer named \"" + n + "\" exists already");
-    }
-    if (a.kind == ObjectKind::Layer && name == "asset" && std::get<std::string>(value) != scene.asset.name)
-        return makeError(where(a) + "no asset named \"" + std::get<std::string>(value) + "\" (this scene has \"" + scene.asset.name + "\")");
-    if (a.kind == ObjectKind::Camera && name == "name") {
-        const std::string& n = std::get<std::string>(value);
-        if (n.empty() || n.find('/') != std::string::npos) return makeError(where(a) + "a camera's name must be non-empty, without '/'");
-        if (n != a.name && scene.findCamera(n)) return makeError(where(a) + "a camera named \"" + n + "\" exists already");
-        inverseAddress.name = n;  // the camera is found by its new name from now on
-    }
-    if (a.kind == ObjectKind::Camera && (name == "near" || name == "far")) {
-        Camera c = *static_cast<Camera*>(ref->object);
-        (name == "near" ? c.nearPlane : c.farPlane) = std::get<float>(value);
-        if (c.farPlane <= c.nearPlane) return makeError(where(a) + "far must be greater than near");
-    }
-    if (a.kind == ObjectKind::Terrain && a.block == "heightmap") {
-        HeightmapImport h = scene.heightmapImport;
-        if (name == "min_height") h.minHeight = std::get<float>(value);
-        if (name == "max_height") h.maxHeight = std::get<float>(value);
-        if (h.maxHeight <= h.minHeight) return makeError(where(a) + "max_height must be above min_height");
-    }
     visitField(p, ref->object, [&](auto& f) {
         using T = std::remove_cvref_t<decltype(f)>;
         if constexpr (std::is_same_v<T, std::optional<glm::vec3>>) {
@@ -215,7 +220,61 @@ Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
         if (errs.failed()) return makeError(errs.message());
         Timeline old = std::move(scene.timeline);
         scene.timeline = st->timeline;
+        assignKeyIds(scene.timeline);
         return Edit{SetTimeline{std::move(old)}, label};
+    }
+    if (const auto* ins = std::get_if<InsertKey>(&e.op)) return applyInsertKey(scene, *ins, label);
+    if (const auto* er = std::get_if<EraseKey>(&e.op)) {
+        Track* tr = trackOf(scene, er->track);
+        if (!tr) return makeError(er->track + ": no track");
+        const auto k = keyIt(*tr, er->key);
+        if (k == tr->keys.end()) return makeError(er->track + ": no key " + std::to_string(er->key));
+        if (tr->keys.size() == 1) {
+            // The last key: the track goes, and comes back whole (its spread too).
+            const size_t index = size_t(tr - scene.timeline.tracks.data());
+            InsertTrack back{*tr, index};
+            scene.timeline.tracks.erase(scene.timeline.tracks.begin() + std::ptrdiff_t(index));
+            return Edit{std::move(back), label};
+        }
+        InsertKey back{er->track, *k};
+        tr->keys.erase(k);
+        return Edit{std::move(back), label};
+    }
+    if (const auto* set = std::get_if<SetKey>(&e.op)) {
+        Track* tr = trackOf(scene, set->track);
+        if (!tr) return makeError(set->track + ": no track");
+        const auto k = keyIt(*tr, set->key);
+        if (k == tr->keys.end()) return makeError(set->track + ": no key " + std::to_string(set->key));
+        SetKey back{set->track, set->key, *k};
+        *k = set->value;
+        k->id = set->key;
+        sortKeys(*tr);
+        return Edit{std::move(back), label};
+    }
+    if (const auto* sp = std::get_if<SetSpread>(&e.op)) {
+        Track* tr = trackOf(scene, sp->track);
+        if (!tr) return makeError(sp->track + ": no track");
+        SetSpread back{sp->track, tr->spread};
+        tr->spread = sp->spread;
+        return Edit{std::move(back), label};
+    }
+    if (const auto* ins = std::get_if<InsertTrack>(&e.op)) {
+        const std::string& t = ins->track.target;
+        if (trackOf(scene, t)) return makeError(t + ": a second track for it");
+        if (ins->index > scene.timeline.tracks.size()) return makeError(t + ": index past the end of the tracks");
+        if (scene.timeline.tracks.size() >= kMaxTracks) return makeError(t + ": the timeline has " + std::to_string(kMaxTracks) + " tracks, the limit");
+        Track tr = ins->track;
+        assignKeyIds(tr);
+        scene.timeline.tracks.insert(scene.timeline.tracks.begin() + std::ptrdiff_t(ins->index), std::move(tr));
+        return Edit{EraseTrack{t}, label};
+    }
+    if (const auto* er = std::get_if<EraseTrack>(&e.op)) {
+        Track* tr = trackOf(scene, er->track);
+        if (!tr) return makeError(er->track + ": no track");
+        const size_t index = size_t(tr - scene.timeline.tracks.data());
+        InsertTrack back{*tr, index};
+        scene.timeline.tracks.erase(scene.timeline.tracks.begin() + std::ptrdiff_t(index));
+        return Edit{std::move(back), label};
     }
     if (const auto* ins = std::get_if<InsertPreset>(&e.op)) {
         const std::string& n = ins->preset.name;
@@ -254,7 +313,73 @@ Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
 
 }  // namespace
 
-Result<Edit> applyEdit(Scene& scene, PresetLibrary* presets, const Edit& e) { return applyOne(scene, presets, e); }
+Result<Edit> applyEdit(Scene& scene, PresetLibrary* presets, const Edit& e) {
+    Result<Edit> inverse = applyOne(scene, presets, e);
+    if (!inverse) return inverse;
+    // The tracks the edit touched, checked once it is all applied (a batch may move keys past
+    // each other): a broken one undoes the whole edit.
+    std::vector<std::string> tracks;
+    editTracks(e, tracks);
+    std::sort(tracks.begin(), tracks.end());
+    tracks.erase(std::unique(tracks.begin(), tracks.end()), tracks.end());
+    for (const std::string& t : tracks)
+        if (const Track* tr = findTrack(scene.timeline, t))
+            if (Status ok = checkTrack(*tr, scene); !ok) {
+                (void)applyOne(scene, presets, *inverse);
+                return ok.takeError();
+            }
+    return inverse;
+}
+
+void editTracks(const Edit& e, std::vector<std::string>& tracks, bool* trackSetChanged) {
+    std::visit(
+        [&](const auto& op) {
+            using T = std::decay_t<decltype(op)>;
+            if constexpr (std::is_same_v<T, InsertKey> || std::is_same_v<T, EraseKey> || std::is_same_v<T, SetKey> || std::is_same_v<T, SetSpread> ||
+                          std::is_same_v<T, EraseTrack>) {
+                tracks.push_back(op.track);
+                // A first key makes its track, a last key's erasure removes it.
+                if constexpr (std::is_same_v<T, InsertKey> || std::is_same_v<T, EraseKey> || std::is_same_v<T, EraseTrack>)
+                    if (trackSetChanged) *trackSetChanged = true;
+            } else if constexpr (std::is_same_v<T, InsertTrack>) {
+                tracks.push_back(op.track.target);
+                if (trackSetChanged) *trackSetChanged = true;
+            } else if constexpr (std::is_same_v<T, EditBatch>) {
+                for (const Edit& x : op.edits) editTracks(x, tracks, trackSetChanged);
+            }
+        },
+        e.op);
+}
+
+uint32_t nextKeyId(const Track& t) {
+    uint32_t m = 0;
+    for (const Key& k : t.keys) m = std::max(m, k.id);
+    return m + 1;
+}
+
+void assignKeyIds(Track& tr) {
+    uint32_t next = nextKeyId(tr);
+    for (Key& k : tr.keys)
+        if (k.id == 0) k.id = next++;
+}
+
+void assignKeyIds(Timeline& t) {
+    for (Track& tr : t.tracks) assignKeyIds(tr);
+}
+
+const Track* findTrack(const Timeline& t, const std::string& target) {
+    for (const Track& tr : t.tracks)
+        if (tr.target == target) return &tr;
+    return nullptr;
+}
+
+const Key* findKey(const Timeline& t, const std::string& track, uint32_t key) {
+    const Track* tr = findTrack(t, track);
+    if (!tr) return nullptr;
+    for (const Key& k : tr->keys)
+        if (k.id == key) return &k;
+    return nullptr;
+}
 
 Edit setProperty(const Address& a, PropValue v, std::string label) {
     if (label.empty()) label = a.property;
@@ -334,6 +459,15 @@ std::string presetUser(const Scene& s, const std::string& name) {
 
 bool sameTargets(const Edit& a, const Edit& b) {
     if (std::holds_alternative<SetTimeline>(a.op)) return std::holds_alternative<SetTimeline>(b.op);
+    // A key set or a spread set is absolute: a drag's frames merge.
+    if (const auto* x = std::get_if<SetKey>(&a.op)) {
+        const auto* y = std::get_if<SetKey>(&b.op);
+        return y && x->track == y->track && x->key == y->key;
+    }
+    if (const auto* x = std::get_if<SetSpread>(&a.op)) {
+        const auto* y = std::get_if<SetSpread>(&b.op);
+        return y && x->track == y->track;
+    }
     if (const auto* x = std::get_if<SetProperty>(&a.op)) {
         const auto* y = std::get_if<SetProperty>(&b.op);
         return y && x->address == y->address;
@@ -367,10 +501,11 @@ void editTargets(const Edit& e, std::vector<Address>& out) {
                 if constexpr (std::is_same_v<T, InsertPreset>) p.name = op.preset.name;
                 else p.name = op.name;
                 out.push_back(p);
-            } else if constexpr (std::is_same_v<T, SetTimeline>) {
-                // No object: the world sees touchesTimeline().
-            } else
+            } else if constexpr (std::is_same_v<T, EditBatch>) {
                 for (const Edit& x : op.edits) editTargets(x, out);
+            } else {
+                // The timeline's: no object (the world sees touchesTimeline() and editTracks()).
+            }
         },
         e.op);
 }

@@ -1,5 +1,5 @@
 // Edits as data: every change to the document is an Edit, and applying one returns its inverse,
-// so undo is applying the inverse (DESIGN.md §9). The kinds are few on purpose: a property set
+// so undo is applying the inverse (docs/ARCHITECTURE.md, "Edits"). The kinds are few on purpose: a property set
 // (any address: moving, rotating, scaling an instance, renaming a layer, assigning a preset,
 // overriding a scattered instance's position), and inserting or erasing an instance, a layer or a
 // layer's override record, moving a layer, and batches of those.
@@ -65,8 +65,37 @@ struct InsertCamera {  // a camera (a bookmark of the editor's view)
 struct EraseCamera {
     std::string name;
 };
-struct SetTimeline {  // the whole timeline (keys, tracks, settings): the editor's timeline panel
+struct SetTimeline {  // the whole timeline (keys, tracks, settings): scripts and tests; the editor edits keys
     Timeline timeline;
+};
+// The timeline, a key at a time (anim/Timeline.h): a track is named by its target address, a key
+// by its id in the track (Key::id, stable while the document is open; not an index). The keys of
+// a track stay sorted by time; a track's rules (strictly increasing times, values of the target's
+// type and range, spreads on layers only) are checked once the whole edit (a batch) is applied,
+// so a batch may move keys past each other.
+struct InsertKey {  // into the track, made (appended, without a spread) when there is none
+    std::string track;
+    Key key;        // id 0: the track's next free id
+};
+struct EraseKey {   // a track left without keys goes (the inverse brings it back whole)
+    std::string track;
+    uint32_t key = 0;
+};
+struct SetKey {     // a key's time, value, interpolation and tangents; its id stays
+    std::string track;
+    uint32_t key = 0;
+    Key value;
+};
+struct SetSpread {
+    std::string track;
+    Spread spread;
+};
+struct InsertTrack {
+    Track track;
+    size_t index = 0;  // position in the timeline's tracks
+};
+struct EraseTrack {
+    std::string track;
 };
 struct InsertPreset {  // a user preset into the library (duplicate, rename)
     DepositPreset preset;
@@ -81,7 +110,7 @@ struct EditBatch {
 
 struct Edit {
     std::variant<SetProperty, InsertInstance, EraseInstance, InsertLayer, EraseLayer, MoveLayer, InsertOverride, EraseOverride, InsertCamera,
-                 EraseCamera, SetTimeline, InsertPreset, ErasePreset, EditBatch>
+                 EraseCamera, SetTimeline, InsertKey, EraseKey, SetKey, SetSpread, InsertTrack, EraseTrack, InsertPreset, ErasePreset, EditBatch>
         op;
     std::string label;  // for the history panel: "coverage", "Move 3 rocks", ...
 };
@@ -97,8 +126,19 @@ Edit addLayer(const Scene& scene, ScatterLayer layer);         // appended, next
 Edit batch(std::vector<Edit> edits, std::string label);
 Edit addCamera(const Scene& scene, Camera camera);             // appended; a unique name ("view 1", ...) when taken or empty
 
-// Whether an edit (or one inside a batch) replaces the timeline.
+// Whether an edit (or one inside a batch) replaces the whole timeline.
 bool touchesTimeline(const Edit& e);
+// The tracks (their target addresses) an edit's key, spread and track operations touch, and
+// whether it adds or removes a track.
+void editTracks(const Edit& e, std::vector<std::string>& tracks, bool* trackSetChanged = nullptr);
+// Gives every key without an id (0) the next free id of its track (code that builds timelines
+// by hand; the reader numbers the keys of a file 1, 2, 3, ...).
+void assignKeyIds(Timeline& t);
+void assignKeyIds(Track& t);
+uint32_t nextKeyId(const Track& t);
+// The key of `track` with id `key`; null when there is none.
+const Key* findKey(const Timeline& t, const std::string& track, uint32_t key);
+const Track* findTrack(const Timeline& t, const std::string& target);
 // Who names preset `name` ("layers/1/deposit/preset"); empty when nobody does.
 std::string presetUser(const Scene& scene, const std::string& name);
 

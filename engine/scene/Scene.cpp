@@ -169,7 +169,7 @@ std::string Scene::defaultPreset() const {
     return depositTextures.diffuse.empty() ? std::string(kDefaultPreset) : std::string(kScenePreset);
 }
 
-// [SECTION] Deposit resolution: the one path (scene/DepositResolution.h)
+// [SECTION] Deposit resolution: the one composition (scene/DepositResolution.h)
 std::string presetFor(const Scene& scene, const DepositOverride* block, const DepositOverride* own) {
     std::string name = scene.deposit.preset.empty() ? scene.defaultPreset() : scene.deposit.preset;
     if (block && !block->preset.empty()) name = block->preset;
@@ -177,40 +177,42 @@ std::string presetFor(const Scene& scene, const DepositOverride* block, const De
     return name;
 }
 
-ResolvedDeposit resolveBase(const Scene& scene, const PresetLibrary& lib, const std::string& presetName, const DepositOverride* block,
-                            bool terrain) {
+ResolvedDeposit resolveDeposit(const Scene& scene, const PresetLibrary& lib, const DepositChain& c) {
     ResolvedDeposit r;
-    r.preset = lib.indexOf(presetName);
-    if (r.preset >= 0) {
-        r.params = lib.presets()[size_t(r.preset)].params;
-        if (terrain) lib.presets()[size_t(r.preset)].terrain.applyTo(r.params);
+    if (c.base && (!c.own || c.own->preset.empty())) {
+        r = *c.base;
+    } else {
+        r.preset = lib.indexOf(presetFor(scene, c.block, c.own));
+        if (r.preset >= 0) {
+            r.params = lib.presets()[size_t(r.preset)].params;
+            if (c.terrain) lib.presets()[size_t(r.preset)].terrain.applyTo(r.params);
+        }
+        scene.deposit.applyTo(r.params);
+        if (c.block) c.block->applyTo(r.params);
     }
-    scene.deposit.applyTo(r.params);
-    if (block) block->applyTo(r.params);
-    return r;
-}
-
-void finishResolve(ResolvedDeposit& r, const VariationDraw* draw, const DepositOverride* own) {
+    if (c.layerLevel) c.layerLevel(c.context, r.params);
+    // The shelter map follows the direction the chain names without the layer's jitter (and
+    // without the instance's own keys): the one before the variation.
+    glm::vec3 unvaried = r.params.direction;
+    if (c.own && c.own->isSet(size_t(depositProperties().indexOf("direction")))) unvaried = c.own->values.direction;
+    r.shelterDirection = glm::length(unvaried) > 1e-6f ? glm::normalize(unvaried) : glm::vec3(0, 1, 0);
     // The layer's variation, then the instance's own override: an explicit per-instance value
     // wins over the jitter.
-    if (draw) applyVariation(r.params, *draw);
-    if (own) own->applyTo(r.params);
+    if (c.draw) applyVariation(r.params, *c.draw);
+    if (c.own) c.own->applyTo(r.params);
+    if (c.ownLevel) c.ownLevel(c.context, r.params);
+    return r;
 }
 
 ResolvedDeposit Scene::resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
                                       const ScatterLayer* varied, uint32_t id, bool terrain) const {
-    const DepositOverride* block = chain.size() > 0 ? *chain.begin() : nullptr;
-    const DepositOverride* own = chain.size() > 1 ? *(chain.begin() + 1) : nullptr;
-    ResolvedDeposit r = resolveBase(*this, lib, presetFor(*this, block, own), block, terrain);
     const VariationDraw draw = varied ? drawVariation(varied->variation, varied->seed, id) : VariationDraw{};
-    finishResolve(r, varied ? &draw : nullptr, own);
-    return r;
+    return scree::resolveDeposit(*this, lib, {.block = chain.size() > 0 ? *chain.begin() : nullptr, .terrain = terrain,
+                                              .draw = varied ? &draw : nullptr, .own = chain.size() > 1 ? *(chain.begin() + 1) : nullptr});
 }
 
 ResolvedDeposit Scene::instanceDeposit(const Instance& inst, const PresetLibrary& lib) const {
-    ResolvedDeposit r = resolveBase(*this, lib, presetFor(*this, nullptr, &inst.deposit), nullptr, false);
-    finishResolve(r, nullptr, &inst.deposit);
-    return r;
+    return scree::resolveDeposit(*this, lib, {.own = &inst.deposit});
 }
 
 ResolvedDeposit Scene::scatteredDeposit(const ScatterInstance& inst, const PresetLibrary& lib) const {
@@ -220,7 +222,7 @@ ResolvedDeposit Scene::scatteredDeposit(const ScatterInstance& inst, const Prese
 }
 
 ResolvedDeposit Scene::terrainDepositParams(const PresetLibrary& lib) const {
-    return resolveBase(*this, lib, presetFor(*this, &terrainDeposit, nullptr), &terrainDeposit, true);
+    return scree::resolveDeposit(*this, lib, {.block = &terrainDeposit, .terrain = true});
 }
 
 Status Scene::checkPresets(const PresetLibrary& lib) const {

@@ -1,5 +1,5 @@
 // The scene document: plain data that can be loaded, edited and saved without a GL context.
-// JSON on disk ({"format": "scree-scene", "version": 4, ...}); relative paths are resolved against
+// JSON on disk ({"format": "scree-scene", "version": 6, ...}); relative paths are resolved against
 // the scene file's folder; unknown fields, wrong types and out-of-range values are refused with
 // a JSON path; a newer version is refused. Everything editable has a stable address
 // (scene/Address.h): instances by id, layers by id, scattered instances by candidate id, cameras
@@ -111,6 +111,7 @@ struct RenderSettings {
 struct ResolvedDeposit {
     DepositParams params;
     int preset = -1;  // index in the PresetLibrary; -1: unknown (the built-in defaults)
+    glm::vec3 shelterDirection{0.f, 1.f, 0.f};  // the direction before the variation, normalised (picks a shelter map)
 };
 
 struct Scene {
@@ -144,11 +145,9 @@ struct Scene {
     uint32_t nextLayerId() const;          // one past the largest layer id
     uint32_t nextInstanceId() const;       // one past the largest hand-placed instance id
 
-    // The deposit resolution chain (DESIGN.md §4, README "Deposit presets"): the preset's
-    // parameters (+ its terrain block, for the terrain) <- the scene's deposit <- the terrain's /
-    // layer's (+ its variation) <- the instance's override. The last preset named along that
-    // chain wins. These are the one path: the world's instance table calls the same pieces
-    // (scene/DepositResolution.h) with cached layer bases and variation draws.
+    // The deposit resolution chain for the document's own objects (without animation): shorthands
+    // for scene/DepositResolution.h's resolveDeposit(), the one composition the world's
+    // instance table uses too (with its cached layer bases, variation draws and tracks).
     std::string defaultPreset() const;
     ResolvedDeposit resolveDeposit(const PresetLibrary& lib, std::initializer_list<const DepositOverride*> chain,
                                    const ScatterLayer* varied = nullptr, uint32_t id = 0, bool terrain = false) const;

@@ -1,5 +1,8 @@
 #include "scene/TimelineJson.h"
 
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 #include <set>
 
 #include "anim/Curve.h"
@@ -13,19 +16,17 @@ Result<TrackTarget> trackTarget(std::string_view text, const Scene& s) {
     const std::string t(text);
     Result<Address> a = parseAddress(text);
     if (!a) return a.takeError();
-    if (a->kind == ObjectKind::Preset)
-        return makeError(t + ": presets are not animated; key the deposit of the layers, instances or terrain that use them");
+    const KindDesc& k = a->desc();
+    if (k.notAnimated) return makeError(t + ": " + k.notAnimated);
     if (Status ok = checkAddress(*a, s, nullptr); !ok) return ok.takeError();
     if (!a->isProperty()) return makeError(t + ": names an object, not a property");
     Result<const Property*> p = propertyOf(*a);
     if (!p) return p.takeError();
-    const bool deposit = a->block == "deposit" || (a->kind == ObjectKind::SceneDeposit);
-    if (a->kind == ObjectKind::LayerInstance && !deposit)
-        return makeError(t + ": a scattered instance's transform is not animated (key a hand-placed instance instead)");
-    if (a->kind == ObjectKind::Terrain && !deposit) return makeError(t + ": the terrain's shape is not animated");
+    const BlockDesc* b = k.block(a->block, a->property);
+    if (b->notAnimated) return makeError(t + ": " + b->notAnimated);
     if (*p && !(*p)->animatable()) return makeError(t + ": \"" + a->property + "\" cannot be animated");
-    if (!*p && a->kind == ObjectKind::LayerInstance)
-        return makeError(t + ": a scattered instance's preset is not animated (override it, or key the layer's preset)");
+    if (!*p && !b->presetKeyable)
+        return makeError(t + ": " + k.noun + "'s preset is not animated (override it, or key the layer's preset)");
     return TrackTarget{*a, *p};
 }
 
@@ -148,6 +149,21 @@ OrderedJson slopeJson(int comps, const glm::vec3& v) {
     if (comps == 2) return OrderedJson::array({v.x, v.y});
     return OrderedJson::array({v.x, v.y, v.z});
 }
+
+// What is wrong with a track's spread (field: the spread's key that is wrong, "" the spread itself).
+struct SpreadProblem {
+    const char* field = "";
+    const char* what = nullptr;
+};
+SpreadProblem spreadProblem(const Spread& sp, const TrackTarget& target) {
+    const BlockDesc* b = target.address.desc().block(target.address.block, target.address.property);
+    if (!b || b->scope != Scope::LayerDeposit) return {"", "only a layer's deposit properties spread over its instances"};
+    if (!target.property) return {"", "the preset does not spread (key it per layer)"};
+    if (sp.field == SpreadField::Image && sp.image.empty()) return {"image", "the image field needs an image"};
+    if (sp.field == SpreadField::Direction && sp.vector.x * sp.vector.x + sp.vector.z * sp.vector.z < 1e-12f)
+        return {"vector", "the direction needs a non-zero x or z"};
+    return {};
+}
 }  // namespace
 
 void readTimeline(JsonObject& root, Scene& s, JsonErrors& errs) {
@@ -221,6 +237,7 @@ void readTimeline(JsonObject& root, Scene& s, JsonErrors& errs) {
                 if (!readSlope(ko, "in", stepped ? 0 : comps, key.inSlope)) break;
                 if (!readSlope(ko, "out", stepped ? 0 : comps, key.outSlope)) break;
                 ko.finish();
+                key.id = uint32_t(track.keys.size() + 1);
                 track.keys.push_back(std::move(key));
             }
             if (errs.failed()) break;
@@ -235,14 +252,9 @@ void readTimeline(JsonObject& root, Scene& s, JsonErrors& errs) {
             if (auto sp = o.object("spread")) {
                 readProperties(*sp, spreadProperties(), &track.spread);
                 sp->finish();
-                if (!errs.failed() && !(target->address.kind == ObjectKind::Layer && target->address.block == "deposit"))
-                    errs.fail(o.pathOf("spread"), "only a layer's deposit properties spread over its instances");
-                if (!errs.failed() && !target->property) errs.fail(o.pathOf("spread"), "the preset does not spread (key it per layer)");
-                if (!errs.failed() && track.spread.field == SpreadField::Image && track.spread.image.empty())
-                    errs.fail(sp->pathOf("image"), "the image field needs an image");
-                if (!errs.failed() && track.spread.field == SpreadField::Direction &&
-                    track.spread.vector.x * track.spread.vector.x + track.spread.vector.z * track.spread.vector.z < 1e-12f)
-                    errs.fail(sp->pathOf("vector"), "the direction needs a non-zero x or z");
+                if (!errs.failed())
+                    if (SpreadProblem p = spreadProblem(track.spread, *target); p.what)
+                        errs.fail(*p.field ? sp->pathOf(p.field) : o.pathOf("spread"), p.what);
             }
             o.finish();
             T.tracks.push_back(std::move(track));
@@ -281,6 +293,33 @@ OrderedJson writeTimeline(const Timeline& t, const Scene& s) {
     }
     j["tracks"] = tracks;
     return j;
+}
+
+
+Status checkTrack(const Track& track, const Scene& s) {
+    const std::string& t = track.target;
+    Result<TrackTarget> target = trackTarget(t, s);
+    if (!target) return target.takeError();
+    if (track.keys.empty()) return makeError(t + ": a track needs at least one key");
+    if (track.keys.size() > kMaxKeysPerTrack)
+        return makeError(t + ": " + std::to_string(track.keys.size()) + " keys, over the limit of " + std::to_string(kMaxKeysPerTrack));
+    const bool stepped = isStepped(*target);
+    for (size_t k = 0; k < track.keys.size(); ++k) {
+        const Key& key = track.keys[k];
+        if (!std::isfinite(key.time) || key.time < -1e6f || key.time > 1e6f) return makeError(t + ": a key's time " + formatValue(PropValue(key.time)) + " is outside [-1e6, 1e6] s");
+        if (k > 0 && !(key.time > track.keys[k - 1].time))
+            return makeError(t + ": two keys at " + formatValue(PropValue(key.time)) + " s (a track's keys need distinct times)");
+        if (stepped && (key.interp != KeyInterp::Constant || key.inSlope || key.outSlope))
+            return makeError(t + " is stepped: its keys are constant, without tangents");
+        for (const auto* slope : {&key.inSlope, &key.outSlope})
+            if (*slope && !(glm::all(glm::lessThanEqual(glm::abs(**slope), glm::vec3(1e9f)))))
+                return makeError(t + ": a tangent outside +-1e9");
+    }
+    Result<Curve> c = target->property ? Curve::compile(track.keys, *target->property) : Curve::compileStepped(track.keys);
+    if (!c) return makeError(t + ": " + c.error());
+    if (track.spread.field != SpreadField::None || !(track.spread == Spread{}))
+        if (SpreadProblem p = spreadProblem(track.spread, *target); p.what) return makeError(t + ": spread: " + p.what);
+    return okStatus();
 }
 
 }  // namespace scree

@@ -16,5 +16,9 @@ namespace scree {
 // checked against its layers, instances and cameras). Errors go to `errs` with a JSON path.
 void readTimeline(JsonObject& root, Scene& s, JsonErrors& errs);
 OrderedJson writeTimeline(const Timeline& t, const Scene& s);
+// A track's rules, as the reader has them (the per-key edits check the tracks they touch): its
+// target, its keys (strictly increasing times, values of the target's type and range, constant
+// keys without tangents on stepped properties) and its spread. The message names the target.
+Status checkTrack(const Track& track, const Scene& s);
 
 }  // namespace scree

@@ -18,9 +18,6 @@ template <class T>
 bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
     return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
-glm::vec3 unitOrUp(const glm::vec3& d) { return glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(0, 1, 0); }
-
-constexpr size_t kLogEntries = 512;
 }  // namespace
 
 bool InstanceTable::operator==(const InstanceTable& o) const {
@@ -32,29 +29,10 @@ bool WorldChanges::any() const {
     return everything || rowsMoved || !rows.empty() || rock || terrain || rockMaps || terrainMaps || presetMaps || sun || sky || render || cameras;
 }
 
-// [SECTION] Row fields
-// Which row fields a deposit block's property changes (its bit; a new direction also moves the
-// shelter map; a preset changes every parameter and the texture layer).
-uint64_t depositRowFields(const Address& a) {
-    if (a.property == "preset") return rowfield::kDeposit | rowfield::kPreset | rowfield::kShelter;
-    const int i = depositProperties().indexOf(a.property);
-    if (i < 0) return rowfield::kAll;
-    uint64_t f = 1ull << i;
-    if (a.property == "direction" || a.property == "shelter") f |= rowfield::kShelter;
-    return f;
-}
-uint64_t variationRowFields(const std::string& p) {
-    auto bit = [](const char* n) { return 1ull << depositProperties().indexOf(n); };
-    if (p == "coverage") return bit("coverage");
-    if (p == "direction") return bit("direction");
-    if (p == "hue" || p == "value") return bit("deposit_color");
-    if (p == "texture_offset") return bit("texture_offset");
-    if (p == "texture_rotation") return bit("texture_rotation");
-    return rowfield::kDeposit;
-}
-
 World::World() = default;
 World::~World() = default;
+
+// [SECTION] index: Creation · Rows · Addresses · Changes (edits: WorldUpdate.cpp, the timeline: Animation.cpp)
 
 // [SECTION] Creation
 Result<std::unique_ptr<World>> World::load(const std::string& scenePath) {
@@ -72,6 +50,7 @@ Result<std::unique_ptr<World>> World::create(Scene scene) {
 Status World::reset(Scene scene) {
     Scene previous = std::move(mScene);
     mScene = std::move(scene);
+    assignKeyIds(mScene.timeline);  // keys of a timeline built in code
     mTime = mScene.timeline.time;
     if (Status s = loadAssets(); !s) {
         mScene = std::move(previous);
@@ -89,7 +68,7 @@ Status World::reset(Scene scene) {
         (void)prepareAnimation();
         return s;
     }
-    computeSpreadOffsets();
+    computeSpreadOffsets(true);
     buildTable(mTable);
     mCache.trim();
     mPending = {};
@@ -174,8 +153,7 @@ Status World::placeLayers(size_t first, bool laterUnchanged, std::vector<bool>* 
 
 void World::refreshLayerBase(size_t li) {
     const Scene& S = doc();
-    const ScatterLayer& L = S.layers[li];
-    mLayerBase[li] = resolveBase(S, mPresets, presetFor(S, &L.deposit, nullptr), &L.deposit, false);
+    mLayerBase[li] = resolveDeposit(S, mPresets, {.block = &S.layers[li].deposit});
 }
 
 void World::refreshDraws(size_t li) {
@@ -192,44 +170,93 @@ void World::refreshDraws(size_t li) {
     });
 }
 
-// [SECTION] Rows: the one resolution path
-void World::resolvePlaced(size_t i, ResolvedDeposit& r, glm::vec3& shelter) const {
-    const Scene& S = doc();
-    const Instance& inst = S.instances[i];
-    r = resolveBase(S, mPresets, presetFor(S, nullptr, &inst.deposit), nullptr, false);
-    finishResolve(r, nullptr, &inst.deposit);
-    shelter = unitOrUp(r.params.direction);
+// [SECTION] Rows: each row's chain, composed by the one resolution (scene/DepositResolution.h)
+namespace {
+struct RowContext {
+    const World* world;
+    size_t layer, k;
+    uint32_t candidate;
+};
+}  // namespace
+
+void World::layerLevelHook(const void* context, DepositParams& p) {
+    const auto* c = static_cast<const RowContext*>(context);
+    c->world->layerLevelValues(c->layer, c->k, p);
 }
 
-void World::resolveTerrain(ResolvedDeposit& r, glm::vec3& shelter) const {
-    const Scene& S = doc();
-    r = resolveBase(S, mPresets, presetFor(S, &S.terrainDeposit, nullptr), &S.terrainDeposit, true);
-    shelter = unitOrUp(r.params.direction);
+void World::ownLevelHook(const void* context, DepositParams& p) {
+    const auto* c = static_cast<const RowContext*>(context);
+    c->world->ownLevelValues(c->layer, c->candidate, p);
 }
 
-void World::resolveScattered(size_t, size_t li, size_t k, ResolvedDeposit& r, glm::vec3& shelter) const {
+void World::resolveRow(InstanceTable& t, size_t row) const {
     const Scene& S = doc();
-    const ScatterLayer& L = S.layers[li];
-    const ScatterInstance& s = mScatter.instances[mScatter.layerBegin[li] + k];
-    const DepositOverride* own = s.overrideIndex >= 0 ? &L.overrides[size_t(s.overrideIndex)].deposit : nullptr;
-    // The layer's base unless the instance names a preset of its own.
-    if (own && !own->preset.empty())
-        r = resolveBase(S, mPresets, presetFor(S, &L.deposit, own), &L.deposit, false);
-    else
-        r = mLayerBase[li];
-    // A spread track's value for this instance, at the layer's level.
-    if (mAnim && li < mAnim->spreadByLayer.size() && !mAnim->spreadByLayer[li].empty()) layerLevelValues(li, k, r.params);
-    // The shelter map follows the direction an override names, not the jitter.
-    if (own) {
-        DepositParams unvaried = r.params;
-        own->applyTo(unvaried);
-        shelter = unitOrUp(unvaried.direction);
+    const RowId& id = t.ids[row];
+    DepositChain c;
+    RowContext context{this, 0, 0, 0};
+    if (id.kind == RowKind::Placed) {
+        c.own = &S.instances[row].deposit;
+    } else if (id.kind == RowKind::Terrain) {
+        c.block = &S.terrainDeposit;
+        c.terrain = true;
     } else {
-        shelter = unitOrUp(r.params.direction);
+        // The layer of a scattered row: the last layerBegin at or before it.
+        const size_t li = size_t(std::upper_bound(t.layerBegin.begin(), t.layerBegin.end(), row) - t.layerBegin.begin()) - 1;
+        const size_t k = row - t.layerBegin[li];
+        const ScatterLayer& L = S.layers[li];
+        const ScatterInstance& s = mScatter.instances[mScatter.layerBegin[li] + k];
+        c.block = &L.deposit;
+        c.base = &mLayerBase[li];
+        c.own = s.overrideIndex >= 0 ? &L.overrides[size_t(s.overrideIndex)].deposit : nullptr;
+        c.draw = mDraws[li].empty() ? nullptr : &mDraws[li][k];
+        context = {this, li, k, s.id};
+        c.context = &context;
+        if (mAnim && li < mAnim->spreadByLayer.size() && !mAnim->spreadByLayer[li].empty()) c.layerLevel = layerLevelHook;
+        if (mAnim && li < mAnim->layerHasOwn.size() && mAnim->layerHasOwn[li]) c.ownLevel = ownLevelHook;
     }
-    finishResolve(r, mDraws[li].empty() ? nullptr : &mDraws[li][k], own);
-    // The instance's own keys win over everything.
-    if (mAnim && li < mAnim->layerHasOwn.size() && mAnim->layerHasOwn[li]) ownLevelValues(li, s.id, r.params);
+    const ResolvedDeposit r = resolveDeposit(S, mPresets, c);
+    t.deposit[row] = r.params;
+    t.preset[row] = std::max(r.preset, 0);
+    t.shelterDirection[row] = r.shelterDirection;
+}
+
+Result<DepositParams> World::depositOf(const Address& object) const {
+    const Address a = object.object();
+    if (const long row = rowOf(a); row >= 0) return mTable.deposit[size_t(row)];
+    const KindDesc& k = a.desc();
+    const Scene& S = doc();
+    Scene& mutableDoc = const_cast<Scene&>(S);  // the storage functions only look
+    PresetLibrary* lib = const_cast<PresetLibrary*>(&mPresets);
+    if (Status s = k.exists(a, S, &mPresets); !s) return s.takeError();
+    // A block that holds the parameters themselves (a preset's).
+    for (const BlockDesc& b : k.blocks)
+        if (!b.deposit && b.table == depositProperties)
+            if (const void* p = b.storage(a, mutableDoc, lib)) return *static_cast<const DepositParams*>(p);
+    if (!k.ownDeposit) return makeError(a.str() + ": " + k.noun + " has no deposit");
+    const BlockDesc* b = k.block(*k.ownDeposit);
+    const auto* own = static_cast<const DepositOverride*>(b->storage(a, mutableDoc, lib));
+    DepositChain c;
+    VariationDraw draw;
+    RowContext context{this, 0, SIZE_MAX, 0};
+    if (k.drawn == Drawn::Scattered) {
+        // A rock its layer does not draw now (deleted, or refused by a rule): as it would be drawn.
+        const ScatterLayer& L = S.layers[size_t(S.layerIndex(a.id))];
+        c.block = &L.deposit;
+        c.own = own;
+        draw = drawVariation(L.variation, L.seed, a.candidate);
+        if (L.variation.any()) c.draw = &draw;
+    } else {
+        // A layer, the scene: its block, with a layer's spread tracks at the time itself.
+        c.block = own;
+        if (b->scope == Scope::LayerDeposit && mAnim) {
+            context.layer = size_t(S.layerIndex(a.id));
+            if (context.layer < mAnim->spreadByLayer.size() && !mAnim->spreadByLayer[context.layer].empty()) {
+                c.layerLevel = layerLevelHook;
+                c.context = &context;
+            }
+        }
+    }
+    return resolveDeposit(S, mPresets, c).params;
 }
 
 void World::buildTable(InstanceTable& t) const {
@@ -265,23 +292,7 @@ void World::buildTable(InstanceTable& t) const {
 void World::resolveRows(InstanceTable& t, size_t begin, size_t end) const {
     end = std::min(end, t.size());
     if (begin >= end) return;
-    auto one = [&](size_t row) {
-        ResolvedDeposit r;
-        glm::vec3 shelter;
-        const RowId& id = t.ids[row];
-        if (id.kind == RowKind::Placed) {
-            resolvePlaced(row, r, shelter);
-        } else if (id.kind == RowKind::Terrain) {
-            resolveTerrain(r, shelter);
-        } else {
-            // The layer of a scattered row: the last layerBegin at or before it.
-            const size_t li = size_t(std::upper_bound(t.layerBegin.begin(), t.layerBegin.end(), row) - t.layerBegin.begin()) - 1;
-            resolveScattered(row, li, row - t.layerBegin[li], r, shelter);
-        }
-        t.deposit[row] = r.params;
-        t.preset[row] = std::max(r.preset, 0);
-        t.shelterDirection[row] = shelter;
-    };
+    auto one = [&](size_t row) { resolveRow(t, row); };
     if (end - begin < 2048) {
         for (size_t row = begin; row < end; ++row) one(row);
     } else {
@@ -311,7 +322,7 @@ InstanceTable World::rebuiltTable() const {
     Result<ScatterResult> sr = scatterLayers(fresh.mScene.layers, in);
     if (!sr) return {};
     fresh.mScatter = std::move(*sr);
-    fresh.computeSpreadOffsets();
+    fresh.computeSpreadOffsets(true);
     fresh.mLayerBase.resize(fresh.mScene.layers.size());
     fresh.mDraws.resize(fresh.mScene.layers.size());
     for (size_t i = 0; i < fresh.mScene.layers.size(); ++i) {
@@ -433,219 +444,6 @@ WorldChanges World::changesSince(uint64_t revision) const {
         out.cameras |= c.cameras;
     }
     return out;
-}
-
-// [SECTION] Edits
-Result<Edit> World::apply(const Edit& e) {
-    const auto t0 = std::chrono::steady_clock::now();
-    mStats = {};
-    Result<Edit> inverse = applyEdit(mScene, &mPresets, e);
-    if (!inverse) return inverse;
-    std::vector<Address> targets;
-    editTargets(e, targets);
-    // With a timeline, the rows resolve from the document at the current time: bring it up to
-    // date first (the tracks may name what the edit changed), then the animated rows after.
-    const bool animated = mAnim || !mScene.timeline.empty();
-    mLayoutChanged = false;
-    Status ok = animated ? prepareAnimation() : okStatus();
-    if (ok) ok = update(e, targets);
-    if (!ok) {
-        // The document changed but the world could not follow (a file the edit names is
-        // missing): undo the edit, so document and world stay in step.
-        (void)applyEdit(mScene, &mPresets, *inverse);
-        if (animated) (void)prepareAnimation();
-        (void)update(*inverse, targets);
-        if (mAnim) refreshSpreadRows();
-        mPending = {};
-        return ok.takeError();
-    }
-    if (mAnim && mLayoutChanged) refreshSpreadRows();
-    logPending();
-    mStats.applyMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return inverse;
-}
-
-void World::logPending() {
-    if (mPending.any()) {
-        mLog.push_back({++mRevision, mPending});
-        while (mLog.size() > kLogEntries) {
-            mLog.pop_front();
-            mOldest = mLog.front().revision;
-        }
-    }
-    mPending = {};
-}
-
-Status World::update(const Edit& e, const std::vector<Address>& targets) {
-    const size_t placed = mScene.instances.size();
-    bool all = false;              // rebuild the whole table
-    bool presetList = false;       // presets added or removed: every row's preset index may move
-    size_t relayer = SIZE_MAX;     // re-thin from this layer (later layers unchanged)
-    size_t relist = SIZE_MAX;      // the layer list changed from here
-    bool placedChanged = false;    // hand-placed instances added or removed
-    bool reloadAssets = false;
-    for (const Address& a : targets) {
-        switch (a.kind) {
-            case ObjectKind::Sun: mPending.sun = true; break;
-            case ObjectKind::Sky: mPending.sky = true; break;
-            case ObjectKind::Render: mPending.render = true; break;
-            case ObjectKind::Camera: mPending.cameras = true; break;
-            case ObjectKind::SceneDeposit: {
-                for (size_t i = 0; i < mScene.layers.size(); ++i) refreshLayerBase(i);
-                resolveRows(mTable, 0, mTable.size());
-                note({0, mTable.size(), depositRowFields(a)});
-                break;
-            }
-            case ObjectKind::Asset:
-            case ObjectKind::Preset:
-                if (a.kind == ObjectKind::Preset && a.block != "textures") {
-                    // A preset's parameters or mapping: every row that uses it (found by resolving).
-                    for (size_t i = 0; i < mScene.layers.size(); ++i) refreshLayerBase(i);
-                    const int p = mPresets.indexOf(a.name);
-                    resolveRows(mTable, 0, mTable.size());
-                    size_t b = SIZE_MAX, e = 0;
-                    for (size_t r = 0; r < mTable.size(); ++r)
-                        if (mTable.preset[r] == p) b = std::min(b, r), e = r + 1;
-                    const uint64_t f = a.property == "mapping" ? rowfield::kPreset : depositRowFields(a);
-                    if (b < e) note({b, e, f});
-                    break;
-                }
-                if (a.kind == ObjectKind::Preset && a.property.empty() && a.block.empty()) presetList = true;
-                reloadAssets = true;
-                break;
-            case ObjectKind::Terrain:
-                if (a.block == "deposit") {
-                    if (mScene.hasTerrain) {
-                        resolveRows(mTable, mTable.terrainRow(), mTable.size());
-                        note({mTable.terrainRow(), mTable.size(), depositRowFields(a)});
-                    }
-                } else {
-                    reloadAssets = true;
-                }
-                break;
-            case ObjectKind::Instance: {
-                if (a.property.empty() || mScene.instanceIndex(a.id) < 0 || mTable.placed != placed) {
-                    placedChanged = true;
-                    break;
-                }
-                const size_t row = size_t(mScene.instanceIndex(a.id));
-                if (a.block == "deposit") {
-                    resolveRows(mTable, row, row + 1);
-                    note({row, row + 1, depositRowFields(a)});
-                } else {
-                    mTable.model[row] = instanceMatrix(doc().instances[row], mTerrain.get());
-                    note({row, row + 1, rowfield::kTransform});
-                }
-                break;
-            }
-            case ObjectKind::Layer: {
-                const int li = mScene.layerIndex(a.id);
-                if (li < 0 || a.property.empty()) {  // added, removed or moved
-                    relist = 0;
-                    break;
-                }
-                if (a.block == "deposit") {
-                    refreshLayerBase(size_t(li));
-                    const size_t b = mTable.layerBegin[size_t(li)], e = mTable.layerBegin[size_t(li) + 1];
-                    resolveRows(mTable, b, e);
-                    note({b, e, depositRowFields(a)});
-                } else if (a.block == "variation") {
-                    refreshDraws(size_t(li));
-                    const size_t b = mTable.layerBegin[size_t(li)], e = mTable.layerBegin[size_t(li) + 1];
-                    resolveRows(mTable, b, e);
-                    note({b, e, variationRowFields(a.property)});
-                } else {
-                    const Property* p = layerProperties().find(a.property);
-                    if (p && isPlacementProperty(*p)) relayer = std::min(relayer, size_t(li));
-                }
-                break;
-            }
-            case ObjectKind::LayerInstance: {
-                const int li = mScene.layerIndex(a.id);
-                if (li < 0) break;
-                if (a.block == "deposit" && !a.property.empty()) {
-                    // Placement does not change, but the record may be new (its index moved).
-                    const ScatterLayer& L = mScene.layers[size_t(li)];
-                    std::vector<std::pair<uint32_t, int16_t>> byId;
-                    for (size_t o = 0; o < L.overrides.size(); ++o) byId.push_back({L.overrides[o].id, int16_t(o)});
-                    std::sort(byId.begin(), byId.end());
-                    const size_t b = mScatter.layerBegin[size_t(li)], e = mScatter.layerBegin[size_t(li) + 1];
-                    for (size_t k = b; k < e; ++k) {
-                        auto it = std::lower_bound(byId.begin(), byId.end(), std::pair<uint32_t, int16_t>{mScatter.instances[k].id, int16_t(-1)});
-                        mScatter.instances[k].overrideIndex = it != byId.end() && it->first == mScatter.instances[k].id ? it->second : int16_t(-1);
-                    }
-                    const long row = rowOf(a.object());
-                    if (row >= 0) {
-                        resolveRows(mTable, size_t(row), size_t(row) + 1);
-                        note({size_t(row), size_t(row) + 1, depositRowFields(a)});
-                    }
-                } else {
-                    relayer = std::min(relayer, size_t(li));  // moved, turned, scaled, deleted, released
-                }
-                break;
-            }
-        }
-    }
-    if (reloadAssets) {
-        const auto oldRock = mRock;
-        const auto oldTerrain = mTerrain;
-        const auto oldRockMaps = mRockMaps, oldTerrainMaps = mTerrainMaps;
-        const auto oldPresetMaps = mPresetMaps;
-        PresetLibrary edited = mPresets;  // the world's presets carry edits: keep them
-        if (Status s = loadAssets(); !s) return s;
-        mPresets = std::move(edited);
-        Result<std::shared_ptr<const std::vector<PresetImages>>> maps = mCache.presetMaps(mPresets);
-        if (!maps) return maps.takeError();
-        mPresetMaps = *maps;
-        mPending.rock |= mRock != oldRock;
-        mPending.terrain |= mTerrain != oldTerrain;
-        mPending.rockMaps |= mRockMaps != oldRockMaps;
-        mPending.terrainMaps |= mTerrainMaps != oldTerrainMaps;
-        mPending.presetMaps |= mPresetMaps != oldPresetMaps;
-        if (mRock != oldRock || mTerrain != oldTerrain) all = true;
-        if (mPresetMaps != oldPresetMaps) note({0, mTable.size(), rowfield::kPreset});
-    }
-    if (presetList || touchesTimeline(e)) {
-        // Every row again from the document (at the current time); the layout stays.
-        for (size_t i = 0; i < mScene.layers.size(); ++i) refreshLayerBase(i), refreshDraws(i);
-        InstanceTable t;
-        buildTable(t);
-        uint64_t fields = rowfield::kDeposit | rowfield::kPreset | rowfield::kShelter;
-        for (size_t r = 0; r < t.size() && r < mTable.size(); ++r)
-            if (t.model[r] != mTable.model[r]) {
-                fields |= rowfield::kTransform;
-                break;
-            }
-        mTable = std::move(t);
-        note({0, mTable.size(), fields});
-        if (touchesTimeline(e)) mPending.sun = mPending.sky = mPending.cameras = mPending.render = true;
-    }
-    if (all || relist != SIZE_MAX) {
-        if (Status s = placeLayers(0, false, nullptr); !s) return s;
-        buildTable(mTable);
-        noteMoved(all ? 0 : mTable.placed);
-    } else if (relayer != SIZE_MAX) {
-        std::vector<bool> changed;
-        if (Status s = placeLayers(relayer, true, &changed); !s) return s;
-        const std::vector<size_t> oldBegin = mTable.layerBegin;
-        InstanceTable t;
-        buildTable(t);
-        // The rows from the re-thinned layer on: moved when a count changed, else changed in place.
-        const size_t from = t.layerBegin[relayer];
-        bool moved = oldBegin != t.layerBegin;
-        mTable = std::move(t);
-        if (moved) {
-            noteMoved(from);
-        } else {
-            for (size_t li = relayer; li < mScene.layers.size(); ++li)
-                if (changed[li] || li == relayer) note({mTable.layerBegin[li], mTable.layerBegin[li + 1], rowfield::kAll});
-        }
-    }
-    if (placedChanged) {
-        buildTable(mTable);
-        noteMoved(0);
-    }
-    return okStatus();
 }
 
 }  // namespace scree

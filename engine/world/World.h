@@ -1,4 +1,4 @@
-// The world: the scene document as the renderer draws it (DESIGN.md §9). It holds the document
+// The world: the scene document as the renderer draws it (docs/ARCHITECTURE.md, "The world"). It holds the document
 // (scene and presets), the assets (world/AssetCache.h: cached by their inputs) and one flat
 // instance table, a row per drawn instance — hand-placed ones, then each layer's scattered ones
 // in id order, then the terrain — with its world matrix and its resolved deposit block, built by
@@ -32,6 +32,7 @@
 namespace scree {
 
 enum class RowKind : uint8_t { Placed, Scattered, Terrain };
+struct AnimationTrack;  // world/Animation.h
 
 struct RowId {
     RowKind kind = RowKind::Placed;
@@ -112,6 +113,12 @@ public:
     // (a deposit parameter), or the layer's first spread track when empty. Empty: no spread.
     std::vector<float> spreadOffsets(uint32_t layerId, const std::string& property = "") const;
     const InstanceTable& table() const { return mTable; }
+    // The deposit parameters an object is drawn with at the current time, timeline included (what
+    // the inspector shows for a value the object does not set): a rock's or the terrain's row; a
+    // layer's base with its tracks at the time (a spread track's value at the time itself, which
+    // its rocks play with their offsets); the scene's deposit; a preset's own parameters. Fails for
+    // objects that have no deposit.
+    Result<DepositParams> depositOf(const Address& object) const;
     const ScatterResult& scatter() const { return mScatter; }
     // The Poisson candidates layer `layer` (an index) thins (candidate k at [k]); null when the
     // layer has none (no terrain). What the editor's brush chooses among.
@@ -164,17 +171,24 @@ private:
     void refreshDraws(size_t layer);
     void note(WorldChanges::Rows r);
     void noteMoved(size_t from);
-    void resolveScattered(size_t row, size_t layer, size_t k, ResolvedDeposit& r, glm::vec3& shelter) const;
-    void resolvePlaced(size_t i, ResolvedDeposit& r, glm::vec3& shelter) const;
-    void resolveTerrain(ResolvedDeposit& r, glm::vec3& shelter) const;
+    void resolveRow(InstanceTable& t, size_t row) const;
+    static void layerLevelHook(const void* context, DepositParams& p);  // DepositChain's hooks
+    static void ownLevelHook(const void* context, DepositParams& p);
     ScatterInput scatterInput();
     Status update(const Edit& e, const std::vector<Address>& targets);
     // The timeline (world/Animation.cpp): compiled tracks, the evaluated copy of the document,
     // the per-instance offsets of spread tracks, and the hooks the row resolution calls.
     const Scene& doc() const { return mTimed ? *mTimed : mScene; }
+    struct Animation;
+    bool compileTrack(const Track& track, AnimationTrack& c) const;
+    Status compileAnimation(const Animation* previous);  // the tracks (offsets kept where they hold); no copy
     Status prepareAnimation();        // compiles the tracks, copies the document, writes values at mTime
+    Status followTimeline(const Edit& e, std::vector<Address>& targets);  // after an edit (Animation.cpp)
+    Status recompileTrack(const std::string& target);
+    void restoreUnanimated(const Address& a);
     void writeTrackValues();          // into mTimed
-    void computeSpreadOffsets();      // after the layout changed
+    void computeOffsets(AnimationTrack& c) const;
+    void computeSpreadOffsets(bool all);  // all: after the layout changed; else the missing ones
     void resolveAnimatedRows(bool noteChanges);
     void refreshSpreadRows();         // after an edit that changed the layout: new offsets, their rows
     void layerLevelValues(size_t layer, size_t k, DepositParams& p) const;
@@ -205,7 +219,6 @@ private:
     std::deque<LogEntry> mLog;
     uint64_t mRevision = 1, mOldest = 1;
     WorldChanges mPending;
-    struct Animation;
     std::unique_ptr<Animation> mAnim;  // null: no tracks
     std::unique_ptr<Scene> mTimed;     // the document at mTime (only with tracks)
     float mTime = 0.f;

@@ -318,16 +318,16 @@ int main(int argc, char** argv) {
         // One scattered instance of the first layer (its override record made by a first edit).
         const ScatterLayer& L0 = scene->layers.front();
         const long firstRow = long(w.table().layerBegin[0]);
-        const Address one = w.addressOf(size_t(firstRow)).with("deposit", "coverage");
+        const Address one = w.addressOf(size_t(firstRow)).with(Block::Deposit, "coverage");
         (void)w.apply(setProperty(one, 0.3f));
-        const Address slope = Address::layer(scene->layers.back().id).with("", "slope");
+        const Address slope = Address::layer(scene->layers.back().id).with("slope");
         const glm::vec2 s0 = scene->layers.back().slope;
         std::vector<EditCase> cases = {
             {"edit: one instance's coverage", one, 0.7f, 0.3f, &w},
             {"edit: one layer's coverage (" + std::to_string(w.table().layerBegin[1] - w.table().layerBegin[0]) + " rows)",
-             Address::layer(L0.id).with("deposit", "coverage"), 0.62f, 0.38f, &w},
+             Address::layer(L0.id).with(Block::Deposit, "coverage"), 0.62f, 0.38f, &w},
             {"edit: a layer's slope rule", slope, glm::vec2(s0.x, s0.y - 6.f), s0, &w},
-            {"edit: the sun direction", Address::of(ObjectKind::Sun).with("", "direction"), glm::vec3(0.5f, 0.7f, 0.2f), scene->sun.direction, &w},
+            {"edit: the sun direction", Address::of(ObjectKind::Sun).with("direction"), glm::vec3(0.5f, 0.7f, 0.2f), scene->sun.direction, &w},
         };
         for (const EditCase& c : cases) {
             if (!matches(c.name, filter) && !matches("edit", filter)) continue;
@@ -367,7 +367,7 @@ int main(int argc, char** argv) {
             size_t bytes = 0;
             for (int k = 0; k < 9; ++k) {
                 auto t0 = std::chrono::steady_clock::now();
-                (void)(*big)->apply(setProperty(Address::layer(1).with("deposit", "coverage"), k % 2 ? 0.4f : 0.6f));
+                (void)(*big)->apply(setProperty(Address::layer(1).with(Block::Deposit, "coverage"), k % 2 ? 0.4f : 0.6f));
                 (void)(*r)->sync(**big);
                 (*r)->finish();
                 t.push_back(msSince(t0));

@@ -1,0 +1,193 @@
+#include "render/InstanceLayout.h"
+
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "world/World.h"
+
+namespace scree::gpu {
+
+namespace {
+uint64_t paramBit(const char* name) { return 1ull << depositProperties().indexOf(name); }
+
+// "shadow_width" -> "shadowWidth"
+std::string camel(const char* name) {
+    std::string out;
+    bool up = false;
+    for (const char* c = name; *c; ++c) {
+        if (*c == '_') {
+            up = true;
+            continue;
+        }
+        out += up ? char(std::toupper(static_cast<unsigned char>(*c))) : *c;
+        up = false;
+    }
+    return out;
+}
+
+int componentsOf(PropType t) {
+    switch (t) {
+        case PropType::Vec2:
+        case PropType::Range: return 2;
+        case PropType::Vec3:
+        case PropType::Color:
+        case PropType::Direction:
+        case PropType::ScalarOrVec3: return 3;
+        default: return 1;
+    }
+}
+
+// [SECTION] The derived values: what the shader reads that is not a parameter as it is.
+void depositXform(const InstanceColumns& in, float* o) {
+    // DepositTiling times (cos, sin) of the texture's rotation, then (cos, sin): the UV transform.
+    const float a = glm::radians(in.params.textureRotation);
+    o[0] = in.params.depositTiling * std::cos(a);
+    o[1] = in.params.depositTiling * std::sin(a);
+    o[2] = std::cos(a);
+    o[3] = std::sin(a);
+}
+void presetLayer(const InstanceColumns& in, float* o) { o[0] = float(in.preset); }
+void mapping(const InstanceColumns& in, float* o) { o[0] = in.mapping == DepositMapping::Triplanar ? 1.f : 0.f; }
+void packedColor(const InstanceColumns& in, float* o) {
+    const glm::vec3 c = in.params.depositColor * in.packedColor;
+    o[0] = c.x, o[1] = c.y, o[2] = c.z;
+}
+void shelterMap(const InstanceColumns& in, float* o) { o[0] = float(in.shelterMap); }
+
+}  // namespace
+
+std::string GpuField::glslType() const {
+    static const char* t[] = {"float", "float", "vec2", "vec3", "vec4"};
+    return t[components];
+}
+
+const InstanceLayout& instanceLayout() {
+    static const InstanceLayout layout = [] {
+        InstanceLayout L;
+        // Every parameter the shader reads as it is, in the table's order...
+        const PropertyTable& t = depositProperties();
+        for (size_t i = 0; i < t.size(); ++i) {
+            const Property& p = t.properties[i];
+            if (!(p.flags & prop::kGpu)) continue;
+            L.mFields.push_back({camel(p.name), componentsOf(p.type), 0, 0, int(i), 1ull << i, nullptr, p.help});
+        }
+        // ... then what is derived from the parameters and the preset.
+        L.mFields.push_back({"depositXform", 4, 0, 0, -1, paramBit("deposit_tiling") | paramBit("texture_rotation"), depositXform,
+                             "DepositTiling x (cos, sin) of the texture rotation, then (cos, sin)"});
+        L.mFields.push_back({"presetLayer", 1, 0, 0, -1, rowfield::kPreset, presetLayer, "the preset's layer in the deposit texture arrays"});
+        L.mFields.push_back({"mapping", 1, 0, 0, -1, rowfield::kPreset, mapping, "0 UV, 1 world-space triplanar (the preset's)"});
+        L.mFields.push_back({"packedColor", 3, 0, 0, -1, paramBit("deposit_color") | rowfield::kPreset, packedColor,
+                             "colourises the grey deposit of the merged form: deposit_color x the preset's colour"});
+        L.mFields.push_back({"shelterMap", 1, 0, 0, -1, rowfield::kShelter, shelterMap, "the shelter map of the row's direction (-1: none)"});
+        // First fit into vec4 groups, in order.
+        std::vector<int> used;
+        for (GpuField& f : L.mFields) {
+            size_t g = 0;
+            while (g < used.size() && used[g] + f.components > 4) ++g;
+            if (g == used.size()) used.push_back(0);
+            f.group = int(g);
+            f.offset = used[g];
+            used[g] += f.components;
+        }
+        L.mGroups = int(used.size());
+        return L;
+    }();
+    return layout;
+}
+
+const GpuField* InstanceLayout::find(const std::string& name) const {
+    for (const GpuField& f : mFields)
+        if (f.name == name) return &f;
+    return nullptr;
+}
+
+uint32_t InstanceLayout::groupsOf(uint64_t rowFields) const {
+    uint32_t g = 0;
+    for (const GpuField& f : mFields)
+        if (f.fields & rowFields) g |= 1u << f.group;
+    return g;
+}
+
+void InstanceLayout::value(const GpuField& f, const InstanceColumns& in, float out[4]) const {
+    if (f.derive) {
+        f.derive(in, out);
+        return;
+    }
+    const Property& p = depositProperties().properties[size_t(f.param)];
+    const void* at = p.field(const_cast<DepositParams*>(&in.params));
+    switch (p.type) {
+        case PropType::Int:
+        case PropType::Enum: out[0] = float(*static_cast<const int*>(at)); break;
+        case PropType::Float: out[0] = *static_cast<const float*>(at); break;
+        case PropType::Vec2:
+        case PropType::Range: {
+            const glm::vec2 v = *static_cast<const glm::vec2*>(at);
+            out[0] = v.x, out[1] = v.y;
+            break;
+        }
+        case PropType::Direction: {
+            // Unit, as the shader's dot products want it.
+            const glm::vec3 d = *static_cast<const glm::vec3*>(at);
+            const glm::vec3 n = glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(0, 1, 0);
+            out[0] = n.x, out[1] = n.y, out[2] = n.z;
+            break;
+        }
+        default: {
+            const glm::vec3 v = *static_cast<const glm::vec3*>(at);
+            out[0] = v.x, out[1] = v.y, out[2] = v.z;
+            break;
+        }
+    }
+}
+
+void InstanceLayout::pack(const InstanceColumns& in, uint32_t groups, glm::vec4* out) const {
+    for (const GpuField& f : mFields) {
+        if (!((groups >> f.group) & 1u)) continue;
+        float v[4] = {0.f, 0.f, 0.f, 0.f};
+        value(f, in, v);
+        for (int c = 0; c < f.components; ++c) out[f.group][f.offset + c] = v[c];
+    }
+}
+
+std::string InstanceLayout::glsl() const {
+    static const char* swz = "xyzw";
+    auto sw = [&](const GpuField& f) { return std::string(swz + f.offset, size_t(f.components)); };
+    auto groupList = [&](const std::string& prefix, const std::string& suffix) {
+        std::string s;
+        for (int g = 0; g < mGroups; ++g) s += (g ? ", " : "") + prefix + std::to_string(g) + suffix;
+        return s;
+    };
+    int floats = 0;
+    for (const GpuField& f : mFields) floats += f.components;
+    std::string s;
+    s += "// instance_layout.glsl: generated by engine/render/InstanceLayout.cpp from the one declaration of an\n";
+    s += "// instance's GPU row (docs/ARCHITECTURE.md, \"One GPU layout\"); not a file on disk. Needs common.glsl.\n";
+    s += "#define SCREE_INSTANCE_GROUPS " + std::to_string(mGroups) + "\n";
+    s += "struct InstanceParams {\n";
+    for (const GpuField& f : mFields) s += "    " + f.glslType() + " " + f.name + ";  // g" + std::to_string(f.group) + "." + sw(f) + ": " + f.help + "\n";
+    s += "};\n";
+    s += "InstanceParams unpackInstanceParams(" + groupList("vec4 g", "") + ") {\n    InstanceParams p;\n";
+    for (const GpuField& f : mFields) s += "    p." + f.name + " = g" + std::to_string(f.group) + "." + sw(f) + ";\n";
+    s += "    return p;\n}\n";
+    std::string reads;
+    for (int g = 0; g < mGroups; ++g) reads += (g ? ", " : "") + std::string("instanceGroup(") + std::to_string(g) + ", i)";
+    s += "InstanceParams readInstanceParams(int i) { return unpackInstanceParams(" + reads + "); }\n";
+    s += "#define SCREE_INSTANCE_VARYINGS";
+    for (int g = 0; g < mGroups; ++g) s += " flat vec4 g" + std::to_string(g) + ";";
+    s += "\n#define SCREE_WRITE_INSTANCE_VARYINGS(i)";
+    for (int g = 0; g < mGroups; ++g) s += " v.g" + std::to_string(g) + " = instanceGroup(" + std::to_string(g) + ", i);";
+    s += "\n#define SCREE_VARYING_INSTANCE_PARAMS unpackInstanceParams(" + groupList("v.g", "") + ")\n";
+    s += "// Every field's components in declaration order (the layout test reads them back).\n";
+    s += "#define SCREE_INSTANCE_FLOATS " + std::to_string(floats) + "\n";
+    s += "void instanceParamFloats(InstanceParams p, out float f[SCREE_INSTANCE_FLOATS]) {\n";
+    int k = 0;
+    for (const GpuField& f : mFields)
+        for (int c = 0; c < f.components; ++c)
+            s += "    f[" + std::to_string(k++) + "] = p." + f.name + (f.components > 1 ? std::string(".") + swz[c] : std::string()) + ";\n";
+    s += "}\n";
+    return s;
+}
+
+}  // namespace scree::gpu
