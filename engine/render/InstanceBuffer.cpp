@@ -8,44 +8,37 @@
 
 namespace scree::gpu {
 
-namespace {
-// Which GPU columns a row field touches: bit g for group g (InstanceLayout), and kMatrices for the
-// model and normal matrices.
-constexpr uint32_t kMatrices = 1u << 30;
-
-uint32_t groupsOf(uint64_t fields) {
+uint32_t columnsOf(uint64_t fields) {
     uint32_t g = instanceLayout().groupsOf(fields);
     if (fields & rowfield::kTransform) g |= kMatrices;
     return g;
 }
-}  // namespace
 
-void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint64_t fields) {
-    const uint32_t groups = groupsOf(fields);
-    if (groups & kMatrices) {
+void packColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint32_t columns) {
+    if (columns & kMatrices) {
         const glm::mat4& m = in.model;
         for (int c = 0; c < 4; ++c) cpu[modelBase() + row * 4 + size_t(c)] = m[c];
         const glm::mat3 n = glm::inverseTranspose(glm::mat3(m));
         for (int c = 0; c < 3; ++c) cpu[normalBase(capacity) + row * 3 + size_t(c)] = glm::vec4(n[c], 0.f);
     }
     const InstanceLayout& L = instanceLayout();
-    std::array<glm::vec4, 32> g{};
-    const uint32_t mine = groups & ~kMatrices;
-    if (!mine) return;
-    for (int k = 0; k < L.groupCount(); ++k)
-        if ((mine >> k) & 1u) g[size_t(k)] = cpu[groupBase(k, capacity) + row];
-    L.pack(in, mine, g.data());
-    for (int k = 0; k < L.groupCount(); ++k)
-        if ((mine >> k) & 1u) cpu[groupBase(k, capacity) + row] = g[size_t(k)];
+    for (uint32_t g = columns & ~kMatrices; g; g &= g - 1) {
+        const int k = __builtin_ctz(g);
+        L.packGroup(k, in, cpu[groupBase(k, capacity) + row]);
+    }
 }
 
-void InstanceBuffer::packRow(const World& w, size_t row, uint64_t fields) {
+void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint64_t fields) {
+    packColumns(in, cpu, capacity, row, columnsOf(fields));
+}
+
+void InstanceBuffer::packRow(const World& w, size_t row, uint32_t columns) {
     const InstanceTable& t = w.table();
     const std::vector<PresetImages>& maps = w.presetMaps();
     const size_t preset = size_t(std::clamp(int(t.preset[row]), 0, int(maps.size()) - 1));
-    packInstanceColumns({t.model[row], t.deposit[row], int(preset), w.presets().presets()[preset].mapping, maps[preset].packedColor, mShelterIndex[row]},
-                        mCpu, mCapacity, row, fields);
-    if ((fields & rowfield::kTransform) && row < mRocks) {
+    packColumns({t.model[row], t.deposit[row], int(preset), w.presets().presets()[preset].mapping, maps[preset].packedColor, mShelterIndex[row]},
+                mCpu, mCapacity, row, columns);
+    if ((columns & kMatrices) && row < mRocks) {
         const glm::mat4& m = t.model[row];
         const float s = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
         mSpheres[row] = glm::vec4(glm::vec3(m[3]), w.rock().radius * s);
@@ -83,7 +76,7 @@ void InstanceBuffer::assignShelterMaps(const World& w, std::vector<int>& index, 
 
 void InstanceBuffer::upload(size_t begin, size_t end, uint64_t fields, SyncResult& r) {
     if (begin >= end) return;
-    const uint32_t groups = groupsOf(fields);
+    const uint32_t groups = columnsOf(fields);
     auto sub = [&](size_t base, size_t perRow) {
         const size_t first = base + begin * perRow, count = (end - begin) * perRow;
         glNamedBufferSubData(mBuffer.id(), GLintptr(first * sizeof(glm::vec4)), GLsizeiptr(count * sizeof(glm::vec4)), &mCpu[first]);
@@ -153,7 +146,8 @@ InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChang
         r.directionsChanged = true;
     }
     for (const auto& d : dirty) {
-        for (size_t row = d.begin; row < d.end; ++row) packRow(w, row, d.fields);
+        const uint32_t columns = columnsOf(d.fields);
+        for (size_t row = d.begin; row < d.end; ++row) packRow(w, row, columns);
         r.rowsPacked += d.end - d.begin;
         upload(d.begin, d.end, d.fields, r);
     }

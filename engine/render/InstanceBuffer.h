@@ -16,6 +16,11 @@ namespace scree::gpu {
 
 // The columns of a row that `fields` (rowfield bits) touch, packed into the CPU mirror.
 void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint64_t fields);
+// The same for a set of columns: bit g for group g, kMatrices for the model and normal matrices
+// (columnsOf gives them for row fields once, for every row of a range).
+constexpr uint32_t kMatrices = 1u << 30;
+uint32_t columnsOf(uint64_t fields);
+void packColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint32_t columns);
 
 class InstanceBuffer {
 public:
@@ -41,7 +46,7 @@ public:
     bool shelterInUse() const { return mShelterInUse; }
 
 private:
-    void packRow(const World& w, size_t row, uint64_t fields);
+    void packRow(const World& w, size_t row, uint32_t columns);
     void assignShelterMaps(const World& w, std::vector<int>& index, bool& changed);
     void upload(size_t begin, size_t end, uint64_t fields, SyncResult& r);
 

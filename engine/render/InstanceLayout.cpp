@@ -92,6 +92,18 @@ const InstanceLayout& instanceLayout() {
             used[g] += f.components;
         }
         L.mGroups = int(used.size());
+        L.mOps.assign(used.size(), {});
+        using Op = InstanceLayout::Op;
+        DepositParams probe;
+        for (const GpuField& f : L.mFields) {
+            Op op{Op::Derived, uint8_t(f.components), uint8_t(f.offset), 0, f.derive};
+            if (f.param >= 0) {
+                const Property& p = depositProperties().properties[size_t(f.param)];
+                op.source = uint32_t(static_cast<char*>(p.field(&probe)) - reinterpret_cast<char*>(&probe));
+                op.kind = p.type == PropType::Int || p.type == PropType::Enum ? Op::Int : p.type == PropType::Direction ? Op::Direction : Op::Floats;
+            }
+            L.mOps[size_t(f.group)].push_back(op);
+        }
         return L;
     }();
     return layout;
@@ -142,12 +154,30 @@ void InstanceLayout::value(const GpuField& f, const InstanceColumns& in, float o
     }
 }
 
-void InstanceLayout::pack(const InstanceColumns& in, uint32_t groups, glm::vec4* out) const {
-    for (const GpuField& f : mFields) {
-        if (!((groups >> f.group) & 1u)) continue;
-        float v[4] = {0.f, 0.f, 0.f, 0.f};
-        value(f, in, v);
-        for (int c = 0; c < f.components; ++c) out[f.group][f.offset + c] = v[c];
+void InstanceLayout::packGroup(int g, const InstanceColumns& in, glm::vec4& out) const {
+    const char* base = reinterpret_cast<const char*>(&in.params);
+    for (const Op& op : mOps[size_t(g)]) {
+        switch (op.kind) {
+            case Op::Floats: {
+                const float* v = reinterpret_cast<const float*>(base + op.source);
+                for (int c = 0; c < op.components; ++c) out[op.offset + c] = v[c];
+                break;
+            }
+            case Op::Int: out[op.offset] = float(*reinterpret_cast<const int*>(base + op.source)); break;
+            case Op::Direction: {
+                // Unit, as the shader's dot products want it.
+                const glm::vec3 d = *reinterpret_cast<const glm::vec3*>(base + op.source);
+                const glm::vec3 n = glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(0, 1, 0);
+                out[op.offset] = n.x, out[op.offset + 1] = n.y, out[op.offset + 2] = n.z;
+                break;
+            }
+            case Op::Derived: {
+                float v[4];
+                op.derive(in, v);
+                for (int c = 0; c < op.components; ++c) out[op.offset + c] = v[c];
+                break;
+            }
+        }
     }
 }
 

@@ -52,15 +52,24 @@ public:
     uint32_t groupsOf(uint64_t rowFields) const;
     // One field's components from a row's inputs (its parameter as the shader wants it, or its derivation).
     void value(const GpuField& f, const InstanceColumns& in, float out[4]) const;
-    // The row's groups `groups` (bits) into `out[g]`.
-    void pack(const InstanceColumns& in, uint32_t groups, glm::vec4* out) const;
+    // Group `g` of a row (every field in it).
+    void packGroup(int g, const InstanceColumns& in, glm::vec4& out) const;
     // The GLSL of the layout (instance_layout.glsl): InstanceParams, unpackInstanceParams(),
     // readInstanceParams(i), and the macros for the flat varyings.
     std::string glsl() const;
 
 private:
     friend const InstanceLayout& instanceLayout();
+    // How a field is packed, by group: its parameter read at a byte offset of DepositParams (the
+    // hot path of an edit's upload: 10^5 rows), or its derivation.
+    struct Op {
+        enum Kind : uint8_t { Floats, Int, Direction, Derived } kind;
+        uint8_t components, offset;
+        uint32_t source;  // byte offset in DepositParams
+        void (*derive)(const InstanceColumns&, float*);
+    };
     std::vector<GpuField> mFields;
+    std::vector<std::vector<Op>> mOps;  // per group
     int mGroups = 0;
 };
 

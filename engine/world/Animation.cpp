@@ -343,9 +343,9 @@ Status World::followTimeline(const Edit& e, std::vector<Address>& targets) {
         mTimed.reset();
         return okStatus();
     }
-    if (!mTimed || touchesTimeline(e)) {
-        if (mAnim)
-            for (const Animation::Compiled& c : mAnim->tracks) targets.push_back(c.address);
+    if (touchesTimeline(e)) return prepareAnimation();  // update() builds every row again
+    if (!mTimed) {
+        // The level was still: its first track makes the evaluated copy.
         if (Status s = prepareAnimation(); !s) return s;
         if (mAnim)
             for (const Animation::Compiled& c : mAnim->tracks) targets.push_back(c.address);

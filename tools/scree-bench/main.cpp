@@ -425,9 +425,10 @@ int main(int argc, char** argv) {
                     while (ti < tl.tracks.size() && tl.tracks[ti].target != track) ++ti;
                     if (ti == tl.tracks.size()) return fail("bench: no track on " + track, 1);
                     const float frame = 1.f / tl.fps;
-                    Timeline next = tl;
-                    next.tracks[ti].keys[keyIndex].time += (k % 2 ? -frame : frame);
-                    const Edit e{SetTimeline{std::move(next)}, "Move keys"};
+                    // The key by its id, moved a frame (as the timeline panel's drag does).
+                    Key moved = tl.tracks[ti].keys[keyIndex];
+                    moved.time += (k % 2 ? -frame : frame);
+                    const Edit e{SetKey{track, moved.id, moved}, "Move keys"};
                     auto t0 = std::chrono::steady_clock::now();
                     Result<Edit> inv = w.apply(e);
                     if (!inv) return fail(inv.error(), 1);
