@@ -1,19 +1,19 @@
+// The application (App.h): start, the frame loop, the layout of the panels, the menu bar from
+// editor/core/Menus.cpp, keys to commands through the keymap, the Host services.
+//
+// [SECTION] index: Start · Frame · Keys · Layout · Menus · Host
 #include "App.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <ctime>
-#include <filesystem>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-#include <imgui_stdlib.h>
-#include <sys/stat.h>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
 
-#include "Keys.h"
+#include "../core/Menus.h"
+#include "ScriptRunner.h"
 #include "Theme.h"
-#include "core/Log.h"
 #include "asset/Image.h"
 #include "render/Output.h"
 
@@ -21,32 +21,18 @@ namespace scree::editor {
 
 namespace fs = std::filesystem;
 
-int key::fromName(const std::string& n) {
-    if (n.size() == 1 && n[0] >= 'A' && n[0] <= 'Z') return n[0];
-    if (n.size() == 1 && n[0] >= 'a' && n[0] <= 'z') return n[0] - 'a' + 'A';
-    if (n == "Delete") return Delete;
-    if (n == "Home") return Home;
-    if (n == "End") return End;
-    if (n == "Escape") return Escape;
-    if (n == "Enter") return Enter;
-    if (n == "F2") return F2;
-    if (n == "F12") return F12;
-    if (n == "[") return LeftBracket;
-    if (n == "]") return RightBracket;
-    if (n == "Space") return Space;
-    if (n == "Left") return Left;
-    if (n == "Right") return Right;
-    if (n == "Up") return Up;
-    if (n == "Down") return Down;
-    return -1;
+// [SECTION] Start
+App::App(AppOptions o) : mOpt(std::move(o)) {
+    mSession.scripted = !mOpt.script.empty();
+    mSession.host = this;
+    mSession.commands = &mCommands;
+    registerCommands(mCommands);
 }
 
-App::App(AppOptions o) : mOpt(std::move(o)) { mScript = !mOpt.script.empty(); }
-
 App::~App() {
-    mDoc.reset();
-    mFull.reset();
-    mLow.reset();
+    mSession.host = nullptr;
+    mDialogs.reset(), mStatus.reset(), mKeys.reset(), mMessages.reset(), mHistory.reset(), mOutliner.reset();
+    mInspector.reset(), mPresets.reset(), mTimeline.reset(), mViewport.reset(), mUi.reset();
     mRenderer.reset();
     if (ImGui::GetCurrentContext()) {
         ImGui_ImplOpenGL3_Shutdown();
@@ -56,12 +42,16 @@ App::~App() {
 }
 
 Status App::init() {
-    if (mOpt.loadPrefs && !mScript) {
+    Session& s = mSession;
+    Prefs prefs;
+    if (mOpt.loadPrefs && !s.scripted) {
         Result<Prefs> p = loadPrefs(prefsPath());
-        if (p) mPrefs = *p;
-        else message(p.error() + " (using the defaults)", true);
+        if (p) prefs = *p;
+        else s.message(p.error() + " (using the defaults)", true);
     }
-    Result<std::unique_ptr<GlContext>> ctx = GlContext::createWindow({.width = mOpt.width, .height = mOpt.height, .title = "Scree Editor", .visible = true, .vsync = !mScript});
+    s.applyPreferences(prefs);  // and the keymap from the commands and the navigation preset
+    Result<std::unique_ptr<GlContext>> ctx =
+        GlContext::createWindow({.width = mOpt.width, .height = mOpt.height, .title = "Scree Editor", .visible = true, .vsync = !s.scripted});
     if (!ctx) return ctx.takeError();
     mCtx = std::move(*ctx);
     Result<std::unique_ptr<Renderer>> r = Renderer::create();
@@ -73,10 +63,10 @@ Status App::init() {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is ours (splitters in the preferences), not imgui.ini
     io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
-    mScale = mPrefs.uiScale > 0.f ? mPrefs.uiScale : (mScript ? 1.f : std::clamp(mCtx->contentScale(), 1.f, 3.f));
+    mScale = s.prefs.uiScale > 0.f ? s.prefs.uiScale : (s.scripted ? 1.f : std::clamp(mCtx->contentScale(), 1.f, 3.f));
     applyTheme(mScale);
     mFont = loadFonts(mScale, &mFontBig);
-    if (!mFont) message("the bundled font (DejaVu Sans, fonts-dejavu-core) is missing: using Dear ImGui's own", true);
+    if (!mFont) s.message("the bundled font (DejaVu Sans, fonts-dejavu-core) is missing: using Dear ImGui's own", true);
     // Our key listener first: ImGui's backend chains to the callback it finds installed.
     mCtx->setKeyListener([this](int k, int action, int mods) {
         if (action == 1) mKeyPresses.push_back({k, mods});
@@ -84,593 +74,25 @@ Status App::init() {
     ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(mCtx->nativeWindow()), true);
     ImGui_ImplOpenGL3_Init("#version 450");
 
-    std::string path = mOpt.scene.empty() ? std::string(SCREE_DEFAULT_SCENE) : mOpt.scene;
-    return openDocument(path);
-}
-
-void App::message(const std::string& text, bool error) {
-    mMessages.emplace_back(text, error);
-    if (mMessages.size() > 200) mMessages.erase(mMessages.begin());
-    mStatus = text;
-    mStatusUntil = mTime + 6.0;
-    // Scripts: errors on stderr (one line each), the rest on stdout.
-    if (error) std::fprintf(stderr, "error: %s\n", text.c_str());
-    else if (mScript) std::printf("%s\n", text.c_str());
-}
-
-void App::updateTitle() {
-    static std::string last;
-    std::string t = "Scree Editor - " + (mDoc ? mDoc->displayName() : std::string("?")) + (mDoc && mDoc->dirty() ? " *" : "");
-    if (mDoc && !mDoc->path().empty()) t += "  (" + fs::path(mDoc->path()).parent_path().string() + ")";
-    if (t != last) {
-        mCtx->setTitle(t);
-        last = t;
-    }
-}
-
-void App::adoptDocument(std::unique_ptr<Document> d) {
-    mDoc = std::move(d);
-    mSel.clear();
-    mHiddenLayers.clear();
-    mLockedLayers.clear();
-    updateHiddenRows();
-    mRefined = false;
-    mDirtyView = true;
-    mAutosaveClock = 0.0;
-    // The new document's tools: no stroke, no key selection, the preview built from its rock.
-    mStroke.reset();
-    mKeySel.clear();
-    mPlay.playing = false;
-    mPlayExact = mDoc->world().time();
-    mCurveTrack = -1;
-    mTlScroll = 0;
-    mTlView = {};  // the whole duration
-    mPreviewWorld.reset();
-    mPreviewFailed = false;
-    mThumbs.clear();
-    mPreviewKey.clear();
-    mTexThumbs.clear();
-    mRepetitionRevision = 0;
-    mUnsaved.clear();
-}
-
-Status App::openDocument(const std::string& path, bool offerRecovery, bool report) {
-    Result<std::unique_ptr<Document>> d = Document::open(path);
-    if (!d) {
-        if (mDoc && report) message(d.error(), true);  // at start (and in scripts) the caller reports it: one line
-        return d.takeError();
-    }
-    adoptDocument(std::move(*d));
-    const Scene& s = mDoc->scene();
-    mCam = s.cameras.empty() ? ViewCamera{} : ViewCamera::fromCamera(s.cameras.front());
-    if (s.cameras.empty()) {
-        const Bounds b = worldBounds(mDoc->world());
-        mCam.frame(b.center, b.radius);
-    }
-    mPrefs.addRecent(path);
-    if (!mScript) (void)savePrefs(mPrefs, prefsPath());
-    message("Opened " + path);
-    mRecoveryOffered = offerRecovery && Document::hasRecovery(path);
-    if (mRecoveryOffered) {
-        mOfferRecovery = true;
-        mPendingPath = path;
-    }
-    return okStatus();
-}
-
-void App::newDocument() {
-    Result<Scene> s = loadScene(SCREE_DEFAULT_SCENE);
-    if (!s) {
-        message(s.error(), true);
-        return;
-    }
-    // The default level's terrain, sun, sky and rock; no layers, rocks or animation.
-    rebaseScenePaths(*s, "");
-    s->layers.clear();
-    s->instances.clear();
-    s->timeline = Timeline{};
-    ScatterLayer L;
-    L.name = "boulders";
-    L.density = 1.f;
-    L.spacing = 3.f;
-    L.scale = {0.6f, 1.4f};
-    L.slope = {0.f, 40.f};
-    L.id = 1;
-    s->layers.push_back(L);
-    s->path.clear();
-    Result<std::unique_ptr<Document>> d = Document::create(std::move(*s), "");
-    if (!d) {
-        message(d.error(), true);
-        return;
-    }
-    adoptDocument(std::move(*d));
-    message("New level");
-}
-
-bool App::saveDocument() {
-    mUnsaved.clear();  // saving writes the changed presets too
-    if (mDoc->path().empty()) {
-        mBrowser.open("Save As", fs::current_path().string() + "/level.json", {".json"}, true);
-        mBrowserPurpose = 2;
-        return false;
-    }
-    if (Status s = mDoc->save(); !s) {
-        message(s.error(), true);
-        return false;
-    }
-    message("Saved " + mDoc->path());
-    return true;
-}
-
-void App::saveDocumentAs(const std::string& path) {
-    mUnsaved.clear();
-    if (Status s = mDoc->saveAs(path); !s) {
-        message(s.error(), true);
-        return;
-    }
-    mPrefs.addRecent(path);
-    if (!mScript) (void)savePrefs(mPrefs, prefsPath());
-    message("Saved " + path);
-}
-
-void App::requestClose(int action, const std::string& path) {
-    mPendingAction = action;
-    mPendingPath = path;
-    if (mDoc && mDoc->dirty()) mAskUnsaved = true;
-    else doPending();
-}
-
-void App::doPending() {
-    const int a = mPendingAction;
-    mPendingAction = 0;
-    if (a == 1) {
-        if (mDoc) mDoc->removeRecovery();
-        mQuit = true;
-    } else if (a == 2) {
-        if (mDoc) mDoc->removeRecovery();
-        static_cast<void>(openDocument(mPendingPath));  // a refusal is in the messages already
-    } else if (a == 3) {
-        if (mDoc) mDoc->removeRecovery();
-        newDocument();
-    }
-}
-
-void App::autosaveTick(double dt) {
-    mAutosaveClock += dt;
-    if (mPrefs.autosaveSeconds <= 0.f || mAutosaveClock < mPrefs.autosaveSeconds) return;
-    mAutosaveClock = 0.0;
-    if (!mDoc->dirty()) return;
-    if (Status s = mDoc->autosave(); !s) message("autosave: " + s.error(), true);
-    else message("Autosaved to " + mDoc->recoveryPath());
-}
-
-Status App::tryEdit(const Edit& e, bool merge) {
-    Status s = Document::needsBackground(e) ? mDoc->applyInBackground(e) : mDoc->apply(e, merge);
-    if (!s) message(s.error(), true);
-    return s;
-}
-
-void App::undo() {
-    if (mDrag != Handle::None || mStroke || mTlDrag) return;
-    if (!mDoc->history().canUndo()) return;
-    const std::string label = mDoc->history().undoSteps().back().forward.label;
-    if (Status s = mDoc->undo(); !s) message(s.error(), true);
-    else message("Undo " + label);
-    mSel.prune(mDoc->world());
-}
-
-void App::redo() {
-    if (mDrag != Handle::None || mStroke || mTlDrag) return;
-    if (!mDoc->history().canRedo()) return;
-    const std::string label = mDoc->history().redoSteps().back().forward.label;
-    if (Status s = mDoc->redo(); !s) message(s.error(), true);
-    else message("Redo " + label);
-    mSel.prune(mDoc->world());
-}
-
-std::string App::defaultScreenshotPath() const {
-    const fs::path dir = mDoc->path().empty() ? fs::current_path() : fs::path(mDoc->path()).parent_path();
-    char stamp[32];
-    std::time_t t = std::time(nullptr);
-    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
-    const std::string stem = mDoc->path().empty() ? std::string("untitled") : fs::path(mDoc->path()).stem().string();
-    return (dir / "screenshots" / (stem + "-" + stamp + ".png")).string();
-}
-
-void App::takeScreenshot(const std::string& path, int w, int h, int samples) {
-    std::error_code ec;
-    fs::create_directories(fs::path(path).parent_path(), ec);
-    Result<Image> img = mRenderer->renderImage(mDoc->world(), mCam.toCamera(), {.width = w, .height = h, .samples = samples});
-    if (!img) {
-        message(img.error(), true);
-        return;
-    }
-    const RenderSettings& rs = mDoc->world().evaluated().render;
-    if (Status s = saveRender(path, *img, rs.exposure, rs.tonemap); !s) {
-        message(s.error(), true);
-        return;
-    }
-    mDirtyView = true;  // the renderer's frame state moved to the screenshot's size
-    message("Screenshot " + path + " (" + std::to_string(w) + "x" + std::to_string(h) + ")");
-}
-
-void App::shortcuts() {
-    ImGuiIO& io = ImGui::GetIO();
-    std::vector<KeyPress> presses;
-    presses.swap(mKeyPresses);
-    if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-    // The presses of this frame: the window's (with the modifiers held at the time), and those
-    // ImGui saw (a script's injected keys) that the window did not report.
-    static const int keys[] = {key::A, key::Z, key::Y, key::S, key::O, key::N, key::Q, key::D, key::W, key::E, key::R, key::F, key::Home, key::End, key::Delete, key::Escape, key::F12,
-                               key::B, key::X, key::G, key::K, key::L, key::LeftBracket, key::RightBracket, key::Space, key::Left, key::Right};
-    const int heldMods = (io.KeyShift ? 1 : 0) | (io.KeyCtrl ? 2 : 0) | (io.KeyAlt ? 4 : 0);
-    for (int k : keys)
-        if (ImGui::IsKeyPressed(k, false) && std::none_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == k; }))
-            presses.push_back({k, heldMods});
-    // Viewport keys are off while flying (right mouse held: W A S D Q E move the camera).
-    const bool flying = io.MouseDown[1] && mPrefs.navigation == Navigation::Unreal && mNavigating;
-    for (const KeyPress& p : presses) {
-        const bool ctrl = p.mods & 2, shift = p.mods & 1;
-        const int k = p.key;
-        if (ctrl) {
-            if (k == key::Z) shift ? redo() : undo();
-            else if (k == key::Y) redo();
-            else if (k == key::S && shift) {
-                mBrowser.open("Save As", mDoc->path(), {".json"}, true);
-                mBrowserPurpose = 2;
-            } else if (k == key::S) {
-                saveDocument();
-            } else if (k == key::O) {
-                mBrowser.open("Open", mDoc->path(), {".json"}, false);
-                mBrowserPurpose = 1;
-            } else if (k == key::N) {
-                requestClose(3);
-            } else if (k == key::Q) {
-                requestClose(1);
-            } else if (k == key::D && !mSel.rocks().empty()) {
-                std::vector<Address> created;
-                if (applyEdit(duplicateRocks(mDoc->world(), mSel.rocks(), glm::vec3(1.5f, 0.f, 0.f), &created))) mSel.set(created);
-            }
-            continue;
-        }
-        if (k == key::A && shift && !flying) {
-            addRock();
-            continue;
-        }
-        if (k == key::F12) takeScreenshot(defaultScreenshotPath(), std::max(int(mViewSize.x), 16), std::max(int(mViewSize.y), 16), viewportSamples());
-        if (flying) continue;
-        if (k == key::W) mGizmo = GizmoMode::Translate, setTool(Tool::Select);
-        else if (k == key::E) mGizmo = GizmoMode::Rotate, setTool(Tool::Select);
-        else if (k == key::R) mGizmo = GizmoMode::Scale, setTool(Tool::Select);
-        else if (k == key::B) setTool(Tool::Paint);
-        else if (k == key::X) setTool(Tool::Erase);
-        else if (k == key::G) setTool(Tool::Deposit);
-        else if (k == key::LeftBracket) mBrush.radius = std::max(0.25f, mBrush.radius / 1.25f);
-        else if (k == key::RightBracket) mBrush.radius = std::min(50.f, mBrush.radius * 1.25f);
-        else if (k == key::Space) togglePlay();
-        else if (k == key::Left) stepFrames(shift ? -10 : -1);
-        else if (k == key::Right) stepFrames(shift ? 10 : 1);
-        else if (k == key::K && !mSel.empty()) keySelection();
-        else if (k == key::Q && !shift) mLocal = !mLocal;
-        else if (k == key::F) frameSelection();
-        else if (k == key::Home && mTimelineHovered) mTlView = {};  // over the timeline: its whole duration
-        else if (k == key::Home) frameAll();
-        else if (k == key::End && !mSel.rocks().empty()) applyEdit(snapToGround(mDoc->world(), mSel.rocks()));
-        else if (k == key::Delete && mTimelineHovered && !mKeySel.empty()) {
-            applyTimeline(withoutKeys(mDoc->scene().timeline, std::vector<KeyRef>(mKeySel.begin(), mKeySel.end())), "Delete keys");
-            mKeySel.clear();
-        } else if (k == key::Delete && !mSel.rocks().empty()) {
-            if (applyEdit(deleteRocks(mDoc->world(), mSel.rocks()))) mSel.clear();
-        } else if (k == key::Escape) {
-            if (mTool != Tool::Select) setTool(Tool::Select);
-            else mSel.clear();
-        }
-    }
-}
-
-void App::frame() {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (!mScript) mCtx->waitEvents(mRefined && !mDoc->busy() && mDrag == Handle::None ? 0.05 : 0.0);
-    else mCtx->pollEvents();
-    if (mCtx->shouldClose()) {
-        mCtx->setShouldClose(false);
-        requestClose(1);
-    }
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGuiIO& io = ImGui::GetIO();
-    if (mScript) {
-        io.DeltaTime = float(mDt);
-        io.MousePos = mIn.mouse;
-        for (int b = 0; b < 3; ++b) io.MouseDown[b] = mIn.buttons[b];
-        io.KeyCtrl = mIn.ctrl;
-        io.KeyShift = mIn.shift;
-        io.KeyAlt = mIn.alt;
-        for (bool& k : io.KeysDown) k = false;
-        for (int k : mIn.keys) io.KeysDown[k] = true;
-        io.MouseWheel = mIn.wheel;
-        mIn.wheel = 0.f;
-    }
-    if (!mScript || mRealTimeScript) {
-        static auto last = std::chrono::steady_clock::now();
-        const auto now = std::chrono::steady_clock::now();
-        mDt = std::clamp(std::chrono::duration<double>(now - last).count(), 1e-4, 0.25);
-        last = now;
-        if (mScript) io.DeltaTime = float(mDt);
-    }
-    mTime += mDt;
-    playbackTick();
-    ImGui::NewFrame();
-    if (mFont) ImGui::PushFont(mFont);
-    layout();
-    shortcuts();
-    if (mFont) ImGui::PopFont();
-    if (Result<bool> done = mDoc->pollBackground(); !done) message(done.error(), true);
-    else if (*done) message("Terrain rebuilt");
-    autosaveTick(mDt);
-    updateTitle();
-    ImGui::Render();
-    const glm::ivec2 fb = mCtx->framebufferSize();
-    Renderer::clearWindow(fb.x, fb.y, 0.08f, 0.085f, 0.095f);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (!mWindowShot.empty()) {
-        Result<Image> img = Renderer::readWindow(fb.x, fb.y);
-        if (img && mShotCrop.z > 0) {
-            const float k = float(fb.x) / std::max(ImGui::GetIO().DisplaySize.x, 1.f);
-            const int x0 = int(mShotCrop.x * k), y0 = int(mShotCrop.y * k);
-            const int cw = std::min(int(mShotCrop.z * k), img->width - x0), ch = std::min(int(mShotCrop.w * k), img->height - y0);
-            Image crop(cw, ch, 4);
-            for (int y = 0; y < ch; ++y)
-                for (int x = 0; x < cw; ++x)
-                    for (int c = 0; c < 4; ++c) crop.at(x, y)[c] = img->at(x0 + x, y0 + y)[c];
-            *img = std::move(crop);
-        }
-        std::error_code ec;
-        fs::create_directories(fs::path(mWindowShot).parent_path(), ec);
-        Status ok = img ? saveImage(mWindowShot, *img) : Status(img.takeError());
-        if (!ok) message(ok.error(), true);
-        mWindowShot.clear();
-    }
-    mCtx->swapBuffers();
-    mUiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-void App::layout() {
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float W = vp->Size.x, H = vp->Size.y;
-    const float menuH = ImGui::GetFrameHeight();
-    const float statusH = ImGui::GetFrameHeight() + 4 * mScale;
-    menuBar();
-    const float split = 5.f * mScale;
-    mPrefs.leftWidth = std::clamp(mPrefs.leftWidth, 150.f, W * 0.4f);
-    mPrefs.rightWidth = std::clamp(mPrefs.rightWidth, 200.f, W * 0.45f);
-    mPrefs.bottomHeight = std::clamp(mPrefs.bottomHeight, 80.f, H * 0.5f);
-    const float L = mPrefs.leftWidth * mScale, R = mPrefs.rightWidth * mScale, B = mPrefs.bottomHeight * mScale;
-    const float top = menuH, bottom = H - statusH;
-    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus;
-    mPanels.clear();
-    mPanels.emplace_back("menu", ImVec4(0, 0, W, menuH));
-    auto place = [&](float x, float y, float w, float h) {
-        ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + x, vp->Pos.y + y));
-        ImGui::SetNextWindowSize(ImVec2(std::max(w, 10.f), std::max(h, 10.f)));
-        mPanels.emplace_back("", ImVec4(x, y, w, h));
-    };
-    place(0, top, L, bottom - top);
-    mPanels.back().first = "outliner";
-    if (ImGui::Begin("Outliner", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
-        if (ImGui::BeginTabBar("left")) {
-            const char* names[] = {"Outliner", "Presets"};
-            for (int t = 0; t < 2; ++t) {
-                const ImGuiTabItemFlags f = mLeftTabRequest == t ? ImGuiTabItemFlags_SetSelected : 0;
-                if (ImGui::BeginTabItem(names[t], nullptr, f)) {
-                    mLeftTab = t;
-                    if (t == 0) outliner();
-                    else presetPanel();
-                    ImGui::EndTabItem();
-                }
-            }
-            mLeftTabRequest = -1;
-            ImGui::EndTabBar();
-        }
-    }
-    ImGui::End();
-    place(W - R, top, R, bottom - top);
-    mPanels.back().first = "inspector";
-    if (ImGui::Begin("Inspector", nullptr, fixed)) inspector();
-    ImGui::End();
-    place(L + split, bottom - B, W - L - R - 2 * split, B);
-    mPanels.back().first = "history";
-    mPanels.push_back({"timeline", mPanels.back().second});
-    if (ImGui::Begin("History", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) historyPanel();
-    ImGui::End();
-    place(L + split, top, W - L - R - 2 * split, bottom - B - top - split);
-    mPanels.back().first = "viewport";
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-    if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoTitleBar))
-        viewportPanel();
-    ImGui::End();
-    ImGui::PopStyleVar();
-    place(0, bottom, W, statusH);
-    mPanels.back().first = "status";
-    if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) statusBar();
-    ImGui::End();
-    splitters();
-    modals();
-}
-
-void App::modals() {
-    std::string chosen;
-    if (mBrowser.isOpen() && mBrowser.draw(chosen, mScale)) {
-        if (mBrowserPurpose == 1) requestClose(2, chosen);
-        else if (mBrowserPurpose == 2) {
-            saveDocumentAs(chosen);
-            if (!mDoc->dirty() && mPendingAction) doPending();
-        } else if (mBrowserPurpose == 3) {
-            mShotPath = chosen;
-        } else if (mBrowserPurpose == 4) {
-            // A path property: relative to the file that holds it — the scene, or for a preset's
-            // texture slot the preset's file (absolute while the preset has none).
-            std::string v = chosen;
-            std::string holder = mDoc->path();
-            const SetProperty* first = std::get_if<SetProperty>(&mPathEdit.op);
-            if (const auto* b = std::get_if<EditBatch>(&mPathEdit.op); b && !b->edits.empty()) first = std::get_if<SetProperty>(&b->edits.front().op);
-            if (first && first->address.kind == ObjectKind::Preset) {
-                const DepositPreset* p = mDoc->world().presets().find(first->address.name);
-                holder = p ? p->path : std::string();
-            }
-            if (!holder.empty()) {
-                const fs::path rel = fs::path(chosen).lexically_relative(fs::absolute(holder).parent_path());
-                if (!rel.empty()) v = rel.string();
-            }
-            auto set = [&](Edit& e, auto& self) -> void {
-                if (auto* sp = std::get_if<SetProperty>(&e.op)) sp->value = v;
-                else if (auto* b = std::get_if<EditBatch>(&e.op))
-                    for (Edit& x : b->edits) self(x, self);
-            };
-            set(mPathEdit, set);
-            applyEdit(mPathEdit);
-        }
-    }
-    if (mAskUnsaved) {
-        ImGui::OpenPopup("Unsaved changes");
-        mAskUnsaved = false;
-    }
-    if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("%s has changes that are not saved.", mDoc->displayName().c_str());
-        ImGui::TextDisabled("%s", mPendingAction == 1 ? "Save them before quitting?" : "Save them before closing it?");
-        ImGui::Spacing();
-        if (ImGui::Button("Save", ImVec2(120 * mScale, 0))) ImGui::CloseCurrentPopup(), unsavedAnswer(0);
-        ImGui::SameLine();
-        if (ImGui::Button("Don't save", ImVec2(120 * mScale, 0))) ImGui::CloseCurrentPopup(), unsavedAnswer(1);
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel", ImVec2(120 * mScale, 0)) || ImGui::IsKeyPressed(key::Escape)) ImGui::CloseCurrentPopup(), unsavedAnswer(2);
-        if (mPendingAction == 0 && !mAskUnsaved) ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-    }
-    if (mOfferRecovery) {
-        ImGui::OpenPopup("Recover unsaved changes?");
-        mOfferRecovery = false;
-    }
-    if (ImGui::BeginPopupModal("Recover unsaved changes?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        struct stat st{};
-        char when[64] = "?";
-        if (::stat(Document::recoveryPathFor(mPendingPath).c_str(), &st) == 0) std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::localtime(&st.st_mtime));
-        ImGui::Text("The editor did not close cleanly last time.");
-        ImGui::Text("An autosave of %s from %s has changes the file does not.", fs::path(mPendingPath).filename().string().c_str(), when);
-        ImGui::Spacing();
-        if (ImGui::Button("Recover", ImVec2(140 * mScale, 0))) ImGui::CloseCurrentPopup(), recoverNow();
-        ImGui::SameLine();
-        if (ImGui::Button("Discard it", ImVec2(140 * mScale, 0))) ImGui::CloseCurrentPopup(), discardRecovery();
-        if (!mRecoveryOffered) ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-    }
-    if (mShowPrefs) preferencesWindow();
-    if (mShowShot) {
-        ImGui::OpenPopup("Screenshot");
-        mShowShot = false;
-        if (mShotPath.empty()) mShotPath = defaultScreenshotPath();
-    }
-    if (ImGui::BeginPopupModal("Screenshot", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextDisabled("Through the same renderer as scree-render, from the viewport's camera.");
-        if (ImGui::Button("Viewport size")) mShotW = int(mViewSize.x), mShotH = int(mViewSize.y);
-        ImGui::SameLine();
-        if (ImGui::Button("1920x1080")) mShotW = 1920, mShotH = 1080;
-        ImGui::SameLine();
-        if (ImGui::Button("3840x2160")) mShotW = 3840, mShotH = 2160;
-        ImGui::InputInt("width", &mShotW);
-        ImGui::InputInt("height", &mShotH);
-        ImGui::SliderInt("samples", &mShotSamples, 1, 8);
-        mShotW = std::clamp(mShotW, 16, kMaxRenderDimension);
-        mShotH = std::clamp(mShotH, 16, kMaxRenderDimension);
-        ImGui::SetNextItemWidth(420 * mScale);
-        ImGui::InputText("file", &mShotPath);
-        ImGui::SameLine();
-        if (ImGui::Button("...")) {
-            mBrowser.open("Screenshot file", mShotPath, {".png", ".exr"}, true);
-            mBrowserPurpose = 3;
-        }
-        if (ImGui::Button("Render", ImVec2(120 * mScale, 0))) {
-            takeScreenshot(mShotPath, mShotW, mShotH, mShotSamples);
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel", ImVec2(120 * mScale, 0))) ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-    }
-}
-
-void App::unsavedAnswer(int answer) {
-    if (answer == 0) {
-        if (saveDocument()) doPending();
-    } else if (answer == 1) {
-        doPending();
-    } else {
-        mPendingAction = 0;
-    }
-}
-
-void App::recoverNow() {
-    mRecoveryOffered = false;
-    Result<std::unique_ptr<Document>> d = Document::recover(mPendingPath);
-    if (!d) {
-        message(d.error(), true);
-        return;
-    }
-    adoptDocument(std::move(*d));
-    message("Recovered the autosave of " + mPendingPath + " (not saved yet)");
-}
-
-void App::discardRecovery() {
-    mRecoveryOffered = false;
-    std::remove(Document::recoveryPathFor(mPendingPath).c_str());
-    message("Discarded the autosave of " + mPendingPath);
-}
-
-void App::addRock() {
-    // Where the view's centre meets the ground (else 10 m ahead), resting on it: one step.
-    glm::vec3 o, d;
-    ray(glm::vec2(mViewSize.x * 0.5f, mViewSize.y * 0.5f), o, d);
-    const World& w = mDoc->world();
-    std::optional<glm::vec3> hit = w.terrain() ? raycastTerrain(*w.terrain(), o, d) : std::nullopt;
-    Instance inst;
-    inst.position = hit ? *hit + glm::vec3(0.f, restHeight(w, glm::quat(1.f, 0.f, 0.f, 0.f), glm::vec3(1.f)), 0.f) : o + d * 10.f;
-    Edit e = addInstance(mDoc->scene(), inst);
-    e.label = "Add rock";
-    const uint32_t id = std::get<InsertInstance>(e.op).instance.id;
-    if (!applyEdit(e)) return;
-    mSel.set({Address::instance(id)});
-    message("Added rock " + std::to_string(id));
+    mUi = std::make_unique<Ui>(Ui{s, mCommands, *mRenderer, mScale, mFontBig});
+    mViewport = std::make_unique<ViewportPanel>(*mUi, mRepetition);
+    mTimeline = std::make_unique<TimelinePanel>(*mUi);
+    mPresets = std::make_unique<PresetPanel>(*mUi);
+    mDialogs = std::make_unique<Dialogs>(*mUi);
+    mInspector = std::make_unique<InspectorPanel>(*mUi, *mDialogs, *mPresets, mRepetition, *mViewport);
+    mOutliner = std::make_unique<OutlinerPanel>(*mUi);
+    mHistory = std::make_unique<HistoryPanel>(*mUi);
+    mMessages = std::make_unique<MessagesPanel>(*mUi);
+    mKeys = std::make_unique<KeysPanel>(*mUi);
+    mStatus = std::make_unique<StatusBar>(*mUi, *mViewport);
+    s.view.samples = viewportSamples();
+    const std::string path = mOpt.scene.empty() ? std::string(SCREE_DEFAULT_SCENE) : mOpt.scene;
+    return s.openDocument(path);
 }
 
 int App::viewportSamples() const {
-    if (mPrefs.viewportSamples > 0) return mPrefs.viewportSamples;
+    if (mSession.prefs.viewportSamples > 0) return mSession.prefs.viewportSamples;
     return mCtx && mCtx->renderer().find("llvmpipe") != std::string::npos ? 1 : 4;
-}
-
-void App::preferencesWindow() {
-    ImGui::SetNextWindowSize(ImVec2(460 * mScale, 0), ImGuiCond_Appearing);
-    if (!ImGui::Begin("Preferences", &mShowPrefs, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::End();
-        return;
-    }
-    const Prefs before = mPrefs;
-    int nav = int(mPrefs.navigation);
-    ImGui::TextDisabled("Stored in %s", prefsPath().c_str());
-    ImGui::Separator();
-    ImGui::Text("Navigation");
-    ImGui::RadioButton("Unreal: RMB + WASD fly, Alt+LMB orbit, MMB pan", &nav, 0);
-    ImGui::RadioButton("Blender: MMB orbit, Shift+MMB pan, wheel zoom", &nav, 1);
-    mPrefs.navigation = Navigation(nav);
-    ImGui::SliderFloat("Autosave every", &mPrefs.autosaveSeconds, 0.f, 600.f, mPrefs.autosaveSeconds <= 0.f ? "off" : "%.0f s");
-    ImGui::SliderFloat("UI scale", &mPrefs.uiScale, 0.f, 3.f, mPrefs.uiScale <= 0.f ? "monitor" : "%.2f");
-    ImGui::SliderInt("Viewport samples (still)", &mPrefs.viewportSamples, 0, 8, mPrefs.viewportSamples == 0 ? "auto" : "%d");
-    ImGui::SliderFloat("Pixels while moving", &mPrefs.interactiveScale, 0.2f, 1.f, "%.2f per side");
-    if (mPrefs.uiScale != before.uiScale) ImGui::TextDisabled("The UI scale applies at the next start.");
-    ImGui::End();
-    if (!(mPrefs == before)) {
-        mDirtyView = true;
-        if (!mScript) (void)savePrefs(mPrefs, prefsPath());
-    }
 }
 
 int App::run() {
@@ -678,11 +100,306 @@ int App::run() {
         std::fprintf(stderr, "error: %s\n", s.error().c_str());
         return 2;
     }
-    if (mScript) return runScript();
-    while (!mQuit) frame();
-    if (mDoc) mDoc->cancelBackground();
-    (void)savePrefs(mPrefs, prefsPath());
+    if (mSession.scripted) {
+        ScriptRunner runner(*this);
+        return runner.run(mOpt.script);
+    }
+    while (!mSession.quit) frame();
+    mSession.document().cancelBackground();
+    mSession.savePreferences();
     return 0;
+}
+
+// [SECTION] Frame
+void App::frame() {
+    Session& s = mSession;
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!s.scripted) mCtx->waitEvents(mViewport->refined() && !s.document().busy() && !mViewport->busy() ? 0.05 : 0.0);
+    else mCtx->pollEvents();
+    if (mCtx->shouldClose()) {
+        mCtx->setShouldClose(false);
+        s.requestClose(CloseAction::Quit);
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    if (s.scripted) {
+        io.DeltaTime = float(dt);
+        io.MousePos = input.mouse;
+        for (int b = 0; b < 3; ++b) io.MouseDown[b] = input.buttons[b];
+        io.KeyCtrl = input.ctrl;
+        io.KeyShift = input.shift;
+        io.KeyAlt = input.alt;
+        for (bool& k : io.KeysDown) k = false;
+        for (int k : input.keys) io.KeysDown[k] = true;
+        io.MouseWheel = input.wheel;
+        input.wheel = 0.f;
+        for (char c : input.text) io.AddInputCharacter(static_cast<unsigned char>(c));
+        input.text.clear();
+    }
+    if (!s.scripted || realTime) {
+        const auto now = std::chrono::steady_clock::now();
+        dt = std::clamp(std::chrono::duration<double>(now - mLastFrame).count(), 1e-4, 0.25);
+        mLastFrame = now;
+        if (s.scripted) io.DeltaTime = float(dt);
+    }
+    s.clock += dt;
+    s.view.samples = viewportSamples();
+    s.playbackTick(dt);
+    ImGui::NewFrame();
+    if (mFont) ImGui::PushFont(mFont);
+    layout();
+    shortcuts();
+    if (mFont) ImGui::PopFont();
+    if (Result<bool> done = s.document().pollBackground(); !done) s.message(done.error(), true);
+    else if (*done) s.message("Terrain rebuilt");
+    s.autosaveTick(dt);
+    s.view.interacting = mViewport->busy() || mTimeline->busy();
+    updateTitle();
+    ImGui::Render();
+    const glm::ivec2 fb = mCtx->framebufferSize();
+    Renderer::clearWindow(fb.x, fb.y, 0.08f, 0.085f, 0.095f);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!windowShot.empty()) saveWindowShot();
+    mCtx->swapBuffers();
+    frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void App::saveWindowShot() {
+    const glm::ivec2 fb = mCtx->framebufferSize();
+    Result<Image> img = Renderer::readWindow(fb.x, fb.y);
+    if (img && shotCrop.z > 0) {
+        const float k = float(fb.x) / std::max(ImGui::GetIO().DisplaySize.x, 1.f);
+        const int x0 = int(shotCrop.x * k), y0 = int(shotCrop.y * k);
+        const int cw = std::min(int(shotCrop.z * k), img->width - x0), ch = std::min(int(shotCrop.w * k), img->height - y0);
+        Image crop(cw, ch, 4);
+        for (int y = 0; y < ch; ++y)
+            for (int x = 0; x < cw; ++x)
+                for (int c = 0; c < 4; ++c) crop.at(x, y)[c] = img->at(x0 + x, y0 + y)[c];
+        *img = std::move(crop);
+    }
+    std::error_code ec;
+    fs::create_directories(fs::path(windowShot).parent_path(), ec);
+    Status ok = img ? saveImage(windowShot, *img) : Status(img.takeError());
+    if (!ok) mSession.message(ok.error(), true);
+    windowShot.clear();
+}
+
+void App::updateTitle() {
+    const Document& d = mSession.document();
+    std::string t = "Scree Editor - " + d.displayName() + (d.dirty() ? " *" : "");
+    if (!d.path().empty()) t += "  (" + fs::path(d.path()).parent_path().string() + ")";
+    if (t != mTitle) {
+        mCtx->setTitle(t);
+        mTitle = t;
+    }
+}
+
+// [SECTION] Keys: a press is a chord; the keymap names its commands (the timeline's own first
+// while the mouse is over it), and the first that can run does.
+void App::shortcuts() {
+    Session& s = mSession;
+    ImGuiIO& io = ImGui::GetIO();
+    std::vector<KeyPress> presses;
+    presses.swap(mKeyPresses);
+    if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+    // The presses of this frame: the window's (with the modifiers held at the time), and those
+    // ImGui saw (a script's injected keys) that the window did not report.
+    const int held = (io.KeyShift ? mods::Shift : 0) | (io.KeyCtrl ? mods::Ctrl : 0) | (io.KeyAlt ? mods::Alt : 0);
+    for (int k = 32; k < 349; ++k)
+        if (ImGui::IsKeyPressed(k, false) && std::none_of(presses.begin(), presses.end(), [&](const KeyPress& p) { return p.key == k; }))
+            presses.push_back({k, held});
+    const KeyContext where = s.timeline.hovered ? KeyContext::Timeline : KeyContext::Global;
+    for (const KeyPress& p : presses) {
+        const KeyChord chord{p.key, p.mods & (mods::Shift | mods::Ctrl | mods::Alt)};
+        // Flying (the look chord held): plain keys move the camera; Ctrl chords and F-keys still run.
+        const bool fkey = p.key >= key::F1 && p.key <= key::F12;
+        if (s.view.flying && !(chord.mods & mods::Ctrl) && !fkey) continue;
+        std::string why;
+        for (const Binding* b : s.keymap.lookup(chord, where)) {
+            const std::string no = mCommands.whyNot(b->command, s);
+            if (no.empty()) {
+                if (Status st = mCommands.run(b->command, s); !st) s.message(st.error(), true);
+                why.clear();
+                break;
+            }
+            if (why.empty()) why = chordText(chord) + ": " + b->command + ": " + no;
+        }
+        if (!why.empty()) s.status(why);  // said in the status bar, not run
+    }
+}
+
+// [SECTION] Layout
+void App::layout() {
+    Session& s = mSession;
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const float W = vp->Size.x, H = vp->Size.y;
+    const float menuH = ImGui::GetFrameHeight();
+    const float statusH = ImGui::GetFrameHeight() + 4 * mScale;
+    menuBar();
+    if (s.ui.resetLayout) {
+        const Prefs d;
+        s.prefs.leftWidth = d.leftWidth, s.prefs.rightWidth = d.rightWidth, s.prefs.bottomHeight = d.bottomHeight;
+        s.ui.resetLayout = false;
+        s.view.dirty = true;
+    }
+    const float split = 5.f * mScale;
+    s.prefs.leftWidth = std::clamp(s.prefs.leftWidth, 150.f, std::max(150.f, W * 0.4f));
+    s.prefs.rightWidth = std::clamp(s.prefs.rightWidth, 200.f, std::max(200.f, W * 0.45f));
+    s.prefs.bottomHeight = std::clamp(s.prefs.bottomHeight, 80.f, std::max(80.f, H * 0.5f));
+    const float L = s.prefs.leftWidth * mScale, R = s.prefs.rightWidth * mScale, B = s.prefs.bottomHeight * mScale;
+    const float top = menuH, bottom = H - statusH;
+    const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus;
+    panels.clear();
+    panels.emplace_back("menu", ImVec4(0, 0, W, menuH));
+    auto place = [&](const char* name, float x, float y, float w, float h) {
+        ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + x, vp->Pos.y + y));
+        ImGui::SetNextWindowSize(ImVec2(std::max(w, 10.f), std::max(h, 10.f)));
+        panels.emplace_back(name, ImVec4(x, y, w, h));
+    };
+    place("outliner", 0, top, L, bottom - top);
+    if (ImGui::Begin("Outliner", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) leftPanel();
+    ImGui::End();
+    place("inspector", W - R, top, R, bottom - top);
+    if (ImGui::Begin("Inspector", nullptr, fixed)) mInspector->draw();
+    ImGui::End();
+    place("history", L + split, bottom - B, W - L - R - 2 * split, B);
+    panels.push_back({"timeline", panels.back().second});
+    if (ImGui::Begin("History", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) bottomPanel();
+    ImGui::End();
+    place("viewport", L + split, top, W - L - R - 2 * split, bottom - B - top - split);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoTitleBar)) mViewport->draw();
+    ImGui::End();
+    ImGui::PopStyleVar();
+    place("status", 0, bottom, W, statusH);
+    if (ImGui::Begin("##status", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) mStatus->draw(frameMs);
+    ImGui::End();
+    splitters();
+    mDialogs->draw();
+}
+
+void App::leftPanel() {
+    Session& s = mSession;
+    if (!ImGui::BeginTabBar("left")) return;
+    const std::optional<LeftTab> want = std::exchange(s.ui.leftTab, std::nullopt);
+    const std::pair<const char*, LeftTab> tabs[] = {{"Outliner", LeftTab::Outliner}, {"Presets", LeftTab::Presets}};
+    for (const auto& [name, tab] : tabs) {
+        if (ImGui::BeginTabItem(name, nullptr, want == tab ? ImGuiTabItemFlags_SetSelected : 0)) {
+            mLeftTab = tab;
+            if (tab == LeftTab::Outliner) mOutliner->draw();
+            else mPresets->draw();
+            ImGui::EndTabItem();
+        }
+    }
+    ImGui::EndTabBar();
+}
+
+void App::bottomPanel() {
+    Session& s = mSession;
+    if (!ImGui::BeginTabBar("bottom")) return;
+    const std::optional<BottomTab> want = std::exchange(s.ui.bottomTab, std::nullopt);
+    const std::pair<const char*, BottomTab> tabs[] = {{"Timeline", BottomTab::Timeline}, {"History", BottomTab::History}, {"Messages", BottomTab::Messages}, {"Keys", BottomTab::Keys}};
+    bool timeline = false;
+    for (const auto& [name, tab] : tabs) {
+        if (!ImGui::BeginTabItem(name, nullptr, want == tab ? ImGuiTabItemFlags_SetSelected : 0)) continue;
+        mBottomTab = tab;
+        switch (tab) {
+            case BottomTab::Timeline: mTimeline->draw(), timeline = true; break;
+            case BottomTab::History: mHistory->draw(); break;
+            case BottomTab::Messages: mMessages->draw(); break;
+            case BottomTab::Keys: mKeys->draw(); break;
+        }
+        ImGui::EndTabItem();
+    }
+    if (!timeline) s.timeline.hovered = false;
+    ImGui::EndTabBar();
+}
+
+void App::splitters() {
+    Session& s = mSession;
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const float W = vp->Size.x, H = vp->Size.y;
+    const float top = ImGui::GetFrameHeight(), statusH = ImGui::GetFrameHeight() + 4 * mScale, bottom = H - statusH;
+    const float split = 5.f * mScale;
+    const float L = s.prefs.leftWidth * mScale, R = s.prefs.rightWidth * mScale, B = s.prefs.bottomHeight * mScale;
+    auto bar = [&](const char* id, ImVec2 pos, ImVec2 size, bool vertical, float& value, float sign) {
+        ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + pos.x, vp->Pos.y + pos.y));
+        ImGui::SetNextWindowSize(size);
+        ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+        ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
+        ImGui::Begin(id, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground);
+        ImGui::InvisibleButton("##bar", size);
+        const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
+        if (active || hovered) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+        if (active) value += sign * (vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y) / mScale;
+        if (active && (ImGui::GetIO().MouseDelta.x != 0.f || ImGui::GetIO().MouseDelta.y != 0.f)) s.view.dirty = true;
+        ImGui::GetWindowDrawList()->AddRectFilled(ImGui::GetItemRectMin(), ImGui::GetItemRectMax(),
+                                                  active ? kAccent : hovered ? IM_COL32(90, 90, 96, 255) : IM_COL32(22, 22, 25, 255));
+        ImGui::End();
+        ImGui::PopStyleVar(2);
+    };
+    bar("##split left", ImVec2(L, top), ImVec2(split, bottom - top), true, s.prefs.leftWidth, 1.f);
+    bar("##split right", ImVec2(W - R - split, top), ImVec2(split, bottom - top), true, s.prefs.rightWidth, -1.f);
+    bar("##split bottom", ImVec2(L + split, bottom - B - split), ImVec2(W - L - R - 2 * split, split), false, s.prefs.bottomHeight, -1.f);
+}
+
+// [SECTION] Menus: editor/core/Menus.cpp's lists of commands.
+void App::menuBar() {
+    Session& s = mSession;
+    if (!ImGui::BeginMainMenuBar()) return;
+    for (const Menu& m : editor::menuBar()) {
+        if (!ImGui::BeginMenu(m.title.c_str())) continue;
+        bool inSub = false, subOpen = false;
+        for (const MenuItem& i : m.items) {
+            if (i.endSubmenu) {
+                if (subOpen) ImGui::EndMenu();
+                inSub = subOpen = false;
+                continue;
+            }
+            if (!i.submenu.empty()) {
+                inSub = true;
+                const bool any = i.submenu != "Open Recent" || !s.prefs.recent.empty();
+                subOpen = ImGui::BeginMenu(i.submenu.c_str(), any);
+                continue;
+            }
+            if (inSub && !subOpen) continue;
+            if (i.separator) ImGui::Separator();
+            else if (i.list == "recent") {
+                for (const std::string& r : std::vector<std::string>(s.prefs.recent)) mUi->menuItem("file.open_recent", {r}, r.c_str());
+            } else if (i.list == "cameras") {
+                for (const Camera& c : std::vector<Camera>(s.scene().cameras)) mUi->menuItem("view.camera", {c.name}, ("Go to " + c.name).c_str());
+            } else {
+                mUi->menuItem(i.command);
+            }
+        }
+        ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+}
+
+// [SECTION] Host
+Status App::screenshot(const std::string& path, int w, int h, int samples) {
+    Session& s = mSession;
+    std::error_code ec;
+    fs::create_directories(fs::path(path).parent_path(), ec);
+    Result<Image> img = mRenderer->renderImage(s.world(), s.camera.toCamera(), {.width = w, .height = h, .samples = samples});
+    if (!img) return s.message(img.error(), true), img.takeError();
+    const RenderSettings& rs = s.world().evaluated().render;
+    if (Status st = saveRender(path, *img, rs.exposure, rs.tonemap); !st) return s.message(st.error(), true), st;
+    s.view.dirty = true;  // the renderer's frame state moved to the screenshot's size
+    s.message("Screenshot " + path + " (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+    return okStatus();
+}
+
+void App::documentAdopted() {
+    if (mViewport) mViewport->reset();
+    if (mTimeline) mTimeline->reset();
+    if (mPresets) mPresets->reset();
+    if (mInspector) mInspector->reset();
+    if (mOutliner) mOutliner->reset();
+    if (mDialogs) mDialogs->reset();
+    mRepetition.invalidate();
 }
 
 }  // namespace scree::editor

@@ -1,13 +1,6 @@
-// The preset library panel: every preset (built-in and the user's) as a thumbnail the engine
-// renders — the scene's rock on a patch of ground, with that preset — cached by the preset's
-// content, so a thumbnail is rendered again only when its preset changes. Selecting one puts its
-// parameters in the inspector, over a large live preview that turns with the mouse and has a
-// coverage slider (and a sweep) over the whole range. Duplicate, rename, delete and give a preset
-// to the selection or to a layer are edits (undoable); Save writes it atomically into the scene's
-// "presets" folder (saving the scene saves every changed preset too).
-//
-// The preview is a second, tiny world (its own renderer) that takes the document's presets,
-// edits included, whenever they change.
+// The preset library panel (PresetPanel.h).
+#include "PresetPanel.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,14 +8,13 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "App.h"
-#include "Keys.h"
+#include "../core/PresetOps.h"
 #include "Theme.h"
+#include "asset/Image.h"
 
 namespace scree::editor {
 
 namespace fs = std::filesystem;
-
 namespace {
 Scene previewScene(const Scene& main) {
     Scene s;
@@ -56,34 +48,46 @@ Scene previewScene(const Scene& main) {
 std::string presetKey(const DepositPreset& p) { return serializePreset(p) + "|" + p.path; }
 }  // namespace
 
-Status App::ensurePreview() {
-    if (mPreviewWorld) {
+
+void PresetPanel::reset() {
+    mWorld.reset();
+    mFailed = false;
+    mThumbs.clear();
+    mPreviewKey.clear();
+    mTexThumbs.clear();
+    mUnsaved.clear();
+    mNaming = Naming::None;
+}
+
+Status PresetPanel::ensurePreview() {
+    const World& doc = mUi.s.world();
+    if (mWorld) {
         // Follow the document's presets (edits included).
-        if (!(mPreviewWorld->presets().presets() == mDoc->world().presets().presets()))
-            if (Status s = mPreviewWorld->replacePresets(mDoc->world().presets()); !s) return s;
+        if (!(mWorld->presets().presets() == doc.presets().presets()))
+            if (Status s = mWorld->replacePresets(doc.presets()); !s) return s;
         return okStatus();
     }
-    if (mPreviewFailed) return makeError("the preset preview could not be created");
-    Result<std::unique_ptr<World>> w = World::create(previewScene(mDoc->scene()));
+    if (mFailed) return makeError("the preset preview could not be created");
+    Result<std::unique_ptr<World>> w = World::create(previewScene(doc.scene()));
     if (!w) {
-        mPreviewFailed = true;
+        mFailed = true;
         return w.takeError();
     }
-    mPreviewWorld = std::move(*w);
-    (void)mPreviewWorld->apply(snapToGround(*mPreviewWorld, {Address::instance(1)}));
-    if (Status s = mPreviewWorld->replacePresets(mDoc->world().presets()); !s) return s;
+    mWorld = std::move(*w);
+    (void)mWorld->apply(snapToGround(*mWorld, {Address::instance(1)}));
+    if (Status s = mWorld->replacePresets(doc.presets()); !s) return s;
     Result<std::unique_ptr<Renderer>> r = Renderer::create();
     if (!r) {
-        mPreviewFailed = true;
+        mFailed = true;
         return r.takeError();
     }
-    mPreviewRenderer = std::move(*r);
+    mRenderer = std::move(*r);
     return okStatus();
 }
 
-Status App::renderPresetInto(const std::string& preset, float coverage, float yaw, float pitch, RenderTarget& target) {
+Status PresetPanel::renderInto(const std::string& preset, float coverage, float yaw, float pitch, RenderTarget& target) {
     if (Status s = ensurePreview(); !s) return s;
-    World& pw = *mPreviewWorld;
+    World& pw = *mWorld;
     std::vector<Edit> edits;
     const Address dep = Address::of(ObjectKind::SceneDeposit);
     edits.push_back(setProperty(dep.with("preset"), preset));
@@ -101,30 +105,27 @@ Status App::renderPresetInto(const std::string& preset, float coverage, float ya
     RenderOptions o;
     o.shadowMapSize = 1024;
     o.shelterMapSize = 512;
-    if (Status s = mPreviewRenderer->render(pw, cam, o, target); !s) return s;
+    if (Status s = mRenderer->render(pw, cam, o, target); !s) return s;
     const RenderSettings& rs = pw.scene().render;
-    return mPreviewRenderer->present(target, rs.exposure, rs.tonemap);
+    return mRenderer->present(target, rs.exposure, rs.tonemap);
 }
 
-void App::refreshThumbnails() {
-    const PresetLibrary& lib = mDoc->world().presets();
-    const int size = int(96 * mScale);
-    int budget = mScript ? 64 : 2;  // a couple a frame keeps the interface moving
+void PresetPanel::refreshThumbnails() {
+    const PresetLibrary& lib = mUi.s.world().presets();
+    const int size = int(96 * mUi.scale);
+    int budget = mUi.s.scripted ? 64 : 2;  // a couple a frame keeps the interface moving
     for (const DepositPreset& p : lib.presets()) {
         Thumb& t = mThumbs[p.name];
         const std::string key = presetKey(p);
         if (t.target && t.key == key) continue;
         if (budget-- <= 0) break;
         if (!t.target) {
-            Result<std::unique_ptr<RenderTarget>> rt = RenderTarget::create(size, size, viewportSamples());
-            if (!rt) {
-                message(rt.error(), true);
-                return;
-            }
+            Result<std::unique_ptr<RenderTarget>> rt = RenderTarget::create(size, size, mUi.s.view.samples);
+            if (!rt) return mUi.s.message(rt.error(), true);
             t.target = std::move(*rt);
         }
-        if (Status s = renderPresetInto(p.name, -1.f, 0.7f, 0.32f, *t.target); !s) {
-            message("preset thumbnails: " + s.error(), true);
+        if (Status s = renderInto(p.name, -1.f, 0.7f, 0.32f, *t.target); !s) {
+            mUi.s.message("preset thumbnails: " + s.error(), true);
             t.key = key;  // do not retry every frame
             return;
         }
@@ -135,97 +136,62 @@ void App::refreshThumbnails() {
         else ++it;
 }
 
-bool App::presetUnsaved(const std::string& name) {
-    const uint64_t rev = mDoc->world().revision();
-    auto it = mUnsaved.find(name);
-    if (it != mUnsaved.end() && it->second.first == rev) return it->second.second;
-    const bool u = mDoc->presetUnsaved(name);
-    mUnsaved[name] = {rev, u};
-    return u;
+bool PresetPanel::unsaved(const std::string& name) {
+    const uint64_t rev = mUi.s.world().revision(), saves = mUi.s.saves();
+    Unsaved& u = mUnsaved[name];
+    if (u.revision != rev || u.saves != saves) u = {rev, saves, mUi.s.document().presetUnsaved(name)};
+    return u.unsaved;
 }
 
-void App::applyPresetOp(Result<Edit> e) {
-    if (!e) {
-        message(e.error(), true);
-        return;
-    }
-    if (applyEdit(*e)) message(e->label);
-}
-
-void App::presetPanel() {
-    const PresetLibrary& lib = mDoc->world().presets();
-    refreshThumbnails();
-    std::string selected;
-    if (mSel.size() == 1 && mSel.items().front().kind == ObjectKind::Preset) selected = mSel.items().front().name;
-    // The operations on the selected preset.
+void PresetPanel::operations(const std::string& selected) {
+    Session& s = mUi.s;
+    const PresetLibrary& lib = s.world().presets();
+    const CommandArgs sel = selected.empty() ? CommandArgs{} : CommandArgs{selected};
+    // Duplicate and rename open a name field first; the field's OK runs the command.
+    ImGui::BeginDisabled(selected.empty());
+    if (ImGui::Button("Duplicate")) mNaming = Naming::Duplicate, mName = freePresetName(lib, selected), mNameFocus = true;
+    ImGui::SameLine();
     const DepositPreset* sp = selected.empty() ? nullptr : lib.find(selected);
-    ImGui::BeginDisabled(!sp);
-    if (ImGui::Button("Duplicate")) mPresetRenaming = 2, mPresetNameEdit = freePresetName(lib, selected), mPresetNameFocus = true;
-    ImGui::SameLine();
     ImGui::BeginDisabled(sp && sp->origin == PresetOrigin::Builtin);
-    if (ImGui::Button("Rename")) mPresetRenaming = 1, mPresetNameEdit = selected, mPresetNameFocus = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Delete")) {
-        applyPresetOp(deletePresetEdit(mDoc->world(), selected));
-        if (!lib.find(selected)) mSel.clear();
-    }
+    if (ImGui::Button("Rename")) mNaming = Naming::Rename, mName = selected, mNameFocus = true;
+    ImGui::EndDisabled();
     ImGui::EndDisabled();
     ImGui::SameLine();
-    if (ImGui::Button("Save")) {
-        if (Status s = mDoc->savePreset(selected); !s) message(s.error(), true);
-        else message("Saved preset " + selected + " in " + userPresetDirectory(mDoc->path()));
-        mUnsaved.clear();
-    }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Write it into the scene's \"presets\" folder (atomically)");
-    if (mPresetRenaming) {
-        ImGui::SetNextItemWidth(-70 * mScale);
-        if (mPresetNameFocus) ImGui::SetKeyboardFocusHere(), mPresetNameFocus = false;  // type the name at once
-        const bool enter = ImGui::InputText("##presetname", &mPresetNameEdit, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+    mUi.button("preset.delete", sel, "Delete");
+    ImGui::SameLine();
+    if (mUi.button("preset.save", sel, "Save")) mUnsaved.clear();
+    if (mNaming != Naming::None) {
+        ImGui::SetNextItemWidth(-70 * mUi.scale);
+        if (mNameFocus) ImGui::SetKeyboardFocusHere(), mNameFocus = false;  // type the name at once
+        const bool enter = ImGui::InputText("##presetname", &mName, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
         ImGui::SameLine();
         if (enter || ImGui::Button("OK")) {
-            if (mPresetRenaming == 2) {
-                Result<Edit> e = duplicatePresetEdit(mDoc->world(), selected, mPresetNameEdit);
-                const std::string made = mPresetNameEdit;
-                applyPresetOp(std::move(e));
-                if (lib.find(made)) {
-                    Address a = Address::of(ObjectKind::Preset);
-                    a.name = made;
-                    mSel.set({a});
-                }
-            } else {
-                const std::string to = mPresetNameEdit;
-                applyPresetOp(renamePresetEdit(mDoc->world(), selected, to));
-                if (lib.find(to)) {
-                    Address a = Address::of(ObjectKind::Preset);
-                    a.name = to;
-                    mSel.set({a});
-                }
-            }
-            mPresetRenaming = 0;
+            mUi.run(mNaming == Naming::Duplicate ? "preset.duplicate" : "preset.rename", {selected, mName});
+            mNaming = Naming::None;
         }
-        if (ImGui::IsKeyPressed(key::Escape)) mPresetRenaming = 0;
+        if (ImGui::IsKeyPressed(key::Escape)) mNaming = Naming::None;
     }
     // Give it to the rocks or layer selected before, or to the brush's layer.
-    const uint32_t layer = currentLayer();
-    const int li = mDoc->scene().layerIndex(layer);
-    std::string ln = li >= 0 ? mDoc->scene().layers[size_t(li)].name : "";
+    const uint32_t layer = s.currentLayer();
+    const int li = s.scene().layerIndex(layer);
     char lbl[96];
-    std::snprintf(lbl, sizeof lbl, "Give to layer %s", ln.c_str());
-    ImGui::BeginDisabled(li < 0);
-    if (ImGui::Button(lbl)) applyEdit(assignPresetEdit({Address::layer(layer)}, selected));
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The current layer (the selection's, or the one the brush options name)");
+    std::snprintf(lbl, sizeof lbl, "Give to layer %s", li >= 0 ? s.scene().layers[size_t(li)].name.c_str() : "");
+    mUi.button("preset.give_layer", li >= 0 ? CommandArgs{selected, std::to_string(layer)} : CommandArgs{selected}, lbl);
     ImGui::SameLine();
-    ImGui::BeginDisabled(mPresetTargets.empty());
-    std::snprintf(lbl, sizeof lbl, "Give to %zu selected", mPresetTargets.size());
-    if (ImGui::Button(lbl)) applyEdit(assignPresetEdit(mPresetTargets, selected));
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The rocks, layers or terrain selected before you picked the preset");
-    ImGui::EndDisabled();
+    std::snprintf(lbl, sizeof lbl, "Give to %zu selected", s.ui.presetTargets.size());
+    mUi.button("preset.give_selection", sel, lbl);
     ImGui::Separator();
+}
 
+void PresetPanel::draw() {
+    Session& s = mUi.s;
+    const PresetLibrary& lib = s.world().presets();
+    refreshThumbnails();
+    std::string selected;
+    if (s.selection.size() == 1 && s.selection.items().front().kind == ObjectKind::Preset) selected = s.selection.items().front().name;
+    operations(selected);
     // The grid of thumbnails.
-    const float cell = 96 * mScale + 8 * mScale;
+    const float cell = 96 * mUi.scale + 8 * mUi.scale;
     const int cols = std::max(1, int(ImGui::GetContentRegionAvail().x / cell));
     ImGui::BeginChild("##grid");
     int i = 0;
@@ -234,31 +200,20 @@ void App::presetPanel() {
         if (i % cols) ImGui::SameLine();
         ImGui::BeginGroup();
         const ImVec2 at = ImGui::GetCursorScreenPos();
-        const bool isSel = p.name == selected;
+        const ImVec2 sz(96 * mUi.scale, 96 * mUi.scale);
         auto it = mThumbs.find(p.name);
-        const ImVec2 sz(96 * mScale, 96 * mScale);
-        if (it != mThumbs.end() && it->second.target)
-            ImGui::Image((ImTextureID)(intptr_t)it->second.target->uiTexture(), sz, ImVec2(0, 1), ImVec2(1, 0));
-        else
-            ImGui::Dummy(sz);
+        if (it != mThumbs.end() && it->second.target) ImGui::Image((ImTextureID)(intptr_t)it->second.target->uiTexture(), sz, ImVec2(0, 1), ImVec2(1, 0));
+        else ImGui::Dummy(sz);
         if (ImGui::IsItemClicked()) {
-            // Remember what was selected (rocks, layers, the terrain): "Give to selected".
-            if (!(mSel.size() == 1 && mSel.items().front().kind == ObjectKind::Preset)) {
-                mPresetTargets.clear();
-                for (const Address& a : mSel.items())
-                    if (a.kind != ObjectKind::Preset && a.kind != ObjectKind::Camera) mPresetTargets.push_back(a);
-            }
-            Address a = Address::of(ObjectKind::Preset);
-            a.name = p.name;
-            mSel.set({a});
-            mPresetRenaming = 0;
+            mUi.run("select.preset", {p.name});
+            mNaming = Naming::None;
         }
         ImDrawList* dl = ImGui::GetWindowDrawList();
-        if (isSel) dl->AddRect(at, ImVec2(at.x + sz.x, at.y + sz.y), kAccent, 0.f, 0, 3.f);
-        const bool unsaved = p.origin != PresetOrigin::Builtin && presetUnsaved(p.name);
-        const char* origin = p.origin == PresetOrigin::Builtin ? "built-in" : unsaved ? "unsaved" : "user";
+        if (p.name == selected) dl->AddRect(at, ImVec2(at.x + sz.x, at.y + sz.y), kAccent, 0.f, 0, 3.f);
+        const bool isUnsaved = p.origin != PresetOrigin::Builtin && unsaved(p.name);
+        const char* origin = p.origin == PresetOrigin::Builtin ? "built-in" : isUnsaved ? "unsaved" : "user";
         dl->AddRectFilled(ImVec2(at.x + 2, at.y + 2), ImVec2(at.x + ImGui::CalcTextSize(origin).x + 8, at.y + ImGui::GetTextLineHeight() + 4), IM_COL32(15, 15, 18, 170), 3.f);
-        dl->AddText(ImVec2(at.x + 5, at.y + 3), unsaved ? kAccent : IM_COL32(200, 200, 205, 230), origin);
+        dl->AddText(ImVec2(at.x + 5, at.y + 3), isUnsaved ? kAccent : IM_COL32(200, 200, 205, 230), origin);
         ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + sz.x);
         ImGui::TextUnformatted(p.name.c_str());
         ImGui::PopTextWrapPos();
@@ -270,29 +225,26 @@ void App::presetPanel() {
     ImGui::EndChild();
 }
 
-void App::presetPreview(const std::string& name) {
+void PresetPanel::preview(const std::string& name) {
     const int w = std::max(64, int(ImGui::GetContentRegionAvail().x)), h = int(float(w) * 0.72f);
     if (mSweep) {
-        const double t = (mTime - mSweepStart) / 2.5;
-        mPreviewCoverage = float(std::min(t, 1.0));
+        const double t = (mUi.s.clock - mSweepStart) / 2.5;
+        mCoverage = float(std::min(t, 1.0));
         if (t >= 1.0) mSweep = false;
     }
-    const DepositPreset* p = mDoc->world().presets().find(name);
+    const DepositPreset* p = mUi.s.world().presets().find(name);
     if (!p) return;
     char key[96];
-    std::snprintf(key, sizeof key, "|%d|%d|%.4f|%.4f|%.4f", w, h, double(mPreviewCoverage), double(mPreviewYaw), double(mPreviewPitch));
+    std::snprintf(key, sizeof key, "|%d|%d|%.4f|%.4f|%.4f", w, h, double(mCoverage), double(mYaw), double(mPitch));
     const std::string k = presetKey(*p) + key;
     if (!mPreviewTarget || mPreviewTarget->width() != w || mPreviewTarget->height() != h) {
-        Result<std::unique_ptr<RenderTarget>> rt = RenderTarget::create(w, h, viewportSamples());
-        if (!rt) {
-            message(rt.error(), true);
-            return;
-        }
+        Result<std::unique_ptr<RenderTarget>> rt = RenderTarget::create(w, h, mUi.s.view.samples);
+        if (!rt) return mUi.s.message(rt.error(), true);
         mPreviewTarget = std::move(*rt);
         mPreviewKey.clear();
     }
     if (k != mPreviewKey) {
-        if (Status s = renderPresetInto(name, mPreviewCoverage, mPreviewYaw, mPreviewPitch, *mPreviewTarget); !s) {
+        if (Status s = renderInto(name, mCoverage, mYaw, mPitch, *mPreviewTarget); !s) {
             ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", s.error().c_str());
             return;
         }
@@ -304,33 +256,32 @@ void App::presetPreview(const std::string& name) {
     ImGui::InvisibleButton("##turn", ImVec2(float(w), float(h)));
     if (ImGui::IsItemActive()) {
         const ImVec2 d = ImGui::GetIO().MouseDelta;
-        mPreviewYaw -= d.x * 0.01f;
-        mPreviewPitch = std::clamp(mPreviewPitch + d.y * 0.01f, -0.1f, 1.4f);
+        mYaw -= d.x * 0.01f;
+        mPitch = std::clamp(mPitch + d.y * 0.01f, -0.1f, 1.4f);
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Drag to turn the rock");
-    float c = mPreviewCoverage < 0.f ? p->params.coverage : mPreviewCoverage;
-    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Sweep").x * 2.f - 40 * mScale);
-    if (ImGui::SliderFloat("##cov", &c, 0.f, 1.f, "preview coverage %.2f")) mPreviewCoverage = c, mSweep = false;
+    float c = mCoverage < 0.f ? p->params.coverage : mCoverage;
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Sweep").x * 2.f - 40 * mUi.scale);
+    if (ImGui::SliderFloat("##cov", &c, 0.f, 1.f, "preview coverage %.2f")) mCoverage = c, mSweep = false;
     ImGui::SameLine();
-    if (ImGui::Button("Sweep")) mSweep = true, mSweepStart = mTime;
+    if (ImGui::Button("Sweep")) mSweep = true, mSweepStart = mUi.s.clock;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Coverage from 0 to 1 over 2.5 s");
     ImGui::SameLine();
-    if (ImGui::Button("Own")) mPreviewCoverage = -1.f, mSweep = false;
+    if (ImGui::Button("Own")) mCoverage = -1.f, mSweep = false;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The preset's own coverage");
 }
 
-void App::textureThumbnail(const std::string& path) {
+void PresetPanel::textureThumbnail(const std::string& path) {
     if (path.empty()) return;
     auto it = mTexThumbs.find(path);
     if (it == mTexThumbs.end()) {
         std::unique_ptr<UiImage> img;
-        if (Result<Image> im = loadImage(path)) {
+        if (Result<Image> im = loadImage(path))
             if (Result<std::unique_ptr<UiImage>> u = UiImage::create(resizeImage(*im, 48, 48))) img = std::move(*u);
-        }
         it = mTexThumbs.emplace(path, std::move(img)).first;
     }
-    const float s = ImGui::GetFrameHeight() * 1.6f;
-    if (it->second) ImGui::Image((ImTextureID)(intptr_t)it->second->texture(), ImVec2(s, s));
+    const float sz = ImGui::GetFrameHeight() * 1.6f;
+    if (it->second) ImGui::Image((ImTextureID)(intptr_t)it->second->texture(), ImVec2(sz, sz));
     else ImGui::TextDisabled("(cannot read)");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
 }

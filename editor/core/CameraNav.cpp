@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
 namespace scree::editor {
@@ -87,38 +88,96 @@ void ViewCamera::frame(glm::vec3 center, float radius) {
     distance = std::min(radius / std::sin(glm::radians(fov) * 0.5f) * 1.1f, farPlane * 0.8f);
 }
 
-bool navigate(ViewCamera& cam, Navigation preset, const NavInput& in, bool* captured) {
+namespace {
+bool held(const KeyChord& c, const NavInput& in) {
+    if (!c.mouse()) return false;
+    const bool button = c.button() == 0 ? in.left : c.button() == 1 ? in.right : in.middle;
+    const int mods = (in.shift ? mods::Shift : 0) | (in.ctrl ? mods::Ctrl : 0) | (in.alt ? mods::Alt : 0);
+    return button && (c.mods & mods) == c.mods;
+}
+int modCount(const KeyChord& c) { return __builtin_popcount(unsigned(c.mods)); }
+bool keyDown(const KeyChord& c, const NavInput& in, int i) {
+    if (!c.valid()) return false;
+    const bool down[6] = {in.forward, in.back, in.leftKey, in.rightKey, in.down, in.up};
+    return down[i];
+}
+}  // namespace
+
+bool navigate(ViewCamera& cam, const NavBindings& nav, const NavInput& in, bool* captured) {
     const ViewCamera before = cam;
     bool capture = false;
     const glm::vec2 d = in.mouseDelta;
-    if (preset == Navigation::Unreal) {
-        if (in.right && in.dragging) {
+    // The held chord that asks for the most modifiers wins; then look, zoom, pan, orbit.
+    enum Act { None, Look, Zoom, Pan, Orbit } act = None;
+    int best = -1;
+    const std::pair<Act, const KeyChord*> chords[] = {{Look, &nav.look}, {Zoom, &nav.zoom}, {Pan, &nav.pan}, {Orbit, &nav.orbit}};
+    if (in.dragging)
+        for (const auto& [a, c] : chords)
+            if (held(*c, in) && modCount(*c) > best) act = a, best = modCount(*c);
+    switch (act) {
+        case Look: {
             capture = true;
             cam.look(d.x, d.y);
-            glm::vec3 m(float(in.rightKey) - float(in.leftKey), float(in.up) - float(in.down), float(in.forward) - float(in.back));
+            // The fly keys (NavInput's W S A D Q E slots, as the keymap binds them).
+            glm::vec3 m(float(keyDown(nav.fly[3], in, 3)) - float(keyDown(nav.fly[2], in, 2)), float(keyDown(nav.fly[5], in, 5)) - float(keyDown(nav.fly[4], in, 4)),
+                        float(keyDown(nav.fly[0], in, 0)) - float(keyDown(nav.fly[1], in, 1)));
             if (glm::length(m) > 0.f) cam.fly(m * (in.shift ? 3.f : 1.f), in.dt);
-            if (in.wheel != 0.f) cam.flySpeed = std::clamp(cam.flySpeed * std::pow(1.25f, in.wheel), 0.5f, 400.f);
-        } else if (in.alt && in.left && in.dragging) {
+            if (in.wheel != 0.f) {
+                if (nav.wheelSetsFlySpeed) cam.flySpeed = std::clamp(cam.flySpeed * std::pow(1.25f, in.wheel), 0.5f, 400.f);
+                else cam.dolly(in.wheel);
+            }
+            break;
+        }
+        case Zoom:
             capture = true;
-            cam.orbit(d.x, d.y);
-        } else if (in.middle && in.dragging) {
+            cam.dolly(-d.y * 0.05f);
+            break;
+        case Pan:
             capture = true;
             cam.pan(d.x, d.y, in.viewportHeight);
-        } else if (in.hovered && in.wheel != 0.f) {
-            cam.dolly(in.wheel);
-        }
-    } else {
-        if (in.middle && in.dragging) {
+            break;
+        case Orbit:
             capture = true;
-            if (in.shift) cam.pan(d.x, d.y, in.viewportHeight);
-            else if (in.ctrl) cam.dolly(-d.y * 0.05f);
-            else cam.orbit(d.x, d.y);
-        } else if (in.hovered && in.wheel != 0.f) {
-            cam.dolly(in.wheel);
-        }
+            cam.orbit(d.x, d.y);
+            break;
+        case None:
+            if (in.hovered && in.wheel != 0.f) cam.dolly(in.wheel);
+            break;
     }
     if (captured) *captured = capture;
     return !(cam == before);
+}
+
+bool navigate(ViewCamera& cam, Navigation preset, const NavInput& in, bool* captured) {
+    return navigate(cam, Keymap::navPreset(preset), in, captured);
+}
+
+bool startsNavigation(const NavBindings& nav, int button, int mods) {
+    for (const KeyChord* c : {&nav.look, &nav.orbit, &nav.pan, &nav.zoom})
+        if (c->mouse() && c->button() == button && (c->mods & mods) == c->mods) return true;
+    return false;
+}
+
+glm::mat4 viewProjection(const ViewCamera& cam, glm::vec2 size) {
+    const Camera c = cam.toCamera();
+    const glm::mat4 view = glm::lookAt(c.position, c.target, glm::vec3(0, 1, 0));
+    const float aspect = std::max(size.x, 1.f) / std::max(size.y, 1.f);
+    return glm::perspective(glm::radians(c.fov), aspect, c.nearPlane, c.farPlane) * view;
+}
+
+glm::vec2 projectToView(const glm::mat4& viewProj, glm::vec2 size, glm::vec3 p, bool* inFront) {
+    const glm::vec4 c = viewProj * glm::vec4(p, 1.f);
+    if (inFront) *inFront = c.w > 1e-4f;
+    const float w = std::max(c.w, 1e-4f);
+    return glm::vec2((c.x / w * 0.5f + 0.5f) * size.x, (0.5f - c.y / w * 0.5f) * size.y);
+}
+
+void viewRay(const glm::mat4& viewProj, glm::vec2 size, glm::vec2 px, glm::vec3& origin, glm::vec3& dir) {
+    const glm::mat4 inv = glm::inverse(viewProj);
+    const float x = px.x / std::max(size.x, 1.f) * 2.f - 1.f, y = 1.f - px.y / std::max(size.y, 1.f) * 2.f;
+    glm::vec4 a = inv * glm::vec4(x, y, -1.f, 1.f), b = inv * glm::vec4(x, y, 1.f, 1.f);
+    origin = glm::vec3(a) / a.w;
+    dir = glm::normalize(glm::vec3(b) / b.w - origin);
 }
 
 }  // namespace scree::editor

@@ -1,4 +1,5 @@
-// The viewport's camera and its two navigation presets (chosen in the preferences):
+// The viewport's camera and its navigation, driven by the keymap's NavBindings (editor/core/
+// Keymap.h); the two presets (chosen in the preferences) are:
 //   Unreal:  right mouse drag looks around, with W A S D (Q E down/up) to fly, the wheel changes the
 //            fly speed while the right button is held (else it dollies); Alt + left drag orbits;
 //            middle drag pans.
@@ -9,6 +10,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <glm/mat4x4.hpp>
+
+#include "Keymap.h"
 #include "Prefs.h"
 #include "scene/Scene.h"
 
@@ -64,8 +68,18 @@ struct NavInput {
     float viewportHeight = 540.f;
 };
 
-// Moves the camera as the preset says; true when it moved. Sets *captured when the input is the
-// camera's (the viewport must not also treat it as a click or a box select).
-bool navigate(ViewCamera& cam, Navigation preset, const NavInput& in, bool* captured = nullptr);
+// Moves the camera as the bindings say; true when it moved. Sets *captured when the input is the
+// camera's (the viewport must not also treat it as a click or a box select). A held chord wins
+// over one that needs fewer modifiers (Shift+MMB pans before MMB orbits).
+bool navigate(ViewCamera& cam, const NavBindings& nav, const NavInput& in, bool* captured = nullptr);
+bool navigate(ViewCamera& cam, Navigation preset, const NavInput& in, bool* captured = nullptr);  // the preset's bindings
+// Whether a press of mouse button `button` (0 left, 1 right, 2 middle) with modifiers `mods`
+// starts one of the bindings' drags.
+bool startsNavigation(const NavBindings& nav, int button, int mods);
+
+// The view's projection for a viewport of `size` pixels (y down), and back.
+glm::mat4 viewProjection(const ViewCamera& cam, glm::vec2 size);
+glm::vec2 projectToView(const glm::mat4& viewProj, glm::vec2 size, glm::vec3 p, bool* inFront = nullptr);
+void viewRay(const glm::mat4& viewProj, glm::vec2 size, glm::vec2 pixel, glm::vec3& origin, glm::vec3& direction);
 
 }  // namespace scree::editor

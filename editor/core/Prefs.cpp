@@ -51,7 +51,7 @@ Result<Prefs> loadPrefs(const std::string& path) {
         return okStatus();
     };
     for (const auto& [key, value] : j.items()) {
-        static const char* known[] = {"navigation", "autosave_seconds", "ui_scale", "viewport_samples", "interactive_scale", "left_width", "right_width", "bottom_height", "recent"};
+        static const char* known[] = {"navigation", "autosave_seconds", "ui_scale", "viewport_samples", "interactive_scale", "left_width", "right_width", "bottom_height", "recent", "keys"};
         if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) == std::end(known))
             return makeError(path + ": unknown key \"" + key + "\"");
     }
@@ -76,6 +76,14 @@ Result<Prefs> loadPrefs(const std::string& path) {
             if (p.recent.size() < 10) p.recent.push_back(r.get<std::string>());
         }
     }
+    if (j.contains("keys")) {
+        // Only the shape here; the keymap checks the ids and chords (and says which it refused).
+        if (!j["keys"].is_object()) return makeError(path + ": keys: expected an object of command ids and keys (\"file.save_as\": \"Ctrl+Shift+S\")");
+        for (const auto& [id, chord] : j["keys"].items()) {
+            if (!chord.is_string()) return makeError(path + ": keys: " + id + ": expected a key as text (\"Ctrl+Shift+S\"), or \"\" for none");
+            p.keys[id] = chord.get<std::string>();
+        }
+    }
     return p;
 }
 
@@ -90,6 +98,7 @@ Status savePrefs(const Prefs& p, const std::string& path) {
     j["right_width"] = p.rightWidth;
     j["bottom_height"] = p.bottomHeight;
     j["recent"] = p.recent;
+    if (!p.keys.empty()) j["keys"] = p.keys;
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
     if (ec) return makeError(path + ": cannot make its folder: " + ec.message());

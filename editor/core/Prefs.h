@@ -2,6 +2,7 @@
 // ($XDG_CONFIG_HOME/scree/editor.json, else ~/.config/scree/editor.json), never in a scene.
 // A missing file gives the defaults; a bad one is an error that names the file and the key.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct Prefs {
     float interactiveScale = 0.35f; // fraction of the viewport's pixels per side while the view moves
     float leftWidth = 290.f, rightWidth = 380.f, bottomHeight = 170.f;  // panel splitters, in points
     std::vector<std::string> recent;  // most recent first, at most 10
+    // The user's keys: command ids (and nav.* slots) to chords, over the defaults (editor/core/Keymap.h).
+    std::map<std::string, std::string> keys;
 
     void addRecent(const std::string& path);
     bool operator==(const Prefs&) const = default;

@@ -17,6 +17,53 @@ bool steppedTarget(const Scene& scene, const std::string& target) {
 }
 }  // namespace
 
+Edit timelineEdit(const Timeline& before, const Timeline& after, const std::string& label) {
+    std::vector<Edit> erase, set, insert;
+    auto keyOf = [](const Track& t, uint32_t id) -> const Key* {
+        for (const Key& k : t.keys)
+            if (k.id == id && id != 0) return &k;
+        return nullptr;
+    };
+    for (size_t i = 0; i < before.tracks.size(); ++i) {
+        const Track& b = before.tracks[i];
+        const Track* a = findTrack(after, b.target);
+        if (!a) {
+            erase.push_back(Edit{EraseTrack{b.target}, label});
+            continue;
+        }
+        for (const Key& k : b.keys)
+            if (!keyOf(*a, k.id)) erase.push_back(Edit{EraseKey{b.target, k.id}, label});
+        uint32_t next = std::max(nextKeyId(b), nextKeyId(*a));
+        for (const Key& k : a->keys) {
+            const Key* old = keyOf(b, k.id);
+            if (!old) {
+                Key fresh = k;
+                if (fresh.id == 0 || keyOf(b, fresh.id) != nullptr) fresh.id = next++;
+                insert.push_back(Edit{InsertKey{b.target, fresh}, label});
+            } else if (!(*old == k)) {
+                set.push_back(Edit{SetKey{b.target, k.id, k}, label});
+            }
+        }
+        if (!(a->spread == b.spread)) set.push_back(Edit{SetSpread{b.target, a->spread}, label});
+    }
+    size_t tracks = before.tracks.size();
+    for (const Edit& e : erase) tracks -= std::holds_alternative<EraseTrack>(e.op) ? 1 : 0;
+    for (size_t i = 0; i < after.tracks.size(); ++i)
+        if (!findTrack(before, after.tracks[i].target)) insert.push_back(Edit{InsertTrack{after.tracks[i], tracks++}, label});
+    const Address tl = Address::of(ObjectKind::Timeline);
+    if (after.duration != before.duration) set.push_back(setProperty(tl.with("duration"), after.duration, label));
+    if (after.fps != before.fps) set.push_back(setProperty(tl.with("fps"), after.fps, label));
+    if (after.loop != before.loop) set.push_back(setProperty(tl.with("loop"), after.loop, label));
+    std::vector<Edit> all = std::move(erase);
+    for (Edit& e : set) all.push_back(std::move(e));
+    for (Edit& e : insert) all.push_back(std::move(e));
+    if (all.size() == 1) {
+        all.front().label = label;
+        return std::move(all.front());
+    }
+    return batch(std::move(all), label);
+}
+
 int trackIndex(const Timeline& t, const std::string& target) {
     for (size_t i = 0; i < t.tracks.size(); ++i)
         if (t.tracks[i].target == target) return int(i);

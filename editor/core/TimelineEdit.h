@@ -1,6 +1,7 @@
 // The timeline panel's operations, as pure functions of the scene's timeline (anim/Timeline.h):
-// each returns the new timeline, which the editor applies as one SetTimeline edit (undoable; a
-// key drag merges into one step). And playback: the playhead's next time from the wall clock,
+// each returns the new timeline (keys keep their ids), and timelineEdit() turns the difference
+// into per-key edits (scene/Edit.h: insert, erase, set a key by its id; a spread; the settings),
+// which the editor applies as one undoable step (a key drag merges into one step). And playback: the playhead's next time from the wall clock,
 // quantised to the scene's frames (a slow frame drops frames rather than slowing time).
 #pragma once
 #include <optional>
@@ -9,9 +10,15 @@
 
 #include "anim/Timeline.h"
 #include "scene/Address.h"
+#include "scene/Edit.h"
 #include "scene/Scene.h"
 
 namespace scree::editor {
+
+// What makes `before` into `after`, key by key (matched by id; a key without one is inserted):
+// erased keys and tracks, then set keys, spreads and settings, then inserted keys and tracks.
+// An empty batch when they are the same.
+Edit timelineEdit(const Timeline& before, const Timeline& after, const std::string& label);
 
 struct KeyRef {
     size_t track = 0, key = 0;

@@ -1,13 +1,12 @@
 // Colours over the rocks in the viewport: the spread of a layer's track (which rocks start first)
 // or the repetition view (how much each rock looks like its nearest neighbours). Each rock that
 // shows (an id pass says which) is filled with its colour inside its silhouette's hull; a legend
-// says what the colours mean. And the layer inspector's repetition figure and decorrelate.
+// says what the colours mean.
 #include <algorithm>
 #include <cmath>
-#include <imgui.h>
 
-#include "App.h"
 #include "Theme.h"
+#include "ViewportPanel.h"
 
 namespace scree::editor {
 
@@ -26,64 +25,52 @@ ImU32 heat(float u, int alpha) {  // repetition: green (unique) to red (copies)
 }
 }  // namespace
 
-void App::refreshRepetition() {
-    const uint32_t layer = currentLayer();
-    if (layer == mRepetitionLayer && mRepetitionRevision == mDoc->world().revision()) return;
+const RepetitionReport& RepetitionCache::get(const Session& s, uint32_t layer) {
+    const uint64_t rev = s.world().revision();
     // While playing every frame is a new revision: keep the figure (it is of the design, not a frame).
-    if (layer == mRepetitionLayer && mPlay.playing && mRepetitionRevision != 0) return;
-    mRepetitionLayer = layer;
-    mRepetitionRevision = mDoc->world().revision();
-    mRepetition = measureRepetition(mDoc->world(), layer);
-}
-
-void App::repetitionSection(uint32_t layer) {
-    if (!ImGui::CollapsingHeader("Repetition", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    if (mRepetitionLayer != layer) mRepetitionRevision = 0;
-    refreshRepetition();
-    const RepetitionReport& r = mRepetition;
-    ImGui::Text("Looks repeated: %.3f", double(r.figure));
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("The mean, over the layer's %zu rocks, of each rock's likeness to the nearest of its %d neighbours that looks most like it:\n"
-                          "orientation, scale, deposit coverage, direction, colour, preset and texture offset. 0: none alike, 1: copies side by side.",
-                          r.rocks, kRepetitionNeighbours);
-    ImGui::SameLine();
-    ImGui::TextDisabled("(%.0f%% of rocks over 0.5)", double(r.worstShare * 100.f));
-    ImGui::ProgressBar(r.figure, ImVec2(-1, 6 * mScale), "");
-    bool view = mOverlay == 2;
-    if (ImGui::Checkbox("Repetition view", &view)) mOverlay = view ? 2 : 0, mDirtyView = true;
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Colour the layer's rocks: green unlike their neighbours, red copies");
-    ImGui::SameLine();
-    if (ImGui::Button("Decorrelate")) {
-        size_t n = 0;
-        const float before = r.figure;
-        Edit e = decorrelate(mDoc->world(), layer, 0.25f, 0.5f, &n);
-        if (n == 0) message("Decorrelate: no rock needed a change");
-        else if (applyEdit(e)) {
-            mRepetitionRevision = 0;
-            refreshRepetition();
-            char line[160];
-            std::snprintf(line, sizeof line, "Decorrelated %zu rocks: repetition %.3f -> %.3f", n, double(before), double(mRepetition.figure));
-            message(line);
-        }
+    const bool keep = layer == mLayer && mRevision != 0 && (mRevision == rev || s.timeline.play.playing);
+    if (!keep) {
+        mLayer = layer;
+        mRevision = rev;
+        mReport = measureRepetition(s.world(), layer);
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Turn the worst quarter (and any over 0.5) about their up axis and shift their deposit texture, one undo step");
+    return mReport;
 }
 
-void App::drawRockOverlay(ImDrawList* dl) {
-    if (mOverlay == 0) return;
-    const World& w = mDoc->world();
-    uint32_t layer = currentLayer();
+const std::vector<Address>& ViewportPanel::visibleRocks() {
+    const Session& s = mUi.s;
+    const World& w = s.world();
+    // Playing changes the revision every frame but not which rocks show (an id pass a frame
+    // would halve the frame rate): the set is kept while the view stays.
+    const bool stale = !(mVisibleCamera == s.camera) || (mVisibleRevision != w.revision() && !s.timeline.play.playing);
+    if (stale) {
+        mVisibleRevision = w.revision();
+        mVisibleCamera = s.camera;
+        const int W = std::max(int(mSize.x) / 2, 16), H = std::max(int(mSize.y) / 2, 16);  // a quarter-size id pass is plenty
+        Result<std::vector<Address>> hits = mUi.renderer.pickRect(w, s.camera.toCamera(), W, H, 0, 0, W, H);
+        mVisible = hits ? *hits : std::vector<Address>{};
+        mUi.s.view.dirty = true;  // the id pass used the renderer's frame state
+    }
+    return mVisible;
+}
+
+void ViewportPanel::drawRockOverlay(ImDrawList* dl) {
+    const Session& s = mUi.s;
+    if (s.view.overlay == Overlay::None) return;
+    const bool spread = s.view.overlay == Overlay::Spread;
+    const World& w = s.world();
+    uint32_t layer = s.currentLayer();
     std::string prop;
     // The spread shown is the curve view's track's, when it is a layer's.
-    if (mOverlay == 1 && mCurveTrack >= 0 && size_t(mCurveTrack) < w.scene().timeline.tracks.size()) {
-        Result<Address> a = parseAddress(w.scene().timeline.tracks[size_t(mCurveTrack)].target);
+    if (spread && !s.timeline.curveTrack.empty()) {
+        Result<Address> a = parseAddress(s.timeline.curveTrack);
         if (a && a->kind == ObjectKind::Layer && w.scene().layerIndex(a->id) >= 0) layer = a->id, prop = a->property;
     }
     const int li = w.scene().layerIndex(layer);
     if (li < 0) return;
     std::vector<float> value;  // per rock of the layer, 0..1
     std::string legendA, legendB;
-    if (mOverlay == 1) {
+    if (spread) {
         std::vector<float> off = w.spreadOffsets(layer, prop);
         if (off.empty()) {
             legendA = "this layer has no spread track";
@@ -91,18 +78,15 @@ void App::drawRockOverlay(ImDrawList* dl) {
             const float hi = std::max(*std::max_element(off.begin(), off.end()), 1e-6f);
             value.resize(off.size());
             for (size_t i = 0; i < off.size(); ++i) value[i] = off[i] / hi;
-            char a[64], b[64];
-            std::snprintf(a, sizeof a, "first (+0 s)");
+            char b[64];
             std::snprintf(b, sizeof b, "last (+%.2f s)", double(hi));
-            legendA = a, legendB = b;
+            legendA = "first (+0 s)", legendB = b;
         }
     } else {
-        if (mRepetitionLayer != layer || mRepetitionRevision != w.revision()) refreshRepetition();
-        value = mRepetition.score;
+        value = mRepetition.get(s, layer).score;
         legendA = "unlike";
         legendB = "a copy";
     }
-    const ImVec2 o(mViewPos.x, mViewPos.y);
     if (!value.empty()) {
         const std::vector<Address>& vis = visibleRocks();
         const InstanceTable& t = w.table();
@@ -115,16 +99,16 @@ void App::drawRockOverlay(ImDrawList* dl) {
             const std::vector<ImVec2> poly = rockOutline(t.model[size_t(r)]);
             if (poly.empty()) continue;
             const float v = value[size_t(r) - rb];
-            const ImU32 c = mOverlay == 1 ? ramp(v, 150) : heat(v, 150);
+            const ImU32 c = spread ? ramp(v, 150) : heat(v, 150);
             dl->AddConvexPolyFilled(poly.data(), int(poly.size()), c);
             dl->AddPolyline(poly.data(), int(poly.size()), (c & 0x00FFFFFF) | 0xFF000000, ImDrawFlags_Closed, 1.f);
         }
     }
     // The legend, top-right.
-    const float W = 210 * mScale, H = ImGui::GetTextLineHeight() * 2.f + 18 * mScale;
-    const ImVec2 a(o.x + mViewSize.x - W - 10 * mScale, o.y + 40 * mScale);
+    const float W = 210 * mUi.scale, H = ImGui::GetTextLineHeight() * 2.f + 18 * mUi.scale;
+    const ImVec2 a(mPos.x + mSize.x - W - 10 * mUi.scale, mPos.y + 40 * mUi.scale);
     dl->AddRectFilled(a, ImVec2(a.x + W, a.y + H), IM_COL32(15, 15, 18, 200), 4.f);
-    const std::string title = (mOverlay == 1 ? "Spread of " : "Repetition of ") + w.scene().layers[size_t(li)].name;
+    const std::string title = (spread ? "Spread of " : "Repetition of ") + w.scene().layers[size_t(li)].name;
     dl->AddText(ImVec2(a.x + 6, a.y + 3), IM_COL32(235, 235, 235, 255), title.c_str());
     if (!legendB.empty()) {
         const float y = a.y + ImGui::GetTextLineHeight() + 6;
@@ -132,7 +116,7 @@ void App::drawRockOverlay(ImDrawList* dl) {
         for (int i = 0; i < 32; ++i) {
             const float u = (float(i) + 0.5f) / 32.f;
             const float x = a.x + 6 + float(i) * step;
-            dl->AddRectFilled(ImVec2(x, y), ImVec2(x + step + 0.5f, y + 6), mOverlay == 1 ? ramp(u, 255) : heat(u, 255));
+            dl->AddRectFilled(ImVec2(x, y), ImVec2(x + step + 0.5f, y + 6), spread ? ramp(u, 255) : heat(u, 255));
         }
         dl->AddText(ImVec2(a.x + 6, y + 7), IM_COL32(200, 200, 205, 255), legendA.c_str());
         const ImVec2 ts = ImGui::CalcTextSize(legendB.c_str());
