@@ -30,7 +30,8 @@ add_executable(scree_tests
   PropertyTest.cpp
   EditTest.cpp
   WorldTest.cpp
-  AnimTest.cpp)
+  AnimTest.cpp
+  TimelineEditTest.cpp)
 target_link_libraries(scree_tests PRIVATE scree_engine scree_test_main TBB::tbb nlohmann_json::nlohmann_json)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)
@@ -104,7 +105,7 @@ set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900 COST 180
 
 # The editor's logic, without a window (the engine-only build, CI's sanitizer copy, has no editor/).
 if(TARGET scree_editor_core)
-  add_executable(scree_editor_tests EditorTest.cpp)
+  add_executable(scree_editor_tests EditorTest.cpp CommandTest.cpp)
   target_link_libraries(scree_editor_tests PRIVATE scree_editor_core scree_engine scree_test_main)
   target_compile_definitions(scree_editor_tests PRIVATE SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
   add_dependencies(scree_editor_tests content)

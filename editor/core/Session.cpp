@@ -400,7 +400,10 @@ Status Session::keyProperty(const Address& a) {
     if (std::holds_alternative<std::monostate>(v)) return makeError(a.str() + ": no value to key at the playhead");
     const Timeline& tl = scene().timeline;
     const float t = snapToFrame(tl, w.time());
-    Status s = applyTimeline(withKey(tl, scene(), a.str(), t, v), "Key " + a.property);
+    // An animated property keys the curve's own value, its shape kept; another starts its track.
+    const bool animated = trackIndex(tl, a.str()) >= 0;
+    const Timeline after = animated ? withKeyOnCurve(tl, scene(), a.str(), t) : withKey(tl, scene(), a.str(), t, v);
+    Status s = applyTimeline(after, "Key " + a.property);
     if (s) message("Keyed " + a.str() + " at " + std::to_string(t).substr(0, 5) + " s");
     return s;
 }

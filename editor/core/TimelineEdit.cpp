@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "anim/Curve.h"
+
 namespace scree::editor {
 
 namespace {
@@ -139,6 +141,42 @@ Timeline withKey(const Timeline& t, const Scene& scene, const std::string& targe
     key.interp = stepped ? KeyInterp::Constant : KeyInterp::Bezier;
     auto it = std::lower_bound(tr.keys.begin(), tr.keys.end(), time, [](const Key& a, float v) { return a.time < v; });
     tr.keys.insert(it, key);
+    return out;
+}
+
+Timeline withKeyOnCurve(const Timeline& t, const Scene& scene, const std::string& target, float time) {
+    const int ti = trackIndex(t, target);
+    if (ti < 0) return t;
+    Result<TrackTarget> tt = trackTarget(target, scene);
+    if (!tt) return t;
+    const Track& tr = t.tracks[size_t(ti)];
+    Result<Curve> c = tt->property ? Curve::compile(tr.keys, *tt->property) : Curve::compileStepped(tr.keys);
+    if (!c) return t;
+    const PropValue value = c->sample(time);
+    const bool existing = keyNear(t, size_t(ti), time) >= 0;
+    Timeline out = withKey(t, scene, target, time, value);
+    if (existing) return out;
+    std::vector<Key>& keys = out.tracks[size_t(ti)].keys;
+    size_t k = 0;
+    while (k < keys.size() && !(keys[k].id == 0 && keys[k].time == time)) ++k;
+    if (k == 0 || k + 1 >= keys.size()) return out;  // before the first key or after the last: the curve holds there
+    Key& prev = keys[k - 1];
+    Key& key = keys[k];
+    Key& next = keys[k + 1];
+    key.interp = prev.interp;
+    const bool numeric = tt->property && tt->property->type != PropType::Direction && !c->isStepped();
+    if (prev.interp == KeyInterp::Bezier && numeric) {
+        // The neighbours' tangents as they are now (an automatic one would follow the new key),
+        // and the curve's slope here on the new key: a cubic cut in two is the same two cubics.
+        const size_t p = k - 1;  // prev's index in the track before the key; next's is p + 1
+        if (!prev.inSlope) prev.inSlope = c->inSlope(p);
+        if (!prev.outSlope) prev.outSlope = c->outSlope(p);
+        if (!next.inSlope) next.inSlope = c->inSlope(p + 1);
+        if (!next.outSlope) next.outSlope = c->outSlope(p + 1);
+        const float h = std::max(1e-5f, std::min(1e-3f, (next.time - prev.time) * 1e-3f));
+        const glm::vec3 slope = (c->sampleVec(time + h) - c->sampleVec(time - h)) / (2.f * h);
+        key.inSlope = key.outSlope = slope;
+    }
     return out;
 }
 

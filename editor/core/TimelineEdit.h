@@ -33,6 +33,11 @@ int keyNear(const Timeline& t, size_t track, float time);
 // frame of `time` replaced, keeping its interpolation and slopes). Stepped properties get
 // constant keys.
 Timeline withKey(const Timeline& t, const Scene& scene, const std::string& target, float time, const PropValue& value);
+// A key at `time` with the value the track's curve has there, the curve's shape kept (as
+// Blender and Sequencer key a curve): the key takes the interpolation of the segment it splits;
+// in a Bezier segment its tangent is the curve's slope there and its neighbours' tangents are
+// pinned to what they were. A track without keys yet: withKey() with `fallback`.
+Timeline withKeyOnCurve(const Timeline& t, const Scene& scene, const std::string& target, float time);
 // The keys removed; a track left without keys goes too.
 Timeline withoutKeys(const Timeline& t, const std::vector<KeyRef>& keys);
 // The keys moved by `dt` seconds (snapped to whole frames unless `snap` is false), kept inside

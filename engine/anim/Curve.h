@@ -36,6 +36,7 @@ public:
     float sampleScalar(float t) const;  // Float properties
     glm::vec3 sampleVec(float t) const; // numeric properties as up to three components
     bool isScalar() const { return mKind == Kind::Numeric && mComps == 1 && mFloat; }
+    bool isStepped() const { return mKind == Kind::Stepped || (mKind == Kind::Numeric && !mFloat); }
     float start() const { return mTimes.front(); }
     float end() const { return mTimes.back(); }
     size_t keyCount() const { return mTimes.size(); }

@@ -183,6 +183,7 @@ Status World::prepareAnimation() {
     if (Status s = compileAnimation(nullptr); !s) return s;
     if (!mAnim) return okStatus();
     mTimed = std::make_unique<Scene>(mScene);
+    ++mStats.documentCopies;
     writeTrackValues();
     return okStatus();
 }

@@ -83,6 +83,7 @@ struct WorldChanges {
 
 struct WorldStats {
     size_t rowsResolved = 0;   // by the last apply()
+    size_t documentCopies = 0; // evaluated copies of the whole document the last apply() made (an animated level's edits make none)
     size_t layersPlaced = 0;   // layers re-thinned by the last apply()
     double applyMs = 0.0;
 };
