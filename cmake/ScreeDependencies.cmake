@@ -1,5 +1,5 @@
 # Every dependency is a Debian 12 package, found as an imported target. Where a package's own
-# CMake config is broken on Debian 12 (see DESIGN.md §7) we build the imported target ourselves.
+# CMake config is broken on Debian 12 (see docs/ARCHITECTURE.md, "Debian 12 packaging notes") we build the imported target ourselves.
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -1,4 +1,4 @@
-# The engine: one static library per folder, each linking only the folders below it (DESIGN.md §2).
+# The engine: one static library per folder, each linking only the folders below it (docs/ARCHITECTURE.md, "Folders and what each may include").
 # The layering is enforced by the include paths: a folder's headers are reachable only through
 # build/include/<folder>/<folder> (a link to the source folder), and a library sees only its own
 # and its dependencies' include folders. A wrong-way include ("render/Renderer.h" from scene/) is

@@ -82,7 +82,9 @@ TEST(Commands, EveryMenuToolbarContextMenuKeyAndScriptVerbIsARegisteredCommand) 
     EXPECT_GT(items, 50u);
     for (const auto* list : {&toolbarCommands(), &layerMenuCommands(), &cameraMenuCommands(), &keyMenuCommands(), &transportCommands()})
         for (const std::string& id : *list)
-            if (!id.empty()) EXPECT_TRUE(r.find(id)) << id;
+            if (!id.empty()) {
+                EXPECT_TRUE(r.find(id)) << id;
+            }
     // The lists a menu fills: a recent file, a camera.
     EXPECT_TRUE(r.find("file.open_recent"));
     EXPECT_TRUE(r.find("view.camera"));
@@ -106,7 +108,9 @@ TEST(Commands, EveryMenuToolbarContextMenuKeyAndScriptVerbIsARegisteredCommand) 
             continue;
         }
         for (const std::string& c : v.commands) EXPECT_TRUE(r.find(c)) << v.verb << " -> " << c;
-        if (std::string_view(v.verb) != "run") EXPECT_FALSE(v.commands.empty()) << v.verb;
+        if (std::string_view(v.verb) != "run") {
+            EXPECT_FALSE(v.commands.empty()) << v.verb;
+        }
     }
     // And its words resolve to one of them.
     struct Line {
@@ -351,7 +355,9 @@ TEST(Gizmo, HandlesAreWhereTheyAreDrawnAndDragsMoveRotateAndScaleByTheirRules) {
         EXPECT_GT(p.position.x - start.position.x, 0.05f);
         EXPECT_NEAR(p.position.y, start.position.y, 1e-3f);
         EXPECT_NEAR(p.position.z, start.position.z, 1e-3f);
-        if (snap) EXPECT_NEAR(std::fmod(p.position.x - start.position.x + 1e-4f, 0.5f), 0.f, 2e-3f);
+        if (snap) {
+            EXPECT_NEAR(std::fmod(p.position.x - start.position.x + 1e-4f, 0.5f), 0.f, 2e-3f);
+        }
         s.undo();
     }
     // About Y: the rotation turns about +Y by the angle the mouse travels, 15 degree steps with Ctrl.

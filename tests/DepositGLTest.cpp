@@ -1,4 +1,4 @@
-// The deposit shader's behaviour, read back from the GPU: the masks match DESIGN.md §4's formulas
+// The deposit shader's behaviour, read back from the GPU: the masks match the formulas of docs/ARCHITECTURE.md, "The deposit shader",
 // pixel by pixel at any orientation, direction and profile; every deposit parameter and every
 // light changes the picture; a rock at the frustum's edge is drawn, one just past it is culled.
 #include <cmath>

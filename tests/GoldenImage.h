@@ -8,7 +8,7 @@
 // 255 and the mean error must stay under half a step: rounding noise passes, a global shift of two
 // steps fails, and so does a single rock shaded black or magenta, even one pixel wide
 // (GoldenGLTest checks both with patched copies of the render). A GPU gives other pixels: goldens
-// are llvmpipe's, the reference renderer (DESIGN.md §6).
+// are llvmpipe's, the reference renderer (docs/ARCHITECTURE.md, "Tests").
 #pragma once
 #include <string>
 

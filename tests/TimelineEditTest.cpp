@@ -335,7 +335,9 @@ TEST(Kinds, EveryKindsAddressesRoundTripAndNameTheirBlocks) {
                 Result<const Property*> q = propertyOf(pa);
                 ASSERT_TRUE(q) << q.error();
                 EXPECT_EQ(std::string((*q)->name), p.name);
-                if (k.kind != ObjectKind::LayerInstance) EXPECT_TRUE(readAddress(pa, *s, &lib)) << pa.str();
+                if (k.kind != ObjectKind::LayerInstance) {
+                    EXPECT_TRUE(readAddress(pa, *s, &lib)) << pa.str();
+                }
                 ++properties;
             }
     }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scree-render's command-line contract (DESIGN.md §5): exit codes 0/2, every error one line naming
+# scree-render's command-line contract (docs/ARCHITECTURE.md, "Command-line contracts"): exit codes 0/2, every error one line naming
 # the file and what is wrong; and the pictures it writes are looked at: the PNG against a golden,
 # the EXR against the PNG (the same pixels before the tone curve), presets and legacy scenes by
 # their colours.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The layering the build enforces (DESIGN.md §2): a wrong-way include does not compile, public
+# The layering the build enforces (docs/ARCHITECTURE.md, "Folders and what each may include"): a wrong-way include does not compile, public
 # headers keep nlohmann-json out, the engine includes nothing from editor/ or tools/.
 set -u
 build=$1 src=$2

@@ -1,4 +1,4 @@
-// What every Scree command-line tool shares (DESIGN.md §5): one-line errors on stderr and the
+// What every Scree command-line tool shares (docs/ARCHITECTURE.md, "Command-line contracts"): one-line errors on stderr and the
 // exit codes 0 (success), 2 (bad input or usage), 1 (internal failure).
 //
 //   if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;

@@ -62,7 +62,7 @@ else
     tar -C "$root" --exclude='./build*' --exclude='./.git' --exclude='./content/textures' -cf - . | tar -C "$scratch/src" -xf -
 fi
 export CCACHE_BASEDIR=$scratch
-cmake -S "$scratch/src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_BUILD_EDITOR=OFF >/dev/null
+cmake -S "$scratch/src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_BUILD_EDITOR=ON >/dev/null
 echo "mutate: building the unmutated copy" >&2
 cmake --build "$scratch/build" -j2 >/dev/null
 

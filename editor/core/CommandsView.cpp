@@ -1,5 +1,7 @@
 // The commands of the view (framing, cameras, overlays, the palette, panels), the gizmo, the tools
 // and brushes, layers, presets and repetition.
+//
+// [SECTION] index: View · Gizmo and tools · Layers and cameras · Presets and repetition
 #include <algorithm>
 
 #include "CommandHelpers.h"

@@ -1,3 +1,4 @@
+// [SECTION] index: Opening · Edits, undo, redo · Saving · User presets · Autosave and recovery · Background rebuilds
 #include "Document.h"
 
 #include <algorithm>
@@ -24,6 +25,7 @@ struct Document::Job {
     std::thread thread;
 };
 
+// [SECTION] Opening
 Result<std::unique_ptr<Document>> Document::open(const std::string& path) {
     Result<std::unique_ptr<World>> w = World::load(path);
     if (!w) return w.takeError();
@@ -47,6 +49,7 @@ Document::~Document() { stopJob(); }
 
 std::string Document::displayName() const { return mPath.empty() ? std::string("untitled") : fs::path(mPath).filename().string(); }
 
+// [SECTION] Edits, undo, redo
 void Document::pushed(bool merged) {
     mRedoStates.clear();
     const uint64_t s = mNextState++;
@@ -99,6 +102,7 @@ Status Document::jumpTo(size_t undoCount) {
     return okStatus();
 }
 
+// [SECTION] Saving
 Scene Document::forFile(const Scene& s) const {
     Scene copy = s;
     copy.timeline.time = std::clamp(mWorld->time(), 0.f, std::max(copy.timeline.duration, 0.f));
@@ -153,6 +157,7 @@ Status Document::saveAs(const std::string& path) {
     return okStatus();
 }
 
+// [SECTION] User presets
 bool Document::presetUnsaved(const std::string& name) const {
     const DepositPreset* p = mWorld->presets().find(name);
     if (!p) return false;
@@ -205,6 +210,7 @@ Status Document::savePreset(const std::string& name) {
     return mWorld->savePreset(name, userPresetDirectory(mPath));
 }
 
+// [SECTION] Autosave and recovery
 std::string Document::recoveryPathFor(const std::string& scenePath) {
     if (scenePath.empty()) return (fs::path(stateDir()) / "untitled.recovery").string();
     return scenePath + ".recovery";
@@ -246,6 +252,7 @@ Result<std::unique_ptr<Document>> Document::recover(const std::string& scenePath
     return d;
 }
 
+// [SECTION] Background rebuilds
 bool Document::needsBackground(const Edit& e) {
     std::vector<Address> targets;
     editTargets(e, targets);

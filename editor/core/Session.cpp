@@ -1,3 +1,4 @@
+// [SECTION] index: Messages · Files · Edits · View · Tools · Timeline
 #include "Session.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// [SECTION] index: A timeline's change as key edits · Finding keys, frames · The ruler's view · Key operations · Tracks of a selection, labels, playback
 #include "TimelineEdit.h"
 
 #include <algorithm>
@@ -19,6 +20,7 @@ bool steppedTarget(const Scene& scene, const std::string& target) {
 }
 }  // namespace
 
+// [SECTION] A timeline's change as key edits
 Edit timelineEdit(const Timeline& before, const Timeline& after, const std::string& label) {
     std::vector<Edit> erase, set, insert;
     auto keyOf = [](const Track& t, uint32_t id) -> const Key* {
@@ -66,6 +68,7 @@ Edit timelineEdit(const Timeline& before, const Timeline& after, const std::stri
     return batch(std::move(all), label);
 }
 
+// [SECTION] Finding keys, frames
 int trackIndex(const Timeline& t, const std::string& target) {
     for (size_t i = 0; i < t.tracks.size(); ++i)
         if (t.tracks[i].target == target) return int(i);
@@ -86,6 +89,7 @@ float snapToFrame(const Timeline& t, float time) {
 }
 
 namespace {
+// [SECTION] The ruler's view
 // The narrowest view: two frames, or (far along a very long timeline, where floats are coarse)
 // a width that still spans many representable times.
 float narrowestView(const Timeline& t) {
@@ -119,6 +123,7 @@ TimeView pannedView(TimeView v, const Timeline& t, float seconds) {
     return resolvedView({r.t0 + seconds, r.t1 + seconds}, t);
 }
 
+// [SECTION] Key operations
 Timeline withKey(const Timeline& t, const Scene& scene, const std::string& target, float time, const PropValue& value) {
     Timeline out = t;
     const bool stepped = steppedTarget(scene, target);
@@ -266,6 +271,7 @@ Timeline withSlopes(const Timeline& t, KeyRef key, std::optional<float> in, std:
     return o;
 }
 
+// [SECTION] Tracks of a selection, labels, playback
 std::vector<size_t> tracksOf(const Timeline& t, const std::vector<Address>& selection, bool all) {
     std::vector<size_t> out;
     for (size_t i = 0; i < t.tracks.size(); ++i) {

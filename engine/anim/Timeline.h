@@ -1,4 +1,4 @@
-// The timeline (DESIGN.md §9): tracks that key any animatable property of the scene by its
+// The timeline (docs/ARCHITECTURE.md, "Edits" and "The world"): tracks that key any animatable property of the scene by its
 // address, and play it back over time. Plain data, saved in the scene file ("timeline" block,
 // scene format 5); anim/Curve.h turns a track's keys into values, the world (world/World.h)
 // evaluates every track at a time t.

@@ -2,7 +2,7 @@
 // limit patches (Gregory end caps around extraordinary vertices), and each ptex face is
 // tessellated into a grid evaluated *on the limit surface*: positions, normals from the cross of
 // the limit derivatives, UVs from the face-varying limit, and tangents dP/du solved from the
-// position and UV derivatives (DESIGN.md §3). Level L gives the same quad count as L uniform
+// position and UV derivatives (docs/ARCHITECTURE.md, "Conventions"). Level L gives the same quad count as L uniform
 // refinement steps (a cube at level 2: 96 quads).
 //
 //   Result<TriMesh> rock = subdivide(cage, {.level = 3}, "rock.obj");

@@ -1,7 +1,7 @@
 // The property table: every editable field of the scene's plain-data structs is described once —
 // its JSON name, type, range or enum, unit, whether it can be animated and how it interpolates —
 // and reading, writing, validation, addresses, undo, the inspector and the timeline all go
-// through that description (DESIGN.md §9). A new parameter is one row in its struct's table.
+// through that description (docs/ARCHITECTURE.md, "Property tables"). A new parameter is one row in its struct's table.
 //
 //   const PropertyTable& t = sunProperties();
 //   const Property* p = t.find("intensity");

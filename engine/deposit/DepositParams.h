@@ -1,4 +1,4 @@
-// The deposit shader's parameters (the article's names, DESIGN.md §4), one block per instance,
+// The deposit shader's parameters (the article's names, docs/ARCHITECTURE.md, "The deposit shader"), one block per instance,
 // described by a property table (core/Property.h) that drives reading, writing, overrides,
 // addresses and, later, animation tracks.
 //
@@ -40,7 +40,7 @@ struct DepositParams {
     glm::vec3 rimLight{0.08f, 0.08f, 0.09f};    // RimLight
     glm::vec3 rimLightDeposit{0.35f, 0.38f, 0.45f};  // RimLightDeposit
     float rimPower = 4.f;                       // RimPower
-    // Beyond the article (DESIGN.md §4, README "Deposit presets"):
+    // Beyond the article (docs/ARCHITECTURE.md, "The deposit shader"; README "Deposit presets"):
     glm::vec3 depositColor{1.f, 1.f, 1.f};      // multiplies the deposit's diffuse (the merged variant's colouriser)
     float crevice = 0.f;                        // deposit gathering in crevices (dark CavityMap): moss > 0
     float shelter = 1.f;                        // how much a sheltered surface loses its deposit, [0,1]

@@ -87,7 +87,7 @@ Result<std::unique_ptr<FillProbe>> FillProbe::create(const World& w, int width, 
     }
     I.frame = gl::createBuffer();
     glNamedBufferStorage(I.frame.id(), sizeof f, &f, 0);
-    // Single-sample target with depth attached (DESIGN.md §8: without depth llvmpipe skips draws
+    // Single-sample target with depth attached (docs/ARCHITECTURE.md, "Measuring on these machines": without depth llvmpipe skips draws
     // that a later full-tile draw covers).
     if (Status s = I.target.ensure(width, height, 1); !s) return s.takeError();
     return probe;

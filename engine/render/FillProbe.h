@@ -1,5 +1,5 @@
 // A fill-rate probe for the benchmark (tools/scree-bench): full-screen quads shaded with one
-// shader variant, a flush after each draw and glFinish at the end (DESIGN.md §8: llvmpipe would
+// shader variant, a flush after each draw and glFinish at the end (docs/ARCHITECTURE.md, "Measuring on these machines": llvmpipe would
 // otherwise skip covered draws; a depth buffer is attached for the same reason). The bench
 // interleaves variants over rounds and takes medians; this only draws and times.
 //

@@ -1,5 +1,7 @@
 // The orchestrating renderer: syncs the world to the GPU (InstanceBuffer, TerrainPatches, the
 // materials), keeps the depth maps (DepthPasses.cpp) and draws the main pass into the target.
+//
+// [SECTION] index: State helpers · Creation and sync · The frame · Output
 #include "render/Renderer.h"
 
 #include <algorithm>

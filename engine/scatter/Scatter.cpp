@@ -1,6 +1,8 @@
 // Layer placement (scatter/Scatter.h): the rules that thin a layer's Poisson candidates
 // (Poisson.cpp), cheapest first, the no-overlap rule across layers, overrides and painted rocks,
 // and re-scattering from a layer on with the candidates cached.
+//
+// [SECTION] index: Layers · Footprints and the no-overlap rule · Scattering the layers
 #define GLM_ENABLE_EXPERIMENTAL
 #include "scatter/Scatter.h"
 
@@ -386,6 +388,7 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
 }  // namespace
 
 float candidateAcceptance(const ScatterLayer& layer, uint32_t id) { return acceptanceOf(layer, id); }
+// [SECTION] Footprints and the no-overlap rule
 float candidateFootprint(const ScatterLayer& layer, uint32_t id, float assetRadius) {
     const InstanceOverride* o = layer.findOverride(id);
     return footprintRadius(layer, o && o->scale ? *o->scale : attributesOf(layer, id).scale, assetRadius);
@@ -505,6 +508,7 @@ Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput
     return okStatus();
 }
 
+// [SECTION] Scattering the layers
 Result<ScatterResult> scatterLayers(const std::vector<ScatterLayer>& layers, const ScatterInput& in) {
     ScatterResult out;
     if (layers.empty()) {

@@ -1,6 +1,8 @@
+// [SECTION] index: Keys and tracks · The document's objects · The timeline · Presets · One edit, a batch
 #include "scene/Edit.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "core/Json.h"
 #include "scene/TimelineJson.h"
@@ -110,9 +112,9 @@ Result<Edit> applySet(Scene& scene, PresetLibrary* presets, const SetProperty& s
     return Edit{SetProperty{inverseAddress, old}, label};
 }
 
-Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
+// [SECTION] The document's objects: instances, layers, override records, cameras
+std::optional<Result<Edit>> applyObject(Scene& scene, PresetLibrary* presets, const Edit& e) {
     const std::string& label = e.label;
-    if (const auto* set = std::get_if<SetProperty>(&e.op)) return applySet(scene, presets, *set, label);
     if (const auto* ins = std::get_if<InsertInstance>(&e.op)) {
         const Address a = Address::instance(ins->instance.id);
         if (scene.instanceIndex(ins->instance.id) >= 0) return makeError(where(a) + "an instance with this id exists already");
@@ -202,6 +204,12 @@ Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
             }
         return makeError("cameras/" + er->name + ": no camera named \"" + er->name + "\"");
     }
+    return std::nullopt;
+}
+
+// [SECTION] The timeline: the whole of it, keys, spreads, tracks
+std::optional<Result<Edit>> applyTimeline(Scene& scene, const Edit& e) {
+    const std::string& label = e.label;
     if (const auto* st = std::get_if<SetTimeline>(&e.op)) {
         // The reader's checks, all of them: the timeline written out and read back.
         Scene check;
@@ -276,6 +284,12 @@ Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
         scene.timeline.tracks.erase(scene.timeline.tracks.begin() + std::ptrdiff_t(index));
         return Edit{std::move(back), label};
     }
+    return std::nullopt;
+}
+
+// [SECTION] Presets
+std::optional<Result<Edit>> applyPreset(const Scene& scene, PresetLibrary* presets, const Edit& e) {
+    const std::string& label = e.label;
     if (const auto* ins = std::get_if<InsertPreset>(&e.op)) {
         const std::string& n = ins->preset.name;
         if (!presets) return makeError("presets/" + n + ": no preset library");
@@ -296,6 +310,16 @@ Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
         presets->remove(er->name);
         return Edit{std::move(back), label};
     }
+    return std::nullopt;
+}
+
+// [SECTION] One edit, a batch
+Result<Edit> applyOne(Scene& scene, PresetLibrary* presets, const Edit& e) {
+    const std::string& label = e.label;
+    if (const auto* set = std::get_if<SetProperty>(&e.op)) return applySet(scene, presets, *set, label);
+    if (std::optional<Result<Edit>> r = applyObject(scene, presets, e)) return std::move(*r);
+    if (std::optional<Result<Edit>> r = applyTimeline(scene, e)) return std::move(*r);
+    if (std::optional<Result<Edit>> r = applyPreset(scene, presets, e)) return std::move(*r);
     const EditBatch& b = std::get<EditBatch>(e.op);
     EditBatch inverse;
     for (const Edit& x : b.edits) {

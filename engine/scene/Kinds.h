@@ -92,7 +92,7 @@ struct KindDesc {
     std::vector<BlockDesc> blocks;  // in the inspector's order; several may share Block::None (a preset's own and its parameters)
     Scope objectScope = Scope::None;  // the object inserted or erased
     Drawn drawn = Drawn::No;
-    std::optional<Block> ownDeposit;  // the block where the object's own deposit lives (the preset's target)
+    std::optional<Block> ownDeposit = std::nullopt;  // the block where the object's own deposit lives (the preset's target)
     const char* sceneLabel = nullptr; // the outliner's "Scene" group (singletons); null: listed elsewhere
     const char* notAnimated = nullptr;  // why nothing of it can be keyed (null: its blocks say)
     bool propertyOnly = false;        // its addresses always name a property ("deposit/<parameter>")

@@ -1,3 +1,4 @@
+// [SECTION] index: Tables · Queries · Deposit resolution · Reading · Writing
 #include "scene/Scene.h"
 
 #include <algorithm>

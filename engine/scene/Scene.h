@@ -39,7 +39,7 @@ constexpr size_t kMaxSceneFileBytes = 32u << 20;
 constexpr size_t kMaxSceneInstances = 100000;  // explicit instances; scatter layers will generate more
 constexpr int kMaxRenderDimension = 8192;
 
-// The base surface maps of an asset (DESIGN.md §4). Paths as written in the file; resolve with
+// The base surface maps of an asset (docs/ARCHITECTURE.md, "Conventions"). Paths as written in the file; resolve with
 // Scene::resolve().
 struct SurfaceTextures {
     std::string diffuse, specular, normal, cavity, detailDiffuse, detailNormal;

@@ -1,3 +1,4 @@
+// [SECTION] index: Targets · Values and slopes · Spreads · Reading · Writing · A track's checks
 #include "scene/TimelineJson.h"
 
 #include <cmath>
@@ -12,6 +13,7 @@
 
 namespace scree {
 
+// [SECTION] Targets
 Result<TrackTarget> trackTarget(std::string_view text, const Scene& s) {
     const std::string t(text);
     Result<Address> a = parseAddress(text);
@@ -33,6 +35,7 @@ Result<TrackTarget> trackTarget(std::string_view text, const Scene& s) {
 namespace {
 void* identity(void* o) { return o; }
 
+// [SECTION] Values and slopes
 // A key's value, read as the target property's type.
 bool readValue(JsonObject& k, const TrackTarget& target, PropValue& out) {
     if (!target.property) {
@@ -155,6 +158,7 @@ struct SpreadProblem {
     const char* field = "";
     const char* what = nullptr;
 };
+// [SECTION] Spreads
 SpreadProblem spreadProblem(const Spread& sp, const TrackTarget& target) {
     const BlockDesc* b = target.address.desc().block(target.address.block, target.address.property);
     if (!b || b->scope != Scope::LayerDeposit) return {"", "only a layer's deposit properties spread over its instances"};
@@ -166,6 +170,7 @@ SpreadProblem spreadProblem(const Spread& sp, const TrackTarget& target) {
 }
 }  // namespace
 
+// [SECTION] Reading
 void readTimeline(JsonObject& root, Scene& s, JsonErrors& errs) {
     std::optional<JsonObject> tl = root.object("timeline");
     if (!tl) return;
@@ -263,6 +268,7 @@ void readTimeline(JsonObject& root, Scene& s, JsonErrors& errs) {
     tl->finish();
 }
 
+// [SECTION] Writing
 OrderedJson writeTimeline(const Timeline& t, const Scene& s) {
     OrderedJson j = OrderedJson::object();
     writeProperties(j, timelineProperties(), &t);
@@ -296,6 +302,7 @@ OrderedJson writeTimeline(const Timeline& t, const Scene& s) {
 }
 
 
+// [SECTION] A track's checks (edits)
 Status checkTrack(const Track& track, const Scene& s) {
     const std::string& t = track.target;
     Result<TrackTarget> target = trackTarget(t, s);

@@ -1,3 +1,4 @@
+// [SECTION] index: Packing · Terrain · Rock · Images and materials · Presets
 #include "world/AssetCache.h"
 
 #include <algorithm>

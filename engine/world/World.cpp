@@ -1,3 +1,4 @@
+// [SECTION] index: Creation · Rows · Addresses · Changes (edits: WorldUpdate.cpp, the timeline: Animation.cpp)
 #include "world/World.h"
 
 #include <tbb/blocked_range.h>
@@ -31,8 +32,6 @@ bool WorldChanges::any() const {
 
 World::World() = default;
 World::~World() = default;
-
-// [SECTION] index: Creation · Rows · Addresses · Changes (edits: WorldUpdate.cpp, the timeline: Animation.cpp)
 
 // [SECTION] Creation
 Result<std::unique_ptr<World>> World::load(const std::string& scenePath) {

@@ -1,5 +1,5 @@
 // The fill-rate measurement (README "The article's table, beaten"): BasicPhong and the deposit
-// shader's variants side by side in one run, interleaved over rounds, medians (DESIGN.md §8).
+// shader's variants side by side in one run, interleaved over rounds, medians (docs/ARCHITECTURE.md, "Measuring on these machines").
 // The drawing is render/FillProbe's; the rounds, medians and names are here.
 #pragma once
 #include <string>

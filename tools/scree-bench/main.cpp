@@ -1,7 +1,7 @@
 // scree-bench: performance figures for this machine, as a table (or JSON lines with --json).
 // CPU rows use Google Benchmark (repetitions, median of the adjusted real time); the GL rows
 // repeat and take medians; the fill rows interleave the shading variants over several rounds in
-// one run (DESIGN.md §8).
+// one run (docs/ARCHITECTURE.md, "Measuring on these machines").
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
