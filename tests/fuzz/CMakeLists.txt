@@ -10,8 +10,8 @@ set(E ${CMAKE_SOURCE_DIR}/engine)
 add_library(scree_fuzz_engine STATIC
   ${E}/core/Log.cpp ${E}/core/Progress.cpp ${E}/core/FileIO.cpp ${E}/core/Json.cpp ${E}/core/Noise.cpp ${E}/core/Property.cpp ${E}/core/PropertyJson.cpp
   ${E}/deposit/DepositParams.cpp ${E}/deposit/DepositJson.cpp ${E}/deposit/Preset.cpp ${E}/asset/Mesh.cpp ${E}/asset/ObjImport.cpp
-  ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/terrain/Erosion.cpp ${E}/scatter/Scatter.cpp
-  ${E}/anim/Curve.cpp ${E}/scene/Scene.cpp ${E}/scene/TimelineJson.cpp ${E}/scene/Address.cpp)
+  ${E}/asset/Subdivision.cpp ${E}/asset/Image.cpp ${E}/terrain/Heightfield.cpp ${E}/terrain/Erosion.cpp ${E}/scatter/Scatter.cpp ${E}/scatter/ScatterLayer.cpp ${E}/scatter/Poisson.cpp
+  ${E}/anim/Curve.cpp ${E}/scene/Scene.cpp ${E}/scene/TimelineJson.cpp ${E}/scene/Address.cpp ${E}/scene/Kinds.cpp)
 # The engine's headers through the same per-folder include links as the normal build.
 foreach(m core asset deposit terrain scatter anim scene)
   set(dir ${CMAKE_BINARY_DIR}/include/${m})
