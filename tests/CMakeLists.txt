@@ -31,7 +31,8 @@ add_executable(scree_tests
   EditTest.cpp
   WorldTest.cpp
   AnimTest.cpp
-  TimelineEditTest.cpp)
+  TimelineEditTest.cpp
+  RoundTripTest.cpp)
 target_link_libraries(scree_tests PRIVATE scree_engine scree_test_main TBB::tbb nlohmann_json::nlohmann_json)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)
@@ -105,7 +106,7 @@ set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 900 COST 180
 
 # The editor's logic, without a window (the engine-only build, CI's sanitizer copy, has no editor/).
 if(TARGET scree_editor_core)
-  add_executable(scree_editor_tests EditorTest.cpp CommandTest.cpp)
+  add_executable(scree_editor_tests EditorTest.cpp CommandTest.cpp FirstHourTest.cpp)
   target_link_libraries(scree_editor_tests PRIVATE scree_editor_core scree_engine scree_test_main)
   target_compile_definitions(scree_editor_tests PRIVATE SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
   add_dependencies(scree_editor_tests content)
@@ -122,4 +123,13 @@ if(TARGET scree-editor)
     $<TARGET_FILE:scree-editor> $<TARGET_FILE:scree-render> $<TARGET_FILE:scree_image_check> ${SCREE_CONTENT_DIR}/scenes/default.json
     ${CMAKE_CURRENT_BINARY_DIR}/editor_authoring)
   set_tests_properties(editor_authoring PROPERTIES LABELS "gl;editor" TIMEOUT 900 COST 900 ENVIRONMENT "${GL_ENV}")
+  # The editor's first hour (tests/xinput/first_hour.py): real X input (xdotool) on an Xvfb
+  # display, what the window shows read back from --probe. One test per finding.
+  foreach(t gizmo_click_is_no_edit inspector_and_key_button_at_the_playhead keys_in_text_fields_survive_slow_frames open_uses_the_typed_path
+            resizing_keeps_the_layout_and_redraws status_and_messages saving_rewrites_no_number every_input_answers_at_once
+            names_a_designer_reads small_ones undo_cannot_be_fooled)
+    add_test(NAME xinput_${t} COMMAND xvfb-run -a -s "-screen 0 1600x900x24" ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/xinput/first_hour.py
+      $<TARGET_FILE:scree-editor> ${SCREE_CONTENT_DIR} ${CMAKE_CURRENT_BINARY_DIR}/xinput/${t} ${t})
+    set_tests_properties(xinput_${t} PROPERTIES LABELS "gl;editor;xinput" TIMEOUT 600 COST 300 ENVIRONMENT "${GL_ENV}")
+  endforeach()
 endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package Scree needs to build, test and run headless.
 # Fast when everything is present (dpkg check first, apt only for what is missing).
-# Usage: tools/setup.sh [--dev]   (--dev adds the fuzzing/sanitizer toolchain and Xvfb)
+# Usage: tools/setup.sh [--dev]   (--dev adds the fuzzing/sanitizer toolchain and xdotool, which
+#                                  the editor's real-input tests drive the window with)
 set -euo pipefail
 
 PKGS=(
@@ -17,7 +18,7 @@ PKGS=(
   ffmpeg  # scree-render --video (and its test)
 )
 if [[ "${1:-}" == "--dev" ]]; then
-  PKGS+=(clang-14 libclang-rt-14-dev)
+  PKGS+=(clang-14 libclang-rt-14-dev xdotool)
 fi
 
 missing=()

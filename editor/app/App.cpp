@@ -1,15 +1,18 @@
 // The application (App.h): start, the frame loop, the layout of the panels, the menu bar from
 // editor/core/Menus.cpp, keys to commands through the keymap, the Host services.
 //
-// [SECTION] index: Start · Frame · Keys · Layout · Menus · Host
+// [SECTION] index: Start · Frame · Input · Keys · Layout · Menus · Host
 #include "App.h"
 
 #include <algorithm>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui_internal.h>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "../core/Menus.h"
 #include "ScriptRunner.h"
@@ -22,7 +25,10 @@ namespace scree::editor {
 namespace fs = std::filesystem;
 
 // [SECTION] Start
-App::App(AppOptions o) : mOpt(std::move(o)) {
+App::App(AppOptions o) : mOpt(std::move(o)), mProbe(mOpt.probe) {
+    // SCREE_TEST_SLOW_FRAMES_MS: every frame takes at least this long, as on a loaded machine
+    // (tests/xinput: nothing typed or clicked may be lost however slow a frame is).
+    if (const char* slow = std::getenv("SCREE_TEST_SLOW_FRAMES_MS")) mSlowFramesMs = std::clamp(std::atoi(slow), 0, 5000);
     mSession.scripted = !mOpt.script.empty();
     mSession.host = this;
     mSession.commands = &mCommands;
@@ -62,19 +68,22 @@ Status App::init() {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is ours (splitters in the preferences), not imgui.ini
-    io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
     mScale = s.prefs.uiScale > 0.f ? s.prefs.uiScale : (s.scripted ? 1.f : std::clamp(mCtx->contentScale(), 1.f, 3.f));
     applyTheme(mScale);
     mFont = loadFonts(mScale, &mFontBig);
     if (!mFont) s.message("the bundled font (DejaVu Sans, fonts-dejavu-core) is missing: using Dear ImGui's own", true);
-    // Our key listener first: ImGui's backend chains to the callback it finds installed.
-    mCtx->setKeyListener([this](int k, int action, int mods) {
-        if (action == 1) mKeyPresses.push_back({k, mods});
+    // The window's events go to our queue (InputQueue.h), which feeds ImGui a frame at a time:
+    // the backend installs no callbacks of its own.
+    mCtx->setInputListener([this](const WindowEvent& e) {
+        if (std::getenv("SCREE_TRACE_INPUT")) std::fprintf(stderr, "ev t=%.3f type=%d code=%d action=%d mods=%d cp=%u frame=%ld\n", e.time, int(e.type), e.code, e.action, e.mods, e.codepoint, long(mFrames));
+        mInput.push(e);
     });
-    ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(mCtx->nativeWindow()), true);
+    if (!s.scripted) mInput.doubleClickTime = systemDoubleClickTime();
+    io.MouseDoubleClickTime = float(mInput.doubleClickTime);
+    ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(mCtx->nativeWindow()), false);
     ImGui_ImplOpenGL3_Init("#version 450");
 
-    mUi = std::make_unique<Ui>(Ui{s, mCommands, *mRenderer, mScale, mFontBig});
+    mUi = std::make_unique<Ui>(Ui{s, mCommands, *mRenderer, mScale, mFontBig, &mProbe});
     mViewport = std::make_unique<ViewportPanel>(*mUi, mRepetition);
     mTimeline = std::make_unique<TimelinePanel>(*mUi);
     mPresets = std::make_unique<PresetPanel>(*mUi);
@@ -114,8 +123,9 @@ int App::run() {
 void App::frame() {
     Session& s = mSession;
     const auto t0 = std::chrono::steady_clock::now();
-    if (!s.scripted) mCtx->waitEvents(mViewport->refined() && !s.document().busy() && !mViewport->busy() ? 0.05 : 0.0);
+    if (!s.scripted) mCtx->waitEvents(mViewport->refined() && !s.document().busy() && !mViewport->busy() && mInput.empty() ? 0.05 : 0.0);
     else mCtx->pollEvents();
+    s.applyDeferred();  // what the last frame showed as waiting (its busy sign is on screen)
     if (mCtx->shouldClose()) {
         mCtx->setShouldClose(false);
         s.requestClose(CloseAction::Quit);
@@ -123,7 +133,8 @@ void App::frame() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
-    if (s.scripted) {
+    if (!s.scripted) feedInput(io);
+    else {
         io.DeltaTime = float(dt);
         io.MousePos = input.mouse;
         for (int b = 0; b < 3; ++b) io.MouseDown[b] = input.buttons[b];
@@ -143,13 +154,20 @@ void App::frame() {
         mLastFrame = now;
         if (s.scripted) io.DeltaTime = float(dt);
     }
+    // Keyboard navigation only in dialogs and menus: elsewhere the keys are the keymap's (Home
+    // frames the level; it must not also move the focus to the toolbar's first button).
+    if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+    else io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
     s.clock += dt;
+    ++s.frames;
     s.view.samples = viewportSamples();
     s.playbackTick(dt);
     ImGui::NewFrame();
     if (mFont) ImGui::PushFont(mFont);
-    layout();
+    // Keys before the panels, so the frame that takes a key shows what it did (an undo's values
+    // in the inspector, not the next frame's).
     shortcuts();
+    layout();
     if (mFont) ImGui::PopFont();
     if (Result<bool> done = s.document().pollBackground(); !done) s.message(done.error(), true);
     else if (*done) s.message("Terrain rebuilt");
@@ -161,7 +179,10 @@ void App::frame() {
     Renderer::clearWindow(fb.x, fb.y, 0.08f, 0.085f, 0.095f);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (!windowShot.empty()) saveWindowShot();
+    if (mSlowFramesMs > 0) std::this_thread::sleep_for(std::chrono::milliseconds(mSlowFramesMs));  // a loaded machine, for tests
     mCtx->swapBuffers();
+    ++mFrames;
+    if (mProbe.active()) probeFrame();
     frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -195,6 +216,29 @@ void App::updateTitle() {
     }
 }
 
+// [SECTION] Input: the window's events, a frame's worth at a time (InputQueue.h), over what the
+// backend sampled.
+void App::feedInput(ImGuiIO& io) {
+    const FrameInput in = mInput.frame();
+    for (size_t k = 0; k < in.keys.size() && k < IM_ARRAYSIZE(io.KeysDown); ++k) io.KeysDown[k] = in.keys[k];
+    io.KeyCtrl = in.ctrl, io.KeyShift = in.shift, io.KeyAlt = in.alt, io.KeySuper = in.super;
+    for (int b = 0; b < 5; ++b) {
+        io.MouseDown[b] = in.buttons[size_t(b)];
+        // Dear ImGui tells a double click by its own frame times; the events' times decide here.
+        if (in.pressed[size_t(b)]) io.MouseClickedTime[b] = in.doubleClick[size_t(b)] ? ImGui::GetTime() + double(io.DeltaTime) : -1e9;
+    }
+    io.MousePos = in.mouse.x < -1e20f ? ImVec2(-FLT_MAX, -FLT_MAX) : ImVec2(in.mouse.x, in.mouse.y);
+    io.MouseWheel = in.wheelY;
+    io.MouseWheelH = in.wheelX;
+    for (unsigned c : in.chars) io.AddInputCharacter(c);
+    for (const FrameInput::Press& p : in.presses) mKeyPresses.push_back({p.key, p.mods});
+    if (std::getenv("SCREE_TRACE_INPUT")) {
+        std::fprintf(stderr, "frame %ld: ctrl=%d A=%d chars=", long(mFrames), int(in.ctrl), int(in.keys[65]));
+        for (unsigned c : in.chars) std::fputc(int(c), stderr);
+        std::fprintf(stderr, " presses=%zu active=%u\n", in.presses.size(), ImGui::GetActiveID());
+    }
+}
+
 // [SECTION] Keys: a press is a chord; the keymap names its commands (the timeline's own first
 // while the mouse is over it), and the first that can run does.
 void App::shortcuts() {
@@ -202,7 +246,12 @@ void App::shortcuts() {
     ImGuiIO& io = ImGui::GetIO();
     std::vector<KeyPress> presses;
     presses.swap(mKeyPresses);
-    if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+    // Whether a text field has the keys now (it was active when the last frame ended):
+    // io.WantTextInput is older, still true in the frame after an Enter closed the field, so the
+    // Space typed right after it would be lost.
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    const bool typing = g.ActiveId != 0 && g.ActiveId == g.InputTextState.ID;
+    if (typing || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     // The presses of this frame: the window's (with the modifiers held at the time), and those
     // ImGui saw (a script's injected keys) that the window did not report.
     const int held = (io.KeyShift ? mods::Shift : 0) | (io.KeyCtrl ? mods::Ctrl : 0) | (io.KeyAlt ? mods::Alt : 0);
@@ -244,10 +293,10 @@ void App::layout() {
         s.view.dirty = true;
     }
     const float split = 5.f * mScale;
-    s.prefs.leftWidth = std::clamp(s.prefs.leftWidth, 150.f, std::max(150.f, W * 0.4f));
-    s.prefs.rightWidth = std::clamp(s.prefs.rightWidth, 200.f, std::max(200.f, W * 0.45f));
-    s.prefs.bottomHeight = std::clamp(s.prefs.bottomHeight, 80.f, std::max(80.f, H * 0.5f));
-    const float L = s.prefs.leftWidth * mScale, R = s.prefs.rightWidth * mScale, B = s.prefs.bottomHeight * mScale;
+    // The preferences keep the sizes the user gave; a window too small for them shows less of
+    // each (never written back), so they come back when it grows again.
+    const PanelSizes ps = panelSizes(W, H);
+    const float L = ps.left, R = ps.right, B = ps.bottom;
     const float top = menuH, bottom = H - statusH;
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus;
     panels.clear();
@@ -285,7 +334,9 @@ void App::leftPanel() {
     const std::optional<LeftTab> want = std::exchange(s.ui.leftTab, std::nullopt);
     const std::pair<const char*, LeftTab> tabs[] = {{"Outliner", LeftTab::Outliner}, {"Presets", LeftTab::Presets}};
     for (const auto& [name, tab] : tabs) {
-        if (ImGui::BeginTabItem(name, nullptr, want == tab ? ImGuiTabItemFlags_SetSelected : 0)) {
+        const bool open = ImGui::BeginTabItem(name, nullptr, want == tab ? ImGuiTabItemFlags_SetSelected : 0);
+        mProbe.item(std::string("tab.") + name, name);
+        if (open) {
             mLeftTab = tab;
             if (tab == LeftTab::Outliner) mOutliner->draw();
             else mPresets->draw();
@@ -302,7 +353,9 @@ void App::bottomPanel() {
     const std::pair<const char*, BottomTab> tabs[] = {{"Timeline", BottomTab::Timeline}, {"History", BottomTab::History}, {"Messages", BottomTab::Messages}, {"Keys", BottomTab::Keys}};
     bool timeline = false;
     for (const auto& [name, tab] : tabs) {
-        if (!ImGui::BeginTabItem(name, nullptr, want == tab ? ImGuiTabItemFlags_SetSelected : 0)) continue;
+        const bool open = ImGui::BeginTabItem(name, nullptr, want == tab ? ImGuiTabItemFlags_SetSelected : 0);
+        mProbe.item(std::string("tab.") + name, name);
+        if (!open) continue;
         mBottomTab = tab;
         switch (tab) {
             case BottomTab::Timeline: mTimeline->draw(), timeline = true; break;
@@ -316,32 +369,65 @@ void App::bottomPanel() {
     ImGui::EndTabBar();
 }
 
+App::PanelSizes App::panelSizes(float W, float H) const {
+    const Prefs& p = mSession.prefs;
+    const float top = ImGui::GetFrameHeight(), status = ImGui::GetFrameHeight() + 4 * mScale;
+    const float inner = std::max(H - top - status, 0.f);
+    PanelSizes s;
+    // Each side panel between its minimum and a share of the width (the viewport keeps at least a
+    // fifth); in a window narrower than the minimums, shares of it.
+    s.left = std::clamp(p.leftWidth * mScale, std::min(150.f * mScale, W * 0.2f), std::max(W * 0.4f, 1.f));
+    s.right = std::clamp(p.rightWidth * mScale, std::min(200.f * mScale, W * 0.25f), std::max(W * 0.45f, 1.f));
+    if (s.left + s.right > W * 0.8f) {
+        const float k = W * 0.8f / (s.left + s.right);
+        s.left *= k, s.right *= k;
+    }
+    s.bottom = std::clamp(p.bottomHeight * mScale, std::min(80.f * mScale, inner * 0.25f), std::max(inner * 0.5f, 1.f));
+    return s;
+}
+
 void App::splitters() {
     Session& s = mSession;
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float W = vp->Size.x, H = vp->Size.y;
     const float top = ImGui::GetFrameHeight(), statusH = ImGui::GetFrameHeight() + 4 * mScale, bottom = H - statusH;
-    const float split = 5.f * mScale;
-    const float L = s.prefs.leftWidth * mScale, R = s.prefs.rightWidth * mScale, B = s.prefs.bottomHeight * mScale;
-    auto bar = [&](const char* id, ImVec2 pos, ImVec2 size, bool vertical, float& value, float sign) {
-        ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + pos.x, vp->Pos.y + pos.y));
-        ImGui::SetNextWindowSize(size);
+    const float split = 5.f * mScale, reach = 3.f * mScale;  // the bar, and how far beyond it a press still grabs it
+    const PanelSizes ps = panelSizes(W, H);
+    const float L = ps.left, R = ps.right, B = ps.bottom;
+    auto bar = [&](const char* id, ImVec2 pos, ImVec2 size, bool vertical, float shown, float& value, float sign) {
+        const ImVec2 grab = vertical ? ImVec2(pos.x - reach, pos.y) : ImVec2(pos.x, pos.y - reach);
+        const ImVec2 grabSize = vertical ? ImVec2(size.x + 2 * reach, size.y) : ImVec2(size.x, size.y + 2 * reach);
+        ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + grab.x, vp->Pos.y + grab.y));
+        ImGui::SetNextWindowSize(grabSize);
         ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
         ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1, 1));
         ImGui::Begin(id, nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground);
-        ImGui::InvisibleButton("##bar", size);
+        ImGui::InvisibleButton("##bar", grabSize);
         const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
         if (active || hovered) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
-        if (active) value += sign * (vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y) / mScale;
-        if (active && (ImGui::GetIO().MouseDelta.x != 0.f || ImGui::GetIO().MouseDelta.y != 0.f)) s.view.dirty = true;
-        ImGui::GetWindowDrawList()->AddRectFilled(ImGui::GetItemRectMin(), ImGui::GetItemRectMax(),
-                                                  active ? kAccent : hovered ? IM_COL32(90, 90, 96, 255) : IM_COL32(22, 22, 25, 255));
+        const ImGuiIO& io = ImGui::GetIO();
+        const float delta = vertical ? io.MouseDelta.x : io.MouseDelta.y;
+        if (active && delta != 0.f) {
+            value = (shown + sign * delta) / mScale;  // from what is shown, whatever the preference held
+            s.moved();                                // the viewport follows with quick pictures
+            s.view.dirty = true;
+        }
+        // The bar itself, with a grip in its middle: visible, brighter under the pointer.
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        const ImVec2 a(vp->Pos.x + pos.x, vp->Pos.y + pos.y), b(a.x + size.x, a.y + size.y);
+        dl->AddRectFilled(a, b, active ? kAccent : hovered ? IM_COL32(110, 110, 118, 255) : IM_COL32(48, 48, 54, 255));
+        const ImVec2 c((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+        for (int k = -2; k <= 2; ++k) {
+            const ImVec2 d = vertical ? ImVec2(c.x, c.y + float(k) * 5.f * mScale) : ImVec2(c.x + float(k) * 5.f * mScale, c.y);
+            dl->AddCircleFilled(d, 1.3f * mScale, active ? IM_COL32(30, 20, 0, 255) : IM_COL32(170, 170, 178, 255));
+        }
+        if (mUi->probe) mUi->probe->item(id, "");
         ImGui::End();
         ImGui::PopStyleVar(2);
     };
-    bar("##split left", ImVec2(L, top), ImVec2(split, bottom - top), true, s.prefs.leftWidth, 1.f);
-    bar("##split right", ImVec2(W - R - split, top), ImVec2(split, bottom - top), true, s.prefs.rightWidth, -1.f);
-    bar("##split bottom", ImVec2(L + split, bottom - B - split), ImVec2(W - L - R - 2 * split, split), false, s.prefs.bottomHeight, -1.f);
+    bar("split.left", ImVec2(L, top), ImVec2(split, bottom - top), true, L, s.prefs.leftWidth, 1.f);
+    bar("split.right", ImVec2(W - R - split, top), ImVec2(split, bottom - top), true, R, s.prefs.rightWidth, -1.f);
+    bar("split.bottom", ImVec2(L + split, bottom - B - split), ImVec2(W - L - R - 2 * split, split), false, B, s.prefs.bottomHeight, -1.f);
 }
 
 // [SECTION] Menus: editor/core/Menus.cpp's lists of commands.
@@ -349,7 +435,9 @@ void App::menuBar() {
     Session& s = mSession;
     if (!ImGui::BeginMainMenuBar()) return;
     for (const Menu& m : editor::menuBar()) {
-        if (!ImGui::BeginMenu(m.title.c_str())) continue;
+        const bool open = ImGui::BeginMenu(m.title.c_str());
+        mProbe.item("menubar." + m.title, m.title);
+        if (!open) continue;
         bool inSub = false, subOpen = false;
         for (const MenuItem& i : m.items) {
             if (i.endSubmenu) {

@@ -15,12 +15,14 @@
 #include <vector>
 
 #include "../core/Commands.h"
+#include "../core/InputQueue.h"
 #include "../core/Session.h"
 #include "BottomPanels.h"
 #include "Dialogs.h"
 #include "InspectorPanel.h"
 #include "OutlinerPanel.h"
 #include "PresetPanel.h"
+#include "Probe.h"
 #include "TimelinePanel.h"
 #include "Ui.h"
 #include "ViewportPanel.h"
@@ -34,6 +36,7 @@ struct AppOptions {
     std::string script;      // --script: replay, then exit
     int width = 1280, height = 800;
     bool loadPrefs = true;   // scripts run with the defaults (no ini, no preferences file)
+    std::string probe;       // --probe: the state of every frame shown, for tests with real input (Probe.h)
 };
 
 class ScriptRunner;
@@ -79,12 +82,18 @@ private:
     Status init();
     void layout();
     void splitters();
+    struct PanelSizes {
+        float left, right, bottom;  // pixels
+    };
+    PanelSizes panelSizes(float W, float H) const;  // the preferences' sizes as this window shows them
     void menuBar();
     void leftPanel();
     void bottomPanel();
     void shortcuts();
+    void feedInput(ImGuiIO& io);
     void updateTitle();
     void saveWindowShot();
+    void probeFrame();  // AppProbe.cpp
     int viewportSamples() const;  // the preference, or 4 on a GPU and 1 on llvmpipe
 
     AppOptions mOpt;
@@ -104,14 +113,17 @@ private:
     std::unique_ptr<KeysPanel> mKeys;
     std::unique_ptr<StatusBar> mStatus;
     std::unique_ptr<Dialogs> mDialogs;
+    Probe mProbe{""};
+    long mFrames = 0;
+    int mSlowFramesMs = 0;
     float mScale = 1.f;  // UI scale
     ImFont* mFont = nullptr;
     ImFont* mFontBig = nullptr;
     LeftTab mLeftTab = LeftTab::Outliner;
     BottomTab mBottomTab = BottomTab::Timeline;
     std::string mTitle;
-    // Key presses since the last frame, with their modifiers, from the window's key listener:
-    // Dear ImGui 1.86 misses a press released within the same frame (a quick tap, xdotool).
+    // The window's events (InputQueue.h) and this frame's key presses with their modifiers.
+    InputQueue mInput;
     struct KeyPress {
         int key, mods;
     };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "Theme.h"
 #include "ViewportPanel.h"
 
 namespace scree::editor {
@@ -33,13 +34,17 @@ void HistoryPanel::draw() {
 
 void MessagesPanel::draw() {
     ImGui::BeginChild("##messages");
+    size_t n = 0;
     for (const Message& m : mUi.s.messages()) {
         if (m.error) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.45f, 0.4f, 1.f));
         // Long lines wrap; a message that came again and again shows its count.
         if (m.count > 1) ImGui::TextWrapped("%s  (x%d)", m.text.c_str(), m.count);
         else ImGui::TextWrapped("%s", m.text.c_str());
         if (m.error) ImGui::PopStyleColor();
+        if (mUi.probe) mUi.probe->item("messages." + std::to_string(n), m.text);
+        ++n;
     }
+    if (mUi.probe) mUi.probe->widget("messages.panel", ImGui::GetWindowPos(), ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowWidth(), ImGui::GetWindowPos().y + ImGui::GetWindowHeight()));
     if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 1 || mSeen != mUi.s.messages().size()) ImGui::SetScrollHereY(1.f);
     mSeen = mUi.s.messages().size();
     ImGui::EndChild();
@@ -86,14 +91,42 @@ void StatusBar::draw(double frameMs) {
                   s.prefs.navigation == Navigation::Unreal ? "Unreal keys" : "Blender keys");
     const float w = ImGui::CalcTextSize(right).x;
     const float rightAt = std::max(ImGui::GetWindowWidth() - w - 12 * mUi.scale, 300.f);
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float clipEnd = ImGui::GetWindowPos().x + rightAt - 12 * mUi.scale;
+    // A rebuild on a worker thread (the terrain) or a long one on this one: a spinner and what runs.
+    mBusyShown = false;
+    std::string busy;
+    if (s.document().busy()) busy = "Rebuilding the terrain...";
+    else if (!s.busyText().empty()) busy = s.busyText();
+    if (!busy.empty()) {
+        const float r = ImGui::GetTextLineHeight() * 0.35f;
+        const ImVec2 c(ImGui::GetCursorScreenPos().x + r + 2, ImGui::GetCursorScreenPos().y + ImGui::GetFrameHeight() * 0.5f);
+        const float a0 = float(ImGui::GetTime()) * 8.f;
+        ImGui::GetWindowDrawList()->PathArcTo(c, r, a0, a0 + 4.5f, 12);
+        ImGui::GetWindowDrawList()->PathStroke(kAccent, 0, 2.f * mUi.scale);
+        ImGui::Dummy(ImVec2(2 * r + 6, ImGui::GetFrameHeight()));
+        ImGui::SameLine();
+        mBusyShown = true;
+    }
     // The left text is cut where the figures begin (its whole line is in the messages).
-    const std::string left = s.statusShown() ? s.statusText() : s.document().dirty() ? "unsaved changes" : "saved";
-    ImGui::PushClipRect(ImGui::GetCursorScreenPos(), ImVec2(ImGui::GetWindowPos().x + rightAt - 12 * mUi.scale, ImGui::GetWindowPos().y + ImGui::GetWindowHeight()), true);
-    if (s.statusShown()) ImGui::TextUnformatted(left.c_str());
+    std::string left;
+    if (!busy.empty()) left = busy + (s.statusShown() ? "  " + s.statusText() : std::string());
+    else if (s.statusShown()) left = s.statusText();
+    else if (s.document().dirty()) left = "unsaved changes";
+    else if (s.saves() > 0) left = "saved";
+    else left = "no unsaved changes";
+    ImGui::PushClipRect(ImGui::GetCursorScreenPos(), ImVec2(clipEnd, ImGui::GetWindowPos().y + ImGui::GetWindowHeight()), true);
+    if (s.statusShown() || !busy.empty()) ImGui::TextUnformatted(left.c_str());
     else ImGui::TextDisabled("%s", left.c_str());
     ImGui::PopClipRect();
+    if (ImGui::IsItemHovered() && ImGui::CalcTextSize(left.c_str()).x > clipEnd - origin.x) ImGui::SetTooltip("%s", left.c_str());  // the whole of a cut line
+    if (mUi.probe) {
+        mUi.probe->widget("status.left", origin, ImVec2(std::min(ImGui::GetItemRectMax().x, clipEnd), ImGui::GetItemRectMax().y), left);
+        mUi.probe->set("status.left_clip", double(clipEnd));
+    }
     ImGui::SameLine(rightAt);
     ImGui::TextDisabled("%s", right);
+    if (mUi.probe) mUi.probe->item("status.right", right);
 }
 
 }  // namespace scree::editor

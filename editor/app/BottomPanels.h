@@ -39,10 +39,12 @@ class StatusBar {
 public:
     StatusBar(Ui& ui, const ViewportPanel& viewport) : mUi(ui), mViewport(viewport) {}
     void draw(double frameMs);
+    bool busyShown() const { return mBusyShown; }  // the spinner was drawn this frame
 
 private:
     Ui& mUi;
     const ViewportPanel& mViewport;
+    bool mBusyShown = false;
 };
 
 }  // namespace scree::editor

@@ -59,7 +59,7 @@ void Dialogs::draw() {
 void Dialogs::browser() {
     Session& s = mUi.s;
     std::string chosen;
-    if (!mBrowser.isOpen() || !mBrowser.draw(chosen, mUi.scale)) return;
+    if (!mBrowser.isOpen() || !mBrowser.draw(chosen, mUi.scale, mUi.probe)) return;
     switch (mPurpose) {
         case Purpose::Open: mUi.run("file.open_recent", {chosen}); break;
         case Purpose::SaveAs: mUi.run("file.save_as", {chosen}); break;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "Probe.h"
 #include "core/FileIO.h"
 
 namespace scree::editor {
@@ -26,7 +28,17 @@ void FileBrowser::open(const std::string& title, const std::string& startPath, s
     }
     mPathField = mDir;
     mError.clear();
+    mNewFolder = false;
     mOpen = mJustOpened = true;
+    list();
+}
+
+void FileBrowser::go(const std::string& dir) {
+    std::error_code ec;
+    mDir = fs::absolute(dir, ec).lexically_normal().string();
+    if (mDir.size() > 1 && mDir.back() == '/') mDir.pop_back();
+    mPathField = mDir;
+    mError.clear();
     list();
 }
 
@@ -46,73 +58,131 @@ void FileBrowser::list() {
     std::sort(mFiles.begin(), mFiles.end());
 }
 
-bool FileBrowser::draw(std::string& chosen, float scale) {
+std::string FileBrowser::cannotOpen(const std::string& path) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return path + ": not found";
+    if (fs::is_directory(path, ec)) return path + ": a folder, not a file";
+    std::ifstream f(path, std::ios::binary);
+    if (!f) return path + ": cannot be read (permission denied)";
+    return "";
+}
+
+std::string FileBrowser::typedPath() const {
+    // The path field, when the user typed there (it no longer names the folder shown).
+    if (mPathField != mDir && !mPathField.empty()) {
+        const fs::path p(mPathField);
+        return (p.is_absolute() ? p : fs::path(mDir) / p).lexically_normal().string();
+    }
+    std::string n = mName;
+    if (n.empty()) return "";
+    if (mSaving && !mExt.empty() && lowerExtension(n).empty()) n += mExt.front();
+    const fs::path p(n);
+    return (p.is_absolute() ? p : fs::path(mDir) / p).lexically_normal().string();
+}
+
+bool FileBrowser::choose(std::string& chosen) {
+    const std::string path = typedPath();
+    if (path.empty()) return false;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {  // a folder typed: go there
+        go(path);
+        return false;
+    }
+    if (mSaving) {
+        const fs::path dir = fs::path(path).parent_path();
+        if (!fs::is_directory(dir, ec)) {
+            mError = dir.string() + ": no such folder (New folder makes one)";
+            return false;
+        }
+        chosen = path;
+        return true;
+    }
+    if (std::string why = cannotOpen(path); !why.empty()) {
+        mError = why;
+        return false;
+    }
+    chosen = path;
+    return true;
+}
+
+bool FileBrowser::draw(std::string& chosen, float scale, Probe* probe) {
     if (!mOpen) return false;
     if (mJustOpened) {
         ImGui::OpenPopup(mTitle.c_str());
         mJustOpened = false;
     }
     bool done = false;
+    auto mark = [&](const char* name, const std::string& text = {}) {
+        if (probe) probe->item(name, text);
+    };
     ImGui::SetNextWindowSize(ImVec2(640 * scale, 460 * scale), ImGuiCond_Appearing);
     if (ImGui::BeginPopupModal(mTitle.c_str(), &mOpen)) {
-        if (ImGui::Button("Up")) {
-            mDir = fs::path(mDir).parent_path().string();
-            mPathField = mDir;
-            list();
-        }
+        if (probe) probe->set("dialog.title", mTitle);
+        if (ImGui::Button("Up")) go(fs::path(mDir).parent_path().string());
+        mark("dialog.up");
+        ImGui::SameLine();
+        if (ImGui::Button("New folder")) mNewFolder = true, mFolder.clear();
+        mark("dialog.new_folder");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-1);
-        if (ImGui::InputText("##path", &mPathField, ImGuiInputTextFlags_EnterReturnsTrue)) {
-            std::error_code ec;
-            if (fs::is_directory(mPathField, ec)) {
-                mDir = fs::absolute(mPathField, ec).lexically_normal().string();
-                list();
-            } else if (!mSaving && fs::is_regular_file(mPathField, ec)) {
-                chosen = mPathField;
-                done = true;
-            } else if (mSaving) {
-                chosen = mPathField;
-                done = true;
-            } else {
-                mError = mPathField + ": no such file or folder";
+        if (ImGui::InputText("##path", &mPathField, ImGuiInputTextFlags_EnterReturnsTrue)) done = choose(chosen);
+        mark("dialog.path", mPathField);
+        if (mNewFolder) {
+            ImGui::SetNextItemWidth(260 * scale);
+            if (ImGui::IsWindowAppearing() || mFolder.empty()) ImGui::SetKeyboardFocusHere();
+            const bool enter = ImGui::InputTextWithHint("##folder", "new folder's name", &mFolder, ImGuiInputTextFlags_EnterReturnsTrue);
+            mark("dialog.folder_name", mFolder);
+            ImGui::SameLine();
+            if ((ImGui::Button("Create") || enter) && !mFolder.empty()) {
+                std::error_code ec;
+                const fs::path made = fs::path(mDir) / mFolder;
+                if (mFolder.find('/') != std::string::npos || mFolder == "." || mFolder == "..") mError = mFolder + ": a folder's name, without /";
+                else if (fs::exists(made, ec)) mError = made.string() + ": exists already";
+                else if (!fs::create_directory(made, ec)) mError = made.string() + ": cannot be made (" + ec.message() + ")";
+                else go(made.string()), mNewFolder = false;
             }
+            mark("dialog.create");
+            ImGui::SameLine();
+            if (ImGui::Button("Cancel##folder")) mNewFolder = false;
         }
-        const float footer = ImGui::GetFrameHeightWithSpacing() * (mSaving ? 2.4f : 1.3f) + (mError.empty() ? 0 : ImGui::GetTextLineHeightWithSpacing());
+        const float footer = ImGui::GetFrameHeightWithSpacing() * (mSaving ? 2.4f : 1.3f) + (mError.empty() ? 0 : ImGui::GetTextLineHeightWithSpacing() * 2);
         ImGui::BeginChild("##list", ImVec2(0, -footer), true);
         for (const std::string& d : mDirs) {
             if (ImGui::Selectable((d + "/").c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) && ImGui::IsMouseDoubleClicked(0)) {
-                mDir = (fs::path(mDir) / d).string();
-                mPathField = mDir;
-                list();
+                go((fs::path(mDir) / d).string());
                 break;
             }
+            mark(("dialog.dir." + d).c_str());
         }
         for (const std::string& f : mFiles) {
             if (ImGui::Selectable(f.c_str(), f == mName, ImGuiSelectableFlags_AllowDoubleClick)) {
                 mName = f;
-                if (ImGui::IsMouseDoubleClicked(0)) {
-                    chosen = (fs::path(mDir) / f).string();
-                    done = true;
-                }
+                mPathField = mDir;  // a file picked in the list: the list wins over an old typed path
+                mError.clear();
+                if (ImGui::IsMouseDoubleClicked(0)) done = choose(chosen);
             }
+            mark(("dialog.file." + f).c_str());
         }
         ImGui::EndChild();
-        if (!mError.empty()) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", mError.c_str());
+        if (!mError.empty()) {
+            ImGui::PushTextWrapPos(0.f);
+            ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", mError.c_str());
+            ImGui::PopTextWrapPos();
+            mark("dialog.error", mError);
+        }
         if (mSaving) {
             ImGui::SetNextItemWidth(-1);
             ImGui::InputTextWithHint("##name", "file name", &mName);
+            mark("dialog.name", mName);
         }
-        const bool can = !mName.empty();
+        const bool can = !typedPath().empty();
         if (!can) ImGui::BeginDisabled();
-        if (ImGui::Button(mSaving ? "Save" : "Open", ImVec2(110 * scale, 0))) {
-            std::string n = mName;
-            if (mSaving && !mExt.empty() && lowerExtension(n).empty()) n += mExt.front();
-            chosen = (fs::path(mDir) / n).string();
-            done = true;
-        }
+        if (ImGui::Button(mSaving ? "Save" : "Open", ImVec2(110 * scale, 0))) done = choose(chosen);
+        mark("dialog.ok");
         if (!can) ImGui::EndDisabled();
         ImGui::SameLine();
-        if (ImGui::Button("Cancel", ImVec2(110 * scale, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) mOpen = false;
+        if (ImGui::Button("Cancel", ImVec2(110 * scale, 0)) || (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) && !mNewFolder)) mOpen = false;
+        mark("dialog.cancel");
         if (done) mOpen = false;
         if (!mOpen) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();

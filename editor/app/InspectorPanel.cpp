@@ -80,7 +80,11 @@ void InspectorPanel::draw() {
         return;
     }
     heading();
+    // The heading (and a preset's live preview) stays; the sections scroll under it.
+    ImGui::BeginChild("##sections");
     for (const Section& sec : sectionsFor(s.world(), s.selection.items())) section(sec);
+    if (mUi.probe) mUi.probe->set("inspector.scroll", double(ImGui::GetScrollY()));
+    ImGui::EndChild();
 }
 
 // [SECTION] Sections
@@ -124,6 +128,41 @@ void InspectorPanel::section(const Section& sec) {
 }
 
 // [SECTION] Property widgets
+namespace {
+// A value as a test reads it back (Probe.h): numbers with 6 significant digits.
+std::string probeText(const PropValue& v) {
+    char b[96] = "";
+    if (const float* f = std::get_if<float>(&v)) std::snprintf(b, sizeof b, "%.6g", double(*f));
+    else if (const int* i = std::get_if<int>(&v)) std::snprintf(b, sizeof b, "%d", *i);
+    else if (const uint32_t* u = std::get_if<uint32_t>(&v)) std::snprintf(b, sizeof b, "%u", *u);
+    else if (const bool* x = std::get_if<bool>(&v)) std::snprintf(b, sizeof b, "%s", *x ? "true" : "false");
+    else if (const glm::vec2* a = std::get_if<glm::vec2>(&v)) std::snprintf(b, sizeof b, "%.6g %.6g", double(a->x), double(a->y));
+    else if (const glm::vec3* c = std::get_if<glm::vec3>(&v)) std::snprintf(b, sizeof b, "%.6g %.6g %.6g", double(c->x), double(c->y), double(c->z));
+    else if (const std::string* t = std::get_if<std::string>(&v)) return *t;
+    else return "-";
+    return b;
+}
+bool isOff(const Property& p, const PropValue& v) {
+    if (const int* i = std::get_if<int>(&v)) return float(*i) == p.offValue;
+    if (const float* f = std::get_if<float>(&v)) return *f <= p.offValue;
+    return false;
+}
+}  // namespace
+
+// The value a sentinel turns on at: one that changes nothing drawn where there is one (a layer's
+// count: the rocks it has now; a deposit line: the terrain's lowest point).
+PropValue InspectorPanel::onValue(const Section& s, const Property& p) const {
+    const World& w = mUi.s.world();
+    if (p.type == PropType::Int && !s.objects.empty() && s.objects.front().kind == ObjectKind::Layer) {
+        const int li = w.scene().layerIndex(s.objects.front().id);
+        if (li >= 0 && size_t(li) + 1 < w.table().layerBegin.size())
+            return int(w.table().layerBegin[size_t(li) + 1] - w.table().layerBegin[size_t(li)]);
+        return int(std::max(p.lo, 0.f));
+    }
+    if (p.type == PropType::Float && std::string_view(p.unit) == "m" && w.terrain()) return std::floor(w.terrain()->minHeight());
+    return p.type == PropType::Int ? PropValue(int(std::max(p.lo, p.offValue + 1.f))) : PropValue(std::max(p.lo, 0.f));
+}
+
 bool InspectorPanel::property(const Section& s, const Property& p) {
     Session& ses = mUi.s;
     World& w = ses.world();
@@ -149,11 +188,17 @@ bool InspectorPanel::property(const Section& s, const Property& p) {
     if (animAddr) keyButton(*animAddr);
     ImGui::AlignTextToFramePadding();
     const bool inherited = s.deposit && !f.anySet;
-    if (inherited) ImGui::TextDisabled("%s", p.name);
-    else if (s.deposit) ImGui::TextColored(ImVec4(1.f, 0.72f, 0.35f, 1.f), "%s", p.name);
-    else ImGui::TextUnformatted(p.name);
+    // The designer's name, wrapped in its column (never cut); the key and the help in the tooltip.
+    const std::string label = propertyLabel(p);
+    ImGui::PushTextWrapPos(0.f);
+    if (inherited) ImGui::TextDisabled("%s", label.c_str());
+    else if (s.deposit) ImGui::TextColored(ImVec4(1.f, 0.72f, 0.35f, 1.f), "%s", label.c_str());
+    else ImGui::TextUnformatted(label.c_str());
+    ImGui::PopTextWrapPos();
+    if (mUi.probe) mUi.probe->item("inspector.label." + std::string(p.name), label);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s%s%s%s", p.help, *p.unit ? "\nunit: " : "", p.unit, inherited ? "\n(inherited: set it to override)" : s.deposit ? "\n(set here)" : "");
+        ImGui::SetTooltip("%s (%s)\n%s%s%s%s", label.c_str(), p.name, p.help, *p.unit ? "\nunit: " : "", p.unit,
+                          inherited ? "\n(inherited: set it to override)" : s.deposit ? "\n(set here)" : "");
     ImGui::TableSetColumnIndex(1);
     const bool canReset = (s.deposit && f.anySet) || (p.type == PropType::OptVec3 && f.anySet);
     const float side = (canReset ? ImGui::GetFrameHeight() + 4 : 0.f) + (p.type == PropType::Path ? ImGui::CalcTextSize("...").x + 16 : 0.f);
@@ -168,7 +213,25 @@ bool InspectorPanel::property(const Section& s, const Property& p) {
         return (const char*)fmt;
     };
     const bool bounded = std::isfinite(p.hi - p.lo) && p.hi - p.lo > 0.f && p.hi - p.lo <= 1000.f;
-    switch (p.type) {
+    // A sentinel ("off", "from density"): a check box turns it on (at a value that changes
+    // nothing drawn, where there is one) or off; while off, its word instead of a number.
+    bool off = false;
+    if (p.offWord && !f.mixed) {
+        off = isOff(p, v);
+        bool on = !off;
+        if (ImGui::Checkbox("##on", &on)) {
+            v = on ? onValue(s, p) : (p.type == PropType::Int ? PropValue(int(p.offValue)) : PropValue(p.offValue));
+            changed = true;
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip(off ? "Turn it on" : "Turn it off (%s)", p.offWord);
+        ImGui::SameLine(0, 4);
+        ImGui::SetNextItemWidth(side > 0.f ? -side : -1);
+        if (off) {
+            ImGui::AlignTextToFramePadding();
+            ImGui::TextDisabled("%s", p.offWord);
+        }
+    }
+    if (!off && !changed) switch (p.type) {
         case PropType::Bool: {
             bool b = std::holds_alternative<bool>(v) && std::get<bool>(v);
             if (f.mixed) ImGui::PushItemFlag(ImGuiItemFlags_MixedValue, true);
@@ -270,25 +333,46 @@ bool InspectorPanel::property(const Section& s, const Property& p) {
             break;
         }
     }
+    if (mUi.probe && mUi.probe->active()) mUi.probe->item("inspector." + s.title + "." + p.name, off ? std::string(p.offWord) : probeText(f.mixed ? PropValue{} : v));
+    // The widget's state, before anything else is drawn after it. One gesture, one step: the
+    // frame in which a field closes (Enter after the last keys, in one slow frame) still belongs
+    // to the typing or the drag before it.
+    const bool active = ImGui::IsItemActive(), closedAfterEdit = ImGui::IsItemDeactivatedAfterEdit();
+    const bool gesture = active || ImGui::IsItemDeactivated();
+    const bool fieldHovered = ImGui::IsItemHovered();
+    if (animated) {
+        // A spread track: the value is the track's at the playhead; each rock plays it later or earlier.
+        if (const Track* tr = findTrack(w.scene().timeline, animAddr->str()); tr && tr->spread.field != SpreadField::None) {
+            if (fieldHovered) ImGui::SetTooltip("The track's value at the playhead; its rocks play it with their offsets (a spread over %.3g s)", double(tr->spread.duration));
+            ImGui::TextDisabled("spread: rocks play it with offsets");
+            if (mUi.probe) mUi.probe->item("inspector." + s.title + "." + p.name + ".spread", "spread");
+        }
+    }
     bool applied = false;
     if (changed && animAddr && animated) {
         // An animated property: the change keys it at the playhead (one undo step per drag).
         const Timeline& tl = w.scene().timeline;
-        applied = bool(ses.applyTimeline(withKey(tl, w.scene(), animAddr->str(), snapToFrame(tl, w.time()), v), "Key " + std::string(p.name), ImGui::IsItemActive()));
+        applied = bool(ses.applyTimeline(withKey(tl, w.scene(), animAddr->str(), snapToFrame(tl, w.time()), v), "Key " + std::string(p.name), gesture));
         changed = false;
-        if (!ImGui::IsItemActive()) ses.document().seal();
+        if (!active) ses.document().seal();
     }
+    // A layer's rule re-scatters it (and the layers after it): the edit waits for the next frame,
+    // so this one shows the new value and the busy sign first.
+    const BlockDesc* bd = s.objects.empty() ? nullptr : s.objects.front().desc().block(s.block, p.name);
+    const bool rescatters = bd && bd->scope == Scope::LayerPlacement;
     if (changed) {
         if (s.background) mPending[key] = v;
-        else applied = bool(ses.tryEdit(setField(s, p, v), ImGui::IsItemActive()));
+        else if (rescatters) ses.deferEdit(setField(s, p, v), gesture, "Placing the rocks again...");
+        else applied = bool(ses.tryEdit(setField(s, p, v), gesture));
     }
-    if (ImGui::IsItemDeactivatedAfterEdit() || (changed && !ImGui::IsItemActive())) {
+    if (closedAfterEdit || (changed && !active)) {
         if (s.background) {
             if (auto it = mPending.find(key); it != mPending.end()) {
                 (void)ses.tryEdit(setField(s, p, it->second));
                 mPending.erase(it);
             }
         } else {
+            ses.applyDeferred();
             ses.document().seal();
         }
     }
@@ -318,6 +402,7 @@ void InspectorPanel::keyButton(const Address& a) {
     const ImVec2 p = ImGui::GetCursorScreenPos();
     const bool clicked = ImGui::InvisibleButton("##key", ImVec2(h * 0.8f, h));
     const bool hov = ImGui::IsItemHovered();
+    if (mUi.probe) mUi.probe->item("inspector.key." + target, onKey ? "on key" : ti >= 0 ? "animated" : "");
     const ImVec2 c(p.x + h * 0.4f, p.y + h * 0.5f);
     const ImU32 edge = ti >= 0 ? kAccent : hov ? IM_COL32(230, 230, 230, 255) : IM_COL32(130, 130, 135, 255);
     diamond(ImGui::GetWindowDrawList(), c, h * 0.26f, onKey ? kAccent : 0, edge);

@@ -29,6 +29,7 @@ private:
     void heading();
     void section(const Section& sec);
     bool property(const Section& s, const Property& p);
+    PropValue onValue(const Section& s, const Property& p) const;
     void keyButton(const Address& a);
     void repetitionSection(uint32_t layer);
 

@@ -29,6 +29,7 @@ void OutlinerPanel::sceneObjects() {
         if (!k.sceneLabel || !contains(k.sceneLabel, mFilter)) continue;
         const Address a = Address::of(k.kind);
         if (ImGui::Selectable(k.sceneLabel, s.selection.contains(a))) s.selection.set({a});
+        if (mUi.probe) mUi.probe->item("outliner." + a.str(), k.sceneLabel);
     }
     ImGui::TreePop();
 }
@@ -81,6 +82,7 @@ void OutlinerPanel::layerRow(size_t i, int& moveFrom, int& moveTo) {
         if (mRenameFocus) ImGui::SetKeyboardFocusHere(), mRenameFocus = false;
         ImGui::SetNextItemWidth(-1);
         const bool enter = ImGui::InputText("##rename", &mRenameText, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+        if (mUi.probe) mUi.probe->item("outliner.rename." + a.str(), mRenameText);
         if (enter || ImGui::IsItemDeactivated()) {
             if (!ImGui::IsKeyPressed(key::Escape) && mRenameText != L.name) mUi.run("layer.rename", {id, mRenameText});
             mRenaming = 0;
@@ -94,6 +96,7 @@ void OutlinerPanel::layerRow(size_t i, int& moveFrom, int& moveTo) {
             if (ImGui::IsMouseDoubleClicked(0)) mRenaming = L.id, mRenameText = L.name, mRenameFocus = true;
         }
         if (hidden) ImGui::PopStyleColor();
+        if (mUi.probe) mUi.probe->item("outliner." + a.str(), L.name);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("layers/%u: %zu rocks. Double-click to rename, drag to reorder.", L.id, count);
         if (ImGui::BeginDragDropSource()) {
             int from = int(i);

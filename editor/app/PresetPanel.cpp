@@ -204,6 +204,7 @@ void PresetPanel::draw() {
         auto it = mThumbs.find(p.name);
         if (it != mThumbs.end() && it->second.target) ImGui::Image((ImTextureID)(intptr_t)it->second.target->uiTexture(), sz, ImVec2(0, 1), ImVec2(1, 0));
         else ImGui::Dummy(sz);
+        if (mUi.probe) mUi.probe->item("preset.thumb." + p.name, p.name);
         if (ImGui::IsItemClicked()) {
             mUi.run("select.preset", {p.name});
             mNaming = Naming::None;
@@ -226,7 +227,9 @@ void PresetPanel::draw() {
 }
 
 void PresetPanel::preview(const std::string& name) {
-    const int w = std::max(64, int(ImGui::GetContentRegionAvail().x)), h = int(float(w) * 0.72f);
+    // At most a third of the panel's height: it stays in view over the parameters below it.
+    int w = std::max(64, int(ImGui::GetContentRegionAvail().x)), h = int(float(w) * 0.72f);
+    if (const int most = std::max(48, int(ImGui::GetWindowHeight() * 0.34f)); h > most) h = most, w = std::max(64, int(float(h) / 0.72f));
     if (mSweep) {
         const double t = (mUi.s.clock - mSweepStart) / 2.5;
         mCoverage = float(std::min(t, 1.0));
@@ -254,6 +257,7 @@ void PresetPanel::preview(const std::string& name) {
     ImGui::Image((ImTextureID)(intptr_t)mPreviewTarget->uiTexture(), ImVec2(float(w), float(h)), ImVec2(0, 1), ImVec2(1, 0));
     ImGui::SetCursorScreenPos(at);
     ImGui::InvisibleButton("##turn", ImVec2(float(w), float(h)));
+    if (mUi.probe) mUi.probe->item("preset.preview", name);
     if (ImGui::IsItemActive()) {
         const ImVec2 d = ImGui::GetIO().MouseDelta;
         mYaw -= d.x * 0.01f;

@@ -147,6 +147,11 @@ void TimelinePanel::spreadBar() {
 // [SECTION] Ruler
 void TimelinePanel::ruler(const Geometry& g, ImDrawList* dl) {
     const Timeline& tl = mUi.s.scene().timeline;
+    if (mUi.probe) {
+        // Where a time is on screen: x = x0 + (t - v0) / (v1 - v0) * (x1 - x0), on the ruler's row.
+        mUi.probe->widget("timeline.ruler", ImVec2(g.x0, g.y0), ImVec2(g.x1, g.y0 + g.rulerH));
+        mUi.probe->set("timeline.view", {double(g.v0), double(g.v0 + g.vspan)});
+    }
     const float fps = std::max(tl.fps, 1.f), sc = mUi.scale;
     dl->AddRectFilled(ImVec2(g.x0, g.y0), ImVec2(g.x1, g.y1), IM_COL32(24, 24, 27, 255));
     // The ruler: a tick per frame when they are far enough apart, labelled seconds.

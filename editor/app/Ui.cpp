@@ -44,6 +44,7 @@ bool Ui::menuItem(const std::string& id, const CommandArgs& args, const char* la
     const std::string keys = bindingOf(s, id);
     const bool checked = c->checked && c->checked(s);
     const bool clicked = ImGui::MenuItem(text.c_str(), keys.empty() ? nullptr : keys.c_str(), checked, can);
+    if (probe) probe->item("menu." + id + (args.empty() ? "" : "." + args.front()), text + (keys.empty() ? "" : "\t" + keys));
     tooltip(*c, args);
     return clicked && run(id, args);
 }
@@ -57,6 +58,7 @@ bool Ui::button(const std::string& id, const CommandArgs& args, const char* labe
     ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(0.78f, 0.47f, 0.12f, 0.95f) : ImGui::GetStyleColorVec4(ImGuiCol_Button));
     ImGui::BeginDisabled(!can);
     const bool clicked = small ? ImGui::SmallButton(text.c_str()) : ImGui::Button(text.c_str());
+    if (probe) probe->item("button." + id + (args.empty() ? "" : "." + args.front()), text);
     ImGui::EndDisabled();
     ImGui::PopStyleColor();
     tooltip(*c, args);

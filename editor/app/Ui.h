@@ -9,6 +9,7 @@
 
 #include "../core/Commands.h"
 #include "../core/Session.h"
+#include "Probe.h"
 #include "render/Renderer.h"
 
 namespace scree::editor {
@@ -19,6 +20,7 @@ struct Ui {
     Renderer& renderer;
     float scale = 1.f;
     ImFont* bigFont = nullptr;
+    Probe* probe = nullptr;  // --probe: what each frame shows, for tests with real input
 
     // Runs a command; a refusal goes to the messages.
     bool run(const std::string& id, const CommandArgs& args = {});

@@ -40,8 +40,11 @@ void ViewportPanel::render() {
     if (w < 16 || h < 16) return;
     World& world = s.world();
     if (world.revision() != mSeenRevision) {
+        // The document or the time changed: a quick picture in this frame (the answer to the
+        // edit, the undo, the drag), the full one once it has rested a tenth of a second.
         mSeenRevision = world.revision();
         s.view.dirty = true;
+        s.moved();
         if (!s.view.hiddenLayers.empty()) mHiddenRevision = ~0ull;  // the rows moved: hide them again
     }
     if (mHiddenRevision != s.view.hiddenRevision) {
@@ -57,6 +60,13 @@ void ViewportPanel::render() {
         mUi.renderer.setHiddenRows(hidden);
         s.view.dirty = true;
     }
+    if (mSize != mLastSize) {
+        // A resize (the window, a splitter): quick pictures while it goes on, the full one at
+        // the new size as soon as it stops — never the old picture stretched.
+        mLastSize = mSize;
+        s.view.dirty = true;
+        s.moved();
+    }
     if (!(mLastCamera == s.camera)) {
         mLastCamera = s.camera;
         s.view.dirty = true;
@@ -66,6 +76,7 @@ void ViewportPanel::render() {
     const bool low = moving && s.view.dirty;
     const bool full = !moving && (!mRefined || s.view.dirty);
     if (!low && !full) return;
+    mRendered = low ? 1 : 2;
     const auto t0 = std::chrono::steady_clock::now();
     std::unique_ptr<RenderTarget>& target = low ? mLow : mFull;
     const int tw = low ? std::max(16, int(float(w) * s.prefs.interactiveScale)) : w;
@@ -83,7 +94,10 @@ void ViewportPanel::render() {
     // by pixels here), and no rock under two pixels of the smaller picture.
     opts.lodScale = low ? 0.5f : 1.f;
     opts.minPixels = low ? 2.f : 0.f;
-    opts.keepDepthMaps = mStroke != nullptr;  // a stroke's new rocks cast once it ends
+    // A quick picture keeps the shadow and shelter maps when only their casters changed (a rock
+    // moved, an undo, a stroke's new rocks): rendering them again took ~250 ms of a 300 ms answer
+    // on llvmpipe. The full picture, a tenth of a second after it rests, brings them up to date.
+    opts.keepDepthMaps = low || mStroke != nullptr;
     // Playing: the shelter maps follow an animated direction in 3 degree steps (re-rendering them
     // every frame took a third of a frame on llvmpipe); the paused picture is exact.
     if (low && s.timeline.play.playing) opts.shelterAngleStep = 3.f;
@@ -165,7 +179,9 @@ void ViewportPanel::input() {
             Edit e = mDrag->update(mouse, io.KeyCtrl, s.world(), v);
             if (!std::get<EditBatch>(e.op).edits.empty()) (void)s.tryEdit(e, true);
         } else {
-            s.document().seal();
+            // Let go where it was grabbed: nothing moved, so no step (and no override made).
+            if (mDrag->atStart() && mDrag->applied()) s.document().discardOpen();
+            else if (mDrag->applied()) s.document().seal();
             mDrag.reset();
         }
         return;
@@ -197,7 +213,8 @@ void ViewportPanel::selectAt(glm::vec2 mouse) {
         if (hit->hit && pickable(hit->address)) s.selection.apply({hit->address}, mode);
         else if (mode == SelectMode::Replace) s.selection.clear();
     }
-    s.view.dirty = true;  // the id pass used the renderer's frame state
+    // No new picture: the selection is drawn over the one shown (its outline, the gizmo), so it
+    // shows in the frame of the click.
 }
 
 void ViewportPanel::draw() {
@@ -207,12 +224,14 @@ void ViewportPanel::draw() {
     mPos = glm::vec2(pos.x, pos.y);
     mSize = glm::vec2(size.x, size.y);
     s.view.size = mSize;
+    mRendered = 0;
     input();
     render();
     ImDrawList* dl = ImGui::GetWindowDrawList();
     if (mShown) dl->AddImage((ImTextureID)(intptr_t)mShown->uiTexture(), pos, ImVec2(pos.x + size.x, pos.y + size.y), ImVec2(0, 1), ImVec2(1, 0));  // GL rows run bottom-up
     drawRockOverlay(dl);
     drawHighlights(dl);
+    mGizmoDrawn = false;
     if (s.view.tool == Tool::Select) drawGizmo(dl);
     drawBrushCursor(dl);
     if (mBoxing) {
@@ -222,6 +241,49 @@ void ViewportPanel::draw() {
     }
     drawToolbar();
     drawInfo(dl);
+    if (mUi.probe && mUi.probe->active()) probe();
+}
+
+// What a test driving the window needs to find and to see (Probe.h).
+void ViewportPanel::probe() {
+    Probe& p = *mUi.probe;
+    const Session& s = mUi.s;
+    p.set("viewport.outlines", double(mOutlinesDrawn));
+    p.set("viewport.rendered", std::string(mRendered == 0 ? "none" : mRendered == 1 ? "quick" : "full"));
+    p.set("viewport.boxing", mBoxing);
+    p.set("viewport.dragging", mDrag.has_value());
+    p.set("gizmo.mode", std::string(s.view.gizmo == GizmoMode::Translate ? "move" : s.view.gizmo == GizmoMode::Rotate ? "rotate" : "scale"));
+    p.set("gizmo.drawn", mGizmoDrawn);
+    // The nearest rocks of each layer (and hand-placed ones) whose centre is well inside the view:
+    // where a test clicks to pick one.
+    const World& w = s.world();
+    const InstanceTable& t = w.table();
+    const glm::vec3 eye = s.camera.eye();
+    auto nearest = [&](size_t begin, size_t end, const std::string& key) {
+        std::vector<std::pair<float, size_t>> rows;
+        for (size_t r = begin; r < end; ++r) {
+            bool front = false;
+            const glm::vec2 q = project(glm::vec3(t.model[r][3]), &front);
+            if (front && q.x > 40 && q.y > 60 && q.x < mSize.x - 40 && q.y < mSize.y - 40) rows.push_back({glm::length(glm::vec3(t.model[r][3]) - eye), r});
+        }
+        std::sort(rows.begin(), rows.end());
+        for (size_t i = 0; i < rows.size() && i < 6; ++i) {
+            const glm::vec2 q = project(glm::vec3(t.model[rows[i].second][3]));
+            p.append("rocks." + key, "{\"address\":\"" + w.addressOf(rows[i].second).str() + "\",\"x\":" + std::to_string(mPos.x + q.x) + ",\"y\":" +
+                                        std::to_string(mPos.y + q.y) + "}");
+        }
+    };
+    nearest(0, t.placed, "placed");
+    for (size_t i = 0; i + 1 < t.layerBegin.size(); ++i) nearest(t.layerBegin[i], t.layerBegin[i + 1], "layer_" + std::to_string(w.scene().layers[i].id));
+    if (!mGizmoDrawn) return;
+    const GizmoView v = gizmoView();
+    const GizmoFrame f = gizmoFrame(s.world(), s.selection.rocks(), s.view.local, v);
+    static const char* names[] = {"x", "y", "z", "xy", "xz", "yz", "ground", "rx", "ry", "rz", "sx", "sy", "sz", "s"};
+    for (const char* n : names) {
+        const Handle h = handleNamed(n);
+        const glm::vec2 q = handlePoint(h, f, v);
+        if (hitGizmo(s.view.gizmo, f, v, q) == h) p.set(std::string("gizmo.handles.") + n, {double(mPos.x + q.x), double(mPos.y + q.y)});
+    }
 }
 
 // [SECTION] Outlines
@@ -261,6 +323,7 @@ std::vector<ImVec2> ViewportPanel::rockOutline(const glm::mat4& M) const {
 void ViewportPanel::drawHighlights(ImDrawList* dl) {
     const World& w = mUi.s.world();
     int drawn = 0;
+    mOutlinesDrawn = 0;
     for (const Address& a : mUi.s.selection.items()) {
         if (!isRock(a) || ++drawn > 4000) continue;
         const long r = w.rowOf(a);
@@ -269,16 +332,19 @@ void ViewportPanel::drawHighlights(ImDrawList* dl) {
         if (line.empty()) continue;
         dl->AddPolyline(line.data(), int(line.size()), IM_COL32(20, 12, 0, 200), ImDrawFlags_Closed, 4.f * mUi.scale);
         dl->AddPolyline(line.data(), int(line.size()), kAccent, ImDrawFlags_Closed, 2.f * mUi.scale);
+        ++mOutlinesDrawn;
     }
 }
 
 // [SECTION] Gizmo
 void ViewportPanel::drawGizmo(ImDrawList* dl) {
     const Session& s = mUi.s;
+    mGizmoDrawn = false;
     if (s.selection.rocks().empty()) return;
     const GizmoView v = gizmoView();
     GizmoFrame f = gizmoFrame(s.world(), s.selection.rocks(), s.view.local, v);
     if (!f.valid) return;
+    mGizmoDrawn = true;
     if (mDrag) {
         f.axes = mDrag->frame().axes;
         if (s.view.gizmo == GizmoMode::Rotate) f.pivot = mDrag->frame().pivot;

@@ -68,6 +68,7 @@ private:
     void drawGizmo(ImDrawList* dl);
     void drawToolbar();
     void drawInfo(ImDrawList* dl);
+    void probe();
     std::vector<ImVec2> rockOutline(const glm::mat4& model) const;  // a rock's silhouette hull, window pixels
     // [Brushes]
     bool groundUnder(glm::vec2 mouse, glm::vec3& at) const;
@@ -82,7 +83,7 @@ private:
     RepetitionCache& mRepetition;
     std::unique_ptr<RenderTarget> mFull, mLow;
     RenderTarget* mShown = nullptr;
-    glm::vec2 mPos{0.f}, mSize{0.f}, mMouse{0.f}, mPressAt{0.f};
+    glm::vec2 mPos{0.f}, mSize{0.f}, mMouse{0.f}, mPressAt{0.f}, mLastSize{0.f};
     bool mHovered = false, mRefined = false, mLowShown = false;
     bool mPressing = false, mBoxing = false, mNavigating = false;
     uint64_t mSeenRevision = 0, mHiddenRevision = ~0ull;
@@ -90,6 +91,9 @@ private:
     double mRenderMs = 0.0;
     long mRenders = 0;
     FrameStats mStats;
+    int mOutlinesDrawn = 0;
+    int mRendered = 0;  // this frame: 0 no picture drawn, 1 the quick one, 2 the full one
+    bool mGizmoDrawn = false;
     // The gizmo
     Handle mHover = Handle::None;
     std::optional<GizmoDrag> mDrag;

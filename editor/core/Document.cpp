@@ -61,10 +61,37 @@ void Document::pushed(bool merged) {
 Status Document::apply(const Edit& e, bool merge) {
     Result<Edit> inverse = mWorld->apply(e);
     if (!inverse) return inverse.takeError();
+    if (!merge && changesNothing(e, *inverse)) return okStatus();  // the value it had: no step
     const size_t before = mHistory.undoSteps().size();
     mHistory.push(e, std::move(*inverse), merge);
     pushed(mHistory.undoSteps().size() == before);
     return okStatus();
+}
+
+void Document::seal() {
+    const bool open = mHistory.open();
+    mHistory.seal();
+    if (!open) return;
+    // The document before the step (its inverse applied to a copy) and after, as their files.
+    const History::Step& step = mHistory.undoSteps().back();
+    Scene before = mWorld->scene();
+    PresetLibrary presets = mWorld->presets();
+    if (!applyEdit(before, &presets, step.inverse)) return;
+    if (serializeScene(before) != serializeScene(mWorld->scene())) return;
+    for (size_t i = 0; i < presets.size(); ++i)
+        if (presets.presets()[i].origin != PresetOrigin::Builtin &&
+            (!mWorld->presets().find(presets.presets()[i].name) || serializePreset(presets.presets()[i]) != serializePreset(*mWorld->presets().find(presets.presets()[i].name))))
+            return;
+    if (presets.size() != mWorld->presets().size()) return;
+    discardOpen(true);
+}
+
+void Document::discardOpen(bool sealed) {
+    if (!sealed && !mHistory.open()) return;
+    mHistory.seal();
+    if (!mHistory.canUndo() || !undo()) return;
+    mHistory.dropRedo();
+    mRedoStates.pop_back();
 }
 
 Status Document::applyGrouped(const Edit& e, const std::string& label) {
@@ -218,12 +245,17 @@ std::string Document::recoveryPathFor(const std::string& scenePath) {
 
 std::string Document::recoveryPath() const { return recoveryPathFor(mPath); }
 
-Status Document::autosave() {
-    if (!dirty()) return okStatus();
+Status Document::autosave(bool* wrote) {
+    if (wrote) *wrote = false;
+    // Nothing unsaved, or nothing new since the last autosave: no write.
+    if (!dirty() || mState == mAutosavedState) return okStatus();
     const std::string p = recoveryPath();
     std::error_code ec;
     fs::create_directories(fs::path(p).parent_path(), ec);
-    return writeFileAtomic(p, serializeScene(forFile(mWorld->scene())));
+    if (Status s = writeFileAtomic(p, serializeScene(forFile(mWorld->scene()))); !s) return s;
+    mAutosavedState = mState;
+    if (wrote) *wrote = true;
+    return okStatus();
 }
 
 void Document::removeRecovery() const {

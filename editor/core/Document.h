@@ -41,7 +41,11 @@ public:
     // Applies an edit as part of a group that is one undo step (a brush stroke's dabs); seal()
     // ends the group.
     Status applyGrouped(const Edit& e, const std::string& label);
-    void seal() { mHistory.seal(); }  // the end of a drag or a stroke
+    // The end of a drag or a stroke. A step that changed nothing in the end (a drag back to
+    // where it began) is no step: undone and forgotten, the document as clean as before.
+    void seal();
+    // The open step (a drag) undone and forgotten: the gizmo let go where it was grabbed.
+    void discardOpen(bool sealed = false);
     Status undo();
     Status redo();
     // Undoes or redoes until `undoCount` steps are done (the history panel's click).
@@ -61,7 +65,8 @@ public:
 
     // Recovery: the file autosave writes, and whether one is waiting from a crashed session.
     std::string recoveryPath() const;
-    Status autosave();                                  // writes the recovery file (atomic) when dirty
+    // Writes the recovery file (atomic) when there are unsaved changes it does not hold yet.
+    Status autosave(bool* wrote = nullptr);
     void removeRecovery() const;
     static std::string recoveryPathFor(const std::string& scenePath);
     static bool hasRecovery(const std::string& scenePath);  // a recovery file newer than the scene
@@ -89,7 +94,7 @@ private:
     std::unique_ptr<World> mWorld;
     History mHistory;
     std::string mPath;
-    uint64_t mState = 0, mSavedState = 0, mNextState = 1;
+    uint64_t mState = 0, mSavedState = 0, mNextState = 1, mAutosavedState = 0;
     std::vector<uint64_t> mUndoStates, mRedoStates;  // the state after each step
     std::unique_ptr<Job> mJob;
     void pushed(bool merged);

@@ -253,7 +253,8 @@ Edit GizmoDrag::update(glm::vec2 mouse, bool snap, const World& w, const GizmoVi
         fields = posefield::kScale | (h == Handle::SUniform && n > 1 ? posefield::kPosition : 0u);
     }
     // Where it began, before anything moved: no edit (a click on a handle changes nothing).
-    if (poses == mStart && !mApplied) return none;
+    mAtStart = poses == mStart;
+    if (mAtStart && !mApplied) return none;
     mApplied = true;
     return setPoses(w, poses, label, fields);
 }

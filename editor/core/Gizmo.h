@@ -61,6 +61,9 @@ public:
     Edit update(glm::vec2 mouse, bool snap, const World& w, const GizmoView& v);
     Handle handle() const { return mHandle; }
     const GizmoFrame& frame() const { return mFrame; }  // the pivot and axes as the drag began
+    // The last update gave the poses the drag began with (let go where it was grabbed: no step).
+    bool atStart() const { return mAtStart; }
+    bool applied() const { return mApplied; }  // some frame's edit moved the rocks
 
 private:
     Handle mHandle;
@@ -70,6 +73,7 @@ private:
     glm::vec2 mMouse0{0.f};
     float mT0 = 0.f;
     bool mApplied = false;  // an edit has moved the rocks
+    bool mAtStart = true;
 };
 
 }  // namespace scree::editor

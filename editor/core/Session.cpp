@@ -87,6 +87,8 @@ Status Session::openDocument(const std::string& path, bool offerRecovery, bool r
     prefs.addRecent(path);
     savePreferences();
     message("Opened " + path);
+    if (s.version < kSceneVersion)
+        message(path + ": a version " + std::to_string(s.version) + " level; saving it writes version " + std::to_string(kSceneVersion) + " (older Scree versions cannot read that)");
     ui.recoveryOffered = offerRecovery && Document::hasRecovery(path);
     if (ui.recoveryOffered) {
         ui.offerRecovery = true;
@@ -201,16 +203,18 @@ void Session::autosaveTick(double dt) {
     mAutosaveClock += dt;
     if (prefs.autosaveSeconds <= 0.f || mAutosaveClock < prefs.autosaveSeconds) return;
     mAutosaveClock = 0.0;
-    if (!mDoc->dirty()) return;
-    if (Status s = mDoc->autosave(); !s) message("autosave: " + s.error(), true);
-    else message("Autosaved to " + mDoc->recoveryPath());
+    bool wrote = false;
+    if (Status s = mDoc->autosave(&wrote); !s) message("autosave: " + s.error(), true);
+    else if (wrote) message("Autosaved to " + mDoc->recoveryPath());
 }
 
 Status Session::autosaveNow() {
     mAutosaveClock = 0.0;
-    Status s = mDoc->autosave();
+    bool wrote = false;
+    Status s = mDoc->autosave(&wrote);
     if (!s) message("autosave: " + s.error(), true);
-    else message("Autosaved to " + mDoc->recoveryPath());
+    else if (wrote) message("Autosaved to " + mDoc->recoveryPath());
+    else status(mDoc->dirty() ? "The autosave is up to date" : "Nothing unsaved to autosave");
     return s;
 }
 
@@ -230,12 +234,66 @@ void Session::savePreferences() {
 
 // [SECTION] Edits
 Status Session::tryEdit(const Edit& e, bool merge) {
-    Status s = Document::needsBackground(e) ? mDoc->applyInBackground(e) : mDoc->apply(e, merge);
-    if (!s) message(s.error(), true);
+    // The rocks of each layer before: an edit of one layer (a rock moved, a rule) can make room
+    // for rocks of later layers, or take it; said in the status, never silently.
+    auto counts = [&] {
+        std::vector<std::pair<uint32_t, size_t>> c;
+        const InstanceTable& t = world().table();
+        for (size_t i = 0; i < scene().layers.size() && i + 1 < t.layerBegin.size(); ++i) c.push_back({scene().layers[i].id, t.layerBegin[i + 1] - t.layerBegin[i]});
+        return c;
+    };
+    const bool background = Document::needsBackground(e);
+    // A drag's frames count from where the drag began.
+    if (!background && !(merge && mDoc->history().wouldMerge(e))) mLayerCounts = counts();
+    const std::vector<std::pair<uint32_t, size_t>>& before = mLayerCounts;
+    Status s = background ? mDoc->applyInBackground(e) : mDoc->apply(e, merge);
+    if (!s) {
+        const bool again = mRefusal.text == s.error() && frames - mRefusal.frame <= 2;
+        mRefusal = {s.error(), frames};
+        if (again) status(s.error());
+        else message(s.error(), true);
+        return s;
+    }
+    mRefusal = {};
+    if (background) return s;
+    std::vector<Address> targets;
+    editTargets(e, targets);
+    std::string said;
+    for (const auto& [id, n] : counts()) {
+        const bool edited = std::any_of(targets.begin(), targets.end(), [&](const Address& a) {
+            return (a.kind == ObjectKind::Layer || a.kind == ObjectKind::LayerInstance) && a.id == id;
+        });
+        const auto was = std::find_if(before.begin(), before.end(), [&](const auto& b) { return b.first == id; });
+        if (edited || was == before.end() || was->second == n) continue;
+        const int li = scene().layerIndex(id);
+        const std::string name = li >= 0 ? scene().layers[size_t(li)].name : std::string("rocks");
+        if (n > was->second) said += (said.empty() ? "" : "; ") + std::to_string(n - was->second) + " " + name + " placed where it was";
+        else said += (said.empty() ? "" : "; ") + std::to_string(was->second - n) + " " + name + " removed (no room now)";
+    }
+    if (!said.empty()) status(said);
     return s;
 }
 
+void Session::deferEdit(Edit e, bool merge, std::string what) {
+    if (mDeferred && !(merge && sameTargets(mDeferred->edit, e))) (void)applyDeferred();  // another edit: the waiting one first
+    mDeferred = Deferred{std::move(e), merge};
+    mBusy = std::move(what);
+}
+
+bool Session::applyDeferred() {
+    if (!mDeferred) {
+        mBusy.clear();
+        return false;
+    }
+    Deferred d = std::move(*mDeferred);
+    mDeferred.reset();
+    (void)tryEdit(d.edit, d.merge);
+    mBusy.clear();
+    return true;
+}
+
 void Session::undo() {
+    if (mDeferred) applyDeferred(), mDoc->seal();
     if (view.interacting || !mDoc->history().canUndo()) return;
     const std::string label = mDoc->history().undoSteps().back().forward.label;
     if (Status s = mDoc->undo(); !s) message(s.error(), true);
@@ -263,8 +321,8 @@ Status Session::jumpTo(size_t undoCount) {
 
 // [SECTION] View
 void Session::frameSelection() {
-    Bounds b = boundsOf(world(), selection.items());
-    if (!b.valid) b = worldBounds(world());
+    const Bounds b = boundsOf(world(), selection.items());
+    if (!b.valid) return frameAll();  // nothing to frame: as Home frames the level, exactly
     camera.frame(b.center, b.radius);
 }
 

@@ -75,6 +75,7 @@ public:
     bool scripted = false;   // --script: no preferences written, messages on stdout
     bool quit = false;
     double clock = 0.0;      // seconds since the start (the script's fixed steps)
+    uint64_t frames = 0;     // frames drawn (the frame loop counts them)
 
     struct View {
         GizmoMode gizmo = GizmoMode::Translate;
@@ -162,6 +163,13 @@ public:
     void redo();
     Status jumpTo(size_t undoCount);
 
+    // Long work on this thread (a layer re-scattered while its rule is dragged): the edit waits
+    // for the next frame, so that the frame in between shows the new value and a busy sign
+    // (busyText) before the work holds the window. A newer edit replaces one still waiting.
+    void deferEdit(Edit e, bool merge, std::string what);
+    bool applyDeferred();  // at the start of a frame; true when an edit ran
+    const std::string& busyText() const { return mBusy; }
+
     // [SECTION] View
     void frameSelection();
     void frameAll();
@@ -198,6 +206,17 @@ private:
     std::string mStatus;
     double mStatusUntil = 0.0;
     double mAutosaveClock = 0.0;
+    struct Deferred {
+        Edit edit;
+        bool merge = false;
+    };
+    std::optional<Deferred> mDeferred;
+    // The last refused edit: the same refusal again within two frames (a drag or typing over a
+    // value out of range, one refusal per frame) is the same answer, logged once.
+    struct Refusal { std::string text; uint64_t frame = 0; };
+    Refusal mRefusal;
+    std::string mBusy;
+    std::vector<std::pair<uint32_t, size_t>> mLayerCounts;  // each layer's rocks before the edit (or drag)
     uint64_t mSaves = 0;
 };
 

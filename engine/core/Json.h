@@ -21,7 +21,10 @@
 namespace scree {
 
 using Json = nlohmann::json;
-using OrderedJson = nlohmann::ordered_json;
+// What the writers build: keys in the order written, and numbers as the floats the documents
+// hold, so that each is written as the shortest text that reads back to the same float ("0.3",
+// not "0.30000001192092896"): a load and a save change no number nobody touched.
+using OrderedJson = nlohmann::basic_json<nlohmann::ordered_map, std::vector, std::string, bool, std::int64_t, std::uint64_t, float>;
 
 struct JsonErrors {
     std::string file;

@@ -189,4 +189,12 @@ void copyProperties(const PropertyTable& table, const void* from, void* to) {
         });
 }
 
+std::string propertyLabel(const Property& p) {
+    if (p.label) return p.label;
+    std::string out;
+    for (const char* c = p.name; *c; ++c) out += *c == '_' ? ' ' : *c;
+    if (!out.empty() && out[0] >= 'a' && out[0] <= 'z') out[0] = char(out[0] - 'a' + 'A');
+    return out;
+}
+
 }  // namespace scree

@@ -71,9 +71,26 @@ struct Property {
     std::span<const EnumName> enums = {};
     uint8_t flags = 0;
     const char* help = "";         // one line for the inspector's tooltip
+    const char* label = nullptr;   // a designer's name ("Deposit line"); null: made from the name
+    const char* offWord = nullptr; // a sentinel shown as a word ("off", "from density"), with its value:
+    float offValue = 0.f;          // a Float at or below it, an Int equal to it
 
     bool animatable() const { return interp != Interp::None; }
 };
+
+// A table row with a label of its own, or with a sentinel value shown as a word.
+inline Property labelled(Property p, const char* label) {
+    p.label = label;
+    return p;
+}
+inline Property withOff(Property p, float value, const char* word) {
+    p.offValue = value;
+    p.offWord = word;
+    return p;
+}
+// The name a designer reads: the label, or the key made readable ("specular_deposit_strength"
+// -> "Specular deposit strength").
+std::string propertyLabel(const Property& p);
 
 // The accessor of a table row: SCREE_FIELD(Sun, intensity) is a function from a Sun* (as void*) to
 // its `intensity` field.

@@ -42,7 +42,9 @@ const Property kDeposit[] = {
     P("shelter", Float, shelter, 0.f, 1.f, "", Linear, G, "How much a surface hidden from the direction loses its deposit"),
     P("texture_offset", Vec2, textureOffset, -1e6f, 1e6f, "tiles", Linear, G, "Offset of the deposit texture"),
     P("texture_rotation", Float, textureRotation, -3600.f, 3600.f, "deg", Linear, 0, "Rotation of the deposit texture"),
-    P("line", Float, line, -1e6f, 1e6f, "m", Linear, G, "Deposit line: no deposit below this height (a snow line); animate it down for snow settling from the peaks"),
+    withOff(labelled(P("line", Float, line, -1e6f, 1e6f, "m", Linear, G, "Deposit line: no deposit below this height (a snow line); animate it down for snow settling from the peaks"),
+                     "Deposit line"),
+            -1e5f, "off"),
     P("line_band", Float, lineBand, 0.01f, 1e4f, "m", Linear, G, "Height over which the deposit fades in above the line"),
 };
 #undef P

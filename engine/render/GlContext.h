@@ -16,6 +16,7 @@
 #include <string>
 
 #include "core/Result.h"
+#include "core/WindowEvent.h"
 
 namespace scree {
 
@@ -47,10 +48,11 @@ public:
     virtual void setTitle(const std::string&) {}
     virtual float contentScale() const { return 1.f; }  // the monitor's DPI scale (1 on a 96-dpi screen)
     virtual void setSize(int, int) {}
-    // Every key press and release as it happens (key, action: 1 press, 0 release, 2 repeat; mods:
-    // 1 Shift, 2 Ctrl, 4 Alt), GLFW's codes: a press and its release within one frame (a quick
-    // tap) are both seen. Install before a UI backend that chains key callbacks (Dear ImGui's).
-    virtual void setKeyListener(std::function<void(int key, int action, int mods)>) {}
+    // Every input event of the window as it happens, with its time (core/WindowEvent.h): key
+    // presses and releases, characters, buttons, moves, the wheel, the pointer entering and
+    // leaving, focus. The listener gets them all; the UI is fed from it (nothing else is
+    // installed on the window), so a press and its release within one frame are both seen.
+    virtual void setInputListener(std::function<void(const WindowEvent&)>) {}
     static double seconds();  // a monotonic clock
 
     const std::string& renderer() const { return mRenderer; }  // GL_RENDERER

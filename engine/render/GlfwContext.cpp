@@ -42,15 +42,31 @@ public:
         return std::max(x, y);
     }
     void setSize(int w, int h) override { glfwSetWindowSize(mWindow, w, h); }
-    void setKeyListener(std::function<void(int, int, int)> f) override {
-        mKeys = std::move(f);
+    void setInputListener(std::function<void(const WindowEvent&)> f) override {
+        mInput = std::move(f);
         glfwSetWindowUserPointer(mWindow, this);
         glfwSetKeyCallback(mWindow, [](GLFWwindow* w, int key, int, int action, int mods) {
-            auto* self = static_cast<GlfwContext*>(glfwGetWindowUserPointer(w));
-            if (self && self->mKeys) self->mKeys(key, action, mods);
+            send(w, {.type = WindowEvent::Type::Key, .code = key, .action = action, .mods = mods});
+        });
+        glfwSetCharCallback(mWindow, [](GLFWwindow* w, unsigned c) { send(w, {.type = WindowEvent::Type::Char, .codepoint = c}); });
+        glfwSetMouseButtonCallback(mWindow, [](GLFWwindow* w, int button, int action, int mods) {
+            send(w, {.type = WindowEvent::Type::Button, .code = button, .action = action, .mods = mods});
+        });
+        glfwSetCursorPosCallback(mWindow, [](GLFWwindow* w, double x, double y) { send(w, {.type = WindowEvent::Type::Move, .x = x, .y = y}); });
+        glfwSetScrollCallback(mWindow, [](GLFWwindow* w, double x, double y) { send(w, {.type = WindowEvent::Type::Scroll, .x = x, .y = y}); });
+        glfwSetCursorEnterCallback(mWindow, [](GLFWwindow* w, int entered) {
+            send(w, {.type = entered ? WindowEvent::Type::Enter : WindowEvent::Type::Leave});
+        });
+        glfwSetWindowFocusCallback(mWindow, [](GLFWwindow* w, int focused) {
+            send(w, {.type = focused ? WindowEvent::Type::Focus : WindowEvent::Type::Blur});
         });
     }
-    std::function<void(int, int, int)> mKeys;
+    static void send(GLFWwindow* w, WindowEvent e) {
+        auto* self = static_cast<GlfwContext*>(glfwGetWindowUserPointer(w));
+        e.time = GlContext::seconds();
+        if (self && self->mInput) self->mInput(e);
+    }
+    std::function<void(const WindowEvent&)> mInput;
     GLFWwindow* mWindow = nullptr;
     using GlContext::queryCurrent;
 };

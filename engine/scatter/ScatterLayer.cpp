@@ -27,7 +27,7 @@ const Property kLayer[] = {
     L("name", String, name, 0.f, 0.f, "", prop::kRequired, "Unique in the scene"),
     L("asset", String, asset, 0.f, 0.f, "", 0, "The asset placed"),
     L("seed", UInt, seed, 0.f, 0.f, "", 0, "Another seed, another layout; no other layer changes"),
-    L("count", Int, count, 0.f, float(kMaxScatterInstances), "", 0, "An exact number of instances (instead of a density)"),
+    withOff(L("count", Int, count, 0.f, float(kMaxScatterInstances), "", 0, "An exact number of instances (instead of a density)"), -1.f, "from density"),
     L("density", Float, density, 0.f, 1e6f, "1/100 m²", 0, "Instances per 100 m² where the mask is 1"),
     L("density_mask", Path, densityMask, 0.f, 0.f, "", prop::kSkipIfEmpty, "Grey image over the terrain square; multiplies the density"),
     L("spacing", Float, spacing, 1e-3f, 1e4f, "m", 0, "Minimum distance between this layer's instances"),

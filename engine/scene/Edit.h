@@ -142,6 +142,10 @@ const Track* findTrack(const Timeline& t, const std::string& target);
 // Who names preset `name` ("layers/1/deposit/preset"); empty when nobody does.
 std::string presetUser(const Scene& scene, const std::string& name);
 
+// Whether an edit changed nothing: a set to the value the property had (its inverse sets the
+// same value), or a batch of such sets.
+bool changesNothing(const Edit& forward, const Edit& inverse);
+
 // Whether two edits set the same properties (a SetProperty of one address, or batches of such sets
 // over the same addresses in the same order): what may merge into one undo step.
 bool sameTargets(const Edit& a, const Edit& b);
@@ -170,8 +174,15 @@ public:
     bool canRedo() const { return !mRedo.empty(); }
     Status undo(const Apply& apply);
     Status redo(const Apply& apply);
+    // Whether push(forward, inverse, true) would join the last step (a drag's next frame).
+    bool wouldMerge(const Edit& forward) const;
+    bool open() const { return !mUndo.empty() && (mUndo.back().mergeable || mUndo.back().group); }
     // Closes the open merge: the next push starts a new step (the end of a drag).
     void seal();
+    // Forgets the last redo step (an undone step that changed nothing, dropped).
+    void dropRedo() {
+        if (!mRedo.empty()) mRedo.pop_back();
+    }
     const std::vector<Step>& undoSteps() const { return mUndo; }  // oldest first
     const std::vector<Step>& redoSteps() const { return mRedo; }  // the next redo last
     void clear();

@@ -28,6 +28,24 @@ bool sameKey(const Edit& a, const Edit& b) {
 }
 }  // namespace
 
+bool History::wouldMerge(const Edit& forward) const {
+    if (mUndo.empty() || !mUndo.back().mergeable) return false;
+    return sameTargets(mUndo.back().forward, forward) || (keyEdits(mUndo.back().forward) && keyEdits(forward));
+}
+
+bool changesNothing(const Edit& forward, const Edit& inverse) {
+    std::vector<Edit> f, i;
+    flatten(forward, f);
+    flatten(inverse, i);
+    if (f.empty() || f.size() != i.size()) return false;
+    for (size_t k = 0; k < f.size(); ++k) {
+        const auto* a = std::get_if<SetProperty>(&f[k].op);
+        const auto* b = std::get_if<SetProperty>(&i[f.size() - 1 - k].op);  // a batch's inverse runs backwards
+        if (!a || !b || !(a->address == b->address) || !(a->value == b->value)) return false;
+    }
+    return true;
+}
+
 void History::push(Edit forward, Edit inverse, bool merge) {
     mRedo.clear();
     if (merge && !mUndo.empty() && mUndo.back().mergeable) {

@@ -79,10 +79,16 @@ variant("unknown_field.json", "$.sun.colour: unknown field", lambda d: d["sun"].
 variant("duplicate_id.json", "duplicate id", lambda d: d["instances"][1].update(id=d["instances"][0]["id"]))
 
 # NaN / Inf (JSON has no NaN; literals and overflowing numbers must both be refused).
-case("nan_literal.json", good_text.replace('"exposure": 1.0', '"exposure": NaN'), "invalid JSON")
-case("inf_literal.json", good_text.replace('"exposure": 1.0', '"exposure": -Infinity'), "invalid JSON")
-case("inf_number.json", good_text.replace('"exposure": 1.0', '"exposure": 1e999'), "number overflow")
-case("inf_position.json", good_text.replace('"position": [\n    0,', '"position": [\n    1e400,', 1), "number overflow")
+def replaced(text, old, new):
+    """text with its first `old` replaced; a pattern the scene no longer holds is an error here,
+    not a case that silently tests nothing."""
+    assert old in text, "generate.py: %r is not in the default scene any more" % old
+    return text.replace(old, new, 1)
+
+case("nan_literal.json", replaced(good_text, '"exposure": 1.0', '"exposure": NaN'), "invalid JSON")
+case("inf_literal.json", replaced(good_text, '"exposure": 1.0', '"exposure": -Infinity'), "invalid JSON")
+case("inf_number.json", replaced(good_text, '"exposure": 1.0', '"exposure": 1e999'), "number overflow")
+case("inf_position.json", replaced(good_text, '"position": [\n    0.0,', '"position": [\n    1e400,'), "number overflow")
 
 # Absurd values.
 variant("huge_heightfield.json", "$.terrain.resolution: value 1000000 is outside the allowed range", lambda d: d["terrain"].update(resolution=1000000))
