@@ -125,8 +125,8 @@ TEST(Edit, EveryKindHasAnInverseThatRestoresTheDocument) {
         setProperty(Address::scattered(layer, 30).with("deleted"), true),  // two more records
         setProperty(Address::scattered(layer, 45).with("scale"), glm::vec3(1.5f)),
         Edit{EraseOverride{layer, 30}, "Release"},  // the middle one: undo puts it back in its place
-        addInstance(s, Instance{.position = {1.f, 2.f, 3.f}}),
-        addLayer(s, ScatterLayer{.name = "new"}),
+        addInstance(s, [] { Instance i; i.position = {1.f, 2.f, 3.f}; return i; }()),
+        addLayer(s, [] { ScatterLayer l; l.name = "new"; return l; }()),
         Edit{MoveLayer{layer, 2}, "Move"},
         setProperty(*parseAddress("cameras/main/name"), std::string("hero")),
         setProperty(*parseAddress("presets/moss/coverage"), 0.1f),

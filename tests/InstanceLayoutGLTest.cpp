@@ -72,7 +72,7 @@ TEST(InstanceLayout, EveryGpuParameterHasOneSlotAndNoTwoFieldsShareAComponent) {
     std::set<int> params;
     std::set<std::pair<int, int>> used;
     for (const gpu::GpuField& f : L.fields()) {
-        if (f.param >= 0) EXPECT_TRUE(params.insert(f.param).second) << f.name << " twice";
+        if (f.param >= 0) { EXPECT_TRUE(params.insert(f.param).second) << f.name << " twice"; }
         EXPECT_GE(f.components, 1);
         EXPECT_LE(f.offset + f.components, 4) << f.name << " runs past its group";
         EXPECT_LT(f.group, L.groupCount());

@@ -359,7 +359,7 @@ TEST(Variation, EachJitterActsOnItsOwnFieldWithinItsRange) {
         for (const Property& q : depositProperties().properties) {
             bool ok = false;
             for (const char* a : allowed) ok |= std::string_view(a) == q.name;
-            if (!ok) EXPECT_TRUE(sameValue(getValue(q, &p), getValue(q, &base))) << q.name << " moved";
+            if (!ok) { EXPECT_TRUE(sameValue(getValue(q, &p), getValue(q, &base))) << q.name << " moved"; }
         }
     };
     int hueMoved = 0, valueMoved = 0, covMoved = 0;

@@ -30,13 +30,14 @@ TEST(Property, EveryTableHasUniqueNamesAndSaneRows) {
         std::set<std::string> names;
         for (const Property& p : t->properties) {
             EXPECT_TRUE(names.insert(p.name).second) << p.name << " twice";
-            if (p.type == PropType::Enum) EXPECT_GE(p.enums.size(), 2u) << p.name;
-            if (p.type == PropType::Float || p.type == PropType::Int) EXPECT_LE(p.lo, p.hi) << p.name;
+            if (p.type == PropType::Enum) { EXPECT_GE(p.enums.size(), 2u) << p.name; }
+            if (p.type == PropType::Float || p.type == PropType::Int) { EXPECT_LE(p.lo, p.hi) << p.name; }
             // The default of a ranged number lies in its range.
-            if (p.type == PropType::Float && !(t->kind == std::string("layer") && std::string(p.name) == "count"))
+            if (p.type == PropType::Float && !(t->kind == std::string("layer") && std::string(p.name) == "count")) {
                 EXPECT_TRUE(checkValue(p, getValue(p, t->defaults))) << p.name;
-            if (p.type == PropType::Direction) EXPECT_EQ(p.interp, Interp::Slerp) << p.name;
-            if (p.type == PropType::Color && p.animatable()) EXPECT_EQ(p.interp, Interp::Color) << p.name;
+            }
+            if (p.type == PropType::Direction) { EXPECT_EQ(p.interp, Interp::Slerp) << p.name; }
+            if (p.type == PropType::Color && p.animatable()) { EXPECT_EQ(p.interp, Interp::Color) << p.name; }
         }
     }
     // The deposit table is the override mask's order: 22 parameters, all animatable.

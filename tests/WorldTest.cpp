@@ -43,7 +43,7 @@ TEST(World, TwoThousandRandomEditsKeepTheTableEqualToOneBuiltFromScratchAndUndoT
         Result<Edit> inv = w->apply(e);
         if (!inv) {
             ++refused;  // a refused edit changes nothing
-            if (!before.empty()) ASSERT_EQ(documentText(*w), before) << inv.error();
+            if (!before.empty()) { ASSERT_EQ(documentText(*w), before) << inv.error(); }
             continue;
         }
         ++applied;
@@ -57,7 +57,7 @@ TEST(World, TwoThousandRandomEditsKeepTheTableEqualToOneBuiltFromScratchAndUndoT
     int undone = 0;
     while (history.canUndo()) {
         ASSERT_TRUE(history.undo(apply));
-        if (++undone % 97 == 0) ASSERT_TRUE(w->table() == w->rebuiltTable()) << "after " << undone << " undos";
+        if (++undone % 97 == 0) { ASSERT_TRUE(w->table() == w->rebuiltTable()) << "after " << undone << " undos"; }
     }
     EXPECT_EQ(documentText(*w), original);
     ASSERT_TRUE(w->table() == w->rebuiltTable());

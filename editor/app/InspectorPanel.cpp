@@ -108,8 +108,8 @@ void InspectorPanel::section(const Section& sec) {
                 if (trackTarget(pa.str(), w.scene())) keyButton(pa);
             }
             ImGui::AlignTextToFramePadding();
-            if (cur.empty()) ImGui::TextDisabled("preset");
-            else ImGui::TextColored(ImVec4(1.f, 0.72f, 0.35f, 1.f), "preset");
+            if (cur.empty()) ImGui::TextDisabled("Preset");
+            else ImGui::TextColored(ImVec4(1.f, 0.72f, 0.35f, 1.f), "Preset");
             ImGui::TableSetColumnIndex(1);
             ImGui::SetNextItemWidth(-1);
             const std::string shown = f.mixed ? kMixed : cur.empty() ? "(inherited)" : cur;
@@ -344,7 +344,9 @@ bool InspectorPanel::property(const Section& s, const Property& p) {
         // A spread track: the value is the track's at the playhead; each rock plays it later or earlier.
         if (const Track* tr = findTrack(w.scene().timeline, animAddr->str()); tr && tr->spread.field != SpreadField::None) {
             if (fieldHovered) ImGui::SetTooltip("The track's value at the playhead; its rocks play it with their offsets (a spread over %.3g s)", double(tr->spread.duration));
+            ImGui::PushTextWrapPos(0.f);  // within its column, never cut at the panel's edge
             ImGui::TextDisabled("spread: rocks play it with offsets");
+            ImGui::PopTextWrapPos();
             if (mUi.probe) mUi.probe->item("inspector." + s.title + "." + p.name + ".spread", "spread");
         }
     }

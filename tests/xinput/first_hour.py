@@ -431,7 +431,13 @@ def test_small_ones():
         st = ed.state()
         check(not st["focus"]["nav_visible"] and not st["focus"]["tooltip"], "Home left keyboard focus or a tooltip: %s" % st["focus"], st)
         home_eye = st["camera"]["eye"]
-        # F with nothing selected frames as Home does.
+        # F with nothing selected frames as Home does (from another view: the wheel dollies in).
+        vx, vy = panel(st, "viewport")[0] + 400, panel(st, "viewport")[1] + 300
+        ed.move(vx, vy)
+        for _ in range(3):
+            xdo("click", 4)
+            time.sleep(0.05)
+        st, _ = ed.wait(lambda s: max(abs(a - b) for a, b in zip(s["camera"]["eye"], home_eye)) > 0.5, what="the wheel to move the camera")
         ed.key("Escape")
         ed.key("f")
         time.sleep(0.5)

@@ -172,6 +172,15 @@ class Editor:
         xdo("windowsize", "--sync", self.window, w, h)
         return t
 
+    def shot(self, path):
+        """A screenshot of the X display as it is (ffmpeg's x11grab), to look at."""
+        w, h = self.size
+        r = subprocess.run(["ffmpeg", "-loglevel", "error", "-y", "-f", "x11grab", "-video_size", "%dx%d" % (w, h),
+                            "-i", os.environ.get("DISPLAY", ":0"), "-frames:v", "1", path], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise Failure("ffmpeg x11grab: " + r.stderr.strip())
+        return path
+
     # Ending -----------------------------------------------------------------------------------
     def log_text(self):
         self.log.flush()
