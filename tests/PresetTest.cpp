@@ -96,7 +96,9 @@ TEST(Preset, SaveThenLoadRoundTrips) {
 }
 
 TEST(Preset, RoundTripKeepsEveryFieldOfAPresetWithNothingAtItsDefault) {
-    static_assert(sizeof(DepositPreset) == 560 && sizeof(DepositParams) == 140, "a field was added: set it here (sizes on x86-64)");
+    // The parameters are set from their table below, whatever they are; the preset's own fields
+    // (its name, textures, mapping...) are set by hand, so a new one must be added here.
+    static_assert(sizeof(DepositPreset) - 2 * sizeof(DepositParams) == 280, "a preset field was added: set it here (sizes on x86-64)");
     fs::path dir = tempDir("full");
     for (const char* t : {"d.png", "n.png", "s.png", "p.png"}) std::ofstream(dir / t) << "x";  // only their presence is checked
     DepositPreset p;
