@@ -59,7 +59,7 @@ if [[ -n ${SCREE_MUTATE_REF:-} ]]; then
     git -C "$root" archive "$SCREE_MUTATE_REF" | tar -C "$scratch/src" -xf -
     find "$scratch/src" -type f -exec touch {} +  # archive mtimes are the commit's: newer than old objects
 else
-    tar -C "$root" --exclude='./build*' --exclude='./.git' --exclude='./content/textures' -cf - . | tar -C "$scratch/src" -xf -
+    tar -C "$root" --exclude='./build*' --exclude='./.git' --exclude='./content/textures' -cf - . | tar -C "$scratch/src" -m -xf -  # -m: now as mtime, so a file older than its object from the last run still rebuilds
 fi
 export CCACHE_BASEDIR=$scratch
 cmake -S "$scratch/src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_BUILD_EDITOR=ON >/dev/null
