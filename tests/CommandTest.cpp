@@ -11,6 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <set>
 
+#include "CommandRegistry.h"
 #include "RandomEdits.h"
 #include "anim/Curve.h"
 #include "core/CameraNav.h"
@@ -34,14 +35,7 @@ std::string scratch(const std::string& name) {
     return p.string();
 }
 
-const CommandRegistry& registry() {
-    static const CommandRegistry r = [] {
-        CommandRegistry x;
-        registerCommands(x);
-        return x;
-    }();
-    return r;
-}
+using scree::editor::cmdtest::registry;
 
 // A session on the default level (quick to rebuild), saved into `dir`, its timeline kept.
 struct Fixture {

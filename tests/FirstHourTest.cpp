@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "CommandRegistry.h"
 #include "RandomEdits.h"
 #include "core/Commands.h"
 #include "core/InputQueue.h"
@@ -131,14 +132,7 @@ TEST(InputQueue, DoubleClicksAreToldByTheEventsTimesNotTheFrames) {
 namespace {
 const std::string kDefault = std::string(SCREE_CONTENT_DIR) + "/scenes/default.json";
 
-const CommandRegistry& registry() {
-    static const CommandRegistry r = [] {
-        CommandRegistry x;
-        registerCommands(x);
-        return x;
-    }();
-    return r;
-}
+using scree::editor::cmdtest::registry;
 
 struct Level {
     Session s;
