@@ -24,9 +24,11 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 
-# tinyobjloader: header-only use (we compile the implementation ourselves so that it is built
-# with our flags and sanitizers); only the header path is taken from the package.
-find_path(TINYOBJ_INCLUDE_DIR tiny_obj_loader.h REQUIRED)
+# tinygltf (glTF 2.0 reading and writing): header use, the implementation compiled by us
+# (engine/asset/TinyGltfImpl.cpp) so it is built with our flags and sanitizers; only the header
+# path is taken from the package. OBJ is read by our own parser (asset/ObjImport.h says why
+# tinyobjloader no longer is).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # GLFW: the window context (render/GlfwContext.cpp); Dear ImGui only for the editor.
 find_package(glfw3 REQUIRED)

@@ -20,6 +20,7 @@ endif()
 add_executable(scree_tests
   SceneTest.cpp
   ObjImportTest.cpp
+  MeshImportTest.cpp
   SubdivisionTest.cpp
   CoreTest.cpp
   AtomicSaveTest.cpp

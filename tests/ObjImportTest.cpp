@@ -36,7 +36,7 @@ TEST(ObjImport, UvsWithoutNormals) {
 }
 
 TEST(ObjImport, BundledRockCageIsAllQuadsWithUvs) {
-    Result<PolyMesh> m = importObj(std::string(SCREE_CONTENT_DIR) + "/meshes/rock.obj");
+    Result<PolyMesh> m = readObj(std::string(SCREE_CONTENT_DIR) + "/meshes/rock.obj");
     ASSERT_TRUE(m) << m.error();
     EXPECT_TRUE(m->hasUvs());
     for (int n : m->faceSizes) EXPECT_EQ(n, 4);
@@ -78,15 +78,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadObj{"lone_cr", "v 0 0 0\nv 1 0 0\nv 0 1 0\n# c\rf 1 2 99999999999999999999\n", "stray control character"},
         BadObj{"form_feed", "v\f1 0 0\n", "stray control character"},
         BadObj{"empty_component", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/ 2/ 3/1\n", "nothing after '/'"},
-        BadObj{"face_65", [] {
+        BadObj{"face_4097", [] {
                    std::string t;
-                   for (int i = 0; i < 65; ++i) t += "v " + std::to_string(i) + " 0 0\n";
+                   for (int i = 0; i < 4097; ++i) t += "v " + std::to_string(i) + " 0 0\n";
                    t += "f";
-                   for (int i = 1; i <= 65; ++i) t += " " + std::to_string(i);
+                   for (int i = 1; i <= 4097; ++i) t += " " + std::to_string(i);
                    return t + "\n";
-               }(), "more than 64 vertices"},
+               }(), "more than 4096 vertices"},
+        BadObj{"repeated_vertex_big_face", [] {
+                   std::string t;
+                   for (int i = 0; i < 40; ++i) t += "v " + std::to_string(i) + " 0 0\n";
+                   t += "f";
+                   for (int i = 1; i <= 40; ++i) t += " " + std::to_string(i == 40 ? 7 : i);
+                   return t + "\n";
+               }(), "same vertex twice"},
         BadObj{"coordinate_1e20", "v 0 0 0\nv 0 1e20 0\nv 0 0 1e20\nf 1 2 3\n", "within +-1e6"},
-        BadObj{"mixed_uvs", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1 3 4\n", "some faces have texture"}),
+        BadObj{"nurbs", "v 0 0 0\ncstype bspline\n", "unsupported statement 'cstype'"}),
     [](const ::testing::TestParamInfo<BadObj>& i) { return std::string(i.param.name); });
 
 TEST(ObjImport, CommentsSmoothingGroupsAndCrlfAreFine) {
@@ -96,7 +103,7 @@ TEST(ObjImport, CommentsSmoothingGroupsAndCrlfAreFine) {
 }
 
 TEST(ObjImport, MissingFile) {
-    Result<PolyMesh> m = importObj("/nonexistent/rock.obj");
+    Result<PolyMesh> m = readObj("/nonexistent/rock.obj");
     ASSERT_FALSE(m);
     EXPECT_EQ(m.error(), "/nonexistent/rock.obj: file not found");
 }

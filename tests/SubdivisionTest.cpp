@@ -67,7 +67,7 @@ TEST(Subdivision, NgonCountsFollowCatmullClark) {
 }
 
 TEST(Subdivision, BundledRockCountsFollowCatmullClark) {
-    Result<PolyMesh> cage = importObj(std::string(SCREE_CONTENT_DIR) + "/meshes/rock.obj");
+    Result<PolyMesh> cage = readObj(std::string(SCREE_CONTENT_DIR) + "/meshes/rock.obj");
     ASSERT_TRUE(cage) << cage.error();
     ASSERT_EQ(cage->faceCount(), 216u);  // all quads (ObjImportTest)
     for (int level = 0; level <= 3; ++level) {

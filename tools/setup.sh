@@ -11,7 +11,7 @@ PKGS=(
   libopenvdb-dev libboost-dev libboost-iostreams-dev libtbb-dev zlib1g-dev
   libopenimageio-dev openimageio-tools
   libegl-dev libgl-dev libepoxy-dev libegl-mesa0 libgl1-mesa-dri libgbm1
-  libimgui-dev libstb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
+  libimgui-dev libstb-dev nlohmann-json3-dev libtinygltf-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth python3
   fonts-dejavu-core  # the editor's UI font (DejaVu Sans)

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <glm/geometric.hpp>
 
-#include "asset/ObjImport.h"
+#include "asset/MeshImport.h"
 #include "asset/Subdivision.h"
 #include "scatter/Scatter.h"
 #include "terrain/Erosion.h"
@@ -123,7 +123,7 @@ Result<std::shared_ptr<const RockAsset>> AssetCache::rock(const std::string& sce
         it->second.used = true;
         return it->second.value;
     }
-    Result<PolyMesh> cage = importObj(meshPath);
+    Result<PolyMesh> cage = importMesh(meshPath);
     if (!cage) return makeError(scenePath + ": asset.mesh: " + cage.error());
     // LODs: the asset's level L, L-1, and the cage's own limit surface (level 0, one quad per
     // cage face) for rocks under 20 px, where triangle count is all that matters.

@@ -1,9 +1,11 @@
-// Fuzzes OBJ import and, for small cages that import, the OpenSubdiv smoothing of them.
+// Fuzzes OBJ import (parse, then the cage preparation: triangulation and generated UVs) and, for
+// small cages that import, the OpenSubdiv smoothing of them.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "asset/MeshImport.h"
 #include "asset/ObjImport.h"
 #include "asset/Subdivision.h"
 
@@ -14,6 +16,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (m.error().find('\n') != std::string::npos) std::abort();
         return 0;
     }
+    scree::ImportReport report;
+    if (scree::Status s = scree::prepareCage(*m, {}, report, "fuzz.obj"); !s) {
+        if (s.error().find('\n') != std::string::npos) std::abort();
+        return 0;
+    }
+    // Every face has UVs now, each index in range.
+    if (m->faceUvIndices.size() != m->faceIndices.size()) std::abort();
+    for (int i : m->faceUvIndices)
+        if (i < 0 || size_t(i) >= m->uvs.size()) std::abort();
     if (m->faceCount() > 256) return 0;  // keep each run fast
     scree::Result<scree::TriMesh> t = scree::subdivide(*m, {.level = 1}, "fuzz.obj");
     if (t) {

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "FillBench.h"
-#include "asset/ObjImport.h"
+#include "asset/MeshImport.h"
 #include "asset/Subdivision.h"
 #include "core/Noise.h"
 #include "render/GlContext.h"
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     Result<Scene> scene = loadScene(scenePath);
     if (!scene) return fail(scene.error(), 2);
     std::string meshPath = scene->resolve(scene->asset.mesh);
-    Result<PolyMesh> cage = importObj(meshPath);
+    Result<PolyMesh> cage = importMesh(meshPath);
     if (!cage) return fail(cage.error(), 2);
 
     // [CPU rows] through Google Benchmark.

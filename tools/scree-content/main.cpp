@@ -9,7 +9,7 @@
 
 #include "RockCage.h"
 #include "Textures.h"
-#include "asset/ObjImport.h"
+#include "asset/MeshImport.h"
 #include "asset/Subdivision.h"
 #include "asset/UvRaster.h"
 #include "bake/CavityBake.h"
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
         return s.ok();
     };
 
-    Result<PolyMesh> cage = importObj(cagePath);
+    Result<PolyMesh> cage = importMesh(cagePath);
     if (!cage) return fail(cage.error(), 2);
     Result<TriMesh> rock = subdivide(*cage, {.level = 4}, cagePath);
     if (!rock) return fail(rock.error(), 2);
