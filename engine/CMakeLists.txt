@@ -56,7 +56,7 @@ scree_module(render SOURCES
   DEPS world PRIVATE PkgConfig::EPOXY PkgConfig::EGL glfw)
 target_compile_definitions(scree_render PRIVATE SCREE_SHADER_DIR="${SCREE_SHADER_DIR}")
 
-scree_module(bake SOURCES bake/CavityBake.cpp DEPS asset PRIVATE OpenVDB::openvdb)
+scree_module(bake SOURCES bake/Bake.cpp bake/BakeJob.cpp DEPS asset PRIVATE OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json)
 
 # Everything, for the tools and tests that use the whole engine.
 add_library(scree_engine INTERFACE)

@@ -21,6 +21,7 @@ add_executable(scree_tests
   SceneTest.cpp
   ObjImportTest.cpp
   MeshImportTest.cpp
+  BakeTest.cpp
   SubdivisionTest.cpp
   CoreTest.cpp
   AtomicSaveTest.cpp

@@ -12,7 +12,7 @@
 #include "asset/MeshImport.h"
 #include "asset/Subdivision.h"
 #include "asset/UvRaster.h"
-#include "bake/CavityBake.h"
+#include "bake/Bake.h"
 #include "core/FileIO.h"
 #include "world/AssetCache.h"
 
@@ -68,11 +68,17 @@ int main(int argc, char** argv) {
     Result<TriMesh> rock = subdivide(*cage, {.level = 4}, cagePath);
     if (!rock) return fail(rock.error(), 2);
     stage.done("subdivide rock (level 4)");
+    rock->computeBounds();
     UvRaster raster = rasterizeUv(*rock, size, size);
     stage.done("rasterise UV layout");
-    Result<Image> cavity = bakeCavity(*rock, raster, {.seed = seed});
-    if (!cavity) return fail(cavity.error(), 1);
-    stage.done("cavity bake (OpenVDB)");
+    // The rock's cavity comes from the same bake scree-bake runs for any asset (bake/Bake.h).
+    Result<SurfaceField> field = buildSurfaceField(surfaceOf(*rock), {});
+    if (!field) return fail(field.error(), 1);
+    stage.done("level set (OpenVDB)");
+    Result<BakedMaps> baked = bakeMaps(*rock, *field, {.width = size, .height = size, .ao = false, .curvature = false, .normal = false, .seed = seed});
+    if (!baked) return fail(baked.error(), 1);
+    const Image* cavity = &baked->cavity;
+    stage.done("cavity bake");
     RockMaps rm = makeRockMaps(raster, *cavity, seed);
     stage.done("rock maps");
     bool ok = save("rock_diffuse.png", rm.diffuse) && save("rock_specular.png", rm.specular) &&
