@@ -90,6 +90,9 @@ add_test(NAME cli_sequence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_sequence_test
   $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_sequence)
 set_tests_properties(cli_sequence PROPERTIES LABELS cli COST 150 ENVIRONMENT "${GL_ENV}")
 
+add_test(NAME cli_asset COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_asset_test.sh
+  $<TARGET_FILE:scree-asset> $<TARGET_FILE:scree-bake> ${Python3_EXECUTABLE} ${SCREE_CONTENT_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_asset)
+set_tests_properties(cli_asset PROPERTIES LABELS cli COST 30)
 add_test(NAME cli_terrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_terrain_test.sh
   $<TARGET_FILE:scree-terrain> $<TARGET_FILE:scree-render> ${Python3_EXECUTABLE} ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/cli_terrain
   $<TARGET_FILE:scree_image_check>)

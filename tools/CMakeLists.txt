@@ -31,6 +31,9 @@ add_custom_target(content ALL DEPENDS ${SCREE_TEXTURES})
 add_executable(scree-terrain scree-terrain/main.cpp)
 target_link_libraries(scree-terrain PRIVATE scree_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
 
+add_executable(scree-asset scree-asset/main.cpp)
+target_link_libraries(scree-asset PRIVATE scree_engine CLI11::CLI11 nlohmann_json::nlohmann_json)
+
 add_executable(scree-bake scree-bake/main.cpp)
 target_link_libraries(scree-bake PRIVATE scree_engine CLI11::CLI11 TBB::tbb)
 

@@ -16,6 +16,9 @@
 #include <glm/mat4x4.hpp>
 #include <map>
 #include <optional>
+#include <unordered_map>
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/FileIO.h"
@@ -294,6 +297,65 @@ Status addPrimitive(const tinygltf::Model& m, const tinygltf::Primitive& prim, c
     return okStatus();
 }
 
+// Welds vertices closer than `eps` (exporters and our own smoothing can give a vertex that two
+// primitives or patches share positions a few bits apart): cells of size eps, the 27 around each.
+// Faces left with a repeated corner are dropped.
+size_t weldByDistance(PolyMesh& m, float eps) {
+    if (!(eps > 0.f)) return 0;
+    auto cellOf = [&](const glm::vec3& p) { return glm::ivec3(glm::floor(p / eps)); };
+    struct CellHash {
+        size_t operator()(const glm::ivec3& c) const { return size_t(c.x) * 73856093u ^ size_t(c.y) * 19349663u ^ size_t(c.z) * 83492791u; }
+    };
+    std::unordered_map<glm::ivec3, std::vector<int>, CellHash> grid;
+    std::vector<int> remap(m.positions.size());
+    std::vector<glm::vec3> kept;
+    size_t merged = 0;
+    for (size_t i = 0; i < m.positions.size(); ++i) {
+        const glm::vec3 p = m.positions[i];
+        const glm::ivec3 c = cellOf(p);
+        int found = -1;
+        for (int dz = -1; dz <= 1 && found < 0; ++dz)
+            for (int dy = -1; dy <= 1 && found < 0; ++dy)
+                for (int dx = -1; dx <= 1 && found < 0; ++dx) {
+                    auto it = grid.find(c + glm::ivec3(dx, dy, dz));
+                    if (it == grid.end()) continue;
+                    for (int k : it->second)
+                        if (glm::length(kept[size_t(k)] - p) <= eps) {
+                            found = k;
+                            break;
+                        }
+                }
+        if (found < 0) {
+            found = int(kept.size());
+            kept.push_back(p);
+            grid[c].push_back(found);
+        } else {
+            ++merged;
+        }
+        remap[i] = found;
+    }
+    if (!merged) return 0;
+    m.positions = std::move(kept);
+    PolyMesh out;
+    out.positions = std::move(m.positions);
+    out.uvs = std::move(m.uvs);
+    size_t off = 0;
+    for (int n : m.faceSizes) {
+        int v[3];
+        for (int k = 0; k < 3; ++k) v[k] = remap[size_t(m.faceIndices[off + size_t(k)])];
+        if (v[0] != v[1] && v[1] != v[2] && v[0] != v[2]) {
+            out.faceSizes.push_back(n);
+            for (int k = 0; k < 3; ++k) {
+                out.faceIndices.push_back(v[k]);
+                out.faceUvIndices.push_back(m.faceUvIndices[off + size_t(k)]);
+            }
+        }
+        off += size_t(n);
+    }
+    m = std::move(out);
+    return merged;
+}
+
 // Shares identical (vertex, uv) corners' UV values so the subdivision sees continuous charts.
 void shareUvs(PolyMesh& m) {
     std::map<std::pair<int, std::array<uint32_t, 2>>, int> seen;
@@ -417,6 +479,16 @@ Result<PolyMesh> parseGltf(const std::string& bytes, const std::string& name, co
         return makeError(name + ": no mesh or node named '" + options.object + "'" + (list.empty() ? "" : " (it has: " + list + ")"));
     }
     if (b.mesh.faceSizes.empty()) return makeError(name + ": no triangles" + (options.object.empty() ? "" : " in '" + options.object + "'"));
+    {
+        glm::vec3 lo = b.mesh.positions[0], hi = lo;
+        for (const glm::vec3& p : b.mesh.positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        if (b.mesh.faceUvIndices.empty()) b.mesh.faceUvIndices.assign(b.mesh.faceIndices.size(), -1);
+        weldByDistance(b.mesh, 1e-6f * glm::length(hi - lo));
+        if (b.mesh.faceSizes.empty()) return makeError(name + ": every triangle is degenerate");
+    }
     if (!b.anyUv) {
         b.mesh.uvs.clear();
         b.mesh.faceUvIndices.clear();

@@ -187,8 +187,8 @@ objs = {
     "huge_coordinate.obj": ("v 1e39 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n", "not a finite number"),
     "huge_index.obj": ("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 99999999999999999999999\n", "is out of range"),
     "binary_garbage.obj": (b"v 0 0 0\n" + bytes(rng.randrange(0, 256) for _ in range(8192)), "binary data (NUL byte) in a text OBJ"),
-    "ngon_too_big.obj": ("".join(f"v {i} {i % 3} 0\n" for i in range(100)) + "f " + " ".join(str(i + 1) for i in range(100)) + "\n",
-                         "more than 64 vertices"),
+    "ngon_too_big.obj": ("".join(f"v {i} {i % 3} 0\n" for i in range(4097)) + "f " + " ".join(str(i + 1) for i in range(4097)) + "\n",
+                         "more than 4096 vertices"),
     "vertex_weight.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nvw 0 1e10 1\n", "unsupported statement 'vw'"),
     "lone_cr.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\n# c\rf 1 2 99999999999999999999\n", "stray control character"),
     "bad_uv_index.obj": ("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n", "texture coordinate index '2' is out of range"),
@@ -196,6 +196,40 @@ objs = {
 for name, (data, phrase) in objs.items():
     path = write(name, data)
     variant(f"obj_{name.replace('.', '_')}.json", phrase, lambda d, p=path: d["asset"].update(mesh=p), name)
+# glTF: a square whose JSON each case spoils; binary cases cut or corrupt a GLB.
+import base64, json as _json, struct
+def gltf_square(spoil=None):
+    pos = struct.pack("<12f", 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0)
+    idx = struct.pack("<6H", 0, 1, 2, 0, 2, 3)
+    binary = pos + idx
+    d = {"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "scene": 0, "nodes": [{"mesh": 0}],
+         "meshes": [{"name": "sq", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+         "buffers": [{"byteLength": len(binary), "uri": "data:application/octet-stream;base64," + base64.b64encode(binary).decode()}],
+         "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+         "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                       {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}]}
+    if spoil: spoil(d)
+    return d, binary
+def glb(d, binary):
+    d = _json.loads(_json.dumps(d)); d["buffers"][0].pop("uri", None)
+    j = _json.dumps(d).encode(); j += b" " * (-len(j) % 4); b = binary + b"\0" * (-len(binary) % 4)
+    return b"glTF" + struct.pack("<II", 2, 28 + len(j) + len(b)) + struct.pack("<I", len(j)) + b"JSON" + j + struct.pack("<I", len(b)) + b"BIN\0" + b
+gltfs = {
+    "escape.gltf": (_json.dumps(gltf_square(lambda d: d["buffers"][0].update(uri="../../secret.bin"))[0]), "leaves the file's folder"),
+    "network.gltf": (_json.dumps(gltf_square(lambda d: d["buffers"][0].update(uri="http://example.com/rock.bin"))[0]), "points to a network"),
+    "absolute.gltf": (_json.dumps(gltf_square(lambda d: d["buffers"][0].update(uri="/etc/passwd"))[0]), "is an absolute path"),
+    "accessor_past_view.gltf": (_json.dumps(gltf_square(lambda d: d["accessors"][0].update(count=400))[0]), "run past the end of its buffer view"),
+    "index_past_vertices.gltf": (_json.dumps(gltf_square(lambda d: d["accessors"][0].update(count=2))[0]), "index 2 is past its 2 vertices"),
+    "not_json.gltf": ("{ this is not json", "not a glTF file"),
+    "draco.gltf": (_json.dumps(gltf_square(lambda d: d.update(extensionsUsed=["KHR_draco_mesh_compression"], extensionsRequired=["KHR_draco_mesh_compression"]))[0]), "KHR_draco_mesh_compression"),
+    "truncated.glb": (glb(*gltf_square())[:40], "GLB length field says"),
+    "wrong_length.glb": (glb(*gltf_square())[:-4] + b"\0\0\0\0\0\0\0\0", "GLB length field"),
+}
+for name, (data, phrase) in gltfs.items():
+    path = write(name, data)
+    variant(f"gltf_{name.replace('.', '_')}.json", phrase, lambda d, p=path: d["asset"].update(mesh=p), name)
+variant("mesh_fbx.json", "not a mesh Scree reads", lambda d: d["asset"].update(mesh=write("rock.fbx", "Kaydara FBX Binary")), "rock.fbx")
+
 # A 100 MB single line (generated, never committed).
 with open(os.path.join(out, "long_line.obj"), "wb") as f:
     f.write(b"v 0 0 0 " + b"1" * (100 * 1024 * 1024) + b"\n")
