@@ -32,6 +32,7 @@ add_executable(scree_tests
   PropertyTest.cpp
   EditTest.cpp
   WorldTest.cpp
+  AssetsTest.cpp
   AnimTest.cpp
   TimelineEditTest.cpp
   RoundTripTest.cpp)

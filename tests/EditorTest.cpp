@@ -113,13 +113,13 @@ TEST(EditorDocument, SaveIsAtomicAndCleanAndSaveAsKeepsTheFilesFound) {
     ASSERT_TRUE(saveScene(rel, dir + "/rel.json"));
     Result<std::unique_ptr<Document>> r = Document::open(dir + "/rel.json");
     ASSERT_TRUE(r) << r.error();
-    EXPECT_FALSE(fs::path((*r)->scene().asset.mesh).is_absolute());
+    EXPECT_FALSE(fs::path((*r)->scene().assets.front().mesh).is_absolute());
     fs::create_directories(dir + "/elsewhere/deeper");
     ASSERT_TRUE((*r)->saveAs(dir + "/elsewhere/deeper/copy.json"));
     Result<Scene> copy = loadScene(dir + "/elsewhere/deeper/copy.json");
     ASSERT_TRUE(copy) << copy.error();
-    EXPECT_EQ(fs::weakly_canonical(copy->resolve(copy->asset.mesh)), fs::weakly_canonical(back->resolve(back->asset.mesh)));
-    EXPECT_TRUE(fs::exists(copy->resolve(copy->asset.mesh)));
+    EXPECT_EQ(fs::weakly_canonical(copy->resolve(copy->assets.front().mesh)), fs::weakly_canonical(back->resolve(back->assets.front().mesh)));
+    EXPECT_TRUE(fs::exists(copy->resolve(copy->assets.front().mesh)));
     EXPECT_TRUE(Document::open(dir + "/elsewhere/deeper/copy.json"));
     // A failed save (a full disk) keeps the document dirty and the file as it was.
     ASSERT_TRUE(d->apply(setProperty(Address::layer(2).with("spacing"), 3.f)));

@@ -3,6 +3,7 @@
 // the byte, render targets and picking.
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
+#include <fstream>
 #include <set>
 
 #include "GlTest.h"
@@ -189,4 +190,59 @@ TEST_F(GL, PickingFindsTheInstanceAndTheSurfaceUnderTheCursor) {
     Result<PickHit> sky = u.renderer->pick(*u.world, up, W, H, W / 2, H / 2);
     ASSERT_TRUE(sky);
     EXPECT_FALSE(sky->hit);
+}
+
+TEST_F(GL, EachAssetIsDrawnWithItsOwnMeshInOneInstancedDrawPerLod) {
+    // Two rocks side by side, the left one the bundled rock, the right one a wide flat plate:
+    // the right one's silhouette is the plate's (wider than tall), and the frame has one draw per
+    // asset and LOD.
+    Scene scene = singleRock(glm::vec3(0.f), 0.f, 0.1f);
+    AssetDesc plate = scene.assets.front();
+    plate.name = "plate";
+    plate.mesh = testing::TempDir() + "/plate_gl.obj";
+    {
+        std::ofstream f(plate.mesh);
+        f << "v -1.5 -0.15 1\nv 1.5 -0.15 1\nv 1.5 0.15 1\nv -1.5 0.15 1\nv -1.5 -0.15 -1\nv 1.5 -0.15 -1\nv 1.5 0.15 -1\nv -1.5 0.15 -1\n"
+             "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+             "f 1/1 2/2 3/3 4/4\nf 6/1 5/2 8/3 7/4\nf 5/1 1/2 4/3 8/4\nf 2/1 6/2 7/3 3/4\nf 4/1 3/2 7/3 8/4\nf 5/1 6/2 2/3 1/4\n";
+    }
+    plate.subdivision = 1;
+    scene.assets.push_back(plate);
+    scene.instances[0].position = {-1.8f, 0.f, 0.f};
+    Instance right = scene.instances[0];
+    right.id = 2;
+    right.position = {1.8f, 0.f, 0.f};
+    right.asset = "plate";
+    scene.instances.push_back(right);
+    scene.cameras = {Camera{"front", {0.f, 0.f, 9.f}, {0.f, 0.f, 0.f}, 45.f}};
+    Uploaded u = prepare(scene);
+    ASSERT_TRUE(u.world);
+    const RenderOptions o{.width = 160, .height = 96, .samples = 1, .view = DebugView::InstanceId, .dropShadow = false, .shelter = false, .shadows = false, .cull = false};
+    Result<Image> img = u.render(u.scene().cameras[0], o);
+    ASSERT_TRUE(img) << img.error();
+    dumpRender(*img, "two_assets");
+    // Extent of each instance's pixels.
+    auto extent = [&](long row) {
+        int x0 = 1 << 20, x1 = -1, y0 = 1 << 20, y1 = -1;
+        for (int y = 0; y < img->height; ++y)
+            for (int x = 0; x < img->width; ++x)
+                if (decodeInstanceId(img->at(x, y)) == row) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        return glm::ivec4(x0, y0, x1, y1);
+    };
+    const glm::ivec4 rock = extent(0), slab = extent(1);
+    ASSERT_GE(rock.z, rock.x) << "the rock is drawn";
+    ASSERT_GE(slab.z, slab.x) << "the plate is drawn";
+    const float slabAspect = float(slab.z - slab.x + 1) / float(slab.w - slab.y + 1);
+    const float rockAspect = float(rock.z - rock.x + 1) / float(rock.w - rock.y + 1);
+    EXPECT_GT(slabAspect, 4.f) << "3 m wide, 0.3 m tall";
+    EXPECT_LT(rockAspect, 2.5f);
+    EXPECT_GT(rock.x, 0);
+    EXPECT_LT(rock.z, slab.x) << "the rock on the left, the plate on the right";
+    // Without culling every rock is at LOD 0: one draw per asset.
+    EXPECT_EQ(u.renderer->lastStats().lodInstances[0], 2u);
+    EXPECT_EQ(u.renderer->lastStats().drawCalls, 2);
+    // Both on the plate: one draw.
+    u.set("instances/1/asset", std::string("plate"));
+    ASSERT_TRUE(u.render(u.scene().cameras[0], o));
+    EXPECT_EQ(u.renderer->lastStats().drawCalls, 1);
 }

@@ -404,3 +404,66 @@ TEST(GltfImport, TruncatedGlbIsRefused) {
         EXPECT_EQ(m.error().find('\n'), std::string::npos);
     }
 }
+
+TEST(MeshImport, ClosingCornersAndBridgedHolesAsRealExportersWriteThem) {
+    // "f 1 2 3 4 1": the closing corner repeated (3D Exploration writes this); then a square with
+    // a square hole, the hole bridged in through vertices 5 and 9 (LightWave writes this).
+    const char* text =
+        "v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nv 1 1 0\nv 1 3 0\nv 3 3 0\nv 3 1 0\n"
+        "f 1 2 3 4 1\n"
+        "f 1 2 3 4 1 5 6 7 8 5\n";
+    ImportReport rep;
+    Result<PolyMesh> m = parseObj(text, "k.obj", {}, &rep);
+    ASSERT_TRUE(m) << m.error();
+    EXPECT_EQ(m->faceSizes, (std::vector<int>{4, 10}));  // the first lost its closing corner
+    ASSERT_TRUE(prepareCage(*m, {}, rep, "k.obj"));
+    // The quad is kept; the keyhole became triangles covering the square minus the hole: 16 - 4.
+    double area = 0.0;
+    size_t off = 4, tris = 0;
+    for (size_t f = 1; f < m->faceSizes.size(); ++f, off += 3) {
+        ASSERT_EQ(m->faceSizes[f], 3);
+        glm::vec3 a = m->positions[size_t(m->faceIndices[off])], b = m->positions[size_t(m->faceIndices[off + 1])],
+                  c = m->positions[size_t(m->faceIndices[off + 2])];
+        area += 0.5 * double(glm::cross(b - a, c - a).z);
+        ++tris;
+    }
+    EXPECT_NEAR(area, 12.0, 1e-5);
+    EXPECT_GE(tris, 8u);
+    bool bridged = false;
+    for (const std::string& n : rep.notes) bridged = bridged || n.find("meet themselves") != std::string::npos;
+    EXPECT_TRUE(bridged);
+}
+
+TEST(GltfImport, TrailingCornersAreDroppedWithANoteAndQuantizedPositionsRead) {
+    GltfSquare sq(nlohmann::json::object());
+    sq.doc["accessors"][2]["count"] = 5;  // 5 corners: one triangle and two left over
+    ImportReport rep;
+    Result<PolyMesh> m = parseGltf(sq.text(), "t.gltf", "", {}, &rep);
+    ASSERT_TRUE(m) << m.error();
+    EXPECT_EQ(m->faceSizes.size(), 1u);
+    ASSERT_FALSE(rep.notes.empty());
+    EXPECT_NE(rep.notes.front().find("not a multiple of 3"), std::string::npos);
+
+    // KHR_mesh_quantization: positions as normalised shorts, scaled back by the node (x4).
+    GltfSquare q(nlohmann::json{{"scale", {4, 4, 4}}});
+    const int16_t pos[] = {0, 0, 0, 32767, 0, 0, 32767, 32767, 0, 0, 32767, 0};
+    std::memcpy(q.bin.data(), pos, sizeof pos);  // the first 24 of the 48 position bytes
+    q.doc["bufferViews"][0]["byteStride"] = 8;   // 6 bytes per element, padded to 8
+    std::string packed(48, '\0');
+    for (int v = 0; v < 4; ++v) std::memcpy(&packed[size_t(8 * v)], &pos[3 * v], 6);
+    std::memcpy(q.bin.data(), packed.data(), 48);
+    q.doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(q.bin);
+    q.doc["accessors"][0]["componentType"] = 5122;
+    q.doc["accessors"][0]["normalized"] = true;
+    q.doc["accessors"][0]["max"] = {32767, 32767, 0};
+    q.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    q.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+    Result<PolyMesh> qm = parseGltf(q.text(), "q.gltf", "");
+    ASSERT_TRUE(qm) << qm.error();
+    EXPECT_NEAR(qm->positions[2].x, 4.f, 1e-4f);
+    EXPECT_NEAR(qm->positions[2].y, 4.f, 1e-4f);
+    // Without the extension, integer positions are refused.
+    q.doc.erase("extensionsUsed");
+    q.doc.erase("extensionsRequired");
+    EXPECT_FALSE(parseGltf(q.text(), "q.gltf", ""));
+}

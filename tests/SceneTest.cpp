@@ -77,9 +77,9 @@ namespace {
 // reader". A new field changes a struct's size: the asserts make whoever adds it set it here.
 static_assert(sizeof(Sun) == 28 && sizeof(Sky) == 40 && sizeof(RenderSettings) == 20, "a field was added: set it in fullDocument()");
 static_assert(sizeof(ErosionDesc) == 56 && sizeof(TerrainDesc) == 92 && sizeof(HeightmapImport) == 12, "a field was added: set it in fullDocument()");
-static_assert(sizeof(Camera) == 72 && sizeof(Instance) == 48 + sizeof(DepositOverride), "a field was added: set it in fullDocument()");
+static_assert(sizeof(Camera) == 72 && sizeof(Instance) == 48 + sizeof(std::string) + sizeof(DepositOverride), "a field was added: set it in fullDocument()");
 static_assert(sizeof(DepositVariation) == 24 && sizeof(InstanceOverride) == 56 + sizeof(DepositOverride), "a field was added: set it in fullDocument()");
-static_assert(sizeof(SurfaceTextures) == 9 * sizeof(std::string) && sizeof(AssetDesc) == 2 * sizeof(std::string) + 8 + sizeof(SurfaceTextures),
+static_assert(sizeof(SurfaceTextures) == 9 * sizeof(std::string) && sizeof(AssetDesc) == 3 * sizeof(std::string) + 8 + sizeof(SurfaceTextures),
               "a field was added: set it in fullDocument()");
 
 DepositOverride everyParameter(float k) {
@@ -129,7 +129,8 @@ Scene fullDocument(bool heightmap) {
     s.terrainTextures = textures("ground");
     s.terrainDeposit = everyParameter(1);
     s.terrainDeposit.preset = "sand";
-    s.asset = {.name = "boulder", .mesh = "../meshes/boulder.obj", .subdivision = 4, .textures = textures("rock")};
+    s.assets = {{.name = "boulder", .mesh = "../meshes/boulder.obj", .object = "Boulder_low", .subdivision = 4, .textures = textures("rock")},
+                {.name = "slab", .mesh = "../meshes/slab.glb", .object = "", .subdivision = 3, .textures = textures("slab")}};
     s.depositTextures = {"legacy_d.png", "legacy_n.png", "legacy_s.png"};
     s.deposit = everyParameter(2);
     s.deposit.preset = "moss";
@@ -140,6 +141,7 @@ Scene fullDocument(bool heightmap) {
         i.rotation = {10.f, -20.f, 30.f + float(k)};
         i.scale = {1.5f, 0.75f, 1.25f};
         i.anchor = Anchor::Terrain;
+        i.asset = k == 0 ? "slab" : "boulder";
         i.deposit = everyParameter(3 + float(k));
         i.deposit.preset = "dust";
         s.instances.push_back(i);
@@ -215,7 +217,7 @@ std::string whatDiffers(const Scene& a, const Scene& b) {
     check(a.heightmapImport == b.heightmapImport, "terrain.heightmap");
     check(a.terrainTextures == b.terrainTextures, "terrain.textures");
     check(a.terrainDeposit == b.terrainDeposit, "terrain.deposit");
-    check(a.asset == b.asset, "asset");
+    check(a.assets == b.assets, "assets");
     check(a.depositTextures == b.depositTextures, "deposit_textures");
     check(a.deposit == b.deposit, "deposit");
     check(a.instances.size() == b.instances.size(), "instances (count)");
@@ -241,8 +243,9 @@ std::string whatDiffers(const Scene& a, const Scene& b) {
 TEST(Scene, RoundTripKeepsEveryFieldOfADocumentWithNothingAtItsDefault) {
     // The defaults, as the writer writes them, with one element in every array.
     Scene def;
-    def.asset.textures = textures("x");
+    def.assets.front().textures = textures("x");
     def.instances.push_back(Instance{});
+    def.instances.back().asset = "rock";
     def.layers.push_back(ScatterLayer{});
     def.layers[0].overrides.push_back(InstanceOverride{});
     def.layers[0].overrides[0].position = glm::vec3(0.f);
@@ -312,8 +315,8 @@ TEST(Scene, SaveThenLoadFromDiskRoundTrips) {
         EXPECT_EQ(fs::weakly_canonical(b->resolve(b->layers[i].densityMask)), fs::weakly_canonical(a->resolve(a->layers[i].densityMask)));
     }
     // Saved elsewhere, relative paths were rebased: they still name the same files.
-    EXPECT_EQ(fs::weakly_canonical(b->resolve(b->asset.mesh)), fs::weakly_canonical(a->resolve(a->asset.mesh)));
-    EXPECT_TRUE(fs::exists(b->resolve(b->asset.textures.diffuse)));
+    EXPECT_EQ(fs::weakly_canonical(b->resolve(b->assets.front().mesh)), fs::weakly_canonical(a->resolve(a->assets.front().mesh)));
+    EXPECT_TRUE(fs::exists(b->resolve(b->assets.front().textures.diffuse)));
     fs::remove_all(dir);
 }
 

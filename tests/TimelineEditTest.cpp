@@ -323,7 +323,7 @@ TEST(Kinds, EveryKindsAddressesRoundTripAndNameTheirBlocks) {
         Address a = Address::of(k.kind);
         if (k.ident == Ident::Id || k.ident == Ident::Candidate) a.id = k.kind == ObjectKind::Instance ? 7 : 1;
         if (k.ident == Ident::Candidate) a.candidate = 4;
-        if (k.ident == Ident::Name) a.name = k.kind == ObjectKind::Camera ? "main" : "snow";
+        if (k.ident == Ident::Name) a.name = k.kind == ObjectKind::Camera ? "main" : k.kind == ObjectKind::Asset ? s->assets.front().name : "snow";
         EXPECT_TRUE(k.exists(a, *s, &lib)) << a.str();
         for (const BlockDesc& b : k.blocks)
             for (const Property& p : b.properties().properties) {

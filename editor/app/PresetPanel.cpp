@@ -19,7 +19,7 @@ namespace {
 Scene previewScene(const Scene& main) {
     Scene s;
     s.path = main.path.empty() ? (fs::current_path() / "untitled.json").string() : main.path;  // the asset's paths resolve as the scene's
-    s.asset = main.asset;
+    s.assets = {main.assets.front()};
     s.terrainTextures = main.terrainTextures;
     s.terrain.size = 10.f;
     s.terrain.resolution = 65;

@@ -157,8 +157,10 @@ void rebaseScenePaths(Scene& s, const std::string& newPath) {
         for (std::string* p : {&t.diffuse, &t.specular, &t.normal, &t.cavity, &t.detailDiffuse, &t.detailNormal, &t.diffuseSpecular, &t.normalCavity, &t.detailPacked})
             rebase(*p);
     };
-    rebase(s.asset.mesh);
-    textures(s.asset.textures);
+    for (AssetDesc& a : s.assets) {
+        rebase(a.mesh);
+        textures(a.textures);
+    }
     textures(s.terrainTextures);
     rebase(s.terrainHeightmap);
     for (std::string* p : {&s.depositTextures.diffuse, &s.depositTextures.normal, &s.depositTextures.specular}) rebase(*p);

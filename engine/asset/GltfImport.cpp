@@ -62,6 +62,12 @@ std::string uriProblem(const std::string& raw) {
 std::string checkUris(const std::string& json, const std::string& name) {
     nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
     if (j.is_discarded() || !j.is_object()) return name + ": not a glTF file (its JSON does not parse)";
+    // Extensions that change how geometry is stored cannot be read without their decoder; found
+    // here, before tinygltf trips over the accessors they leave without buffer views.
+    if (auto req = j.find("extensionsRequired"); req != j.end() && req->is_array())
+        for (const nlohmann::json& e : *req)
+            if (e.is_string() && (e == "KHR_draco_mesh_compression" || e == "EXT_meshopt_compression"))
+                return name + ": requires the extension " + e.get<std::string>() + ", which Scree does not read (export without compression)";
     for (const char* kind : {"buffers", "images"}) {
         auto it = j.find(kind);
         if (it == j.end() || !it->is_array()) continue;
@@ -218,12 +224,19 @@ Status addPrimitive(const tinygltf::Model& m, const tinygltf::Primitive& prim, c
     if (!prim.targets.empty()) rep.note("morph targets ignored (the base shape is used)");
     auto pos = prim.attributes.find("POSITION");
     if (pos == prim.attributes.end()) return makeError(what + ": a primitive has no POSITION");
-    Result<View> pv = accessorView(m, pos->second, what + " POSITION", 3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+    // KHR_mesh_quantization allows integer positions (normalised or not) and texture coordinates;
+    // the node's transform carries the scale back.
+    const std::vector<int> anyType = {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                      TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+    const bool quantized = std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), "KHR_mesh_quantization") != m.extensionsUsed.end();
+    Result<View> pv = accessorView(m, pos->second, what + " POSITION", 3, quantized ? anyType : std::vector<int>{TINYGLTF_COMPONENT_TYPE_FLOAT});
     if (!pv) return pv.takeError();
     std::optional<View> tv;
     if (auto t = prim.attributes.find("TEXCOORD_0"); t != prim.attributes.end()) {
         Result<View> r = accessorView(m, t->second, what + " TEXCOORD_0", 2,
-                                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+                                      quantized ? anyType
+                                                : std::vector<int>{TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                                                   TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
         if (!r) return r.takeError();
         if (r->count != pv->count) return makeError(what + ": TEXCOORD_0 has " + std::to_string(r->count) + " elements, POSITION " + std::to_string(pv->count));
         tv = *r;
@@ -248,7 +261,11 @@ Status addPrimitive(const tinygltf::Model& m, const tinygltf::Primitive& prim, c
     }
     std::vector<std::array<uint32_t, 3>> tris;
     if (prim.mode == TINYGLTF_MODE_TRIANGLES) {
-        if (idx.size() % 3) return makeError(what + ": " + std::to_string(idx.size()) + " triangle corners is not a multiple of 3");
+        if (idx.size() % 3) {  // invalid by the specification; what tools do: drop the rest
+            rep.note(what + ": " + std::to_string(idx.size()) + " triangle corners is not a multiple of 3 (the last " +
+                     std::to_string(idx.size() % 3) + " dropped)");
+            idx.resize(idx.size() - idx.size() % 3);
+        }
         for (size_t i = 0; i + 2 < idx.size(); i += 3) tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
     } else if (prim.mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
         for (size_t i = 0; i + 2 < idx.size(); ++i) tris.push_back(i % 2 ? std::array{idx[i + 1], idx[i], idx[i + 2]} : std::array{idx[i], idx[i + 1], idx[i + 2]});
@@ -423,9 +440,9 @@ Result<PolyMesh> parseGltf(const std::string& bytes, const std::string& name, co
     // Extensions that change how geometry is stored cannot be read without their decoder; others
     // (materials, lights, texture transforms) do not touch a rock's shape.
     for (const std::string& ext : model.extensionsRequired) {
-        if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" || ext == "KHR_mesh_quantization")
+        if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression")
             return makeError(name + ": requires the extension " + ext + ", which Scree does not read (export without compression)");
-        rep.note("extension " + ext + " ignored");
+        if (ext != "KHR_mesh_quantization") rep.note("extension " + ext + " ignored");  // quantized attributes are read
     }
 
     for (const tinygltf::Mesh& me : model.meshes) rep.objects.push_back(me.name);

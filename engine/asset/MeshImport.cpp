@@ -51,7 +51,7 @@ Status prepareCage(PolyMesh& m, const MeshImportOptions& options, ImportReport& 
     out.positions = m.positions;
     out.uvs = m.uvs;
     out.normals = m.normals;
-    size_t triangulated = 0, crossing = 0, off = 0;
+    size_t triangulated = 0, crossing = 0, bridged = 0, off = 0;
     std::vector<glm::vec3> pts;
     for (size_t f = 0; f < nf; ++f) {
         const int n = m.faceSizes[f];
@@ -62,16 +62,22 @@ Status prepareCage(PolyMesh& m, const MeshImportOptions& options, ImportReport& 
             if (uv) out.faceUvIndices.push_back(m.faceUvIndices[off + size_t(k)]);
             if (nrm) out.faceNormalIndices.push_back(m.faceNormalIndices[off + size_t(k)]);
         };
-        if (keepAsNgon(pts)) {
+        bool repeats = false;  // a vertex met twice (a hole's bridge): only triangles can hold it
+        for (int a = 0; a < n && !repeats; ++a)
+            for (int b = a + 1; b < n && !repeats; ++b) repeats = m.faceIndices[off + size_t(a)] == m.faceIndices[off + size_t(b)];
+        if (!repeats && keepAsNgon(pts)) {
             out.faceSizes.push_back(n);
             for (int k = 0; k < n; ++k) corner(k);
         } else {
             bool self = false;
             for (const auto& t : triangulatePolygon(pts, &self)) {
+                const int a = m.faceIndices[off + size_t(t[0])], b = m.faceIndices[off + size_t(t[1])], c = m.faceIndices[off + size_t(t[2])];
+                if (a == b || b == c || a == c) continue;  // across a bridge: no area
                 out.faceSizes.push_back(3);
                 for (int k : t) corner(k);
             }
             ++triangulated;
+            bridged += repeats;
             crossing += self;
         }
         off += size_t(n);
@@ -79,11 +85,13 @@ Status prepareCage(PolyMesh& m, const MeshImportOptions& options, ImportReport& 
     if (triangulated)
         rep.note(std::to_string(triangulated) + " concave or large polygons triangulated (OpenSubdiv keeps convex polygons of up to " +
                  std::to_string(kMaxKeptNgonVertices) + " corners)");
+    if (bridged) rep.note(std::to_string(bridged) + " polygons that meet themselves at a vertex (a hole bridged in) triangulated");
     if (crossing) rep.note(std::to_string(crossing) + " self-intersecting polygons triangulated as well as they allow");
     if (!nrm) {
         out.normals.clear();
         out.faceNormalIndices.clear();
     }
+    if (out.faceSizes.empty()) return makeError(name + ": no faces with an area");
     m = std::move(out);
 
     if (options.generateUvs) {
@@ -92,7 +100,9 @@ Status prepareCage(PolyMesh& m, const MeshImportOptions& options, ImportReport& 
         if (r.faces) {
             rep.note(std::string(hadAny ? "texture coordinates generated for " + std::to_string(r.faces) + " faces without"
                                         : "no texture coordinates: generated") +
-                     " (box projection, " + std::to_string(r.charts) + " charts)");
+                     " (box projection, " + std::to_string(r.charts) + (r.charts == 1 ? " chart)" : " charts)"));
+            if (r.nextTile)
+                rep.note("the kept texture coordinates fill [0,1]: the generated ones are in the next tile (u 1 to 2); bakes cover the first tile only");
             if (r.scale <= 0.f) return makeError(name + ": no room left in the texture layout for the faces without texture coordinates");
         }
     } else {

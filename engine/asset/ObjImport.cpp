@@ -135,20 +135,36 @@ Result<PolyMesh> parseObj(const std::string& text, const std::string& name, cons
                     if (!ns.empty() && !parseIndex(ns, long(normals.size()), ni))
                         return makeError(lineError(name, lineNo, "normal index '" + clip(ns, 16) + "' is out of range"));
                 }
-                if (nt <= 33)
-                    for (size_t j = base; j < mesh.faceIndices.size(); ++j)
-                        if (mesh.faceIndices[j] == v) return makeError(lineError(name, lineNo, "face uses the same vertex twice"));
                 mesh.faceIndices.push_back(v);
                 faceUv.push_back(ti);
                 faceN.push_back(ni);
                 hasUv = hasUv && ti >= 0;
                 hasN = hasN && ni >= 0;
             }
-            if (nt > 33) {  // large faces: sorted, not pairwise
-                std::vector<int> sorted(mesh.faceIndices.begin() + long(base), mesh.faceIndices.end());
-                std::sort(sorted.begin(), sorted.end());
-                if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-                    return makeError(lineError(name, lineNo, "face uses the same vertex twice"));
+            // A corner repeated next to itself (a closing corner equal to the first, "f 1 2 3 1",
+            // or a doubled one) is dropped; a face left with fewer than three is degenerate and
+            // dropped. A vertex met again further on (a hole bridged into the polygon) stays:
+            // prepareCage triangulates such a face.
+            size_t count = faceUv.size() - base;
+            for (size_t k = 0; k < count && count > 1;) {
+                const size_t next = (k + 1) % count;
+                if (mesh.faceIndices[base + k] == mesh.faceIndices[base + next]) {
+                    mesh.faceIndices.erase(mesh.faceIndices.begin() + long(base + next));
+                    faceUv.erase(faceUv.begin() + long(base + next));
+                    faceN.erase(faceN.begin() + long(base + next));
+                    --count;
+                    rep.note("repeated corners (a closing corner equal to the first, or a doubled one) removed");
+                    if (next == 0) break;
+                } else {
+                    ++k;
+                }
+            }
+            if (count < 3) {
+                mesh.faceIndices.resize(base);
+                faceUv.resize(base);
+                faceN.resize(base);
+                rep.note("degenerate faces (fewer than three different corners) dropped");
+                continue;
             }
             if (!selected) {
                 mesh.faceIndices.resize(base);
@@ -158,7 +174,7 @@ Result<PolyMesh> parseObj(const std::string& text, const std::string& name, cons
             }
             if (!hasUv)
                 for (size_t j = base; j < faceUv.size(); ++j) faceUv[j] = -1;  // a face with UVs on some corners only has none
-            mesh.faceSizes.push_back(int(nt - 1));
+            mesh.faceSizes.push_back(int(count));
             ++faces;
             facesWithUv += hasUv;
             facesWithN += hasN;
@@ -195,7 +211,9 @@ Result<PolyMesh> parseObj(const std::string& text, const std::string& name, cons
         for (const std::string& o : rep.objects) list += (list.empty() ? "" : ", ") + o;
         return makeError(name + ": no object or group named '" + options.object + "'" + (list.empty() ? " (the file has none)" : " (it has: " + list + ")"));
     }
-    if (faces == 0) return makeError(name + ": no faces" + (options.object.empty() ? "" : " in '" + options.object + "'"));
+    if (faces == 0)
+        return makeError(name + ": no faces" + (options.object.empty() ? "" : " in '" + options.object + "'") +
+                         (rep.notes.empty() || rep.notes.back().find("degenerate") == std::string::npos ? "" : " (every face is degenerate)"));
     if (facesWithUv > 0) {
         mesh.uvs = std::move(uvs);
         mesh.faceUvIndices = std::move(faceUv);

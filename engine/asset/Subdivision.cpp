@@ -34,6 +34,16 @@ Status validateCage(const PolyMesh& cage, const std::string& name) {
         total += static_cast<size_t>(n);
     }
     if (total != cage.faceIndices.size()) return makeError(name + ": face index count mismatch");
+    // A face that uses a vertex twice has no Catmull-Clark topology (importMesh triangulates it).
+    size_t off = 0;
+    for (size_t f = 0; f < cage.faceSizes.size(); ++f) {
+        const size_t n = size_t(cage.faceSizes[f]);
+        std::vector<int> c(cage.faceIndices.begin() + long(off), cage.faceIndices.begin() + long(off + n));
+        std::sort(c.begin(), c.end());
+        if (std::adjacent_find(c.begin(), c.end()) != c.end())
+            return makeError(name + ": face " + std::to_string(f + 1) + " uses the same vertex twice");
+        off += n;
+    }
     auto inRange = [](float x) { return std::isfinite(x) && std::fabs(x) <= kMaxCageCoordinate; };
     for (size_t i = 0; i < cage.positions.size(); ++i) {
         const glm::vec3& p = cage.positions[i];

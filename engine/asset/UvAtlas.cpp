@@ -233,6 +233,13 @@ UvFillReport fillMissingUvs(PolyMesh& m) {
                         }
         largestFreeRect(grown, g, lo, hi);
     }
+    // The kept UVs leave (almost) no room: the generated charts go to the next UV tile (u 1..2,
+    // UDIM 1002), where a repeating texture reads the first tile again; the report says so.
+    if ((hi.x - lo.x) * (hi.y - lo.y) < 0.05) {
+        lo = glm::dvec2(1.0, 0.0);
+        hi = glm::dvec2(2.0, 1.0);
+        report.nextTile = true;
+    }
     const glm::dvec2 size = hi - lo;
     report.regionArea = float(size.x * size.y);
 

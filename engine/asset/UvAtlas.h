@@ -19,6 +19,7 @@ struct UvFillReport {
     size_t charts = 0;       // charts they were packed as
     float scale = 0.f;       // UV units per mesh unit
     float regionArea = 0.f;  // area of [0,1]^2 the charts were packed into
+    bool nextTile = false;   // no room in [0,1]^2: packed into u 1..2 instead
 };
 
 // `faceUvIndices` must be parallel to faceIndices (or empty: no face has UVs); a face has UVs when

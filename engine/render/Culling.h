@@ -5,6 +5,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "render/Renderer.h"
@@ -26,25 +28,42 @@ struct TerrainChunk {
 // LOD by projected radius: above 60 px the finest (L), above 20 px L-1, else the cage's.
 int rockLodForPixels(float radiusPixels);
 
-// Rock instances inside `frustum`, grouped by LOD (lodOf: sphere -> LOD). `out` gets the rows,
-// LOD 0 first; counts[l] how many of each. Rows flagged in `hidden` are left out.
+// Rock rows grouped for one instanced draw per asset and LOD: group asset * 3 + lod, asset-major.
+struct RockGroups {
+    std::vector<size_t> counts;  // per group
+    size_t assets() const { return counts.size() / 3; }
+    size_t count(size_t asset, int lod) const { return counts[asset * 3 + size_t(lod)]; }
+    size_t lodTotal(int lod) const {
+        size_t n = 0;
+        for (size_t a = 0; a < assets(); ++a) n += count(a, lod);
+        return n;
+    }
+};
+
+// Rock instances inside `frustum`, grouped by asset (assetOf[row]) and LOD (lodOf: sphere -> LOD,
+// clamped to the asset's lods[asset]). `out` gets the rows, group by group. Rows flagged in
+// `hidden` are left out.
 template <class LodOf>
-void selectInstances(const std::vector<glm::vec4>& spheres, const Frustum& frustum, bool cull, int lods, LodOf lodOf,
-                     std::vector<uint32_t>& out, size_t counts[3], const std::vector<uint8_t>* hidden = nullptr) {
-    std::vector<uint32_t> byLod[3];
+void selectInstances(const std::vector<glm::vec4>& spheres, const std::vector<uint16_t>& assetOf, const std::vector<int>& lods,
+                     const Frustum& frustum, bool cull, LodOf lodOf, std::vector<uint32_t>& out, RockGroups& groups,
+                     const std::vector<uint8_t>* hidden = nullptr) {
+    const size_t assets = std::max<size_t>(lods.size(), 1);
+    std::vector<std::vector<uint32_t>> byGroup(assets * 3);
     for (size_t i = 0; i < spheres.size(); ++i) {
         if (hidden && i < hidden->size() && (*hidden)[i]) continue;
         const glm::vec4& s = spheres[i];
         if (cull && !frustum.sphere(glm::vec3(s), s.w)) continue;
         int lod = cull ? lodOf(s) : 0;
         if (lod < 0) continue;  // lodOf's way of leaving an instance out (too small to draw)
-        lod = std::min(lod, lods - 1);
-        byLod[lod].push_back(uint32_t(i));
+        const size_t a = i < assetOf.size() && assetOf[i] < assets ? assetOf[i] : 0;
+        lod = std::min(lod, (a < lods.size() ? lods[a] : 1) - 1);
+        byGroup[a * 3 + size_t(std::max(lod, 0))].push_back(uint32_t(i));
     }
     out.clear();
-    for (int l = 0; l < 3; ++l) {
-        counts[l] = byLod[l].size();
-        out.insert(out.end(), byLod[l].begin(), byLod[l].end());
+    groups.counts.assign(assets * 3, 0);
+    for (size_t g = 0; g < byGroup.size(); ++g) {
+        groups.counts[g] = byGroup[g].size();
+        out.insert(out.end(), byGroup[g].begin(), byGroup[g].end());
     }
 }
 

@@ -61,8 +61,8 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     // the stride closest to the map's texel.
     auto lodInMap = [texel](const glm::vec4& sph) { return rockLodForPixels(sph.w / std::max(texel, 1e-6f)); };
     std::vector<uint32_t> rocks;
-    size_t rockCounts[3] = {0, 0, 0};
-    selectInstances(S.instances.spheres(), frustum, true, int(S.lodIndexCount.size()), lodInMap, rocks, rockCounts);
+    RockGroups rockCounts;
+    selectInstances(S.instances.spheres(), S.instances.assets(), S.assetLods, frustum, true, lodInMap, rocks, rockCounts);
     std::vector<glm::ivec4> chunks;
     size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
     if (S.terrain.has() && terrainCasts) {

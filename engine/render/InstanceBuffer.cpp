@@ -41,7 +41,8 @@ void InstanceBuffer::packRow(const World& w, size_t row, uint32_t columns) {
     if ((columns & kMatrices) && row < mRocks) {
         const glm::mat4& m = t.model[row];
         const float s = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
-        mSpheres[row] = glm::vec4(glm::vec3(m[3]), w.rock().radius * s);
+        mAssets[row] = row < t.asset.size() && t.asset[row] < w.assetCount() ? t.asset[row] : 0;
+        mSpheres[row] = glm::vec4(glm::vec3(m[3]), w.rock(mAssets[row]).radius * s);
     }
 }
 
@@ -105,6 +106,7 @@ InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChang
     mRocks = t.hasTerrain ? t.size() - 1 : t.size();
     mTerrainRow = t.hasTerrain ? int(t.terrainRow()) : -1;
     mSpheres.resize(mRocks);
+    mAssets.resize(mRocks);
 
     // The rows to pack, and their fields.
     std::vector<WorldChanges::Rows> dirty;

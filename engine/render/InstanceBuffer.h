@@ -40,6 +40,7 @@ public:
     size_t rockCount() const { return mRocks; }        // rows before the terrain's
     int terrainRow() const { return mTerrainRow; }     // -1 without a terrain
     const std::vector<glm::vec4>& spheres() const { return mSpheres; }  // per rock row: centre, radius
+    const std::vector<uint16_t>& assets() const { return mAssets; }     // per rock row: the scene asset it draws
     const std::vector<glm::vec3>& shelterDirections() const { return mShelterDirections; }
     unsigned mappingsInUse() const { return mMappings; }  // rocks: bit 0 UV, bit 1 triplanar
     int terrainMapping() const { return mTerrainMapping; }
@@ -55,6 +56,7 @@ private:
     int mTerrainRow = -1;
     std::vector<glm::vec4> mCpu;  // the whole buffer, columns as on the GPU
     std::vector<glm::vec4> mSpheres;
+    std::vector<uint16_t> mAssets;
     std::vector<glm::vec3> mShelterDirections;
     std::vector<int> mShelterIndex;  // per row
     unsigned mMappings = 0;

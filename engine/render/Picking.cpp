@@ -56,8 +56,8 @@ Status drawIds(Renderer::State& S, const Camera& cam, int width, int height, int
     };
     const gpu::Frustum frustum(f.viewProj);
     std::vector<uint32_t> visible;
-    size_t lodCounts[3];
-    gpu::selectInstances(S.instances.spheres(), frustum, true, int(S.lodIndexCount.size()), rockLod, visible, lodCounts, &S.hiddenRows);
+    gpu::RockGroups lodCounts;
+    gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.assetLods, frustum, true, rockLod, visible, lodCounts, &S.hiddenRows);
     std::vector<glm::ivec4> chunks;
     size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
     if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), frustum, true, chunkLod, chunks, chunkCounts);

@@ -79,31 +79,37 @@ void Renderer::State::uploadPresetMaps(const std::vector<PresetImages>& maps) {
     depositArrays[2] = gpu::uploadImages(GL_TEXTURE_2D_ARRAY, pk, false);
 }
 
-int Renderer::State::drawRocks(GLuint p, const size_t counts[3], size_t base, size_t* triangles) const {
+int Renderer::State::drawRocks(GLuint p, const gpu::RockGroups& groups, size_t base, size_t* triangles) const {
     const GLuint programs[3] = {p, p, p};
-    return drawRocks(programs, counts, base, triangles);
+    return drawRocks(programs, groups, base, triangles);
 }
 
-int Renderer::State::drawRocks(const GLuint programs[3], const size_t counts[3], size_t base, size_t* triangles) const {
-    glBindVertexArray(rock.vao.id());
+int Renderer::State::drawRocks(const GLuint programs[3], const gpu::RockGroups& groups, size_t base, size_t* triangles, const bool* merged) const {
     size_t first = base;
     int draws = 0;
     GLuint current = 0;
     GLint baseLoc = -1;
-    for (size_t l = 0; l < lodIndexCount.size(); ++l) {
-        if (counts[l] == 0) continue;
-        if (programs[std::min<size_t>(l, 2)] != current) {
-            current = programs[std::min<size_t>(l, 2)];
-            glUseProgram(current);
-            baseLoc = glGetUniformLocation(current, "uVisibleBase");
+    for (size_t a = 0; a < groups.assets() && a < assets.size(); ++a) {
+        const Asset& A = assets[a];
+        if (groups.count(a, 0) + groups.count(a, 1) + groups.count(a, 2) == 0) continue;
+        if (merged) gpu::bindMaterial(A.maps, *merged, depositArrays);
+        glBindVertexArray(A.mesh.vao.id());
+        for (size_t l = 0; l < A.lodIndexCount.size(); ++l) {
+            const size_t n = groups.count(a, int(l));
+            if (n == 0) continue;
+            if (programs[std::min<size_t>(l, 2)] != current) {
+                current = programs[std::min<size_t>(l, 2)];
+                glUseProgram(current);
+                baseLoc = glGetUniformLocation(current, "uVisibleBase");
+            }
+            glUniform1i(baseLoc, GLint(first));
+            glDrawElementsInstancedBaseVertex(GL_TRIANGLES, A.lodIndexCount[l], GL_UNSIGNED_INT,
+                                              reinterpret_cast<const void*>(A.lodFirstIndex[l] * sizeof(uint32_t)), GLsizei(n),
+                                              A.lodBaseVertex[l]);
+            if (triangles) *triangles += size_t(A.lodIndexCount[l] / 3) * n;
+            first += n;
+            ++draws;
         }
-        glUniform1i(baseLoc, GLint(first));
-        glDrawElementsInstancedBaseVertex(GL_TRIANGLES, lodIndexCount[l], GL_UNSIGNED_INT,
-                                          reinterpret_cast<const void*>(lodFirstIndex[l] * sizeof(uint32_t)), GLsizei(counts[l]),
-                                          lodBaseVertex[l]);
-        if (triangles) *triangles += size_t(lodIndexCount[l] / 3) * counts[l];
-        first += counts[l];
-        ++draws;
     }
     return draws;
 }
@@ -150,26 +156,38 @@ Status Renderer::sync(const World& w) {
     else changes = w.changesSince(S.revision);
     const bool all = fresh || changes.everything;
     // The world's assets live in its cache: another address is another asset.
-    if (all || S.rockAsset != &w.rock()) {
-        // All rock LODs in one buffer pair.
-        TriMesh merged;
-        S.lodBaseVertex.clear();
-        S.lodFirstIndex.clear();
-        S.lodIndexCount.clear();
-        for (const TriMesh& m : w.rock().lods) {
-            S.lodBaseVertex.push_back(GLint(merged.vertices.size()));
-            S.lodFirstIndex.push_back(merged.indices.size());
-            S.lodIndexCount.push_back(GLsizei(m.indices.size()));
-            merged.vertices.insert(merged.vertices.end(), m.vertices.begin(), m.vertices.end());
-            merged.indices.insert(merged.indices.end(), m.indices.begin(), m.indices.end());
-        }
-        S.rock = gpu::uploadMesh(merged);
+    // Each asset: all its LODs in one buffer pair, and its maps.
+    if (all || S.assets.size() != w.assetCount()) {
+        S.assets.clear();
+        S.assets.resize(w.assetCount());
         ++S.castersGeneration;
-        mSync.assetsUploaded = true;
     }
-    if (all || S.rockMapsAsset != &w.rockMaps()) {
-        S.rockMaps = gpu::uploadMaterial(w.rockMaps());
-        mSync.assetsUploaded = true;
+    S.assetLods.resize(w.assetCount());
+    for (size_t a = 0; a < w.assetCount(); ++a) {
+        Renderer::State::Asset& A = S.assets[a];
+        if (A.rock != &w.rock(a)) {
+            TriMesh merged;
+            A.lodBaseVertex.clear();
+            A.lodFirstIndex.clear();
+            A.lodIndexCount.clear();
+            for (const TriMesh& m : w.rock(a).lods) {
+                A.lodBaseVertex.push_back(GLint(merged.vertices.size()));
+                A.lodFirstIndex.push_back(merged.indices.size());
+                A.lodIndexCount.push_back(GLsizei(m.indices.size()));
+                merged.vertices.insert(merged.vertices.end(), m.vertices.begin(), m.vertices.end());
+                merged.indices.insert(merged.indices.end(), m.indices.begin(), m.indices.end());
+            }
+            A.mesh = gpu::uploadMesh(merged);
+            A.rock = &w.rock(a);
+            ++S.castersGeneration;
+            mSync.assetsUploaded = true;
+        }
+        if (A.images != &w.rockMaps(a)) {
+            A.maps = gpu::uploadMaterial(w.rockMaps(a));
+            A.images = &w.rockMaps(a);
+            mSync.assetsUploaded = true;
+        }
+        S.assetLods[a] = int(A.lodIndexCount.size());
     }
     if (all || S.terrainAsset != w.terrain()) {
         if (w.terrain()) S.terrain.upload(*w.terrain(), w.scene().terrain.textureTiling);
@@ -193,9 +211,7 @@ Status Renderer::sync(const World& w) {
     mSync.bufferRecreated = r.recreated;
     S.world = &w;
     S.revision = w.revision();
-    S.rockAsset = &w.rock();
     S.terrainAsset = w.terrain();
-    S.rockMapsAsset = &w.rockMaps();
     S.terrainMapsAsset = &w.terrainMaps();
     S.presetMapsAsset = &w.presetMaps();
     return okStatus();
@@ -324,8 +340,8 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     };
     const gpu::Frustum frustum(f.viewProj);
     std::vector<uint32_t> visible;
-    size_t lodCounts[3];
-    gpu::selectInstances(S.instances.spheres(), frustum, o.cull, int(S.lodIndexCount.size()), rockLod, visible, lodCounts, &S.hiddenRows);
+    gpu::RockGroups groups;
+    gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.assetLods, frustum, o.cull, rockLod, visible, groups, &S.hiddenRows);
     std::vector<glm::ivec4> chunkList;
     size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
     if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), frustum, o.cull, chunkLod, chunkList, chunkCounts);
@@ -357,15 +373,16 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
         }
     }
     if (!visible.empty()) {
-        gpu::bindMaterial(S.rockMaps, o.merged, S.depositArrays);
-        mStats.drawCalls += S.drawRocks(rockPrograms, lodCounts, 0, &mStats.triangles);
+        mStats.drawCalls += S.drawRocks(rockPrograms, groups, 0, &mStats.triangles, &o.merged);
         const int fromLod = std::max(o.pixelParamsFromLod, 0);
-        if (fromLod < 3 && std::any_of(lodCounts + fromLod, lodCounts + 3, [](size_t n) { return n > 0; }))
+        bool coarse = false;
+        for (int l = fromLod; l < 3; ++l) coarse |= groups.lodTotal(l) > 0;
+        if (coarse)
             mStats.variant += "; LOD " + std::to_string(fromLod) + "+: params per pixel";
     }
     mStats.instances = visible.size();
     mStats.culled = S.instances.rockCount() - visible.size();
-    for (int l = 0; l < 3; ++l) mStats.lodInstances[l] = lodCounts[l];
+    for (int l = 0; l < 3; ++l) mStats.lodInstances[l] = groups.lodTotal(l);
     glBindVertexArray(0);
     T.resolve();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

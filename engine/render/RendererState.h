@@ -47,12 +47,19 @@ struct Renderer::State {
     explicit State(std::string dir) : shaders(std::move(dir)) {}
     ShaderLibrary shaders;
     gl::Buffer frameUbo;
-    // The rock: all LODs in one vertex/index buffer pair.
-    gpu::Mesh rock;
-    std::vector<GLint> lodBaseVertex;
-    std::vector<size_t> lodFirstIndex;
-    std::vector<GLsizei> lodIndexCount;
-    gpu::Material rockMaps, terrainMaps;
+    // Per scene asset: its rock, all LODs in one vertex/index buffer pair, and its maps.
+    struct Asset {
+        gpu::Mesh mesh;
+        std::vector<GLint> lodBaseVertex;
+        std::vector<size_t> lodFirstIndex;
+        std::vector<GLsizei> lodIndexCount;
+        gpu::Material maps;
+        const RockAsset* rock = nullptr;       // what the GPU copy was made from
+        const MaterialImages* images = nullptr;
+    };
+    std::vector<Asset> assets;
+    std::vector<int> assetLods;  // per asset: its LOD count (selectInstances)
+    gpu::Material terrainMaps;
     gl::Texture depositArrays[3];  // per preset: diffuse+specular, normal, packed (units 6, 7, 8)
     gpu::TerrainPatches terrain;
     gpu::InstanceBuffer instances;
@@ -77,9 +84,7 @@ struct Renderer::State {
     // What the GPU copy was made from.
     const World* world = nullptr;
     uint64_t revision = 0;
-    const RockAsset* rockAsset = nullptr;
     const Heightfield* terrainAsset = nullptr;
-    const MaterialImages* rockMapsAsset = nullptr;
     const MaterialImages* terrainMapsAsset = nullptr;
     const std::vector<PresetImages>* presetMapsAsset = nullptr;
     uint64_t castersGeneration = 1, terrainGeneration = 1;
@@ -90,10 +95,12 @@ struct Renderer::State {
     void ensureShadowMap(int size);
     void ensureShelterMaps(int size);
     void uploadPresetMaps(const std::vector<PresetImages>& maps);
-    // Draws counts[l] rocks of each LOD from the visible list bound at binding 2, starting at `base`.
-    int drawRocks(GLuint program, const size_t counts[3], size_t base, size_t* triangles) const;
+    // Draws the rocks of each asset and LOD group from the visible list bound at binding 2,
+    // starting at `base`: one instanced draw per non-empty group. With `merged` set (not null)
+    // each asset's maps are bound first (the shaded pass; depth and picking passes need none).
+    int drawRocks(GLuint program, const gpu::RockGroups& groups, size_t base, size_t* triangles) const;
     // The same with a program per LOD (the coarse LODs read their parameters per pixel).
-    int drawRocks(const GLuint programs[3], const size_t counts[3], size_t base, size_t* triangles) const;
+    int drawRocks(const GLuint programs[3], const gpu::RockGroups& groups, size_t base, size_t* triangles, const bool* merged = nullptr) const;
 };
 
 namespace gpu {

@@ -175,12 +175,12 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         // dot(R (s * v), n) = dot(v, s * (R^T n)): one rotation per instance, a dot per point.
         const glm::vec3 m = a.scale * (glm::conjugate(s.rotation) * n);
         float lo = 1e30f, hi = -1e30f;
-        for (const glm::vec3& v : in.supportPoints) {
+        for (const glm::vec3& v : in.supportOf(li)) {
             float d = v.x * m.x + v.y * m.y + v.z * m.z;
             lo = std::min(lo, d);
             hi = std::max(hi, d);
         }
-        if (in.supportPoints.empty()) lo = hi = 0.f;
+        if (in.supportOf(li).empty()) lo = hi = 0.f;
         glm::vec3 ground(xz.x, T.height(xz.x, xz.y), xz.y);
         s.position = ground - n * (lo + L.sink * (hi - lo));
         if (ov >= 0) {
@@ -207,7 +207,7 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         if (o.deleted || !o.position || o.id >= cand.size()) continue;
         Attributes a = attributesOf(L, o.id);
         glm::vec3 sc = o.scale ? *o.scale : a.scale;
-        const float r = footprintRadius(L, sc, in.assetRadius);
+        const float r = footprintRadius(L, sc, in.radiusOf(li));
         grid.insert({o.position->x, o.position->z}, r);
         glm::vec2 c = cand[o.id];
         const int ov = overrideOf(o.id);
@@ -303,7 +303,7 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
                 attrs[i] = attributesOf(L, order[i]);
                 const int ov = overrideOf(order[i]);
                 const InstanceOverride* o = ov >= 0 ? &L.overrides[size_t(ov)] : nullptr;
-                radius[i] = footprintRadius(L, o && o->scale ? *o->scale : attrs[i].scale, in.assetRadius);
+                radius[i] = footprintRadius(L, o && o->scale ? *o->scale : attrs[i].scale, in.radiusOf(li));
                 m = std::max(m, radius[i]);
             }
             return m;
@@ -400,9 +400,10 @@ namespace {
 // (Its size changes only how fast the no-overlap test runs, never its answer.)
 FootprintGrid makeGrid(const std::vector<ScatterLayer>& layers, const ScatterInput& in) {
     float minRadius = 1e30f;
-    for (const ScatterLayer& L : layers) {
+    for (size_t li = 0; li < layers.size(); ++li) {
+        const ScatterLayer& L = layers[li];
         float smin = L.scale.x * (1.f - std::max({L.scaleJitter.x, L.scaleJitter.z, 0.f}));
-        minRadius = std::min(minRadius, in.assetRadius * std::max(smin, 1e-3f));
+        minRadius = std::min(minRadius, in.radiusOf(li) * std::max(smin, 1e-3f));
     }
     const float size = in.terrain->size();
     return FootprintGrid(size, std::max(2.f * minRadius, size / 2048.f));

@@ -145,6 +145,17 @@ struct ScatterInput {
     float assetRadius = 1.f;                // bounding-sphere radius of the asset about its origin
     std::vector<glm::vec3> supportPoints;   // a few extreme points of the asset (see supportPointsOf)
     std::vector<const Image*> masks;        // per layer; null: no mask
+    // Per layer: the radius and support points of the asset it places (a level with several
+    // assets); empty: assetRadius and supportPoints for every layer.
+    struct Shape {
+        float radius = 1.f;
+        std::vector<glm::vec3> supportPoints;
+    };
+    std::vector<Shape> layerShapes;
+    float radiusOf(size_t layer) const { return layer < layerShapes.size() ? layerShapes[layer].radius : assetRadius; }
+    const std::vector<glm::vec3>& supportOf(size_t layer) const {
+        return layer < layerShapes.size() ? layerShapes[layer].supportPoints : supportPoints;
+    }
 };
 
 // A few dozen points of the mesh that are extreme along fixed directions: enough to find how far

@@ -70,7 +70,7 @@ const PropertyTable& overrideProperties() { return kOverrideTable; }
 
 bool isPlacementProperty(const Property& p) {
     const std::string_view n = p.name;
-    return !(n == "id" || n == "name" || n == "asset");
+    return !(n == "id" || n == "name");  // the asset too: its size is the footprint, its shape the resting depth
 }
 
 const InstanceOverride* ScatterLayer::findOverride(uint32_t id) const {

@@ -57,11 +57,14 @@ Result<const BlockDesc*> blockOf(const Address& a) {
 std::string Address::str() const {
     const KindDesc& k = desc();
     std::string s = k.head;
+    if (kind == ObjectKind::Asset && name.empty()) s = "asset";  // the first asset, as scenes before version 7 named it
     switch (k.ident) {
         case Ident::Single: break;
         case Ident::Id: s += "/" + std::to_string(id); break;
         case Ident::Candidate: s += "/" + std::to_string(id) + "/instances/" + std::to_string(candidate); break;
-        case Ident::Name: s += "/" + name; break;
+        case Ident::Name:
+            if (!name.empty() || kind != ObjectKind::Asset) s += "/" + name;
+            break;
     }
     if (block != Block::None) s += "/" + std::string(blockName(block));
     if (!property.empty()) s += "/" + property;
@@ -81,6 +84,14 @@ Result<Address> parseAddress(std::string_view text) {
     std::vector<std::string_view> seg = split(text);
     for (std::string_view s : seg)
         if (s.empty()) return bad("empty part in the address");
+    // "asset/..." (scenes and scripts before several assets): the scene's first asset, its name
+    // filled in by resolveAddress().
+    std::vector<std::string_view> legacy;
+    if (seg[0] == "asset") {
+        legacy = {"assets", ""};
+        legacy.insert(legacy.end(), seg.begin() + 1, seg.end());
+        seg = legacy;
+    }
     // The kind: by its head, the candidate form before the id form ("layers/1/instances/4").
     const KindDesc* kind = nullptr;
     for (const KindDesc& k : objectKinds()) {
@@ -159,6 +170,7 @@ Status checkAddress(const Address& a, const Scene& scene, const PresetLibrary* p
 Result<Address> resolveAddress(std::string_view text, const Scene& scene, const PresetLibrary* presets) {
     Result<Address> a = parseAddress(text);
     if (!a) return a;
+    if (a->kind == ObjectKind::Asset && a->name.empty() && !scene.assets.empty()) a->name = scene.assets.front().name;
     if (Status s = checkAddress(*a, scene, presets); !s) return s.takeError();
     return a;
 }

@@ -5,7 +5,7 @@
 //   terrain, terrain/height, terrain/erosion/droplets, terrain/heightmap/min_height,
 //   terrain/textures/diffuse, terrain/deposit/coverage
 //   deposit/coverage, deposit/preset                    the scene-wide deposit block
-//   asset/subdivision, asset/textures/diffuse
+//   assets/<name>, assets/<name>/subdivision, assets/<name>/textures/diffuse  (asset/... : the first asset)
 //   layers/<id>, layers/<id>/spacing, layers/<id>/deposit/coverage, layers/<id>/variation/hue
 //   layers/<id>/instances/<k>, .../position, .../deleted, .../deposit/coverage   (candidate k)
 //   instances/<id>, instances/<id>/position, instances/<id>/deposit/preset

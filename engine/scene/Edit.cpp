@@ -138,7 +138,7 @@ std::optional<Result<Edit>> applyObject(Scene& scene, PresetLibrary* presets, co
         if (L.id == 0) return makeError(where(a) + "a layer needs an id");
         if (scene.layerIndex(L.id) >= 0) return makeError(where(a) + "a layer with this id exists already");
         if (L.name.empty() || scene.findLayer(L.name)) return makeError(where(a) + "a layer needs a unique, non-empty name");
-        if (L.asset != scene.asset.name) return makeError(where(a) + "no asset named \"" + L.asset + "\"");
+        if (!scene.findAsset(L.asset)) return makeError(where(a) + "no asset named \"" + L.asset + "\"");
         if (!scene.hasTerrain) return makeError(where(a) + "scatter layers need a terrain");
         if (ins->index > scene.layers.size()) return makeError(where(a) + "index past the end of the layers");
         if (scene.layers.size() >= kMaxScatterLayers) return makeError(where(a) + "the scene has the most layers it can");
@@ -203,6 +203,30 @@ std::optional<Result<Edit>> applyObject(Scene& scene, PresetLibrary* presets, co
                 return Edit{back, label};
             }
         return makeError("cameras/" + er->name + ": no camera named \"" + er->name + "\"");
+    }
+    if (const auto* ins = std::get_if<InsertAsset>(&e.op)) {
+        const AssetDesc& d = ins->asset;
+        const std::string w = "assets/" + d.name + ": ";
+        if (d.name.empty() || d.name.find('/') != std::string::npos) return makeError(w + "an asset's name must be non-empty, without '/'");
+        if (scene.findAsset(d.name)) return makeError(w + "an asset named \"" + d.name + "\" exists already");
+        if (d.mesh.empty()) return makeError(w + "an asset needs a mesh");
+        if (d.subdivision < 0 || d.subdivision > 6) return makeError(w + "subdivision must be 0 to 6");
+        if (ins->index > scene.assets.size()) return makeError(w + "index past the end of the assets");
+        if (scene.assets.size() >= kMaxSceneAssets) return makeError(w + "the scene has the most assets it can");
+        scene.assets.insert(scene.assets.begin() + std::ptrdiff_t(ins->index), d);
+        return Edit{EraseAsset{d.name}, label};
+    }
+    if (const auto* er = std::get_if<EraseAsset>(&e.op)) {
+        const int i = scene.assetIndex(er->name);
+        const std::string w = "assets/" + er->name + ": ";
+        if (er->name.empty() || i < 0) return makeError(w + "no asset named \"" + er->name + "\"");
+        if (scene.assets.size() == 1) return makeError(w + "the scene's only asset cannot be removed");
+        if (std::vector<std::string> users = scene.assetUsers(er->name); !users.empty())
+            return makeError(w + users.front() + (users.size() > 1 ? " and " + std::to_string(users.size() - 1) + " more use it" : " uses it") +
+                             "; assign another asset to them first");
+        InsertAsset back{scene.assets[size_t(i)], size_t(i)};
+        scene.assets.erase(scene.assets.begin() + i);
+        return Edit{back, label};
     }
     return std::nullopt;
 }
@@ -435,11 +459,24 @@ Edit addLayer(const Scene& scene, ScatterLayer layer) {
             }
         }
     }
-    layer.asset = scene.asset.name;
+    if (layer.asset.empty() || !scene.findAsset(layer.asset)) layer.asset = scene.assets.empty() ? "rock" : scene.assets.front().name;
     return Edit{InsertLayer{layer, scene.layers.size()}, "Add layer"};
 }
 
 Edit batch(std::vector<Edit> edits, std::string label) { return Edit{EditBatch{std::move(edits)}, std::move(label)}; }
+
+Edit addAsset(const Scene& scene, AssetDesc asset) {
+    if (asset.name.empty() || scene.findAsset(asset.name)) {
+        const std::string base = asset.name.empty() ? "asset" : asset.name;
+        for (int k = 2;; ++k)
+            if (!scene.findAsset(base + " " + std::to_string(k))) {
+                asset.name = base + " " + std::to_string(k);
+                break;
+            }
+    }
+    std::string label = "Import " + asset.name;
+    return Edit{InsertAsset{std::move(asset), scene.assets.size()}, std::move(label)};
+}
 
 Edit addCamera(const Scene& scene, Camera camera) {
     auto taken = [&](const std::string& n) {
@@ -520,6 +557,11 @@ void editTargets(const Edit& e, std::vector<Address>& out) {
                 if constexpr (std::is_same_v<T, InsertCamera>) c.name = op.camera.name;
                 else c.name = op.name;
                 out.push_back(c);
+            } else if constexpr (std::is_same_v<T, InsertAsset> || std::is_same_v<T, EraseAsset>) {
+                Address p = Address::of(ObjectKind::Asset);
+                if constexpr (std::is_same_v<T, InsertAsset>) p.name = op.asset.name;
+                else p.name = op.name;
+                out.push_back(p);
             } else if constexpr (std::is_same_v<T, InsertPreset> || std::is_same_v<T, ErasePreset>) {
                 Address p = Address::of(ObjectKind::Preset);
                 if constexpr (std::is_same_v<T, InsertPreset>) p.name = op.preset.name;

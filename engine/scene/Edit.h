@@ -104,13 +104,20 @@ struct InsertPreset {  // a user preset into the library (duplicate, rename)
 struct ErasePreset {  // refused while a deposit block or a timeline key names it
     std::string name;
 };
+struct InsertAsset {  // a mesh with its maps (the editor's import)
+    AssetDesc asset;
+    size_t index = 0;  // position in the scene's assets
+};
+struct EraseAsset {  // refused while a layer or an instance draws it, and for the last asset
+    std::string name;
+};
 struct EditBatch {
     std::vector<Edit> edits;  // applied in order; the inverse is the inverses in reverse order
 };
 
 struct Edit {
     std::variant<SetProperty, InsertInstance, EraseInstance, InsertLayer, EraseLayer, MoveLayer, InsertOverride, EraseOverride, InsertCamera,
-                 EraseCamera, SetTimeline, InsertKey, EraseKey, SetKey, SetSpread, InsertTrack, EraseTrack, InsertPreset, ErasePreset, EditBatch>
+                 EraseCamera, SetTimeline, InsertKey, EraseKey, SetKey, SetSpread, InsertTrack, EraseTrack, InsertPreset, ErasePreset, InsertAsset, EraseAsset, EditBatch>
         op;
     std::string label;  // for the history panel: "coverage", "Move 3 rocks", ...
 };
@@ -124,6 +131,7 @@ Edit addInstance(const Scene& scene, Instance inst);           // appended, with
 Edit duplicateInstance(const Scene& scene, uint32_t id);       // a copy with a new id, after the original
 Edit addLayer(const Scene& scene, ScatterLayer layer);         // appended, next free id and a unique name
 Edit batch(std::vector<Edit> edits, std::string label);
+Edit addAsset(const Scene& scene, AssetDesc asset);           // appended; a unique name ("boulder 2") when taken or empty
 Edit addCamera(const Scene& scene, Camera camera);             // appended; a unique name ("view 1", ...) when taken or empty
 
 // Whether an edit (or one inside a batch) replaces the whole timeline.

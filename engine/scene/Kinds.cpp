@@ -35,6 +35,10 @@ Status cameraExists(const Address& a, const Scene& s, const PresetLibrary*) {
     if (a.name.empty() || !s.findCamera(a.name)) return makeError(a.str() + ": no camera named \"" + clipName(a.name) + "\"");
     return okStatus();
 }
+Status assetExists(const Address& a, const Scene& s, const PresetLibrary*) {
+    if (!s.findAsset(a.name)) return makeError(a.str() + ": no asset named \"" + clipName(a.name) + "\"");  // "": the first
+    return okStatus();
+}
 Status presetExists(const Address& a, const Scene&, const PresetLibrary* lib) {
     if (!lib || !lib->find(a.name)) return makeError(a.str() + ": no preset named \"" + clipName(a.name) + "\"");
     return okStatus();
@@ -66,8 +70,28 @@ Status checkLayer(const Address& a, const Property& p, PropValue& value, Address
         const ScatterLayer* other = s.findLayer(*n);
         if (other && other->id != a.id) return makeError(a.str() + ": a layer named \"" + *n + "\" exists already");
     }
-    if (name == "asset" && n && *n != s.asset.name)
-        return makeError(a.str() + ": no asset named \"" + *n + "\" (this scene has \"" + s.asset.name + "\")");
+    if (name == "asset" && n && (n->empty() || !s.findAsset(*n))) return makeError(a.str() + ": no asset named \"" + clipName(*n) + "\"");
+    return okStatus();
+}
+Status checkInstance(const Address& a, const Property& p, PropValue& value, Address&, bool&, const Scene& s) {
+    const std::string* n = std::get_if<std::string>(&value);
+    if (std::string_view(p.name) == "asset" && n && !n->empty() && !s.findAsset(*n))
+        return makeError(a.str() + ": no asset named \"" + clipName(*n) + "\"");
+    return okStatus();
+}
+// An asset's name is what layers and instances refer to it by: renamed only while nothing uses it.
+Status checkAsset(const Address& a, const Property& p, PropValue& value, Address& inverse, bool&, const Scene& s) {
+    const std::string* n = std::get_if<std::string>(&value);
+    if (std::string_view(p.name) != "name" || !n || a.block != Block::None) return okStatus();
+    if (n->empty() || n->find('/') != std::string::npos) return makeError(a.str() + ": an asset's name must be non-empty, without '/'");
+    const AssetDesc* current = s.findAsset(a.name);  // "": the first
+    const std::string name = current ? current->name : a.name;
+    if (*n == name) return okStatus();
+    if (s.findAsset(*n)) return makeError(a.str() + ": an asset named \"" + clipName(*n) + "\" exists already");
+    if (std::vector<std::string> users = s.assetUsers(name); !users.empty())
+        return makeError(a.str() + ": " + users.front() + (users.size() > 1 ? " and " + std::to_string(users.size() - 1) + " more use it" : " uses it") +
+                         "; assign another asset to them first");
+    inverse.name = *n;
     return okStatus();
 }
 Status checkCamera(const Address& a, const Property& p, PropValue& value, Address& inverse, bool&, const Scene& s) {
@@ -155,13 +179,18 @@ std::vector<KindDesc> makeKinds() {
         .title = [](const Address&, const Scene&) { return fixed("Terrain"); }};
 
     at(ObjectKind::Asset) = {
-        .kind = ObjectKind::Asset, .head = "asset", .ident = Ident::Single, .noun = "the asset",
-        .blocks = {B{.block = Block::None, .table = assetProperties, .scope = Scope::Assets, .notAnimated = "the asset is not animated",
-                     .storage = [](const Address&, Scene& s, PresetLibrary*) { return ptr(s.asset); }},
-                   B{.block = Block::Textures, .table = surfaceTextureProperties, .scope = Scope::Assets, .notAnimated = "the asset is not animated",
-                     .storage = [](const Address&, Scene& s, PresetLibrary*) { return ptr(s.asset.textures); }}},
-        .exists = always, .name = [](const Address&, const Scene&) { return fixed("asset"); },
-        .title = [](const Address&, const Scene&) { return fixed("Asset"); }};
+        .kind = ObjectKind::Asset, .head = "assets", .ident = Ident::Name, .noun = "an asset",
+        .blocks = {B{.block = Block::None, .table = assetProperties, .scope = Scope::Assets, .section = "Asset", .notAnimated = "assets are not animated",
+                     .storage = [](const Address& a, Scene& s, PresetLibrary*) -> void* { return s.findAssetMutable(a.name); }},
+                   B{.block = Block::Textures, .table = surfaceTextureProperties, .scope = Scope::Assets, .section = "Textures",
+                     .notAnimated = "assets are not animated",
+                     .storage = [](const Address& a, Scene& s, PresetLibrary*) -> void* {
+                         AssetDesc* d = s.findAssetMutable(a.name);
+                         return d ? ptr(d->textures) : nullptr;
+                     }}},
+        .objectScope = Scope::Assets, .exists = assetExists, .checkSet = checkAsset,
+        .name = [](const Address& a, const Scene&) { return "asset " + a.name; },
+        .title = [](const Address& a, const Scene&) { return "Asset " + a.name; }};
 
     at(ObjectKind::Layer) = {
         .kind = ObjectKind::Layer, .head = "layers", .ident = Ident::Id, .noun = "a layer",
@@ -199,7 +228,7 @@ std::vector<KindDesc> makeKinds() {
                      .storage = [](const Address& a, Scene& s, PresetLibrary*) { return ptr(instanceOf(a, s)); }},
                    B{.block = Block::Deposit, .deposit = true, .scope = Scope::PlacedDeposit, .section = "Deposit",
                      .storage = [](const Address& a, Scene& s, PresetLibrary*) { return ptr(instanceOf(a, s).deposit); }}},
-        .objectScope = Scope::PlacedList, .drawn = Drawn::Placed, .ownDeposit = Block::Deposit, .exists = instanceExists,
+        .objectScope = Scope::PlacedList, .drawn = Drawn::Placed, .ownDeposit = Block::Deposit, .exists = instanceExists, .checkSet = checkInstance,
         .name = [](const Address& a, const Scene&) { return "rock " + std::to_string(a.id); },
         .title = [](const Address& a, const Scene&) { return "Rock " + std::to_string(a.id) + " (hand-placed)"; }};
 

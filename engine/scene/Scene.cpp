@@ -59,10 +59,12 @@ const Property kInstance[] = {
     F(Instance, "scale", ScalarOrVec3, scale, 1e-4f, 1e4f, "", Linear, 0, "A number or per axis"),
     Property{"anchor", PropType::Enum, SCREE_FIELD(Instance, anchor), 0.f, 0.f, "", Interp::None, kAnchors, prop::kSkipIfDefault,
              "world, or terrain: the position's y is above the ground"},
+    F(Instance, "asset", String, asset, 0.f, 0.f, "", None, prop::kSkipIfEmpty, "The asset drawn (empty: the scene's first)"),
 };
 const Property kAsset[] = {
-    F(AssetDesc, "name", String, name, 0.f, 0.f, "", None, 0, "What layers name in \"asset\""),
-    F(AssetDesc, "mesh", Path, mesh, 0.f, 0.f, "", None, prop::kRequired, "The OBJ cage"),
+    F(AssetDesc, "name", String, name, 0.f, 0.f, "", None, 0, "Unique; what layers and instances name in \"asset\""),
+    F(AssetDesc, "mesh", Path, mesh, 0.f, 0.f, "", None, prop::kRequired, "The cage (OBJ, glTF or GLB)"),
+    F(AssetDesc, "object", String, object, 0.f, 0.f, "", None, prop::kSkipIfEmpty, "One object, group or glTF mesh by name (empty: all)"),
     F(AssetDesc, "subdivision", Int, subdivision, 0.f, 6.f, "", None, 0, "Catmull-Clark level (LODs: this, one below, 0)"),
 };
 #define TX(key, member, flags, help) F(SurfaceTextures, key, Path, member, 0.f, 0.f, "", None, flags, help)
@@ -123,6 +125,30 @@ const PropertyTable& heightmapProperties() { return kHeightmapTable; }
 std::string Scene::resolve(const std::string& relative) const {
     if (relative.empty()) return relative;
     return resolveRelativeTo(path.empty() ? std::string("./scene.json") : path, relative);
+}
+
+int Scene::assetIndex(const std::string& name) const {
+    if (name.empty()) return assets.empty() ? -1 : 0;
+    for (size_t i = 0; i < assets.size(); ++i)
+        if (assets[i].name == name) return int(i);
+    return -1;
+}
+const AssetDesc* Scene::findAsset(const std::string& name) const {
+    const int i = assetIndex(name);
+    return i < 0 ? nullptr : &assets[size_t(i)];
+}
+AssetDesc* Scene::findAssetMutable(const std::string& name) {
+    const int i = assetIndex(name);
+    return i < 0 ? nullptr : &assets[size_t(i)];
+}
+std::vector<std::string> Scene::assetUsers(const std::string& name) const {
+    std::vector<std::string> users;
+    const bool first = !assets.empty() && assets.front().name == name;
+    for (const ScatterLayer& L : layers)
+        if (L.asset == name) users.push_back("layer " + L.name);
+    for (const Instance& i : instances)
+        if (i.asset == name || (i.asset.empty() && first)) users.push_back("rock " + std::to_string(i.id));
+    return users;
 }
 
 const Camera* Scene::findCamera(const std::string& name) const {
@@ -335,10 +361,32 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
         s.hasTerrain = false;
     }
 
-    if (auto a = root.object("asset", true)) {
-        readProperties(*a, kAssetTable, &s.asset);
-        if (auto t = a->object("textures", true)) readTextures(*t, s.asset.textures);
-        a->finish();
+    // Version 7 lists its assets; earlier versions have one "asset" block (still read, any version).
+    s.assets.clear();
+    auto readAsset = [&](JsonObject& a) {
+        AssetDesc d;
+        readProperties(a, kAssetTable, &d);
+        if (auto t = a.object("textures", true)) readTextures(*t, d.textures);
+        a.finish();
+        if (errs.failed()) return;
+        if (d.name.empty() || d.name.find('/') != std::string::npos) errs.fail(a.pathOf("name"), "an asset's name must be non-empty, without '/'");
+        else if (s.findAsset(d.name)) errs.fail(a.pathOf("name"), "duplicate asset name \"" + d.name + "\"");
+        s.assets.push_back(std::move(d));
+    };
+    if (root.has("assets") && root.has("asset")) errs.fail("$.asset", "both \"asset\" and \"assets\": keep one (\"assets\" since version 7)");
+    if (root.has("assets")) {
+        if (const Json* arr = root.array("assets")) {
+            if (arr->empty()) errs.fail("$.assets", "needs at least one asset");
+            if (arr->size() > kMaxSceneAssets)
+                errs.fail("$.assets", std::to_string(arr->size()) + " assets, over the limit of " + std::to_string(kMaxSceneAssets));
+            for (size_t i = 0; i < arr->size() && !errs.failed(); ++i) {
+                JsonObject o((*arr)[i], "$.assets[" + std::to_string(i) + "]", errs);
+                if (!o.valid()) break;
+                readAsset(o);
+            }
+        }
+    } else if (auto a = root.object("asset", true)) {
+        readAsset(*a);
     }
     // Required up to version 2; since version 3 an optional legacy block (the "scene" preset).
     if (auto t = root.object("deposit_textures", s.version < 3)) {
@@ -359,6 +407,8 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
             if (!errs.failed() && !ids.insert(inst.id).second) errs.fail(ip + ".id", "duplicate id " + std::to_string(inst.id));
             readDepositBlock(o, "deposit", inst.deposit, errs);
             o.finish();
+            if (!errs.failed() && !inst.asset.empty() && !s.findAsset(inst.asset))
+                errs.fail(ip + ".asset", "no asset named \"" + inst.asset + "\"");
             s.instances.push_back(inst);
         }
     }
@@ -381,8 +431,7 @@ Result<Scene> parseScene(const std::string& text, const std::string& path) {
             if (!errs.failed() && L.name.empty()) errs.fail(lp + ".name", "must not be empty");
             if (!errs.failed() && !names.insert(L.name).second) errs.fail(lp + ".name", "duplicate layer name \"" + L.name + "\"");
             if (!errs.failed() && L.id != 0 && !ids.insert(L.id).second) errs.fail(lp + ".id", "duplicate id " + std::to_string(L.id));
-            if (!errs.failed() && L.asset != s.asset.name)
-                errs.fail(lp + ".asset", "no asset named \"" + L.asset + "\" (this scene has \"" + s.asset.name + "\")");
+            if (!errs.failed() && !s.findAsset(L.asset)) errs.fail(lp + ".asset", "no asset named \"" + L.asset + "\"");
             s.layers.push_back(std::move(L));
         }
         if (!errs.failed() && !s.layers.empty() && !s.hasTerrain) errs.fail("$.layers", "scatter layers need a terrain");
@@ -464,9 +513,13 @@ std::string serializeScene(const Scene& s) {
         if (!s.terrainDeposit.empty()) tj["deposit"] = writeDepositOverride(s.terrainDeposit);
         j["terrain"] = tj;
     }
-    OrderedJson aj = tableJson(kAssetTable, &s.asset);
-    aj["textures"] = tableJson(kTextureTable, &s.asset.textures);
-    j["asset"] = aj;
+    OrderedJson assets = OrderedJson::array();
+    for (const AssetDesc& a : s.assets) {
+        OrderedJson aj = tableJson(kAssetTable, &a);
+        aj["textures"] = tableJson(kTextureTable, &a.textures);
+        assets.push_back(aj);
+    }
+    j["assets"] = assets;
     if (!s.depositTextures.diffuse.empty()) j["deposit_textures"] = tableJson(kLegacyTable, &s.depositTextures);
     j["deposit"] = writeDepositOverride(s.deposit);
     OrderedJson insts = OrderedJson::array();
@@ -522,9 +575,11 @@ Status saveScene(const Scene& scene, const std::string& path) {
         for (const Property& p : t.properties)
             if (p.type == PropType::Path) rebase(*static_cast<std::string*>(p.field(object)));
     };
-    rebaseAll(kTextureTable, &copy.asset.textures);
+    for (AssetDesc& a : copy.assets) {
+        rebaseAll(kTextureTable, &a.textures);
+        rebaseAll(kAssetTable, &a);
+    }
     rebaseAll(kTextureTable, &copy.terrainTextures);
-    rebaseAll(kAssetTable, &copy.asset);
     rebaseAll(kLegacyTable, &copy.depositTextures);
     rebaseAll(kHeightmapTable, &copy);
     for (ScatterLayer& L : copy.layers) rebaseAll(layerProperties(), &L);

@@ -29,10 +29,12 @@
 namespace scree {
 
 constexpr const char* kSceneFormat = "scree-scene";
+// 7: several assets ("assets": [...], a placed instance's "asset"; a version 1-6 "asset" block is read as the only one);
 // 6: painted rocks (a layer override's "painted" and "ignore_rules"); 5: the timeline; 4: layer ids and the Poisson generator per layer; 3: deposit presets and variation;
 // 2: scatter layers, erosion, heightmaps. 1 to 5 are still read; 1 to 3 (their layers get ids 1, 2, ...
 // in order and keep the sweep generator they were laid out with).
-constexpr int kSceneVersion = 6;
+constexpr int kSceneVersion = 7;
+constexpr size_t kMaxSceneAssets = 64;
 constexpr const char* kDefaultPreset = "snow";  // when the scene names none
 constexpr const char* kScenePreset = "scene";   // the preset a legacy "deposit_textures" block defines
 constexpr size_t kMaxSceneFileBytes = 32u << 20;
@@ -55,8 +57,9 @@ struct DepositTextures {
 };
 
 struct AssetDesc {
-    std::string name = "rock";  // what scatter layers name in "asset"
-    std::string mesh;     // OBJ cage
+    std::string name = "rock";  // unique; what layers and placed instances name in "asset"
+    std::string mesh;     // the cage: OBJ, glTF or GLB (asset/MeshImport.h)
+    std::string object;   // one object/group (OBJ) or mesh/node (glTF) by name; empty: all, merged
     int subdivision = 2;  // Catmull-Clark level
     SurfaceTextures textures;
     bool operator==(const AssetDesc&) const = default;
@@ -70,6 +73,7 @@ struct Instance {
     glm::vec3 rotation{0.f};  // degrees; applied about X, then Y, then Z (matrix Rz*Ry*Rx)
     glm::vec3 scale{1.f};
     Anchor anchor = Anchor::World;
+    std::string asset;        // the asset drawn; empty: the scene's first
     DepositOverride deposit;  // only the parameters this instance changes
     bool operator==(const Instance&) const = default;
 };
@@ -122,7 +126,7 @@ struct Scene {
     HeightmapImport heightmapImport;  // its metres per pixel and height range
     SurfaceTextures terrainTextures;  // "terrain.textures"; empty: the asset's maps
     DepositOverride terrainDeposit;  // what "terrain.deposit" changes from the scene defaults
-    AssetDesc asset;
+    std::vector<AssetDesc> assets{AssetDesc{}};  // at least one; names unique; [0] is what an instance without "asset" draws
     DepositTextures depositTextures;  // legacy: the "scene" preset
     DepositOverride deposit;          // scene-wide: the default preset, and parameters that change it for everything
     std::vector<Instance> instances;  // placed by hand
@@ -140,6 +144,12 @@ struct Scene {
     Camera* findCameraMutable(const std::string& name);
     const ScatterLayer* findLayer(const std::string& name) const;
     ScatterLayer* findLayer(const std::string& name);
+    // An asset by name; the empty name is the first asset. -1 / null when there is none.
+    int assetIndex(const std::string& name) const;
+    const AssetDesc* findAsset(const std::string& name) const;
+    AssetDesc* findAssetMutable(const std::string& name);
+    // What uses an asset ("layer stones", "rock 3"), for refusing to remove or rename it.
+    std::vector<std::string> assetUsers(const std::string& name) const;
     int layerIndex(uint32_t id) const;     // -1 when no layer has this id
     int instanceIndex(uint32_t id) const;  // -1 when no hand-placed instance has this id
     uint32_t nextLayerId() const;          // one past the largest layer id

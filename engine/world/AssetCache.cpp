@@ -116,15 +116,18 @@ Result<std::shared_ptr<const Heightfield>> AssetCache::terrain(const Scene& scen
 }
 
 // [SECTION] Rock
-Result<std::shared_ptr<const RockAsset>> AssetCache::rock(const std::string& scenePath, const std::string& meshPath, int level) {
-    const auto key = std::make_tuple(meshPath, level);
+Result<std::shared_ptr<const RockAsset>> AssetCache::rock(const std::string& scenePath, const std::string& meshPath, int level,
+                                                          const std::string& object, const std::string& where) {
+    const auto key = std::make_tuple(meshPath, level, object);
     auto it = mRocks.find(key);
     if (it != mRocks.end()) {
         it->second.used = true;
         return it->second.value;
     }
-    Result<PolyMesh> cage = importMesh(meshPath);
-    if (!cage) return makeError(scenePath + ": asset.mesh: " + cage.error());
+    MeshImportOptions opt;
+    opt.object = object;
+    Result<PolyMesh> cage = importMesh(meshPath, opt);
+    if (!cage) return makeError(scenePath + ": " + where + ": " + cage.error());
     // LODs: the asset's level L, L-1, and the cage's own limit surface (level 0, one quad per
     // cage face) for rocks under 20 px, where triangle count is all that matters.
     std::vector<int> levels{level};
@@ -133,7 +136,7 @@ Result<std::shared_ptr<const RockAsset>> AssetCache::rock(const std::string& sce
     auto rock = std::make_shared<RockAsset>();
     for (int l : levels) {
         Result<TriMesh> m = subdivide(*cage, {.level = l}, meshPath);
-        if (!m) return makeError(scenePath + ": asset.mesh: " + m.error());
+        if (!m) return makeError(scenePath + ": " + where + ": " + m.error());
         rock->lods.push_back(std::move(*m));
     }
     std::vector<glm::vec3> positions;

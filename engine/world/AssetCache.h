@@ -66,8 +66,10 @@ public:
     struct Stats {
         size_t rockBuilds = 0, imageLoads = 0, materialBuilds = 0, terrainBuilds = 0, presetLoads = 0, presetMapBuilds = 0;
     };
-    // `scenePath` names the file in messages ("<scene>: asset.mesh: ...").
-    Result<std::shared_ptr<const RockAsset>> rock(const std::string& scenePath, const std::string& meshPath, int level);
+    // `scenePath` and `where` name the file and field in messages ("<scene>: assets[1].mesh: ...");
+    // `object` picks one object or glTF mesh (empty: all).
+    Result<std::shared_ptr<const RockAsset>> rock(const std::string& scenePath, const std::string& meshPath, int level,
+                                                  const std::string& object = {}, const std::string& where = "asset.mesh");
     Result<std::shared_ptr<const Image>> image(const std::string& scenePath, const std::string& path, int channels);
     Result<std::shared_ptr<const MaterialImages>> material(const Scene& scene, const SurfaceTextures& t);
     Result<std::shared_ptr<const Heightfield>> terrain(const Scene& scene);
@@ -89,7 +91,7 @@ private:
         std::shared_ptr<const T> value;
         bool used = true;
     };
-    std::map<std::tuple<std::string, int>, Entry<RockAsset>> mRocks;
+    std::map<std::tuple<std::string, int, std::string>, Entry<RockAsset>> mRocks;
     std::map<std::tuple<std::string, int>, Entry<Image>> mImages;
     std::map<std::string, Entry<MaterialImages>> mMaterials;
     std::map<std::string, Entry<Heightfield>> mTerrains;

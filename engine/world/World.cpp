@@ -22,7 +22,7 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
 }  // namespace
 
 bool InstanceTable::operator==(const InstanceTable& o) const {
-    return ids == o.ids && sameBits(model, o.model) && sameBits(deposit, o.deposit) && preset == o.preset &&
+    return ids == o.ids && sameBits(model, o.model) && sameBits(deposit, o.deposit) && preset == o.preset && asset == o.asset &&
            sameBits(shelterDirection, o.shelterDirection) && placed == o.placed && layerBegin == o.layerBegin && hasTerrain == o.hasTerrain;
 }
 
@@ -83,18 +83,28 @@ Status World::reset(Scene scene) {
 // maps, the presets, the layers' masks.
 Status World::loadAssets() {
     const Scene& s = mScene;
-    Result<std::shared_ptr<const RockAsset>> rock = mCache.rock(s.path, s.resolve(s.asset.mesh), s.asset.subdivision);
-    if (!rock) return rock.takeError();
-    if ((*rock)->lods.empty() || (*rock)->lods.front().vertices.empty()) return makeError(s.path + ": the rock mesh is empty");
-    Result<std::shared_ptr<const MaterialImages>> rockMaps = mCache.material(s, s.asset.textures);
-    if (!rockMaps) return rockMaps.takeError();
+    if (s.assets.empty()) return makeError(s.path + ": the scene has no asset");
+    std::vector<std::shared_ptr<const RockAsset>> rocks;
+    std::vector<std::shared_ptr<const MaterialImages>> rockMaps;
+    for (size_t i = 0; i < s.assets.size(); ++i) {
+        const AssetDesc& a = s.assets[i];
+        const std::string where = "assets[" + std::to_string(i) + "] (\"" + a.name + "\").mesh";
+        Result<std::shared_ptr<const RockAsset>> rock = mCache.rock(s.path, s.resolve(a.mesh), a.subdivision, a.object, where);
+        if (!rock) return rock.takeError();
+        if ((*rock)->lods.empty() || (*rock)->lods.front().vertices.empty()) return makeError(s.path + ": " + where + ": the mesh is empty");
+        Result<std::shared_ptr<const MaterialImages>> maps = mCache.material(s, a.textures);
+        if (!maps) return maps.takeError();
+        rocks.push_back(*rock);
+        rockMaps.push_back(*maps);
+    }
     std::shared_ptr<const Heightfield> terrain;
-    std::shared_ptr<const MaterialImages> terrainMaps = *rockMaps;
+    std::shared_ptr<const MaterialImages> terrainMaps = rockMaps.front();
     if (s.hasTerrain) {
         Result<std::shared_ptr<const Heightfield>> t = mCache.terrain(s);
         if (!t) return t.takeError();
         terrain = *t;
-        Result<std::shared_ptr<const MaterialImages>> tm = mCache.material(s, s.terrainTextures.diffuse.empty() ? s.asset.textures : s.terrainTextures);
+        Result<std::shared_ptr<const MaterialImages>> tm =
+            mCache.material(s, s.terrainTextures.diffuse.empty() ? s.assets.front().textures : s.terrainTextures);
         if (!tm) return tm.takeError();
         terrainMaps = *tm;
     }
@@ -104,8 +114,8 @@ Status World::loadAssets() {
     Result<std::shared_ptr<const std::vector<PresetImages>>> maps = mCache.presetMaps(*lib);
     if (!maps) return maps.takeError();
     if ((*maps)->empty()) return makeError(s.path + ": no deposit presets loaded");
-    mRock = *rock;
-    mRockMaps = *rockMaps;
+    mRocks = std::move(rocks);
+    mRockMaps = std::move(rockMaps);
     mTerrain = terrain;
     mTerrainMaps = terrainMaps;
     mPresets = std::move(*lib);
@@ -117,8 +127,12 @@ ScatterInput World::scatterInput() {
     ScatterInput in;
     in.cache = &mScatterCache;
     in.terrain = mTerrain.get();
-    in.assetRadius = mRock->radius;
-    in.supportPoints = mRock->supportPoints;
+    in.assetRadius = mRocks.front()->radius;
+    in.supportPoints = mRocks.front()->supportPoints;
+    for (const ScatterLayer& L : mScene.layers) {
+        const RockAsset& r = *mRocks[size_t(std::max(mScene.assetIndex(L.asset), 0))];
+        in.layerShapes.push_back({r.radius, r.supportPoints});
+    }
     for (const auto& m : mMasks) in.masks.push_back(m.get());
     return in;
 }
@@ -267,6 +281,7 @@ void World::buildTable(InstanceTable& t) const {
     t.deposit.resize(n);
     t.preset.resize(n);
     t.shelterDirection.resize(n);
+    t.asset.assign(n, 0);
     t.placed = placed;
     t.hasTerrain = mScene.hasTerrain;
     t.layerBegin.resize(mScene.layers.size() + 1);
@@ -274,12 +289,16 @@ void World::buildTable(InstanceTable& t) const {
     for (size_t i = 0; i < placed; ++i) {
         t.ids[i] = {RowKind::Placed, 0, mScene.instances[i].id};
         t.model[i] = instanceMatrix(doc().instances[i], mTerrain.get());
+        t.asset[i] = uint16_t(std::max(mScene.assetIndex(mScene.instances[i].asset), 0));
     }
-    for (size_t li = 0; li < mScene.layers.size(); ++li)
+    for (size_t li = 0; li < mScene.layers.size(); ++li) {
+        const uint16_t asset = uint16_t(std::max(mScene.assetIndex(mScene.layers[li].asset), 0));
         for (size_t k = mScatter.layerBegin[li]; k < mScatter.layerBegin[li + 1]; ++k) {
+            t.asset[placed + k] = asset;
             t.ids[placed + k] = {RowKind::Scattered, mScene.layers[li].id, mScatter.instances[k].id};
             t.model[placed + k] = mScatter.instances[k].matrix();
         }
+    }
     if (mScene.hasTerrain) {
         t.ids[n - 1] = {RowKind::Terrain, 0, 0};
         t.model[n - 1] = glm::mat4(1.f);
@@ -308,7 +327,7 @@ InstanceTable World::rebuiltTable() const {
     World fresh;
     fresh.mScene = mScene;
     fresh.mPresets = mPresets;
-    fresh.mRock = mRock;
+    fresh.mRocks = mRocks;
     fresh.mTerrain = mTerrain;
     fresh.mRockMaps = mRockMaps;
     fresh.mTerrainMaps = mTerrainMaps;

@@ -58,6 +58,7 @@ struct InstanceTable {
     std::vector<DepositParams> deposit;     // resolved, variation included
     std::vector<int32_t> preset;            // index into the world's presets
     std::vector<glm::vec3> shelterDirection;// the direction before variation, normalised (selects a shelter map)
+    std::vector<uint16_t> asset;            // the scene asset each row draws (index into Scene::assets; 0 for the terrain)
     size_t placed = 0;
     std::vector<size_t> layerBegin;         // per layer + 1, absolute row indices
     size_t size() const { return ids.size(); }
@@ -124,10 +125,13 @@ public:
     // The Poisson candidates layer `layer` (an index) thins (candidate k at [k]); null when the
     // layer has none (no terrain). What the editor's brush chooses among.
     const std::vector<glm::vec2>* candidatesOf(size_t layer) const;
-    // Assets (shared with the cache; never null once created, but the terrain without one).
-    const RockAsset& rock() const { return *mRock; }
+    // Assets (shared with the cache; never null once created, but the terrain without one): one
+    // rock and one map set per scene asset, in Scene::assets order; rock() is the first.
+    size_t assetCount() const { return mRocks.size(); }
+    const RockAsset& rock(size_t asset = 0) const { return *mRocks[asset]; }
+    const RockAsset& rockOfRow(size_t row) const { return *mRocks[row < mTable.asset.size() ? mTable.asset[row] : 0]; }
     const Heightfield* terrain() const { return mTerrain.get(); }
-    const MaterialImages& rockMaps() const { return *mRockMaps; }
+    const MaterialImages& rockMaps(size_t asset = 0) const { return *mRockMaps[asset]; }
     const MaterialImages& terrainMaps() const { return *mTerrainMaps; }
     const std::vector<PresetImages>& presetMaps() const { return *mPresetMaps; }
     const AssetCache& cache() const { return mCache; }
@@ -199,9 +203,10 @@ private:
     Scene mScene;
     PresetLibrary mPresets;
     AssetCache mCache;
-    std::shared_ptr<const RockAsset> mRock;
+    std::vector<std::shared_ptr<const RockAsset>> mRocks;          // per scene asset
     std::shared_ptr<const Heightfield> mTerrain;
-    std::shared_ptr<const MaterialImages> mRockMaps, mTerrainMaps;
+    std::vector<std::shared_ptr<const MaterialImages>> mRockMaps;  // per scene asset
+    std::shared_ptr<const MaterialImages> mTerrainMaps;
     std::shared_ptr<const std::vector<PresetImages>> mPresetMaps;
     std::vector<std::shared_ptr<const Image>> mMasks;  // per layer (null: none)
     ScatterCache mScatterCache;

@@ -118,6 +118,7 @@ Status World::update(const Edit& e, const std::vector<Address>& targets) {
                     note({row, row + 1, depositRowFields(a)});
                 } else {
                     mTable.model[row] = instanceMatrix(doc().instances[row], mTerrain.get());
+                    mTable.asset[row] = uint16_t(std::max(mScene.assetIndex(mScene.instances[row].asset), 0));
                     note({row, row + 1, rowfield::kTransform});
                 }
                 break;
@@ -172,9 +173,11 @@ Status World::update(const Edit& e, const std::vector<Address>& targets) {
         }
     }
     if (reloadAssets) {
-        const auto oldRock = mRock;
+        const size_t oldAssetCount = mRocks.size();
+        const auto oldRock = mRocks;
         const auto oldTerrain = mTerrain;
-        const auto oldRockMaps = mRockMaps, oldTerrainMaps = mTerrainMaps;
+        const auto oldRockMaps = mRockMaps;
+        const auto oldTerrainMaps = mTerrainMaps;
         const auto oldPresetMaps = mPresetMaps;
         PresetLibrary edited = mPresets;  // the world's presets carry edits: keep them
         if (Status s = loadAssets(); !s) return s;
@@ -182,12 +185,14 @@ Status World::update(const Edit& e, const std::vector<Address>& targets) {
         Result<std::shared_ptr<const std::vector<PresetImages>>> maps = mCache.presetMaps(mPresets);
         if (!maps) return maps.takeError();
         mPresetMaps = *maps;
-        mPending.rock |= mRock != oldRock;
+        mPending.rock |= mRocks != oldRock;
         mPending.terrain |= mTerrain != oldTerrain;
         mPending.rockMaps |= mRockMaps != oldRockMaps;
         mPending.terrainMaps |= mTerrainMaps != oldTerrainMaps;
         mPending.presetMaps |= mPresetMaps != oldPresetMaps;
-        if (mRock != oldRock || mTerrain != oldTerrain) all = true;
+        // Another asset list, mesh or terrain: every layer is placed again (footprints and
+        // resting points come from the meshes) and every row's asset index is taken again.
+        if (mRocks != oldRock || mTerrain != oldTerrain || mScene.assets.size() != oldAssetCount) all = true;
         if (mPresetMaps != oldPresetMaps) note({0, mTable.size(), rowfield::kPreset});
     }
     if (presetList && !reloadAssets) {

@@ -10,12 +10,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include "FillBench.h"
 #include "asset/MeshImport.h"
 #include "asset/Subdivision.h"
+#include "bake/Bake.h"
 #include "core/Noise.h"
 #include "render/GlContext.h"
 #include "render/Renderer.h"
@@ -112,7 +114,7 @@ Scene withRocks(const Scene& base, int n) {
     L.scale = {0.12f, 0.25f};
     L.rotation = RotationMode::Random;
     L.avoidOverlap = false;
-    L.asset = s.asset.name;
+    L.asset = s.assets.front().name;
     s.layers = {L};
     return s;
 }
@@ -136,14 +138,16 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     Result<Scene> scene = loadScene(scenePath);
     if (!scene) return fail(scene.error(), 2);
-    std::string meshPath = scene->resolve(scene->asset.mesh);
+    std::string meshPath = scene->resolve(scene->assets.front().mesh);
     Result<PolyMesh> cage = importMesh(meshPath);
     if (!cage) return fail(cage.error(), 2);
 
     // [CPU rows] through Google Benchmark.
+    int registered = 0;
     for (int level = 1; level <= 3; ++level) {
         std::string name = "subdivide rock, level " + std::to_string(level);
         if (!matches(name, filter)) continue;
+        ++registered;
         benchmark::RegisterBenchmark(name.c_str(), [&, level](benchmark::State& st) {
             for (auto _ : st) {
                 Result<TriMesh> m = subdivide(*cage, {.level = level}, meshPath);
@@ -151,14 +155,16 @@ int main(int argc, char** argv) {
             }
         })->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
     }
-    if (matches("scene load (JSON + world)", filter))
+    if (matches("scene load (JSON + world)", filter) && ++registered)
         benchmark::RegisterBenchmark("scene load (JSON + world)", [&](benchmark::State& st) {
             for (auto _ : st) {
                 Result<std::unique_ptr<World>> w = World::load(scenePath);
                 benchmark::DoNotOptimize(w);
             }
         })->Unit(benchmark::kMillisecond)->Repetitions(3)->Iterations(1)->ReportAggregatesOnly(true);
-    {
+    // Google Benchmark prints an error when no row matches (a --filter for other rows): run it
+    // only with rows.
+    if (registered > 0) {
         int bargc = 1;
         char arg0[] = "scree-bench";
         char* bargv[] = {arg0, nullptr};
@@ -167,6 +173,45 @@ int main(int argc, char** argv) {
         c.rows = &rows;
         benchmark::RunSpecifiedBenchmarks(&c);
         benchmark::Shutdown();
+    }
+
+    // [Bake rows] the bundled rock's bakes at 1024^2 (scree-bake's defaults: the level-5 limit
+    // surface, 384 voxels, 128 AO rays), on one thread and on every core: each measured once
+    // (they take seconds), so single-run figures, not medians.
+    const bool anyBake = matches("bake level set", filter) || matches("bake cavity", filter) || matches("bake ao", filter) ||
+                         matches("bake normal", filter);
+    if (anyBake) {
+        Result<TriMesh> low = subdivide(*cage, {.level = 3}, meshPath);
+        Result<TriMesh> high = subdivide(*cage, {.level = 5}, meshPath);
+        if (!low || !high) return fail(!low ? low.error() : high.error(), 2);
+        low->computeBounds();
+        const TriangleSoup soup = surfaceOf(*high);
+        const int cores = int(std::thread::hardware_concurrency());
+        for (int t : {1, cores}) {
+            tbb::global_control one(tbb::global_control::max_allowed_parallelism, size_t(t));
+            const std::string suffix = t == 1 ? ", 1 thread" : ", " + std::to_string(t) + " threads";
+            auto t0 = std::chrono::steady_clock::now();
+            Result<SurfaceField> field = buildSurfaceField(soup, {});
+            const double levelSet = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (!field) return fail(field.error(), 1);
+            if (matches("bake level set" + suffix, filter))
+                rows.push_back({"bake level set (rock, level 5, 384 voxels)" + suffix, levelSet, "s",
+                                std::to_string(soup.triangles.size()) + " triangles, " + std::to_string(field->activeVoxels()) + " voxels"});
+            struct Map {
+                const char* name;
+                int slot;
+                BakeDesc d;
+            };
+            const Map maps[] = {{"bake cavity 1024^2", 0, {.ao = false, .curvature = false, .normal = false}},
+                                {"bake ao 1024^2 (128 rays)", 1, {.cavity = false, .curvature = false, .normal = false}},
+                                {"bake normal 1024^2", 3, {.cavity = false, .ao = false, .curvature = false}}};
+            for (const Map& m : maps) {
+                if (!matches(std::string(m.name) + suffix, filter)) continue;
+                Result<BakedMaps> b = bakeMaps(*low, *field, m.d);
+                if (!b) return fail(b.error(), 1);
+                rows.push_back({std::string(m.name) + suffix, b->seconds[m.slot], "s", std::to_string(b->texels) + " texels"});
+            }
+        }
     }
 
     Result<std::unique_ptr<World>> world = World::create(*scene);
