@@ -69,11 +69,11 @@ TEST(Subdivision, NgonCountsFollowCatmullClark) {
 TEST(Subdivision, BundledRockCountsFollowCatmullClark) {
     Result<PolyMesh> cage = readObj(std::string(SCREE_CONTENT_DIR) + "/meshes/rock.obj");
     ASSERT_TRUE(cage) << cage.error();
-    ASSERT_EQ(cage->faceCount(), 216u);  // all quads (ObjImportTest)
+    ASSERT_EQ(cage->faceCount(), 384u);  // all quads (ObjImportTest): 6 sides of 8 x 8
     for (int level = 0; level <= 3; ++level) {
         Result<TriMesh> m = subdivide(*cage, {.level = level}, "rock.obj");
         ASSERT_TRUE(m) << m.error();
-        EXPECT_EQ(m->triangleCount(), (size_t(216) << (2 * level)) * 2) << "level " << level;
+        EXPECT_EQ(m->triangleCount(), (size_t(384) << (2 * level)) * 2) << "level " << level;
     }
 }
 

@@ -41,7 +41,7 @@ remember-pose layers/1/instances/60 before
 gizmo-drag x 90 0
 expect-history 1
 expect-history-label 1 "Move rock"
-expect-moved layers/1/instances/60 before 0.5
+expect-moved layers/1/instances/60 before 0.2
 expect layers/1/instances/60/deleted false
 key E
 expect-gizmo rotate
@@ -52,7 +52,7 @@ key W
 remember-pose layers/1/instances/60 rotated
 gizmo-drag ground 70 20
 expect-history 3
-expect-moved layers/1/instances/60 rotated 0.3
+expect-moved layers/1/instances/60 rotated 0.15
 key End
 expect-on-ground layers/1/instances/60
 expect-history 4

@@ -16,14 +16,15 @@ set(SCREE_TEXTURES
   rock_diffuse rock_specular rock_normal rock_cavity detail_diffuse detail_normal
   ground_diffuse ground_normal ground_specular ground_cavity boulder_mask
   rock_diffuse_specular rock_normal_cavity detail_packed ground_diffuse_specular ground_normal_cavity
+  slab_diffuse slab_specular slab_normal slab_cavity slab_diffuse_specular slab_normal_cavity
   snow_diffuse snow_normal snow_specular snow_packed moss_diffuse moss_normal moss_specular moss_packed
   sand_diffuse sand_normal sand_specular sand_packed dust_diffuse dust_normal dust_specular dust_packed)
 list(TRANSFORM SCREE_TEXTURES PREPEND ${SCREE_CONTENT_DIR}/textures/)
 list(TRANSFORM SCREE_TEXTURES APPEND .png)
 add_custom_command(
   OUTPUT ${SCREE_TEXTURES}
-  COMMAND scree-content --cage ${SCREE_CONTENT_DIR}/meshes/rock.obj --out ${SCREE_CONTENT_DIR}/textures
-  DEPENDS scree-content ${SCREE_CONTENT_DIR}/meshes/rock.obj
+  COMMAND scree-content --cage ${SCREE_CONTENT_DIR}/meshes/rock.obj --slab ${SCREE_CONTENT_DIR}/meshes/slab.obj --out ${SCREE_CONTENT_DIR}/textures
+  DEPENDS scree-content ${SCREE_CONTENT_DIR}/meshes/rock.obj ${SCREE_CONTENT_DIR}/meshes/slab.obj
   COMMENT "Generating content textures"
   VERBATIM)
 add_custom_target(content ALL DEPENDS ${SCREE_TEXTURES})

@@ -63,7 +63,7 @@ bool ScriptRunner::documentCheck(const ScriptCommand& c) {
         Result<Pose> p = poseOf(w, a);
         check(p && w.terrain(), a.str() + " has no pose or no terrain");
         const float ground = w.terrain()->height(p->position.x, p->position.z);
-        const float lowest = p->position.y - restHeight(w, p->rotation, p->scale);
+        const float lowest = p->position.y - restHeight(w, p->rotation, p->scale, assetOfRock(w, a));
         const float tol = c.args.size() > 1 ? num(c, 1) : 0.05f;
         check(std::fabs(lowest - ground) <= tol, a.str() + ": its lowest point is " + std::to_string(lowest - ground) + " m from the ground");
     } else if (v == "expect-dirty") {

@@ -96,7 +96,7 @@ void ViewportPanel::drawRockOverlay(ImDrawList* dl) {
             if (a.kind != ObjectKind::LayerInstance || a.id != layer) continue;
             const long r = w.rowOf(a);
             if (r < 0 || size_t(r) < rb || size_t(r) - rb >= value.size() || ++drawn > 20000) continue;
-            const std::vector<ImVec2> poly = rockOutline(t.model[size_t(r)]);
+            const std::vector<ImVec2> poly = rockOutline(t.model[size_t(r)], size_t(r));
             if (poly.empty()) continue;
             const float v = value[size_t(r) - rb];
             const ImU32 c = spread ? ramp(v, 150) : heat(v, 150);

@@ -287,11 +287,11 @@ void ViewportPanel::probe() {
 }
 
 // [SECTION] Outlines
-std::vector<ImVec2> ViewportPanel::rockOutline(const glm::mat4& M) const {
+std::vector<ImVec2> ViewportPanel::rockOutline(const glm::mat4& M, size_t row) const {
     // The convex hull of the rock's extreme points (RockAsset::supportPoints, on its surface) as
     // the view projects them, which hugs its silhouette; in window pixels. Empty when any point
     // is behind the eye.
-    const std::vector<glm::vec3>& pts = mUi.s.world().rock().supportPoints;
+    const std::vector<glm::vec3>& pts = mUi.s.world().rockOfRow(row).supportPoints;
     const glm::mat4 vp = viewProjection(mUi.s.camera, mSize);
     std::vector<glm::vec2> p;
     p.reserve(pts.size());
@@ -328,7 +328,7 @@ void ViewportPanel::drawHighlights(ImDrawList* dl) {
         if (!isRock(a) || ++drawn > 4000) continue;
         const long r = w.rowOf(a);
         if (r < 0) continue;
-        const std::vector<ImVec2> line = rockOutline(w.table().model[size_t(r)]);
+        const std::vector<ImVec2> line = rockOutline(w.table().model[size_t(r)], size_t(r));
         if (line.empty()) continue;
         dl->AddPolyline(line.data(), int(line.size()), IM_COL32(20, 12, 0, 200), ImDrawFlags_Closed, 4.f * mUi.scale);
         dl->AddPolyline(line.data(), int(line.size()), kAccent, ImDrawFlags_Closed, 2.f * mUi.scale);

@@ -69,7 +69,7 @@ private:
     void drawToolbar();
     void drawInfo(ImDrawList* dl);
     void probe();
-    std::vector<ImVec2> rockOutline(const glm::mat4& model) const;  // a rock's silhouette hull, window pixels
+    std::vector<ImVec2> rockOutline(const glm::mat4& model, size_t row) const;  // a rock's silhouette hull, window pixels
     // [Brushes]
     bool groundUnder(glm::vec2 mouse, glm::vec3& at) const;
     void brushInput(glm::vec2 mouse);

@@ -58,7 +58,7 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
         const float cosMax = std::cos(glm::radians(L.slope.y)), cosMin = std::cos(glm::radians(L.slope.x));
         // Footprints near the brush, of this layer and the earlier ones (the no-overlap rule looks
         // at those; a later layer's rock makes way by its own rule when that layer re-thins).
-        const float assetR = w.rock().radius;
+        const float assetR = w.rock(size_t(std::max(scene.assetIndex(L.asset), 0))).radius;
         float reach = 0.f;
         for (size_t k = 0; k < e; ++k) reach = std::max(reach, sr.footprints[k].z);
         std::vector<glm::vec3> near;

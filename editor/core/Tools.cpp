@@ -110,9 +110,18 @@ Edit duplicateRocks(const World& w, const std::vector<Address>& rocks, glm::vec3
     return batch(std::move(edits), label);
 }
 
-float restHeight(const World& w, const glm::quat& rotation, const glm::vec3& scale) {
-    const std::vector<glm::vec3>& pts = w.rock().supportPoints;
-    if (pts.empty()) return w.rock().radius * scale.y;
+size_t assetOfRock(const World& w, const Address& rock) {
+    const Scene& s = w.scene();
+    int i = -1;
+    if (rock.kind == ObjectKind::Instance && s.instanceIndex(rock.id) >= 0) i = s.assetIndex(s.instances[size_t(s.instanceIndex(rock.id))].asset);
+    if (rock.kind == ObjectKind::LayerInstance && s.layerIndex(rock.id) >= 0) i = s.assetIndex(s.layers[size_t(s.layerIndex(rock.id))].asset);
+    return i >= 0 && size_t(i) < w.assetCount() ? size_t(i) : 0;
+}
+
+float restHeight(const World& w, const glm::quat& rotation, const glm::vec3& scale, size_t asset) {
+    const RockAsset& rock = w.rock(asset < w.assetCount() ? asset : 0);
+    const std::vector<glm::vec3>& pts = rock.supportPoints;
+    if (pts.empty()) return rock.radius * scale.y;
     float lowest = 1e30f;
     for (const glm::vec3& p : pts) lowest = std::min(lowest, (rotation * (scale * p)).y);
     return -lowest;
@@ -124,7 +133,7 @@ Edit snapToGround(const World& w, const std::vector<Address>& rocks) {
     for (const Address& a : rocks) {
         Result<Pose> p = poseOf(w, a);
         if (!p) continue;
-        p->position.y = w.terrain()->height(p->position.x, p->position.z) + restHeight(w, p->rotation, p->scale);
+        p->position.y = w.terrain()->height(p->position.x, p->position.z) + restHeight(w, p->rotation, p->scale, assetOfRock(w, a));
         poses.emplace_back(a, *p);
     }
     return setPoses(w, poses, "Snap to ground");
@@ -179,7 +188,7 @@ void addSphere(Bounds& b, glm::vec3 c, float r) {
 void addRow(Bounds& b, const World& w, size_t row) {
     const glm::mat4& m = w.table().model[row];
     const float s = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
-    addSphere(b, glm::vec3(m[3]), w.rock().radius * s);
+    addSphere(b, glm::vec3(m[3]), w.rockOfRow(row).radius * s);
 }
 void addTerrain(Bounds& b, const World& w) {
     const Heightfield* t = w.terrain();

@@ -40,8 +40,11 @@ Edit deleteRocks(const World& w, const std::vector<Address>& rocks);
 Edit duplicateRocks(const World& w, const std::vector<Address>& rocks, glm::vec3 offset, std::vector<Address>* created);
 // Each rock lowered or raised until its lowest point touches the terrain.
 Edit snapToGround(const World& w, const std::vector<Address>& rocks);
-// The height of a rock's origin above its lowest point, for a rotation and scale.
-float restHeight(const World& w, const glm::quat& rotation, const glm::vec3& scale);
+// The height of a rock's origin above its lowest point, for a rotation and scale, with the mesh of
+// scene asset `asset`.
+float restHeight(const World& w, const glm::quat& rotation, const glm::vec3& scale, size_t asset = 0);
+// The scene asset a rock (a placed or scattered instance's address) draws; 0 when it has none.
+size_t assetOfRock(const World& w, const Address& rock);
 
 // Degrees about X, then Y, then Z (the scene's convention: R = Rz * Ry * Rx).
 glm::vec3 eulerDegrees(const glm::quat& q);

@@ -20,8 +20,8 @@ def absolutise(doc):
     d = json.loads(json.dumps(doc))
     scenes = os.path.join(content, "scenes")
     fix = lambda p: os.path.normpath(os.path.join(scenes, p))
-    d["asset"]["mesh"] = fix(d["asset"]["mesh"])
-    for k in d["asset"]["textures"]: d["asset"]["textures"][k] = fix(d["asset"]["textures"][k])
+    d["assets"][0]["mesh"] = fix(d["assets"][0]["mesh"])
+    for k in d["assets"][0]["textures"]: d["assets"][0]["textures"][k] = fix(d["assets"][0]["textures"][k])
     for k in d["terrain"]["textures"]: d["terrain"]["textures"][k] = fix(d["terrain"]["textures"][k])
     for k in d.get("deposit_textures", {}): d["deposit_textures"][k] = fix(d["deposit_textures"][k])
     for layer in d.get("layers", []):
@@ -74,7 +74,7 @@ variant("type_scale.json", "$.instances[0].scale: expected an array of 3 numbers
 variant("type_position.json", "$.instances[0].position[1]: expected a number, got a string", lambda d: d["instances"][0].update(position=[1, "a", 3]))
 variant("type_fov.json", "$.cameras[0].fov: expected a number, got a boolean", lambda d: d["cameras"][0].update(fov=True))
 variant("type_coverage.json", "$.instances[2].deposit.coverage: expected a number, got an array", lambda d: d["instances"][2]["deposit"].update(coverage=[0.5]))
-variant("type_mesh.json", "$.asset.mesh: expected a string, got null", lambda d: d["asset"].update(mesh=None))
+variant("type_mesh.json", "$.asset.mesh: expected a string, got null", lambda d: d["assets"][0].update(mesh=None))
 variant("unknown_field.json", "$.sun.colour: unknown field", lambda d: d["sun"].update(colour=[1, 1, 1]))
 variant("duplicate_id.json", "duplicate id", lambda d: d["instances"][1].update(id=d["instances"][0]["id"]))
 
@@ -94,7 +94,7 @@ case("inf_position.json", replaced(good_text, '"position": [\n    0.0,', '"posit
 variant("huge_heightfield.json", "$.terrain.resolution: value 1000000 is outside the allowed range", lambda d: d["terrain"].update(resolution=1000000))
 variant("negative_size.json", "$.terrain.size: value -5 is outside the allowed range", lambda d: d["terrain"].update(size=-5))
 variant("zero_scale.json", "$.instances[0].scale: value 0 is outside the allowed range", lambda d: d["instances"][0].update(scale=0))
-variant("subdivision_20.json", "$.asset.subdivision: value 20 is outside the allowed range [0, 6]", lambda d: d["asset"].update(subdivision=20))
+variant("subdivision_20.json", "$.asset.subdivision: value 20 is outside the allowed range [0, 6]", lambda d: d["assets"][0].update(subdivision=20))
 variant("huge_render.json", "$.render.width: value 1000000000 is outside the allowed range", lambda d: d["render"].update(width=1000000000))
 variant("samples_1000.json", "$.render.samples: value 1000 is outside the allowed range [1, 16]", lambda d: d["render"].update(samples=1000))
 variant("zero_direction.json", "zero vector", lambda d: d["deposit"].update(direction=[0, 0, 0]))
@@ -137,13 +137,13 @@ def tiny_png(w, h):
     return b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0)) + png_chunk(b"IDAT", zlib.compress(raw)) + png_chunk(b"IEND", b"")
 
 # Missing and unreadable referenced files.
-variant("missing_mesh.json", "file not found", lambda d: d["asset"].update(mesh=os.path.join(out, "no_such_rock.obj")), "no_such_rock.obj")
+variant("missing_mesh.json", "file not found", lambda d: d["assets"][0].update(mesh=os.path.join(out, "no_such_rock.obj")), "no_such_rock.obj")
 variant("missing_texture.json", "file not found",
-        lambda d: d["asset"]["textures"].update(cavity=os.path.join(out, "no_such_cavity.png")), "no_such_cavity.png")
+        lambda d: d["assets"][0]["textures"].update(cavity=os.path.join(out, "no_such_cavity.png")), "no_such_cavity.png")
 os.makedirs(os.path.join(out, "a_folder.png"), exist_ok=True)
 variant("texture_is_folder.json", "is a directory, not an image", lambda d: d["terrain"]["textures"].update(normal=os.path.join(out, "a_folder.png")), "a_folder.png")
 os.makedirs(os.path.join(out, "a_folder.obj"), exist_ok=True)
-variant("mesh_is_folder.json", "is a directory", lambda d: d["asset"].update(mesh=os.path.join(out, "a_folder.obj")), "a_folder.obj")
+variant("mesh_is_folder.json", "is a directory", lambda d: d["assets"][0].update(mesh=os.path.join(out, "a_folder.obj")), "a_folder.obj")
 
 # Corrupt images.
 png = open(os.path.join(content, "textures", "detail_diffuse.png"), "rb").read()
@@ -174,7 +174,7 @@ image_problems = {
 }
 for name, data in images.items():
     path = write(name, data)
-    variant(f"image_{name.replace('.', '_')}.json", image_problems[name], lambda d, p=path: d["asset"]["textures"].update(diffuse=p), name)
+    variant(f"image_{name.replace('.', '_')}.json", image_problems[name], lambda d, p=path: d["assets"][0]["textures"].update(diffuse=p), name)
 
 # Malformed OBJ.
 # name -> (content, phrase the message must contain)
@@ -195,7 +195,7 @@ objs = {
 }
 for name, (data, phrase) in objs.items():
     path = write(name, data)
-    variant(f"obj_{name.replace('.', '_')}.json", phrase, lambda d, p=path: d["asset"].update(mesh=p), name)
+    variant(f"obj_{name.replace('.', '_')}.json", phrase, lambda d, p=path: d["assets"][0].update(mesh=p), name)
 # glTF: a square whose JSON each case spoils; binary cases cut or corrupt a GLB.
 import base64, json as _json, struct
 def gltf_square(spoil=None):
@@ -227,13 +227,13 @@ gltfs = {
 }
 for name, (data, phrase) in gltfs.items():
     path = write(name, data)
-    variant(f"gltf_{name.replace('.', '_')}.json", phrase, lambda d, p=path: d["asset"].update(mesh=p), name)
-variant("mesh_fbx.json", "not a mesh Scree reads", lambda d: d["asset"].update(mesh=write("rock.fbx", "Kaydara FBX Binary")), "rock.fbx")
+    variant(f"gltf_{name.replace('.', '_')}.json", phrase, lambda d, p=path: d["assets"][0].update(mesh=p), name)
+variant("mesh_fbx.json", "not a mesh Scree reads", lambda d: d["assets"][0].update(mesh=write("rock.fbx", "Kaydara FBX Binary")), "rock.fbx")
 
 # A 100 MB single line (generated, never committed).
 with open(os.path.join(out, "long_line.obj"), "wb") as f:
     f.write(b"v 0 0 0 " + b"1" * (100 * 1024 * 1024) + b"\n")
-variant("obj_long_line.json", "line longer than 65536 bytes", lambda d: d["asset"].update(mesh=os.path.join(out, "long_line.obj")), "long_line.obj")
+variant("obj_long_line.json", "line longer than 65536 bytes", lambda d: d["assets"][0].update(mesh=os.path.join(out, "long_line.obj")), "long_line.obj")
 
 # Deposit presets: names the scene gives, variation, and broken preset files in a user folder.
 variant("preset_unknown.json", "$.layers[1].deposit.preset: unknown preset \"mos\"", lambda d: d["layers"][1].setdefault("deposit", {}).update(preset="mos"))

@@ -6,13 +6,110 @@
 #include <glm/geometric.hpp>
 #include <map>
 #include <tuple>
+#include <vector>
 
 #include "core/Noise.h"
 #include "core/Rng.h"
 
 namespace scree {
 
-PolyMesh generateRockCage(const RockCageDesc& d) {
+StoneDesc boulderStone(uint32_t seed) {
+    StoneDesc d;
+    d.seed = seed;
+    d.gridPerFace = 8;
+    d.axes = {1.15f, 0.8f, 0.95f};
+    d.rounding = 0.35f;
+    d.cuts = 18;
+    d.cutMin = 0.32f, d.cutMax = 0.6f;
+    d.bump = 0.06f;
+    d.crackDepth = 0.03f, d.crackScale = 2.2f;
+    d.strataDepth = 0.008f, d.strataPerMetre = 7.f;
+    return d;
+}
+
+StoneDesc slabStone(uint32_t seed) {
+    StoneDesc d;
+    d.seed = seed;
+    d.gridPerFace = 8;
+    d.axes = {1.5f, 0.3f, 1.05f};
+    d.rounding = 0.15f;
+    d.cuts = 8;
+    d.cutMin = 0.62f, d.cutMax = 0.8f;
+    d.cutUpMin = -0.25f;  // its breaks are its edges, not its faces
+    d.bump = 0.05f;
+    d.crackDepth = 0.022f, d.crackScale = 3.5f;
+    d.strataDepth = 0.03f, d.strataPerMetre = 11.f;  // a bedded stone: split along its layers
+    d.pitDepth = 0.008f;
+    return d;
+}
+
+namespace {
+struct Plane {
+    glm::vec3 n;
+    float d;
+};
+// The fracture planes of a stone (the same for its cage and its high version).
+std::vector<Plane> fracturePlanes(const StoneDesc& d) {
+    Rng rng(d.seed);
+    std::vector<Plane> cuts;
+    for (int c = 0; c < d.cuts; ++c) {
+        float z = rng.uniform(d.cutUpMin, 1.f), a = rng.uniform(0.f, 6.2831853f);
+        float r = std::sqrt(std::max(0.f, 1.f - z * z));
+        // The direction on the unit sphere, then scaled to the stone's proportions: a plane whose
+        // distance is a fraction of the extent along its normal.
+        glm::vec3 u(r * std::cos(a), z, r * std::sin(a));
+        u = glm::vec3(u.x, u.y, u.z);
+        const glm::vec3 n = glm::normalize(u / d.axes);
+        const float extent = glm::length(d.axes * n);  // support of the ellipsoid along n
+        cuts.push_back({n, rng.uniform(d.cutMin, d.cutMax) * extent});
+    }
+    return cuts;
+}
+// The stone is the intersection of a rounded body and the half-spaces behind its fracture planes,
+// all of which hold the centre: a star-shaped body. A point is cut back along its ray from the
+// centre (not projected onto the planes, which folds the surface where two planes meet and gives
+// the level set patches of inverted sign): every ray meets the surface once, and the facets are
+// exactly flat.
+glm::vec3 cut(glm::vec3 q, const std::vector<Plane>& cuts) {
+    const float r = glm::length(q);
+    if (!(r > 0.f)) return q;
+    const glm::vec3 s = q / r;
+    float rr = r;
+    for (const Plane& pl : cuts) {
+        const float c = glm::dot(s, pl.n);
+        if (c > 1e-4f) rr = std::min(rr, pl.d / c);
+    }
+    return s * rr;
+}
+}  // namespace
+
+void detailStone(TriMesh& high, const StoneDesc& d) {
+    // The planes a little inside the limit surface's (which lies inside the cage): the high
+    // version's facets are flat, with crisp edges.
+    std::vector<Plane> cuts = fracturePlanes(d);
+    for (Plane& pl : cuts) pl.d -= 0.012f;
+    for (Vertex& v : high.vertices) {
+        const glm::vec3 p = v.position, n = glm::normalize(v.normal);
+        // Ridged noise is 1 on its ridges: cracks are its narrow valleys inverted.
+        const float crack = std::pow(std::clamp(ridged3(p * d.crackScale, {.octaves = 3, .seed = d.seed + 21}), 0.f, 1.f), 4.f);
+        float strata = 0.f;
+        if (d.strataPerMetre > 0.f) {
+            const float y = p.y + 0.04f * fbm3(p * 1.3f, {.octaves = 2, .seed = d.seed + 22});
+            const float s = 0.5f + 0.5f * std::cos(y * d.strataPerMetre * 6.2831853f);
+            strata = std::pow(s, 8.f);  // narrow grooves between broad beds
+        }
+        const float pits = std::max(0.f, fbm3(p * d.pitScale, {.octaves = 3, .seed = d.seed + 23}) - 0.15f);
+        const float grain = fbm3(p * d.grainScale, {.octaves = 2, .seed = d.seed + 24});
+        const float large = fbm3(p * 1.1f, {.octaves = 3, .seed = d.seed + 25});
+        glm::vec3 q = p + n * (0.015f * large - d.crackDepth * crack - d.strataDepth * strata - d.pitDepth * pits);
+        // The planes again: the facets are flat where the cracks do not reach into them.
+        glm::vec3 c = cut(q, cuts);
+        q = c + n * (d.grainDepth * grain);
+        v.position = q;
+    }
+}
+
+PolyMesh generateStoneCage(const StoneDesc& d) {
     const int k = d.gridPerFace;
     PolyMesh m;
     std::map<std::tuple<int, int, int>, int> weld;  // integer lattice coordinates -> vertex
@@ -54,27 +151,15 @@ PolyMesh generateRockCage(const RockCageDesc& d) {
                 }
             }
     }
-    // Shape: round the cube towards a sphere, squash it, chip it with planes, roughen it.
-    Rng rng(d.seed);
-    glm::vec3 axes(1.15f, 0.72f, 0.95f);
-    struct Plane { glm::vec3 n; float d; };
-    std::vector<Plane> cuts;
-    for (int c = 0; c < 9; ++c) {
-        float z = rng.uniform(-0.6f, 1.f), a = rng.uniform(0.f, 6.2831853f);
-        float r = std::sqrt(std::max(0.f, 1.f - z * z));
-        cuts.push_back({glm::normalize(glm::vec3(r * std::cos(a), z, r * std::sin(a))), rng.uniform(0.55f, 0.75f)});
-    }
+    // Shape: round the box towards an ellipsoid, stretch it, chip it with planes, roughen it.
+    const std::vector<Plane> cuts = fracturePlanes(d);
     for (glm::vec3& p : m.positions) {
         glm::vec3 s = glm::normalize(p);
-        glm::vec3 q = glm::mix(p / std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) * 0.8f, s, 0.5f);
-        q *= axes;
-        for (const Plane& pl : cuts) {
-            float h = glm::dot(q, pl.n) - pl.d;
-            if (h > 0.f) q -= pl.n * h;
-        }
+        glm::vec3 q = glm::mix(p / std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}) * 0.85f, s, d.rounding);
+        q *= d.axes;
         float bump = fbm3(s * 1.7f, {.octaves = 3, .seed = d.seed + 11});
-        q += s * bump * 0.12f;
-        p = q;
+        q += glm::normalize(q) * bump * d.bump;
+        p = cut(q, cuts);  // last: the cage lies inside its planes (the high version cuts again, just inside)
     }
     return m;
 }
