@@ -101,10 +101,11 @@ TEST(Assets, AddRemoveRenameAndAssignAreEditsWithExactInverses) {
     const std::string before = serializeScene(s);
     AssetDesc d = s.assets.front();
     d.name = s.assets.front().name;  // taken: gets a unique one
+    const size_t count = s.assets.size();
     Result<Edit> undoAdd = applyEdit(s, nullptr, addAsset(s, d));
     ASSERT_TRUE(undoAdd) << undoAdd.error();
-    ASSERT_EQ(s.assets.size(), 2u);
-    const std::string added = s.assets[1].name;
+    ASSERT_EQ(s.assets.size(), count + 1);
+    const std::string added = s.assets.back().name;
     EXPECT_EQ(added, s.assets[0].name + " 2");
     // Assign it to a layer; now it cannot go or be renamed.
     const uint32_t layer = s.layers.front().id;
@@ -120,30 +121,35 @@ TEST(Assets, AddRemoveRenameAndAssignAreEditsWithExactInverses) {
     EXPECT_FALSE(applyEdit(s, nullptr, setProperty(Address::layer(layer).with(Block::None, "asset"), std::string("nothing"))));
     // Unassigned, it can be renamed (the inverse names it by its new name) and removed.
     ASSERT_TRUE(applyEdit(s, nullptr, *undoAssign));
-    Result<Edit> undoRename = applyEdit(s, nullptr, setProperty(named.with(Block::None, "name"), std::string("slab")));
+    Result<Edit> undoRename = applyEdit(s, nullptr, setProperty(named.with(Block::None, "name"), std::string("flagstone")));
     ASSERT_TRUE(undoRename) << undoRename.error();
-    EXPECT_EQ(s.assets[1].name, "slab");
+    EXPECT_EQ(s.assets.back().name, "flagstone");
     ASSERT_TRUE(applyEdit(s, nullptr, *undoRename));
     Result<Edit> undoErase = applyEdit(s, nullptr, Edit{EraseAsset{added}, "Remove"});
     ASSERT_TRUE(undoErase) << undoErase.error();
-    EXPECT_EQ(s.assets.size(), 1u);
+    EXPECT_EQ(s.assets.size(), count);
     EXPECT_EQ(serializeScene(s), before);
     ASSERT_TRUE(applyEdit(s, nullptr, *undoErase));  // back again, where it was
-    EXPECT_EQ(s.assets[1].name, added);
+    EXPECT_EQ(s.assets.back().name, added);
     ASSERT_TRUE(applyEdit(s, nullptr, *undoAdd));
     EXPECT_EQ(serializeScene(s), before);
     // The only asset stays.
-    EXPECT_FALSE(applyEdit(s, nullptr, Edit{EraseAsset{s.assets.front().name}, "Remove"}));
+    Scene one = s;
+    one.assets.resize(1);
+    one.layers.clear();
+    one.instances.clear();
+    EXPECT_FALSE(applyEdit(one, nullptr, Edit{EraseAsset{one.assets.front().name}, "Remove"}));
 }
 
 TEST(Assets, EachLayerIsPlacedAndDrawnWithItsOwnAsset) {
     Result<std::unique_ptr<World>> made = World::create(twoAssetLevel());
     ASSERT_TRUE(made) << made.error();
     World& w = **made;
-    ASSERT_EQ(w.assetCount(), 2u);
-    EXPECT_NE(w.rock(0).radius, w.rock(1).radius);
+    const size_t plate = w.assetCount() - 1;
+    ASSERT_EQ(w.assetCount(), w.scene().assets.size());
+    EXPECT_NE(w.rock(0).radius, w.rock(plate).radius);
     const Scene& s = w.scene();
-    const size_t li = 1;
+    const size_t li = 0;
     const uint32_t layer = s.layers[li].id;
     for (size_t r = w.table().layerBegin[li]; r < w.table().layerBegin[li + 1]; ++r) ASSERT_EQ(w.table().asset[r], 0u);
     // The layer takes the plate: its rows draw asset 1, their footprints are the plate's.
@@ -151,12 +157,12 @@ TEST(Assets, EachLayerIsPlacedAndDrawnWithItsOwnAsset) {
     const size_t b = w.table().layerBegin[li], e = w.table().layerBegin[li + 1];
     ASSERT_LT(b, e);
     for (size_t r = b; r < e; ++r) {
-        ASSERT_EQ(w.table().asset[r], 1u) << r;
-        EXPECT_EQ(&w.rockOfRow(r), &w.rock(1));
+        ASSERT_EQ(w.table().asset[r], plate) << r;
+        EXPECT_EQ(&w.rockOfRow(r), &w.rock(plate));
     }
     const ScatterResult& sc = w.scatter();
     for (size_t k = sc.layerBegin[li]; k < sc.layerBegin[li + 1]; ++k) {
-        const float r = candidateFootprint(s.layers[li], sc.instances[k].id, w.rock(1).radius);
+        const float r = candidateFootprint(s.layers[li], sc.instances[k].id, w.rock(plate).radius);
         ASSERT_FLOAT_EQ(sc.footprints[k].z, r) << k;
     }
     EXPECT_TRUE(w.table() == w.rebuiltTable());
@@ -164,7 +170,7 @@ TEST(Assets, EachLayerIsPlacedAndDrawnWithItsOwnAsset) {
     ASSERT_FALSE(s.instances.empty());
     const uint32_t id = s.instances.front().id;
     ASSERT_TRUE(w.apply(setProperty(Address::instance(id).with(Block::None, "asset"), std::string("plate"))));
-    EXPECT_EQ(w.table().asset[0], 1u);
+    EXPECT_EQ(w.table().asset[0], plate);
     EXPECT_TRUE(w.table() == w.rebuiltTable());
     ASSERT_TRUE(w.apply(setProperty(Address::instance(id).with(Block::None, "asset"), std::string())));
     EXPECT_EQ(w.table().asset[0], 0u);

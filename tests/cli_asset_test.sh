@@ -11,12 +11,12 @@ rock=$content/meshes/rock.obj
 
 # [info]
 txt=$("$asset" info "$rock"); rc=$?
-[[ $rc -eq 0 && $txt == *"216 quads"* && $txt == *"uvs        yes"* && $txt == *"subdivides yes"* ]] && ok "info rock" || bad "info rock: $rc $txt"
+[[ $rc -eq 0 && $txt == *"384 quads"* && $txt == *"uvs        yes"* && $txt == *"subdivides yes"* ]] && ok "info rock" || bad "info rock: $rc $txt"
 "$asset" info --json "$rock" >"$out/rock.json" && "$python" - "$out/rock.json" <<'PY' && ok "info --json" || bad "info --json"
 import json, sys
 j = json.load(open(sys.argv[1]))
-assert j["vertices"] == 218 and j["quads"] == 216 and j["open_edges"] == 0 and j["faces_with_uvs"] == 216, j
-assert j["quads_at_level_3"] == 216 * 64, j
+assert j["vertices"] == 386 and j["quads"] == 384 and j["open_edges"] == 0 and j["faces_with_uvs"] == 384, j
+assert j["quads_at_level_3"] == 384 * 64, j
 PY
 printf 'mtllib x.mtl\no Ell\nv 0 0 0\nv 3 0 0\nv 3 1 0\nv 1 1 0\nv 1 3 0\nv 0 3 0\nv 9 9 9\nvt 0 0\nf 1 2 3 4 5 6\n' >"$out/ell.obj"
 txt=$("$asset" info "$out/ell.obj"); rc=$?
@@ -37,7 +37,7 @@ back=$("$asset" info --json "$out/rock2.glb" | "$python" -c 'import json,sys; j=
 if command -v assimp >/dev/null; then
     assimp info "$out/rock2.glb" >"$out/assimp.txt" 2>&1 && grep -q "Faces: *$tris" "$out/assimp.txt" && ok "assimp reads the glb" || bad "assimp: $(tail -3 "$out/assimp.txt")"
 fi
-"$asset" smooth "$rock" --level 1 -o "$out/rock1.obj" >/dev/null && [[ $("$asset" info --json "$out/rock1.obj" | "$python" -c 'import json,sys; print(json.load(sys.stdin)["triangles"])') == 1728 ]] \
+"$asset" smooth "$rock" --level 1 -o "$out/rock1.obj" >/dev/null && [[ $("$asset" info --json "$out/rock1.obj" | "$python" -c 'import json,sys; print(json.load(sys.stdin)["triangles"])') == 3072 ]] \
     && ok "smooth obj reads back" || bad "smooth obj"
 run "smooth bad ext" 2 "error: $out/x.fbx: write .obj, .gltf or .glb" -- "$asset" smooth "$rock" -o "$out/x.fbx"
 

@@ -74,10 +74,13 @@ src, dest, prefix = sys.argv[1:]
 d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
 fix = lambda p: os.path.normpath(os.path.join(base, p))
 d["version"] = 2
+# A version 2 scene has one asset: the first, which every layer draws.
+d["asset"] = d.pop("assets")[0]
 d["asset"]["mesh"] = fix(d["asset"]["mesh"])
 for g in (d["asset"]["textures"], d["terrain"]["textures"]):
     for k in g: g[k] = fix(g[k])
 for l in d["layers"]:
+    l["asset"] = d["asset"]["name"]
     if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])
     l.pop("variation", None)
 d["deposit"] = {"coverage": 0.5}

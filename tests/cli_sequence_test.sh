@@ -16,8 +16,9 @@ import json, os, sys
 src, dest = sys.argv[1:]
 d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
 fix = lambda p: os.path.normpath(os.path.join(base, p))
-d["asset"]["mesh"] = fix(d["asset"]["mesh"])
-for g in (d["asset"]["textures"], d["terrain"]["textures"]):
+for a in d["assets"]:
+    a["mesh"] = fix(a["mesh"])
+for g in [a["textures"] for a in d["assets"]] + [d["terrain"]["textures"]]:
     for k in g: g[k] = fix(g[k])
 for l in d["layers"]:
     if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])

@@ -17,8 +17,9 @@ scene, block, dest = sys.argv[1:]
 d = json.load(open(scene)); b = json.load(open(block))
 base = os.path.dirname(os.path.abspath(scene))
 fix = lambda p: os.path.normpath(os.path.join(base, p))
-d["asset"]["mesh"] = fix(d["asset"]["mesh"])
-for group in (d["asset"]["textures"], d["terrain"]["textures"]):
+for a in d["assets"]:
+    a["mesh"] = fix(a["mesh"])
+for group in [a["textures"] for a in d["assets"]] + [d["terrain"]["textures"]]:
     for k in group: group[k] = fix(group[k])
 for l in d.get("layers", []):
     if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])

@@ -16,6 +16,7 @@ set(SCREE_TEXTURES
   rock_diffuse rock_specular rock_normal rock_cavity detail_diffuse detail_normal
   ground_diffuse ground_normal ground_specular ground_cavity boulder_mask
   rock_diffuse_specular rock_normal_cavity detail_packed ground_diffuse_specular ground_normal_cavity
+  stone_diffuse stone_specular
   slab_diffuse slab_specular slab_normal slab_cavity slab_diffuse_specular slab_normal_cavity
   snow_diffuse snow_normal snow_specular snow_packed moss_diffuse moss_normal moss_specular moss_packed
   sand_diffuse sand_normal sand_specular sand_packed dust_diffuse dust_normal dust_specular dust_packed)

@@ -38,7 +38,7 @@ App::App(AppOptions o) : mOpt(std::move(o)), mProbe(mOpt.probe) {
 App::~App() {
     mSession.host = nullptr;
     mDialogs.reset(), mStatus.reset(), mKeys.reset(), mMessages.reset(), mHistory.reset(), mOutliner.reset();
-    mInspector.reset(), mPresets.reset(), mTimeline.reset(), mViewport.reset(), mUi.reset();
+    mInspector.reset(), mPresets.reset(), mAssets.reset(), mTimeline.reset(), mViewport.reset(), mUi.reset();
     mRenderer.reset();
     if (ImGui::GetCurrentContext()) {
         ImGui_ImplOpenGL3_Shutdown();
@@ -87,6 +87,7 @@ Status App::init() {
     mViewport = std::make_unique<ViewportPanel>(*mUi, mRepetition);
     mTimeline = std::make_unique<TimelinePanel>(*mUi);
     mPresets = std::make_unique<PresetPanel>(*mUi);
+    mAssets = std::make_unique<AssetPanel>(*mUi);
     mDialogs = std::make_unique<Dialogs>(*mUi);
     mInspector = std::make_unique<InspectorPanel>(*mUi, *mDialogs, *mPresets, mRepetition, *mViewport);
     mOutliner = std::make_unique<OutlinerPanel>(*mUi);
@@ -169,6 +170,7 @@ void App::frame() {
     shortcuts();
     layout();
     if (mFont) ImGui::PopFont();
+    s.pollImport();
     if (Result<bool> done = s.document().pollBackground(); !done) s.message(done.error(), true);
     else if (*done) s.message("Terrain rebuilt");
     s.autosaveTick(dt);
@@ -332,14 +334,15 @@ void App::leftPanel() {
     Session& s = mSession;
     if (!ImGui::BeginTabBar("left")) return;
     const std::optional<LeftTab> want = std::exchange(s.ui.leftTab, std::nullopt);
-    const std::pair<const char*, LeftTab> tabs[] = {{"Outliner", LeftTab::Outliner}, {"Presets", LeftTab::Presets}};
+    const std::pair<const char*, LeftTab> tabs[] = {{"Outliner", LeftTab::Outliner}, {"Presets", LeftTab::Presets}, {"Assets", LeftTab::Assets}};
     for (const auto& [name, tab] : tabs) {
         const bool open = ImGui::BeginTabItem(name, nullptr, want == tab ? ImGuiTabItemFlags_SetSelected : 0);
         mProbe.item(std::string("tab.") + name, name);
         if (open) {
             mLeftTab = tab;
             if (tab == LeftTab::Outliner) mOutliner->draw();
-            else mPresets->draw();
+            else if (tab == LeftTab::Presets) mPresets->draw();
+            else mAssets->draw();
             ImGui::EndTabItem();
         }
     }
@@ -484,6 +487,7 @@ void App::documentAdopted() {
     if (mViewport) mViewport->reset();
     if (mTimeline) mTimeline->reset();
     if (mPresets) mPresets->reset();
+    if (mAssets) mAssets->reset();
     if (mInspector) mInspector->reset();
     if (mOutliner) mOutliner->reset();
     if (mDialogs) mDialogs->reset();

@@ -21,6 +21,7 @@
 #include "Dialogs.h"
 #include "InspectorPanel.h"
 #include "OutlinerPanel.h"
+#include "AssetPanel.h"
 #include "PresetPanel.h"
 #include "Probe.h"
 #include "TimelinePanel.h"
@@ -106,6 +107,7 @@ private:
     std::unique_ptr<ViewportPanel> mViewport;
     std::unique_ptr<TimelinePanel> mTimeline;
     std::unique_ptr<PresetPanel> mPresets;
+    std::unique_ptr<AssetPanel> mAssets;
     std::unique_ptr<InspectorPanel> mInspector;
     std::unique_ptr<OutlinerPanel> mOutliner;
     std::unique_ptr<HistoryPanel> mHistory;

@@ -25,7 +25,7 @@ void Dialogs::openBrowser(const std::string& title, const std::string& start, st
 }
 
 void Dialogs::choosePath(const std::string& title, const std::string& start, Edit edit) {
-    openBrowser(title, start, {".png", ".exr", ".tif", ".tiff", ".jpg", ".obj"}, false, Purpose::Path);
+    openBrowser(title, start, {".png", ".exr", ".tif", ".tiff", ".jpg", ".obj", ".gltf", ".glb"}, false, Purpose::Path);
     mPathEdit = std::move(edit);
 }
 
@@ -35,6 +35,7 @@ void Dialogs::draw() {
         case Dialog::None: break;
         case Dialog::Open: openBrowser("Open", s.ui.dialogPath, {".json"}, false, Purpose::Open); break;
         case Dialog::SaveAs: openBrowser("Save As", s.ui.dialogPath, {".json"}, true, Purpose::SaveAs); break;
+        case Dialog::ImportAsset: openBrowser("Import mesh", s.ui.dialogPath, {".obj", ".gltf", ".glb"}, false, Purpose::ImportAsset); break;
         case Dialog::Screenshot:
             ImGui::OpenPopup("Screenshot");
             mShotOpen = true;
@@ -63,6 +64,7 @@ void Dialogs::browser() {
     switch (mPurpose) {
         case Purpose::Open: mUi.run("file.open_recent", {chosen}); break;
         case Purpose::SaveAs: mUi.run("file.save_as", {chosen}); break;
+        case Purpose::ImportAsset: mUi.run("asset.import", {chosen}); break;
         case Purpose::ScreenshotFile: mShotPath = chosen; break;
         case Purpose::Path: {
             // A path property: relative to the file that holds it — the scene, or for a preset's

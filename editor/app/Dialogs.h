@@ -23,7 +23,7 @@ public:
     void closeAll();
 
 private:
-    enum class Purpose { None, Open, SaveAs, ScreenshotFile, Path };
+    enum class Purpose { None, Open, SaveAs, ScreenshotFile, Path, ImportAsset };
     void browser();
     void unsaved();
     void recovery();

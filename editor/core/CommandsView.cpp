@@ -91,6 +91,7 @@ void registerViewCommands(CommandRegistry& r) {
     };
     panel("panel.outliner", "Outliner", [](Session& s) { s.ui.leftTab = LeftTab::Outliner; });
     panel("panel.presets", "Presets", [](Session& s) { s.ui.leftTab = LeftTab::Presets; });
+    panel("panel.assets", "Assets", [](Session& s) { s.ui.leftTab = LeftTab::Assets; });
     panel("panel.timeline", "Timeline", [](Session& s) { s.ui.bottomTab = BottomTab::Timeline; });
     panel("panel.history", "History", [](Session& s) { s.ui.bottomTab = BottomTab::History; });
     panel("panel.messages", "Messages", [](Session& s) { s.ui.bottomTab = BottomTab::Messages; });
@@ -223,6 +224,50 @@ void registerViewCommands(CommandRegistry& r) {
             if (s.scene().cameras.size() <= 1) return std::string("a level keeps one camera");
             return std::string(s.scene().findCamera(a[0]) ? "" : "no camera named " + a[0]);
         }, "NAME", true);
+
+    // [SECTION] Assets
+    add(r, "asset.import", "Import mesh...", "Add an OBJ, glTF or GLB mesh to the level as an asset: its normal and cavity maps are baked from its geometry", {},
+        [](Session& s, const CommandArgs& a) -> Status {
+            if (a.empty()) {
+                s.ui.dialog = Dialog::ImportAsset;
+                s.ui.leftTab = LeftTab::Assets;
+                return okStatus();
+            }
+            AssetImportSettings settings;
+            if (a.size() > 1) settings.name = a[1];
+            return s.startImport(a[0], settings);
+        },
+        [](const Session& s, const CommandArgs&) { return s.importJob() ? "an import is running" : ""; }, "[PATH [NAME]]", true);
+    add(r, "asset.cancel_import", "Cancel import", "Stop the running import (its bake writes nothing)", {},
+        [](Session& s, const CommandArgs&) { return s.cancelImport(), okStatus(); },
+        [](const Session& s, const CommandArgs&) { return s.importJob() ? "" : "no import is running"; });
+    add(r, "asset.assign", "Give asset to selection", "The selected layers and hand-placed rocks draw this asset (or the layers named by id)", {},
+        [](Session& s, const CommandArgs& a) -> Status {
+            std::vector<Address> targets;
+            for (size_t i = 1; i < a.size(); ++i) {
+                Result<uint32_t> layer = id(a, i);
+                if (!layer) return layer.takeError();
+                targets.push_back(Address::layer(*layer));
+            }
+            if (a.size() == 1) targets = s.selection.items();
+            return s.assignAsset(a[0], targets);
+        },
+        [](const Session& s, const CommandArgs& a) -> std::string {
+            if (a.empty()) return "needs an asset's name";
+            if (!s.scene().findAsset(a[0])) return "no asset named " + a[0];
+            return a.size() > 1 || !s.selection.empty() ? "" : "select layers or hand-placed rocks first";
+        },
+        "NAME [LAYER...]", true);
+    add(r, "asset.remove", "Remove asset", "Remove an asset nothing draws any more", {},
+        [](Session& s, const CommandArgs& a) { return s.tryEdit(Edit{EraseAsset{a[0]}, "Remove asset " + a[0]}); },
+        [](const Session& s, const CommandArgs& a) -> std::string {
+            if (a.empty()) return "needs an asset's name";
+            if (!s.scene().findAsset(a[0])) return "no asset named " + a[0];
+            if (s.scene().assets.size() == 1) return "the level's only asset stays";
+            const std::vector<std::string> users = s.scene().assetUsers(a[0]);
+            return users.empty() ? "" : users.front() + (users.size() > 1 ? " and " + std::to_string(users.size() - 1) + " more draw it" : " draws it");
+        },
+        "NAME", true);
 
     // [SECTION] Presets and repetition
     add(r, "preset.duplicate", "Duplicate preset", "FROM [TO]: a user preset, copied (a free name when none is given)", {},

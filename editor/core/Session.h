@@ -19,6 +19,7 @@
 
 #include "Brush.h"
 #include "CameraNav.h"
+#include "AssetImport.h"
 #include "Document.h"
 #include "Keymap.h"
 #include "Prefs.h"
@@ -35,8 +36,8 @@ enum class Tool { Select, Paint, Erase, Deposit };  // the viewport's left butto
 enum class Overlay { None, Spread, Repetition };    // colours over the rocks
 enum class CloseAction { None, Quit, Open, New };   // what waits for the unsaved-changes answer
 enum class Answer { Save, Discard, Cancel };
-enum class Dialog { None, Open, SaveAs, Screenshot, Preferences, Palette };
-enum class LeftTab { Outliner, Presets };
+enum class Dialog { None, Open, SaveAs, Screenshot, Preferences, Palette, ImportAsset };
+enum class LeftTab { Outliner, Presets, Assets };
 enum class BottomTab { Timeline, History, Messages, Keys };
 const char* toolName(Tool t);
 
@@ -185,6 +186,17 @@ public:
     uint32_t currentLayer() const;  // the selection's layer, else the one chosen in the brush options, else the first
     Status addRock();               // hand-placed, resting on the ground where the view's centre meets it
 
+    // [SECTION] Assets (editor/core/AssetImport.h): one import at a time, on a worker thread.
+    Status startImport(const std::string& mesh, const AssetImportSettings& settings = {});
+    const AssetImport* importJob() const { return mImport.get(); }
+    void cancelImport();
+    // Call every frame: when the import is done, its asset is added (one edit) and named in the
+    // messages. Scripts wait for it (waitImport).
+    void pollImport();
+    void waitImport();
+    // Assigns an asset: to layers (their rocks) and hand-placed rocks among `targets`; one undo step.
+    Status assignAsset(const std::string& asset, const std::vector<Address>& targets);
+
     // [SECTION] Timeline
     void setPlayhead(float t);      // the world at t (the document does not change)
     void togglePlay();
@@ -202,6 +214,7 @@ private:
     void pushMessage(const std::string& text, bool error);
     void doPending();
     std::unique_ptr<Document> mDoc;
+    std::unique_ptr<AssetImport> mImport;
     std::vector<Message> mMessages;
     std::string mStatus;
     double mStatusUntil = 0.0;

@@ -13,6 +13,20 @@
 
 namespace scree {
 
+namespace {
+// The stone's proportions scaled so that the cage's half-width along x is `halfWidth` metres
+// (deep fracture planes shrink it; the bundled stones keep the size the level was laid out with).
+StoneDesc sized(StoneDesc d, float halfWidth) {
+    for (int pass = 0; pass < 3; ++pass) {
+        const PolyMesh m = generateStoneCage(d);
+        float x = 0.f;
+        for (const glm::vec3& p : m.positions) x = std::max(x, std::fabs(p.x));
+        if (x > 0.f) d.axes *= halfWidth / x;
+    }
+    return d;
+}
+}  // namespace
+
 StoneDesc boulderStone(uint32_t seed) {
     StoneDesc d;
     d.seed = seed;
@@ -24,7 +38,7 @@ StoneDesc boulderStone(uint32_t seed) {
     d.bump = 0.06f;
     d.crackDepth = 0.03f, d.crackScale = 2.2f;
     d.strataDepth = 0.008f, d.strataPerMetre = 7.f;
-    return d;
+    return sized(d, 1.15f);
 }
 
 StoneDesc slabStone(uint32_t seed) {
@@ -40,7 +54,7 @@ StoneDesc slabStone(uint32_t seed) {
     d.crackDepth = 0.022f, d.crackScale = 3.5f;
     d.strataDepth = 0.03f, d.strataPerMetre = 11.f;  // a bedded stone: split along its layers
     d.pitDepth = 0.008f;
-    return d;
+    return sized(d, 1.5f);
 }
 
 namespace {

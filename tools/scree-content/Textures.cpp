@@ -258,6 +258,31 @@ TileMaps makeGround(int size, uint32_t seed) {
     return t;
 }
 
+// A generic stone surface for meshes that bring no maps of their own (the editor's import): grey
+// rock with blotches, veins and specks, exactly periodic so any UV layout may tile it; its
+// crevices come from the mesh's own baked cavity and normal, not from this map.
+TileMaps makeStone(int size, uint32_t seed) {
+    TileMaps t{Image(size, size, 3), Image(size, size, 1), Image(), Image(size, size, 1)};
+    const glm::vec3 stoneA(0.09f, 0.085f, 0.078f), stoneB(0.25f, 0.235f, 0.21f), lichen(0.16f, 0.16f, 0.07f);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            float u = (x + 0.5f) / size, v = 1.f - (y + 0.5f) / size;
+            glm::vec2 p(u * 4.f, v * 4.f);
+            float blotch = 0.5f + 0.5f * fbm2(p, {.octaves = 4, .seed = seed + 1}, 4);
+            float vein = 1.f - std::fabs(fbm2(p * 1.5f, {.octaves = 3, .seed = seed + 2}, 6));
+            float speck = sat((fbm2(p * 12.f, {.octaves = 2, .seed = seed + 3}, 48) - 0.35f) * 4.f);
+            float lich = sat((fbm2(p * 0.75f, {.octaves = 3, .seed = seed + 4}, 3) - 0.3f) * 3.f);
+            glm::vec3 c = mix(stoneA, stoneB, sat((blotch - 0.5f) * 1.6f + 0.5f));
+            c *= 0.8f + 0.35f * std::pow(sat(vein), 12.f);
+            c = mix(c, lichen, lich * 0.45f);
+            c *= 1.f - 0.4f * speck;
+            putSrgb(t.diffuse, x, y, c);
+            t.specular.at(x, y)[0] = sat(0.35f + 0.3f * fbm2(p * 6.f, {.seed = seed + 5}, 24));
+            t.cavity.at(x, y)[0] = 0.5f;
+        }
+    return t;
+}
+
 }  // namespace scree
 
 namespace scree {

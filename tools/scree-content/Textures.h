@@ -22,6 +22,7 @@ TileMaps makeMoss(int size, uint32_t seed);
 TileMaps makeSand(int size, uint32_t seed);
 TileMaps makeDust(int size, uint32_t seed);
 TileMaps makeGround(int size, uint32_t seed);
+TileMaps makeStone(int size, uint32_t seed);  // generic stone for imported meshes (their own bakes give the crevices)
 // A grey density mask for scatter layers (not periodic).
 Image makeClusterMask(int size, uint32_t seed);
 

@@ -137,6 +137,8 @@ int main(int argc, char** argv) {
         if (Status s = packSurfaceMaps(groundSet); !s) return fail(s.error(), 1);
         ok = ok && save("ground_diffuse_specular.png", groundSet.diffuseSpecular) && save("ground_normal_cavity.png", groundSet.normalCavity);
     }
+    TileMaps stone = makeStone(512, seed + 500);
+    ok = ok && save("stone_diffuse.png", stone.diffuse) && save("stone_specular.png", stone.specular);
     ok = ok && save("boulder_mask.png", makeClusterMask(256, seed + 400));
     stage.done("tiling maps + writing");
     return ok ? 0 : 1;
