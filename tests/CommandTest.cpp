@@ -371,3 +371,68 @@ TEST(Gizmo, HandlesAreWhereTheyAreDrawnAndDragsMoveRotateAndScaleByTheirRules) {
     EXPECT_NEAR(ps.scale.x / start.scale.x, 2.f, 1e-3f);
     EXPECT_LT(glm::length(ps.position - start.position), 1e-3f);
 }
+
+TEST(Commands, AMeshIsImportedBakedAssignedAndRemovedAsUndoableSteps) {
+    const std::string dir = scratch("import");
+    Fixture f(dir);
+    Session& s = f.s;
+    // A user's rock: a glTF with no maps of its own (the bundled cage smoothed once, written out).
+    const std::string mesh = dir + "/my_rock.obj";
+    {
+        std::ofstream o(mesh);
+        o << "# a chipped box\n";
+        const char* v[] = {"-1 -0.6 1", "1 -0.6 1", "1 0.6 1", "-1 0.6 1", "-1 -0.6 -1", "1 -0.6 -1", "0.7 0.6 -1", "-1 0.6 -1"};
+        for (const char* p : v) o << "v " << p << "\n";
+        o << "f 1 2 3 4\nf 6 5 8 7\nf 5 1 4 8\nf 2 6 7 3\nf 4 3 7 8\nf 5 6 2 1\n";
+    }
+    const size_t assets = s.scene().assets.size();
+    EXPECT_NE(registry().whyNot("asset.remove", s, {"nothing"}), "");
+    EXPECT_FALSE(f.run("asset.import", {dir + "/missing.obj"}));
+    EXPECT_FALSE(f.run("asset.import", {dir + "/level.json"}));  // not a mesh
+    const size_t steps = s.document().history().undoSteps().size();
+    ASSERT_TRUE(f.run("asset.import", {mesh, "mine"}));  // scripted: waits for the bake
+    ASSERT_EQ(s.scene().assets.size(), assets + 1);
+    const AssetDesc& a = s.scene().assets.back();
+    EXPECT_EQ(a.name, "mine");
+    // The maps were baked beside the level, from the mesh's own geometry.
+    EXPECT_TRUE(fs::exists(dir + "/baked/mine_normal.png"));
+    EXPECT_TRUE(fs::exists(dir + "/baked/mine_cavity.png"));
+    EXPECT_EQ(s.scene().resolve(a.textures.cavity), fs::path(dir + "/baked/mine_cavity.png").lexically_normal().string());
+    EXPECT_EQ(s.document().history().undoSteps().size(), steps + 1) << "the import is one step";
+    EXPECT_EQ(s.world().assetCount(), assets + 1);
+    // Given to a layer: its rocks draw it; nothing else changed.
+    const uint32_t layer = s.scene().layers.front().id;
+    ASSERT_TRUE(f.run("asset.assign", {"mine", std::to_string(layer)}));
+    EXPECT_EQ(s.scene().layers.front().asset, "mine");
+    const size_t row = s.world().table().layerBegin[0];
+    EXPECT_EQ(s.world().table().asset[row], assets);
+    // A used asset cannot go, and says why.
+    EXPECT_NE(registry().whyNot("asset.remove", s, {"mine"}).find("draws it"), std::string::npos);
+    // Scattered rocks take their layer's asset.
+    s.selection.set({s.world().addressOf(row)});
+    EXPECT_FALSE(f.run("asset.assign", {"mine"}));
+    // Undo, undo: the layer's asset back, then the import gone (the files stay: the cache).
+    s.undo();
+    EXPECT_EQ(s.scene().layers.front().asset, "boulder");
+    s.undo();
+    EXPECT_EQ(s.scene().assets.size(), assets);
+    s.redo();
+    ASSERT_EQ(s.scene().assets.size(), assets + 1);
+    // Unused, it can be removed; the second import of the same file bakes nothing.
+    ASSERT_TRUE(f.run("asset.remove", {"mine"}));
+    EXPECT_EQ(s.scene().assets.size(), assets);
+    const auto stamp = fs::last_write_time(dir + "/baked/mine_normal.png");
+    ASSERT_TRUE(f.run("asset.import", {mesh, "mine"}));
+    EXPECT_EQ(fs::last_write_time(dir + "/baked/mine_normal.png"), stamp);
+    bool cached = false;
+    for (const Message& m : s.messages()) cached |= m.text.find("maps from the cache") != std::string::npos;
+    EXPECT_TRUE(cached);
+    // A running import can be cancelled: nothing is added.
+    s.scripted = false;
+    ASSERT_TRUE(f.run("asset.import", {mesh, "again"}));
+    EXPECT_NE(registry().whyNot("asset.import", s, {mesh}), "") << "one import at a time";
+    ASSERT_TRUE(f.run("asset.cancel_import"));
+    s.pollImport();
+    EXPECT_EQ(s.scene().findAsset("again"), nullptr);
+    fs::remove_all(dir);
+}

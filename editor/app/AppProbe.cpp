@@ -40,7 +40,14 @@ void App::probeFrame() {
     p.set("camera.pivot", {double(s.camera.pivot.x), double(s.camera.pivot.y), double(s.camera.pivot.z)});
     p.set("timeline.playing", s.timeline.play.playing);
     p.set("timeline.curves", s.timeline.curves);
-    p.set("tab.left", std::string(mLeftTab == LeftTab::Outliner ? "outliner" : "presets"));
+    p.set("tab.left", std::string(mLeftTab == LeftTab::Outliner ? "outliner" : mLeftTab == LeftTab::Presets ? "presets" : "assets"));
+    if (s.hasDocument()) {
+        std::vector<std::string> assets;
+        for (const AssetDesc& a : s.scene().assets) assets.push_back(a.name);
+        p.set("document.assets", assets);
+        p.set("import.running", s.importJob() != nullptr);
+        p.set("import.progress", double(s.importJob() ? s.importJob()->progress() : 0.f));
+    }
     p.set("tab.bottom", std::string(mBottomTab == BottomTab::Timeline ? "timeline" : mBottomTab == BottomTab::History ? "history" : mBottomTab == BottomTab::Messages ? "messages" : "keys"));
     p.set("input.pending", double(mInput.empty() ? 0 : 1));
     std::vector<std::string> sel;

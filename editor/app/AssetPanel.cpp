@@ -113,7 +113,7 @@ void AssetPanel::draw() {
     if (s.selection.size() == 1 && s.selection.items().front().kind == ObjectKind::Asset) selected = s.selection.items().front().name;
     const uint32_t layer = s.currentLayer();
     const int li = scene.layerIndex(layer);
-    const float size = 72 * mUi.scale;
+    const float size = 64 * mUi.scale;
     int budget = s.scripted ? 16 : 1;  // thumbnails: one a frame keeps the interface moving
     ImGui::BeginChild("##assets");
     for (const AssetDesc& a : scene.assets) {
@@ -146,23 +146,34 @@ void AssetPanel::draw() {
         const std::string infoKey = scene.resolve(a.mesh) + "|" + a.object;
         if (const MeshStats* st = infoOf(infoKey)) {
             ImGui::TextDisabled("%zu faces, %zu vertices%s", st->faces, st->vertices, st->facesWithUvs < st->faces ? ", UVs made" : "");
+            ImGui::PushTextWrapPos(0.f);
             for (size_t k = 0; k < st->problems.size() && k < 3; ++k) ImGui::TextColored(ImVec4(0.95f, 0.7f, 0.3f, 1.f), "%s", st->problems[k].c_str());
+            ImGui::PopTextWrapPos();
         } else {
+            ImGui::PushTextWrapPos(0.f);
             ImGui::TextColored(ImVec4(0.95f, 0.4f, 0.35f, 1.f), "%s", mInfo[infoKey].error.c_str());
+            ImGui::PopTextWrapPos();
         }
         const std::vector<std::string> users = scene.assetUsers(a.name);
-        if (users.empty()) ImGui::TextDisabled("nothing draws it");
-        else ImGui::TextDisabled("drawn by %s%s", users.front().c_str(), users.size() > 1 ? (" and " + std::to_string(users.size() - 1) + " more").c_str() : "");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::PushTextWrapPos(0.f);
+        if (users.empty()) ImGui::TextUnformatted("nothing draws it");
+        else ImGui::Text("drawn by %s%s", users.front().c_str(), users.size() > 1 ? (" and " + std::to_string(users.size() - 1) + " more").c_str() : "");
+        ImGui::PopTextWrapPos();
+        ImGui::PopStyleColor();
+        ImGui::EndGroup();
+        // The operations on their own row: the panel is narrow.
         if (li >= 0) {
             char lbl[96];
             std::snprintf(lbl, sizeof lbl, "To layer %s", scene.layers[size_t(li)].name.c_str());
             mUi.button("asset.assign", {a.name, std::to_string(layer)}, lbl, true);
+            if (mUi.probe) mUi.probe->item("asset.to_layer." + a.name, lbl);
             ImGui::SameLine();
         }
         mUi.button("asset.assign", {a.name}, "To selection", true);
+        if (mUi.probe) mUi.probe->item("asset.to_selection." + a.name, "To selection");
         ImGui::SameLine();
         mUi.button("asset.remove", {a.name}, "Remove", true);
-        ImGui::EndGroup();
         ImGui::Separator();
         ImGui::PopID();
     }

@@ -96,12 +96,13 @@ void AssetImport::run(Scene scene, AssetImportSettings settings) {
     a.mesh = rel(path);
     a.object = settings.object;
     a.subdivision = settings.subdivision;
-    a.textures.diffuse = rel((tex / "stone_diffuse.png").string());
-    a.textures.specular = rel((tex / "stone_specular.png").string());
+    // The bundled maps by their absolute path: they belong to the installation, not the project.
+    a.textures.diffuse = (tex / "stone_diffuse.png").string();
+    a.textures.specular = (tex / "stone_specular.png").string();
     a.textures.normal = rel((outDir / (req.stem + "_normal.png")).string());
     a.textures.cavity = rel((outDir / (req.stem + "_cavity.png")).string());
-    a.textures.detailDiffuse = rel((tex / "detail_diffuse.png").string());
-    a.textures.detailNormal = rel((tex / "detail_normal.png").string());
+    a.textures.detailDiffuse = (tex / "detail_diffuse.png").string();
+    a.textures.detailNormal = (tex / "detail_normal.png").string();
     setStage("Done");
     mProgress.fraction = 1.f;
     finish(out);

@@ -33,14 +33,14 @@ MenuItem endSub() {
 const std::vector<Menu>& menuBar() {
     static const std::vector<Menu> menus = {
         {"File",
-         {c("file.new"), c("file.open"), sub("Open Recent"), list("recent"), endSub(), sep(), c("file.save"), c("file.save_as"), c("file.autosave_now"), sep(),
+         {c("file.new"), c("file.open"), sub("Open Recent"), list("recent"), endSub(), sep(), c("file.save"), c("file.save_as"), c("file.autosave_now"), sep(), c("asset.import"), sep(),
           c("file.screenshot"), c("file.screenshot_at"), sep(), c("file.preferences"), sep(), c("file.quit")}},
         {"Edit",
          {c("edit.undo"), c("edit.redo"), sep(), c("edit.duplicate"), c("edit.delete"), c("edit.snap_to_ground"), c("edit.add_rock"), c("edit.release"), sep(),
           c("select.none"), c("select.layer_rocks"), sep(), c("palette.open")}},
         {"View",
          {c("view.frame_selection"), c("view.frame_all"), sep(), c("view.bookmark"), list("cameras"), sep(), c("view.overlay_spread"), c("view.overlay_repetition"),
-          sep(), sub("Panels"), c("panel.outliner"), c("panel.presets"), c("panel.timeline"), c("panel.history"), c("panel.messages"), c("panel.keys"), endSub(),
+          sep(), sub("Panels"), c("panel.outliner"), c("panel.presets"), c("panel.assets"), c("panel.timeline"), c("panel.history"), c("panel.messages"), c("panel.keys"), endSub(),
           c("view.reset_layout")}},
         {"Gizmo", {c("gizmo.move"), c("gizmo.rotate"), c("gizmo.scale"), sep(), c("gizmo.space")}},
         {"Tools", {c("tool.select"), c("tool.paint"), c("tool.erase"), c("tool.deposit"), sep(), c("brush.smaller"), c("brush.larger")}},

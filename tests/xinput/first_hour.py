@@ -518,6 +518,49 @@ def test_undo_cannot_be_fooled():
         ed.close()
 
 
+# Bring your own rock (issue 21) -------------------------------------------------------------
+def test_import_a_mesh_by_hand():
+    """The Assets tab: Import mesh..., the path typed in the file browser, the bake on its worker
+    (the window keeps drawing: frames go on while it runs), the new asset's thumbnail and its
+    problems; given to the current layer with its button; undone with Ctrl+Z."""
+    path = level()
+    mesh = os.path.join(OUT, "user_rock.obj")
+    with open(mesh, "w") as f:  # a box with one corner pushed in: a concave crease to gather snow
+        f.write("v -1 -0.6 1\nv 1 -0.6 1\nv 1 0.6 1\nv -1 0.6 1\nv -1 -0.6 -1\nv 1 -0.6 -1\nv 0.4 0.1 -0.5\nv -1 0.6 -1\n"
+                "f 1 2 3 4\nf 6 5 8 7\nf 5 1 4 8\nf 2 6 7 3\nf 4 3 7 8\nf 5 6 2 1\n")
+    ed = Editor(EDITOR, path)
+    try:
+        click_widget(ed, "tab.Assets")
+        st, _ = ed.wait(lambda s: "button.asset.import" in s["widgets"], what="the Assets tab")
+        check(st["document"]["assets"] == ["boulder", "slab"], "the level's assets: %s" % st["document"]["assets"], st)
+        click_widget(ed, "button.asset.import", st=st)
+        st, _ = ed.wait(lambda s: "dialog.path" in s["widgets"], what="the file browser")
+        click_widget(ed, "dialog.path", st=st)
+        ed.wait(lambda s: s["focus"]["want_text"], what="the path field")
+        ed.key("ctrl+a")
+        ed.type(mesh)
+        st, _ = ed.wait(lambda s: s["widgets"]["dialog.path"]["text"] == mesh, what="the typed path")
+        t0 = click_widget(ed, "dialog.ok", st=st)
+        frames = []
+        st, dt = ed.wait(lambda s: frames.append(s["frame"]) or "asset.thumb.user_rock" in s["widgets"], since=t0, timeout=120,
+                         what="the imported asset's thumbnail")
+        print("response: import and bake %.0f" % (dt * 1000), flush=True)
+        check(st["document"]["assets"] == ["boulder", "slab", "user_rock"], "the assets after the import: %s" % st["document"]["assets"], st)
+        check(st["history"]["undo"][-1] == "Import user_rock", "the history's last step: %s" % st["history"]["undo"][-1:], st)
+        check(len(set(frames)) > 3, "the window kept drawing while the bake ran (%d frames)" % len(set(frames)), st)
+        check(os.path.exists(os.path.join(os.path.dirname(path), "baked", "user_rock_cavity.png")), "the cavity was baked beside the level", st)
+        ed.shot(os.path.join(OUT, "assets_tab.png"))
+        layer = st["widgets"]["asset.to_layer.user_rock"]["text"]
+        t1 = click_widget(ed, "asset.to_layer.user_rock")
+        st, _ = ed.wait(lambda s: s["history"]["undo"][-1].startswith("Assign user_rock"), since=t1, what="the asset given (%s)" % layer)
+        ed.settle()
+        ed.shot(os.path.join(OUT, "assigned.png"))
+        ed.key("ctrl+z")
+        st, _ = ed.wait(lambda s: s["history"]["undo"][-1] == "Import user_rock", what="the assignment undone")
+    finally:
+        ed.close()
+
+
 TESTS = {name[5:]: f for name, f in sorted(globals().items()) if name.startswith("test_")}
 
 
