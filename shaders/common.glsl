@@ -12,7 +12,7 @@ layout(std140, binding = 0) uniform Frame {
     vec4 sunColor;      // rgb * intensity
     vec4 skyColor;      // rgb * intensity
     vec4 groundColor;   // rgb * intensity
-    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal, 4 instance id), y: sun shadows on (programs built with SUN_SHADOWS), z: rows the Instances buffer holds
+    ivec4 options;      // x: debug view (0 shaded, 1 masks, 2 base normal, 3 geometric normal, 4 instance id, 5 triplanar weights), y: sun shadows on (programs built with SUN_SHADOWS), z: rows the Instances buffer holds
     mat4 shadowViewProj;// world -> sun shadow map clip space
     vec4 shadowParams;  // x: texel size (uv), y: normal offset (m), z: depth bias, w: PCF radius (texels)
     mat4 shelterViewProj[4]; // world -> shelter map clip space, one per deposit direction in use

@@ -88,9 +88,17 @@ DepositTexel depositUv(mat3 TBN) {
 // World-space triplanar mapping: DepositTiling per metre, so the texel size is the same on a
 // small rock, a huge one and the terrain, with no UV seams. Normals use the "whiteout" blend
 // (Golus, "Normal Mapping for a Triplanar Shader", 2017) on the geometric normal.
+// The blend weights of the three projections: |n|^k normalised, k = TRIPLANAR_SHARPNESS (4): a
+// face at 45 degrees between two axes takes half of each, one at 30 degrees from an axis already
+// 0.9 of that axis's projection (the blend spans about 30-60 degrees; k = 1 would blend from a few
+// degrees on). README, "Presets": mapping.
+const float TRIPLANAR_SHARPNESS = 4.0;
+vec3 triplanarWeights(vec3 Ng) {
+    vec3 w = pow(abs(Ng), vec3(TRIPLANAR_SHARPNESS));
+    return w / (w.x + w.y + w.z);
+}
 DepositTexel depositTriplanar(vec3 Ng) {
-    vec3 w = pow(abs(Ng), vec3(4.0));
-    w /= w.x + w.y + w.z;
+    vec3 w = triplanarWeights(Ng);
     vec3 sgn = vec3(Ng.x < 0.0 ? -1.0 : 1.0, Ng.y < 0.0 ? -1.0 : 1.0, Ng.z < 0.0 ? -1.0 : 1.0);
     float scale = length(P.depositXform.xy);
     vec2 cs = P.depositXform.xy;
@@ -233,5 +241,6 @@ void main() {
     else if (view == 2) color = nBase * 0.5 + 0.5;
     else if (view == 3) color = normalize(v.normal) * 0.5 + 0.5;
     else if (view == 4) color = instanceColor(v.instance);
+    else if (view == 5) color = triplanarWeights(TBN[2]);
     outColor = vec4(color, 1.0);
 }

@@ -442,3 +442,51 @@ TEST_F(GL, TheDepositLineLeavesEverythingBelowItBare) {
     EXPECT_EQ(meanMask(true), groundBefore);
     EXPECT_EQ(meanMask(false), rockBefore);
 }
+
+TEST_F(GL, TriplanarBlendIsAsNarrowAsItsExponentMakesIt) {
+    // The projections' weights, read back per pixel, against |n|^4 normalised at each pixel's
+    // geometric normal (shaders/deposit.frag, TRIPLANAR_SHARPNESS): everywhere on the rock, and
+    // on the faces at 45 degrees between two axes (half and half) and at 30 degrees from one
+    // (0.9 of it): with k = 4 the blend spans about 30-60 degrees, where k = 1 would give
+    // 0.58 at 30 degrees.
+    LoneRock rock(singleRock({0, 0, 0}, 0.5f, 4.f));
+    DepositOverride o;
+    o.preset = "sand";  // a triplanar preset
+    const float k = 4.f;
+    auto expected = [&](glm::vec3 n) {
+        const glm::vec3 w = glm::pow(glm::abs(n), glm::vec3(k));
+        return w / (w.x + w.y + w.z);
+    };
+    int checked = 0, at45 = 0, at30 = 0;
+    float worst = 0.f;
+    for (glm::vec3 rot : {glm::vec3(0.f), glm::vec3(45.f, 20.f, 10.f), glm::vec3(0.f, 0.f, 45.f), glm::vec3(0.f, 0.f, -30.f), glm::vec3(90.f, 0.f, 30.f)}) {
+        rock.set(rot, o);
+        for (const char* cam : {"above", "below"}) {
+            const Image weights = rock.render(cam, DebugView::TriplanarWeights, 192), normals = rock.render(cam, DebugView::GeometricNormal, 192);
+            for (int y = 0; y < weights.height; ++y)
+                for (int x = 0; x < weights.width; ++x) {
+                    if (!isGeometry(weights, x, y)) continue;
+                    const glm::vec3 n = normalAt(normals, x, y);
+                    const float* p = weights.at(x, y);
+                    const glm::vec3 w(p[0], p[1], p[2]), e = expected(n);
+                    worst = std::max(worst, glm::length(w - e));
+                    ++checked;
+                    // A face at 45 degrees between X and Y (little Z): half and half.
+                    const float ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+                    const float angle = glm::degrees(std::atan2(ax, ay));  // from the Y axis, in the XY plane
+                    if (az < 0.1f && std::fabs(angle - 45.f) < 0.75f) {  // within 0.75 degrees: |wx - wy| <= 0.052
+                        ++at45;
+                        EXPECT_NEAR(w.x, w.y, 0.07f) << "a face at 45 degrees (" << x << ", " << y << ")";
+                    }
+                    if (az < 0.05f && std::fabs(angle - 30.f) < 1.f) {
+                        ++at30;
+                        EXPECT_NEAR(w.y, 0.9f, 0.04f) << "a face at 30 degrees from Y takes 0.9 of Y's projection (" << x << ", " << y << ")";
+                    }
+                }
+        }
+    }
+    EXPECT_GT(checked, 3000);
+    EXPECT_GT(at45, 20) << "the rock has faces at 45 degrees";
+    EXPECT_GT(at30, 5) << "and at 30";
+    EXPECT_LT(worst, 0.03f) << "the weights are |n|^4 normalised, per pixel";
+}

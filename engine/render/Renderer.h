@@ -34,7 +34,8 @@
 
 namespace scree {
 
-enum class DebugView : int { Shaded = 0, Masks = 1, BaseNormal = 2, GeometricNormal = 3, InstanceId = 4 };
+enum class DebugView : int { Shaded = 0, Masks = 1, BaseNormal = 2, GeometricNormal = 3, InstanceId = 4, TriplanarWeights = 5 };
+// TriplanarWeights: the weights of the X, Y and Z projections of triplanar deposit mapping as R, G, B.
 // Masks: R Mask, G NormalMask, B ShadowMask. InstanceId: which instance covers the pixel, as its
 // row in the world's instance table + 1 in base 256 over R, G, B; read it with
 // decodeInstanceId(), from a one-sample render (MSAA would blend the ids at edges).

@@ -109,8 +109,8 @@ int main(int argc, char** argv) {
     app.add_option("--size", size, "Image size WxH (default: the scene's render settings)");
     app.add_option("--camera", cameraName, "Camera name (default: the scene's first camera)");
     app.add_option("--samples", samples, "MSAA samples (default: the scene's)")->check(CLI::Range(1, 16));
-    app.add_option("--view", view, "shaded | masks (R Mask, G NormalMask, B ShadowMask) | normals | geometric-normals")
-        ->check(CLI::IsMember({"shaded", "masks", "normals", "geometric-normals"}));
+    app.add_option("--view", view, "shaded | masks (R Mask, G NormalMask, B ShadowMask) | normals | geometric-normals | triplanar (the projections' weights as R, G, B)")
+        ->check(CLI::IsMember({"shaded", "masks", "normals", "geometric-normals", "triplanar"}));
     std::string preset, textures = "merged", mapping = "auto";
     bool noShelter = false;
     app.add_option("--preset", preset, "Deposit preset for the whole scene (replaces the presets that layers, instances and the terrain name)");
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
     opts.mapping = mapping == "uv" ? 0 : mapping == "triplanar" ? 1 : -1;
     opts.shelter = !noShelter;
     opts.view = view == "masks" ? DebugView::Masks : view == "normals" ? DebugView::BaseNormal
-              : view == "geometric-normals" ? DebugView::GeometricNormal : DebugView::Shaded;
+              : view == "geometric-normals" ? DebugView::GeometricNormal : view == "triplanar" ? DebugView::TriplanarWeights : DebugView::Shaded;
 
     auto t0 = std::chrono::steady_clock::now();
     auto lap = [&](const char* what) {
