@@ -1,5 +1,6 @@
 #include "AssetImport.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "asset/MeshImport.h"
@@ -68,10 +69,21 @@ void AssetImport::run(Scene scene, AssetImportSettings settings) {
     out.info = analyzeMesh(*raw);
     if (mProgress.cancel) return finish(makeError(path + ": import cancelled"));
     const std::string stem = settings.name.empty() ? fs::path(path).stem().string() : settings.name;
+    if (settings.subdivision < 0) {
+        // Level 1 makes a quad per face corner; each further level four of each.
+        int level = 0;
+        for (size_t q = out.info.corners; level < 3 && q <= 32768; q *= 4) ++level;
+        settings.subdivision = level;
+    }
     AssetBakeRequest req;
     req.mesh = path;
     req.import.object = settings.object;
     req.level = settings.subdivision;
+    // The high surface: the limit surface at level 5, or lower for a dense mesh (about 2 million
+    // quads at most; a dense mesh carries its detail itself).
+    req.highLevel = 1;
+    for (size_t q = out.info.corners * 4; req.highLevel < 5 && q <= (size_t(1) << 21); q *= 4) ++req.highLevel;
+    req.highLevel = std::max(req.highLevel, req.level);
     req.bake.width = req.bake.height = settings.mapSize;
     req.bake.ao = req.bake.curvature = false;
     req.outDir = bakeFolderFor(scene.path, path);

@@ -27,7 +27,8 @@ namespace scree::editor {
 struct AssetImportSettings {
     std::string name;     // the asset's name (empty: the file's stem); made unique when added
     std::string object;   // one object or glTF mesh (empty: all)
-    int subdivision = 3;  // the level it renders at (and the bake's low mesh)
+    int subdivision = -1; // the level it renders at (and the bake's low mesh); -1: the highest up to 3 that keeps
+                          // its finest LOD under 32768 quads (a dense mesh needs less smoothing than a cage)
     int mapSize = 512;    // the baked maps' size
 };
 
