@@ -64,16 +64,7 @@ Status AssetPanel::renderThumb(const AssetDesc& asset, RenderTarget& target) {
     if (!w) return w.takeError();
     World& pw = **w;
     (void)pw.apply(snapToGround(pw, {Address::instance(1)}));
-    Bounds b = boundsOf(pw, {Address::instance(1)});
-    if (!b.valid) b.radius = 1.f;
-    Camera cam;
-    cam.fov = 30.f;
-    const float dist = b.radius / std::sin(glm::radians(cam.fov * 0.5f)) * 1.1f;
-    cam.target = b.center - glm::vec3(0.f, b.radius * 0.12f, 0.f);
-    const float yaw = 0.7f, pitch = 0.35f;
-    cam.position = cam.target + dist * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-    cam.nearPlane = 0.05f;
-    cam.farPlane = 100.f;
+    const Camera cam = framingCamera(boundsOf(pw, {Address::instance(1)}), 0.7f, 0.35f, 1.1f);
     RenderOptions o;
     o.shadowMapSize = 1024;
     o.shelterMapSize = 512;

@@ -93,15 +93,7 @@ Status PresetPanel::renderInto(const std::string& preset, float coverage, float 
     edits.push_back(setProperty(dep.with("preset"), preset));
     edits.push_back(setProperty(dep.with("coverage"), coverage >= 0.f ? PropValue(coverage) : PropValue(std::monostate{})));
     if (Result<Edit> r = pw.apply(batch(std::move(edits), "preview")); !r) return r.takeError();
-    Bounds b = boundsOf(pw, {Address::instance(1)});
-    if (!b.valid) b.radius = 1.f;
-    Camera cam;
-    cam.fov = 30.f;
-    const float dist = b.radius / std::sin(glm::radians(cam.fov * 0.5f)) * 1.08f;
-    cam.target = b.center - glm::vec3(0.f, b.radius * 0.12f, 0.f);
-    cam.position = cam.target + dist * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-    cam.nearPlane = 0.05f;
-    cam.farPlane = 100.f;
+    const Camera cam = framingCamera(boundsOf(pw, {Address::instance(1)}), yaw, pitch);
     RenderOptions o;
     o.shadowMapSize = 1024;
     o.shelterMapSize = 512;

@@ -118,6 +118,18 @@ size_t assetOfRock(const World& w, const Address& rock) {
     return i >= 0 && size_t(i) < w.assetCount() ? size_t(i) : 0;
 }
 
+Camera framingCamera(Bounds b, float yaw, float pitch, float room, float fov) {
+    if (!b.valid) b.radius = 1.f;
+    Camera cam;
+    cam.fov = fov;
+    const float dist = b.radius / std::sin(glm::radians(cam.fov * 0.5f)) * room;
+    cam.target = b.center - glm::vec3(0.f, b.radius * 0.12f, 0.f);
+    cam.position = cam.target + dist * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    cam.nearPlane = 0.05f;
+    cam.farPlane = 100.f;
+    return cam;
+}
+
 float restHeight(const World& w, const glm::quat& rotation, const glm::vec3& scale, size_t asset) {
     const RockAsset& rock = w.rock(asset < w.assetCount() ? asset : 0);
     const std::vector<glm::vec3>& pts = rock.supportPoints;

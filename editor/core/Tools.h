@@ -59,6 +59,9 @@ struct Bounds {
     bool valid = false;
 };
 Bounds boundsOf(const World& w, const std::vector<Address>& objects);  // rocks (their spheres), a layer, the terrain
+// A camera that frames `b` from a direction (yaw about +Y from +Z, pitch above the horizon, in
+// radians) with a little room: the preset and asset thumbnails.
+Camera framingCamera(Bounds b, float yaw, float pitch, float room = 1.08f, float fov = 30.f);
 Bounds worldBounds(const World& w);                                   // the terrain and every rock
 
 }  // namespace scree::editor
