@@ -29,7 +29,7 @@ run bad_size_text 2 "error: --size big: expected WxH with each side in [1, 8192]
 run bad_camera 2 "error: $scene: no camera named \"nope\"" -- "$render" "$scene" -o "$out/x.png" --camera nope
 run unknown_flag 2 "error: The following argument was not expected: --frobnicate (see --help)" -- "$render" "$scene" -o "$out/x.png" --frobnicate
 run bad_samples 2 "error: --samples: Value 99 not in range 1 to 16 (see --help)" -- "$render" "$scene" -o "$out/x.png" --samples 99
-run bad_view 2 "error: --view: frobnicate not in {shaded,masks,normals,geometric-normals} (see --help)" -- "$render" "$scene" -o "$out/x.png" --view frobnicate
+run bad_view 2 "error: --view: frobnicate not in {shaded,masks,normals,geometric-normals,triplanar} (see --help)" -- "$render" "$scene" -o "$out/x.png" --view frobnicate
 run bad_preset 2 "error: --preset slush: unknown preset (known: dust, moss, sand, snow)" -- "$render" "$scene" -o "$out/x.png" --preset slush
 run bad_preset_name 2 "error: --preset Snow!: not a preset name (1-64 of a-z, 0-9, _ and -)" -- "$render" "$scene" -o "$out/x.png" --preset 'Snow!'
 
