@@ -467,3 +467,34 @@ TEST(GltfImport, TrailingCornersAreDroppedWithANoteAndQuantizedPositionsRead) {
     q.doc.erase("extensionsRequired");
     EXPECT_FALSE(parseGltf(q.text(), "q.gltf", ""));
 }
+
+TEST(MeshImport, FilesFromAssimpsSampleSetThatWereMisnamedNowSayWhatTheyAre) {
+    // glTF 1.0 (assimp-testmodels' models/glTF/): named as such, not "no triangles".
+    Result<PolyMesh> v1 = parseGltf(R"({"asset": {"version": "1.0"}, "meshes": {"box": {}}})", "old.gltf", "", {}, nullptr);
+    ASSERT_FALSE(v1);
+    EXPECT_EQ(v1.error(), "old.gltf: glTF 1.0 (only glTF 2.0 is read: convert it, e.g. with gltf-pipeline)");
+    Result<PolyMesh> v1b = parseGltf(R"({"meshes": {"box": {}}, "scene": "defaultScene"})", "older.gltf", "", {}, nullptr);
+    ASSERT_FALSE(v1b);
+    EXPECT_NE(v1b.error().find("glTF 1.0"), std::string::npos) << v1b.error();
+    // Meshes and no node that places them (TestNoRootNode): every mesh at the origin, with a note.
+    GltfSquare sq(nlohmann::json::object());
+    sq.doc.erase("scenes");
+    sq.doc.erase("scene");
+    sq.doc["nodes"] = nlohmann::json::array();
+    ImportReport rep;
+    Result<PolyMesh> lib = parseGltf(sq.text(), "library.gltf", "", {}, &rep);
+    ASSERT_TRUE(lib) << lib.error();
+    EXPECT_EQ(lib->faceCount(), 2u);
+    EXPECT_NE(std::find(rep.notes.begin(), rep.notes.end(), "no node places a mesh: every mesh read at the origin"), rep.notes.end());
+    // Only points and lines: said so.
+    GltfSquare lines(nlohmann::json::object());
+    lines.doc["meshes"][0]["primitives"][0]["mode"] = 1;
+    Result<PolyMesh> l = parseGltf(lines.text(), "lines.gltf", "", {}, nullptr);
+    ASSERT_FALSE(l);
+    EXPECT_EQ(l.error(), "lines.gltf: no triangles (its primitives are points or lines)");
+    // A UTF-16 OBJ (box_UTF16BE.obj): one line naming the encoding.
+    const std::string utf16 = std::string("\xFE\xFF\0v\0 \0" "1", 9);
+    Result<PolyMesh> u = parseObj(utf16, "box_UTF16BE.obj");
+    ASSERT_FALSE(u);
+    EXPECT_EQ(u.error(), "box_UTF16BE.obj: UTF-16 text (save the OBJ as UTF-8 or ASCII)");
+}

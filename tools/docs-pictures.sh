@@ -43,6 +43,6 @@ for v in a:0.15:baked b:0.3:flat c:0.3:baked; do
 done
 oiiotool "$tmp/u_a.png" "$tmp/u_b.png" "$tmp/u_c.png" --mosaic 3x1 -d uint8 -o docs/user-rock.png
 if [[ "${1:-}" != "--no-video" ]]; then
-    "$render" "$scene" -o "$tmp/v_%04d.png" --frames 0:192:2 --size 960x540 --video docs/default-animation.mp4 >/dev/null
+    "$render" "$scene" -o "$tmp/v_%04d.png" --frames 0:192:2 --size 480x270 --video docs/default-animation.mp4 >/dev/null
 fi
 git status --short docs

@@ -38,6 +38,13 @@ Scene thumbScene(const Scene& main, const AssetDesc& asset) {
     s.deposit.set("coverage", 0.35f);
     return s;
 }
+// On the same line as the last item when a small button with this label still fits there.
+void sameLineIfFits(const char* label) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float w = ImGui::CalcTextSize(label).x + 2.f * st.FramePadding.x;
+    ImGui::SameLine();
+    if (ImGui::GetContentRegionAvail().x < w) ImGui::NewLine();
+}
 std::string thumbKey(const Scene& s, const AssetDesc& a) {
     std::string k = s.resolve(a.mesh) + "|" + a.object + "|" + std::to_string(a.subdivision);
     for (const std::string* p : {&a.textures.diffuse, &a.textures.specular, &a.textures.normal, &a.textures.cavity}) k += "|" + s.resolve(*p);
@@ -159,11 +166,11 @@ void AssetPanel::draw() {
             std::snprintf(lbl, sizeof lbl, "To layer %s", scene.layers[size_t(li)].name.c_str());
             mUi.button("asset.assign", {a.name, std::to_string(layer)}, lbl, true);
             if (mUi.probe) mUi.probe->item("asset.to_layer." + a.name, lbl);
-            ImGui::SameLine();
+            sameLineIfFits("To selection");
         }
         mUi.button("asset.assign", {a.name}, "To selection", true);
         if (mUi.probe) mUi.probe->item("asset.to_selection." + a.name, "To selection");
-        ImGui::SameLine();
+        sameLineIfFits("Remove");
         mUi.button("asset.remove", {a.name}, "Remove", true);
         ImGui::Separator();
         ImGui::PopID();

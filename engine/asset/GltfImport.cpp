@@ -62,6 +62,16 @@ std::string uriProblem(const std::string& raw) {
 std::string checkUris(const std::string& json, const std::string& name) {
     nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
     if (j.is_discarded() || !j.is_object()) return name + ": not a glTF file (its JSON does not parse)";
+    // glTF 1.0 (a different schema: meshes by id, techniques) is not read.
+    if (auto a = j.find("asset"); a != j.end() && a->is_object())
+        if (auto v = a->find("version"); v != a->end() && v->is_string() && !v->get<std::string>().empty() && v->get<std::string>()[0] == '1')
+            return name + ": glTF " + v->get<std::string>() + " (only glTF 2.0 is read: convert it, e.g. with gltf-pipeline)";
+    // glTF 1.0 as other exporters wrote it: a version number, or no asset block; its meshes are
+    // named by id (an object, not an array).
+    const auto a = j.find("asset");
+    const bool v1Number = a != j.end() && a->is_object() && a->contains("version") && (*a)["version"].is_number() && (*a)["version"].get<double>() < 2.0;
+    if (auto m = j.find("meshes"); v1Number || (m != j.end() && m->is_object()))
+        return name + ": glTF 1.0 (only glTF 2.0 is read: convert it, e.g. with gltf-pipeline)";
     // Extensions that change how geometry is stored cannot be read without their decoder; found
     // here, before tinygltf trips over the accessors they leave without buffer views.
     if (auto req = j.find("extensionsRequired"); req != j.end() && req->is_array())
@@ -204,6 +214,7 @@ struct Builder {
     PolyMesh mesh;
     std::map<std::array<uint32_t, 3>, int> weld;  // bit patterns of a position -> its vertex
     size_t triangles = 0;
+    size_t skippedPrimitives = 0;  // points and lines
     bool anyUv = false;
     int vertexOf(const glm::vec3& p) {
         std::array<uint32_t, 3> key;
@@ -219,6 +230,7 @@ Status addPrimitive(const tinygltf::Model& m, const tinygltf::Primitive& prim, c
     const std::string what = "mesh '" + meshName + "'";
     if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP && prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         rep.note("points and lines ignored");
+        ++b.skippedPrimitives;
         return okStatus();
     }
     if (!prim.targets.empty()) rep.note("morph targets ignored (the base shape is used)");
@@ -489,13 +501,29 @@ Result<PolyMesh> parseGltf(const std::string& bytes, const std::string& name, co
     };
     for (int r : roots)
         if (Status s = visit(r, glm::dmat4(1.0), 0); !s) return s.takeError();
+    // A file with meshes and no node that places them (a library of meshes, no scene): every
+    // mesh at the origin, as glTF viewers show it.
+    if (b.mesh.faceSizes.empty() && !model.meshes.empty() &&
+        std::none_of(model.nodes.begin(), model.nodes.end(), [](const tinygltf::Node& n) { return n.mesh >= 0; })) {
+        rep.note("no node places a mesh: every mesh read at the origin");
+        for (size_t mi = 0; mi < model.meshes.size(); ++mi) {
+            const tinygltf::Mesh& me = model.meshes[mi];
+            if (!options.object.empty() && me.name != options.object) continue;
+            found = true;
+            for (const tinygltf::Primitive& p : me.primitives)
+                if (Status s = addPrimitive(model, p, glm::dmat4(1.0), me.name.empty() ? std::to_string(mi) : me.name, b, rep); !s)
+                    return makeError(name + ": " + s.error());
+        }
+    }
     if (!model.animations.empty()) rep.note("animations ignored");
     if (!found) {
         std::string list;
         for (const std::string& o : rep.objects) list += (list.empty() ? "" : ", ") + (o.empty() ? std::string("(unnamed)") : o);
         return makeError(name + ": no mesh or node named '" + options.object + "'" + (list.empty() ? "" : " (it has: " + list + ")"));
     }
-    if (b.mesh.faceSizes.empty()) return makeError(name + ": no triangles" + (options.object.empty() ? "" : " in '" + options.object + "'"));
+    if (b.mesh.faceSizes.empty())
+        return makeError(name + ": no triangles" + (options.object.empty() ? "" : " in '" + options.object + "'") +
+                         (b.skippedPrimitives ? " (its primitives are points or lines)" : model.meshes.empty() ? " (it has no meshes)" : ""));
     {
         glm::vec3 lo = b.mesh.positions[0], hi = lo;
         for (const glm::vec3& p : b.mesh.positions) {

@@ -67,6 +67,9 @@ Result<PolyMesh> parseObj(const std::string& text, const std::string& name, cons
     bool foundObject = options.object.empty();
     std::vector<std::string_view> toks;
     size_t lineNo = 0, pos = 0;
+    // UTF-16 (a byte-order mark; Windows tools write it): one clear line instead of "NUL byte".
+    if (text.size() >= 2 && ((uint8_t(text[0]) == 0xFF && uint8_t(text[1]) == 0xFE) || (uint8_t(text[0]) == 0xFE && uint8_t(text[1]) == 0xFF)))
+        return makeError(name + ": UTF-16 text (save the OBJ as UTF-8 or ASCII)");
     while (pos < text.size()) {
         ++lineNo;
         size_t eol = text.find('\n', pos);
