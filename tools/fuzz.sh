@@ -24,7 +24,7 @@ for t in scene obj gltf image; do
     # OpenImageIO's readers leak small strings on some error paths, inside the library, where the
     # stacks cannot be unwound (no frame pointers): leak detection is off for fuzz_image only.
     leaks=1; [[ $t == image ]] && leaks=0
-    case $t in scene) runs=400000 ;; obj) runs=80000 ;; gltf) runs=40000 ;; *) runs=2500 ;; esac
+    case $t in scene) runs=400000 ;; obj) runs=80000 ;; gltf) runs=400000 ;; *) runs=2500 ;; esac
     [[ ${SCREE_FUZZ_SEED:-1} == 0 ]] && runs=-1
     ASAN_OPTIONS="detect_leaks=$leaks:allocator_may_return_null=1" ./build-fuzz/tests/fuzz/fuzz_$t "$corpus" -max_total_time="$budget" -runs="$runs" -seed="${SCREE_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
         -detect_leaks=$leaks -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1 || rc=$?
