@@ -11,6 +11,9 @@
 //   Mask, ShadowMask *= exposure                            SHELTER: none where the deposit cannot reach
 //   DiffuseDeposit *= DepositColor                          per-instance tint (hue/value variation)
 //
+// The law itself (masks, blend, lighting) is in deposit_law.glsl, shared with the web page that
+// scree-export --web writes; lighting.glsl includes it.
+//
 // Variants (compile-time defines, every combination is built by a test):
 //   DROP_SHADOW   the ShadowColor/ShadowWidth term
 //   MERGED        the article's four-texture packing: DiffuseMap.a = SpecularMap, NormalMap.a =
@@ -19,6 +22,7 @@
 //   MAPPING       0: UV mapping, 1: world-space triplanar, 2: chosen per instance (a branch)
 //   SHELTER       the shelter maps (depth along each deposit direction)
 //   SUN_SHADOWS   the sun's shadow map
+#define SCREE_DEPOSIT_MAPPING
 #include "common.glsl"
 #include "varyings.glsl"
 #include "lighting.glsl"
@@ -48,13 +52,7 @@ layout(binding = 12) uniform sampler2DArrayShadow ShelterMaps;
 
 layout(location = 0) out vec4 outColor;
 
-// One deposit texel: linear colour, specular (before SpecularDepositStrength), tangent-space normal.
-struct DepositTexel {
-    vec3 color;
-    float specular;
-    vec3 normal;
-};
-
+// The deposit law (masks, blend, lighting) is shared with the web page: deposit_law.glsl.
 DepositTexel fetchDeposit(vec2 st, float layer) {
     DepositTexel d;
 #ifdef MERGED
@@ -69,55 +67,6 @@ DepositTexel fetchDeposit(vec2 st, float layer) {
     d.normal = unpackNormal(texture(NormalDeposit, vec3(st, layer)).rgb);
 #endif
     d.normal.xy *= P.normalDepositStrength;
-    return d;
-}
-
-// The deposit normal's xy turned back by the texture rotation (its texels are rotated).
-vec2 unrotate(vec2 xy) {
-    vec2 cs = P.depositXform.zw;
-    return vec2(cs.x * xy.x + cs.y * xy.y, -cs.y * xy.x + cs.x * xy.y);
-}
-
-// UV mapping: the article's, through the mesh's tangent frame.
-DepositTexel depositUv(mat3 TBN) {
-    DepositTexel d = fetchDeposit(v.depositUv, P.presetLayer);
-    d.normal = TBN * vec3(unrotate(d.normal.xy), d.normal.z);
-    return d;
-}
-
-// World-space triplanar mapping: DepositTiling per metre, so the texel size is the same on a
-// small rock, a huge one and the terrain, with no UV seams. Normals use the "whiteout" blend
-// (Golus, "Normal Mapping for a Triplanar Shader", 2017) on the geometric normal.
-// The blend weights of the three projections: |n|^k normalised, k = TRIPLANAR_SHARPNESS (4): a
-// face at 45 degrees between two axes takes half of each, one at 30 degrees from an axis already
-// 0.9 of that axis's projection (the blend spans about 30-60 degrees; k = 1 would blend from a few
-// degrees on). README, "Presets": mapping.
-const float TRIPLANAR_SHARPNESS = 4.0;
-vec3 triplanarWeights(vec3 Ng) {
-    vec3 w = pow(abs(Ng), vec3(TRIPLANAR_SHARPNESS));
-    return w / (w.x + w.y + w.z);
-}
-DepositTexel depositTriplanar(vec3 Ng) {
-    vec3 w = triplanarWeights(Ng);
-    vec3 sgn = vec3(Ng.x < 0.0 ? -1.0 : 1.0, Ng.y < 0.0 ? -1.0 : 1.0, Ng.z < 0.0 ? -1.0 : 1.0);
-    float scale = length(P.depositXform.xy);
-    vec2 cs = P.depositXform.xy;
-    vec2 pX = vec2(v.worldPos.z * sgn.x, v.worldPos.y), pY = vec2(v.worldPos.x * sgn.y, v.worldPos.z),
-         pZ = vec2(-v.worldPos.x * sgn.z, v.worldPos.y);
-    mat2 R = mat2(cs.x, cs.y, -cs.y, cs.x);  // rotation * tiling
-    float layer = P.presetLayer;
-    DepositTexel x = fetchDeposit(R * pX + P.textureOffset, layer);
-    DepositTexel y = fetchDeposit(R * pY + P.textureOffset, layer);
-    DepositTexel z = fetchDeposit(R * pZ + P.textureOffset, layer);
-    DepositTexel d;
-    d.color = x.color * w.x + y.color * w.y + z.color * w.z;
-    d.specular = x.specular * w.x + y.specular * w.y + z.specular * w.z;
-    vec2 nx = unrotate(x.normal.xy), ny = unrotate(y.normal.xy), nz = unrotate(z.normal.xy);
-    nx.x *= sgn.x; ny.x *= sgn.y; nz.x *= -sgn.z;
-    vec3 tx = vec3(nx + Ng.zy, abs(x.normal.z) * Ng.x);
-    vec3 ty = vec3(ny + Ng.xz, abs(y.normal.z) * Ng.y);
-    vec3 tz = vec3(nz + Ng.xy, abs(z.normal.z) * Ng.z);
-    d.normal = normalize(tx.zyx * w.x + ty.xzy * w.y + tz.xyz * w.z);
     return d;
 }
 
@@ -144,101 +93,59 @@ float exposure(vec3 Ng) {
 
 void main() {
     loadInstanceParams();
-    float DepositCoverage = P.coverage;
-    float DepositTransition = P.transition;
-    float DepositThickness = P.thickness;
-    float ShadowWidth = P.shadowWidth;
-    vec3 DepositDirection = P.direction;
-    vec3 ShadowColor = P.shadowColor;
-    float RimPower = P.rimPower;
-    float SpecularStrength = P.specularStrength;
-    float SpecularDepositStrength = P.specularDepositStrength;
-    float Glossiness = P.glossiness;
-    float GlossinessDeposit = P.glossinessDeposit;
-    float Crevice = P.crevice;
-
     mat3 TBN = tangentFrame(v.normal, v.tangent);
 
-    // Base surface. "Compress" remaps the detail from [0,1] to [0.25,1.75] (overlay-like).
+    // The bare surface.
 #ifdef MERGED
     vec4 tDiffuse = texture(DiffuseMap, v.uv);
     vec4 tNormal = texture(NormalMap, v.uv);
     vec4 tDetail = texture(NormalDetail, v.detailUv);
-    vec3 baseColor = tDiffuse.rgb;
-    float specularMap = tDiffuse.a;
-    vec3 nMap = unpackNormal(tNormal.rgb);
-    float cavityMap = tNormal.a;
-    vec3 nDetail = unpackNormal(tDetail.rgb);
-    float detailMap = tDetail.a;
+    DepositSurface S = depositSurface(TBN, tDiffuse.rgb, tDiffuse.a, unpackNormal(tNormal.rgb), tNormal.a,
+                                      unpackNormal(tDetail.rgb), tDetail.a);
 #else
-    vec3 baseColor = texture(DiffuseMap, v.uv).rgb;
-    float specularMap = texture(SpecularMap, v.uv).r;
-    vec3 nMap = unpackNormal(texture(NormalMap, v.uv).rgb);
-    float cavityMap = texture(CavityMap, v.uv).r;
-    vec3 nDetail = unpackNormal(texture(NormalDetail, v.detailUv).rgb);
-    float detailMap = texture(DiffuseDetail, v.detailUv).r;
+    DepositSurface S = depositSurface(TBN, texture(DiffuseMap, v.uv).rgb, texture(SpecularMap, v.uv).r,
+                                      unpackNormal(texture(NormalMap, v.uv).rgb), texture(CavityMap, v.uv).r,
+                                      unpackNormal(texture(NormalDetail, v.detailUv).rgb),
+                                      texture(DiffuseDetail, v.detailUv).r);
 #endif
-    vec3 diffuse = baseColor * (0.25 + 1.5 * detailMap);
-    // "Whiteout" blend of the two tangent-space normals (detail on top of the base map).
-    vec3 nBase = normalize(TBN * normalize(vec3(nMap.xy + nDetail.xy, nMap.z * nDetail.z)));
 
     // The three masks.
-    // Below the deposit line (a snow line) the coverage fades to none over its band; with the
-    // default line, far below, the factor is exactly 1.
-    float lineFactor = sat((v.worldPos.y - P.line) / P.lineBand);
-    float coverage = 2.0 * (DepositCoverage * lineFactor) - 1.0;
-    float facing;
-    if (P.profile < 0.5) {
-        facing = dot(nBase, DepositDirection);
-    } else {
-        // The article's FAQ profile for wind-blown deposit.
-        facing = sqrt(smoothstep(0.0, 1.0, (1.5 - length(nBase - DepositDirection)) / 1.5));  // pow(x, 0.5)
-    }
-    float cavity = mix(1.0, cavityMap, sat(DepositThickness));
-    float base = facing * cavity + Crevice * (1.0 - cavityMap);
 #ifdef SHELTER
     float exposed = exposure(TBN[2]);
 #else
     float exposed = 1.0;
 #endif
-    float Mask = sat((base + coverage) * DepositTransition) * exposed;
-    float NormalMask = sat(Mask * DepositThickness);
+#ifdef DROP_SHADOW
+    const bool dropShadow = true;
+#else
+    const bool dropShadow = false;
+#endif
+    DepositMasks M = depositMasks(S, v.worldPos.y, exposed,
+                                  DepositMaskParams(P.coverage, P.transition, P.thickness, P.shadowWidth, P.crevice,
+                                                    P.profile, P.line, P.lineBand, P.direction),
+                                  dropShadow);
 
     // The deposit's texel.
 #if MAPPING == 0
-    DepositTexel dep = depositUv(TBN);
+    DepositTexel dep = depositUvMapped(TBN, v.depositUv, P.presetLayer, P.depositXform.zw);
 #elif MAPPING == 1
-    DepositTexel dep = depositTriplanar(TBN[2]);
+    DepositTexel dep = depositTriplanar(TBN[2], v.worldPos, P.depositXform, P.textureOffset, P.presetLayer);
 #else
     DepositTexel dep;
-    if (P.mapping > 0.5) dep = depositTriplanar(TBN[2]);
-    else dep = depositUv(TBN);
+    if (P.mapping > 0.5) dep = depositTriplanar(TBN[2], v.worldPos, P.depositXform, P.textureOffset, P.presetLayer);
+    else dep = depositUvMapped(TBN, v.depositUv, P.presetLayer, P.depositXform.zw);
 #endif
 
-    // Blending.
-#ifdef DROP_SHADOW
-    float ShadowMask = sat((base + coverage + ShadowWidth) * DepositTransition) * exposed;
-    vec3 shadowed = diffuse * mix(vec3(1.0), ShadowColor, ShadowMask);
-#else
-    float ShadowMask = 0.0;
-    vec3 shadowed = diffuse;
-#endif
-    vec3 FinalDiffuse = mix(shadowed, dep.color, Mask);
-    float FinalSpecStr = mix(SpecularStrength * specularMap, SpecularDepositStrength * dep.specular, Mask);
-    float FinalGloss = mix(Glossiness, GlossinessDeposit, Mask);
-    vec3 FinalNormal = normalize(mix(nBase, dep.normal, NormalMask));  // the scaled deposit normal, unnormalised, in the mix
-
-    // Lighting: Phong with specular colour FinalDiffuse * FinalSpecStr, plus the rim light as
-    // an emissive term.
+    // Blending and lighting.
     vec3 V = normalize(frame.cameraPos.xyz - v.worldPos);
-    vec3 color = phongLighting(FinalNormal, V, FinalDiffuse, FinalDiffuse * FinalSpecStr, FinalGloss,
-                               sunShadow(v.worldPos, v.normal));
-    float rim = pow(1.0 - sat(dot(FinalNormal, V)), RimPower);
-    color += rim * FinalDiffuse * mix(P.rimLight, P.rimLightDeposit, Mask);
+    vec3 color = depositShade(S, M, dep,
+                              DepositShadeParams(P.shadowColor, P.specularStrength, P.specularDepositStrength, P.glossiness,
+                                                 P.glossinessDeposit, P.rimPower, P.rimLight, P.rimLightDeposit),
+                              frameLights(), V, sunShadow(v.worldPos, v.normal));
 
     int view = frame.options.x;
-    if (view == 1) color = vec3(Mask, NormalMask, ShadowMask);
-    else if (view == 2) color = nBase * 0.5 + 0.5;
+    if (view == 1) color = vec3(M.mask, M.normalMask, M.shadowMask);
+    else if (view == 2) color = S.nBase * 0.5 + 0.5;
     else if (view == 3) color = normalize(v.normal) * 0.5 + 0.5;
     else if (view == 4) color = instanceColor(v.instance);
     else if (view == 5) color = triplanarWeights(TBN[2]);

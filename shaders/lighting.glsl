@@ -1,6 +1,7 @@
 // Lighting shared by BasicPhong and the deposit shader: one directional sun (Phong), a
 // hemispherical sky/ground ambient term. All in linear space.
 #pragma once
+#include "deposit_law.glsl"
 
 layout(binding = 11) uniform sampler2DShadow SunShadowMap;
 
@@ -27,15 +28,14 @@ float sunShadow(vec3 worldPos, vec3 geometricNormal) {
 #endif
 }
 
+// The frame's lights for the shared law (deposit_law.glsl).
+DepositLights frameLights() {
+    return DepositLights(frame.sunDirection.xyz, frame.sunColor.rgb, frame.skyColor.rgb, frame.groundColor.rgb);
+}
+
 // shadow: the sun's visibility (sunShadow), scales the sun's diffuse and specular terms.
 vec3 phongLighting(vec3 N, vec3 V, vec3 albedo, vec3 specularColor, float exponent, float shadow) {
-    vec3 L = frame.sunDirection.xyz;
-    float ndl = max(dot(N, L), 0.0) * shadow;
-    vec3 R = reflect(-L, N);
-    // The ndl factor keeps the highlight from leaking onto faces turned away from the sun.
-    float spec = pow(max(dot(R, V), 0.0), exponent) * min(ndl * 4.0, 1.0);
-    vec3 ambient = mix(frame.groundColor.rgb, frame.skyColor.rgb, N.y * 0.5 + 0.5);
-    return albedo * (frame.sunColor.rgb * ndl + ambient) + specularColor * frame.sunColor.rgb * spec;
+    return lawPhong(frameLights(), N, V, albedo, specularColor, exponent, shadow);
 }
 
 // Tangent-space normal from an RGB-encoded map (OpenGL convention, +Y green up).
