@@ -6,7 +6,7 @@
 #
 #   core   <- asset <- terrain <- scatter <- scene <- world <- render
 #          <- deposit <-------------'                  bake <- asset
-#          <- anim (curves) <-----------------'
+#          <- anim (curves) <-----------------'         export <- world
 set(SCREE_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include)
 
 function(scree_module name)
@@ -58,6 +58,9 @@ target_compile_definitions(scree_render PRIVATE SCREE_SHADER_DIR="${SCREE_SHADER
 
 scree_module(bake SOURCES bake/Bake.cpp bake/BakeJob.cpp DEPS asset PRIVATE OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json)
 
+# The level out: glTF with EXT_mesh_gpu_instancing, the instance table, the check of an export.
+scree_module(export SOURCES export/LevelExport.cpp DEPS world PRIVATE nlohmann_json::nlohmann_json)
+
 # Everything, for the tools and tests that use the whole engine.
 add_library(scree_engine INTERFACE)
-target_link_libraries(scree_engine INTERFACE scree_render scree_bake)
+target_link_libraries(scree_engine INTERFACE scree_render scree_bake scree_export)

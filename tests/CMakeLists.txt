@@ -35,7 +35,8 @@ add_executable(scree_tests
   AssetsTest.cpp
   AnimTest.cpp
   TimelineEditTest.cpp
-  RoundTripTest.cpp)
+  RoundTripTest.cpp
+  ExportTest.cpp)
 target_link_libraries(scree_tests PRIVATE scree_engine scree_test_main TBB::tbb nlohmann_json::nlohmann_json)
 add_executable(scree_save_helper save_helper.cpp)
 target_link_libraries(scree_save_helper PRIVATE scree_engine)

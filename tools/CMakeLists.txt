@@ -47,3 +47,9 @@ add_executable(scree-bench scree-bench/main.cpp scree-bench/FillBench.cpp)
 target_link_libraries(scree-bench PRIVATE scree_engine CLI11::CLI11 benchmark::benchmark nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(scree-bench PRIVATE SCREE_CONTENT_DIR_DEFAULT="${SCREE_CONTENT_DIR}")
 add_dependencies(scree-bench content)
+
+add_executable(scree-export scree-export/main.cpp)
+target_link_libraries(scree-export PRIVATE scree_engine CLI11::CLI11)
+# The web page's files: tools/web/page (ours) and three.js from npm (tools/web/node_modules, made by tools/setup.sh).
+target_compile_definitions(scree-export PRIVATE SCREE_WEB_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/tools/web")
+add_dependencies(scree-export content)

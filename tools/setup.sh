@@ -16,7 +16,14 @@ PKGS=(
   xvfb xauth python3
   fonts-dejavu-core  # the editor's UI font (DejaVu Sans)
   ffmpeg  # scree-render --video (and its test)
+  assimp-utils  # `assimp info` opens every export in the tests (a glTF reader nobody here wrote)
+  chromium      # the exported web page's test (headless, WebGL 2 through SwiftShader)
 )
+# Node.js and npm (the glTF validator, three.js for the web page, the page's browser test): Debian's,
+# unless the machine already has a node and npm of its own (NodeSource's nodejs bundles npm and
+# conflicts with Debian's npm package).
+command -v node >/dev/null 2>&1 || PKGS+=(nodejs)
+command -v npm >/dev/null 2>&1 || PKGS+=(npm)
 if [[ "${1:-}" == "--dev" ]]; then
   PKGS+=(clang-14 libclang-rt-14-dev xdotool)
 fi
@@ -35,4 +42,14 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 else
   echo "setup: all packages present" >&2
+fi
+
+# The npm packages, pinned by tools/web/package-lock.json: three.js (copied into exported web
+# pages), the Khronos glTF Validator and playwright-core (the tests). `npm ci` only when the lock
+# changed since the last install (node_modules/.scree-lock keeps the lock it installed).
+WEB="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/web"
+if ! cmp -s "$WEB/package-lock.json" "$WEB/node_modules/.scree-lock" 2>/dev/null; then
+  echo "setup: installing the npm packages (tools/web/package-lock.json)" >&2
+  (cd "$WEB" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  cp "$WEB/package-lock.json" "$WEB/node_modules/.scree-lock"
 fi

@@ -1,0 +1,771 @@
+#include "export/LevelExport.h"
+
+#include <tiny_gltf.h>
+
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "asset/Image.h"
+#include "core/FileIO.h"
+#include "core/Progress.h"
+
+namespace scree {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr int kFloat = 5126, kUShort = 5123, kUInt = 5125, kUByte = 5121;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// ---- the deposit parameters as numbers ---------------------------------------------------
+
+int componentsOf(PropType t) {
+    switch (t) {
+        case PropType::Vec2: return 2;
+        case PropType::Vec3:
+        case PropType::Color:
+        case PropType::Direction: return 3;
+        default: return 1;
+    }
+}
+
+// Parameter i of `p` as floats (profile as a float; the direction normalised, as the shader reads it).
+int paramValues(size_t i, const DepositParams& p, float out[3]) {
+    const Property& prop = depositProperties().properties[i];
+    void* at = prop.field(const_cast<DepositParams*>(&p));
+    const int n = componentsOf(prop.type);
+    if (prop.type == PropType::Int || prop.type == PropType::Enum) {
+        out[0] = float(*static_cast<const int*>(at));
+    } else {
+        std::memcpy(out, at, sizeof(float) * size_t(n));
+        if (prop.type == PropType::Direction) {
+            // Unit, exactly as the renderer uploads it (render/InstanceLayout.cpp).
+            glm::vec3 d(out[0], out[1], out[2]);
+            d = glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(0.f, 1.f, 0.f);
+            out[0] = d.x, out[1] = d.y, out[2] = d.z;
+        }
+    }
+    return n;
+}
+
+json paramJson(size_t i, const DepositParams& p) {
+    float v[3];
+    const int n = paramValues(i, p, v);
+    const Property& prop = depositProperties().properties[i];
+    if (prop.type == PropType::Int || prop.type == PropType::Enum) return int(v[0]);
+    if (n == 1) return double(v[0]);
+    json a = json::array();
+    for (int c = 0; c < n; ++c) a.push_back(double(v[c]));
+    return a;
+}
+
+json allParamsJson(const DepositParams& p) {
+    json o = json::object();
+    for (size_t i = 0; i < depositProperties().size(); ++i) o[depositProperties().properties[i].name] = paramJson(i, p);
+    return o;
+}
+
+json vec3Json(const glm::vec3& v) { return json::array({double(v.x), double(v.y), double(v.z)}); }
+
+// ---- images -----------------------------------------------------------------------------
+
+void pngWrite(void* context, void* data, int size) { static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size)); }
+
+std::string encodePng(const Image& img) {
+    std::vector<uint8_t> bytes(img.pixels.size());
+    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = uint8_t(std::lround(std::clamp(img.pixels[i], 0.f, 1.f) * 255.f));
+    std::string out;
+    stbi_write_png_to_func(pngWrite, &out, img.width, img.height, img.channels, bytes.data(), img.width * img.channels);
+    return out;
+}
+
+// The file's own bytes when it is a PNG or a JPEG (what the renderer loaded: exact, and no
+// re-encoding); else the image as a PNG.
+std::pair<std::string, const char*> imageBytes(const std::string& path, const Image& img) {
+    if (!path.empty()) {
+        Result<std::string> bytes = readTextFile(path, size_t(256) << 20);
+        if (bytes && bytes->size() > 8) {
+            if (bytes->compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return {std::move(*bytes), "image/png"};
+            if (uint8_t((*bytes)[0]) == 0xFF && uint8_t((*bytes)[1]) == 0xD8) return {std::move(*bytes), "image/jpeg"};
+        }
+    }
+    return {encodePng(img), "image/png"};
+}
+
+// ---- the glTF being written ----------------------------------------------------------------
+
+struct Writer {
+    json doc;
+    std::string bin;
+    std::map<std::string, int> imageOfPath;  // a file used twice is stored once
+
+    Writer() {
+        for (const char* k : {"buffers", "bufferViews", "accessors", "meshes", "materials", "textures", "images", "samplers",
+                              "nodes", "cameras"})
+            doc[k] = json::array();
+    }
+    int push(const char* array, json v) {
+        doc[array].push_back(std::move(v));
+        return int(doc[array].size()) - 1;
+    }
+    int view(const void* data, size_t bytes, int target = 0) {
+        while (bin.size() % 4) bin.push_back('\0');
+        json v{{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes}};
+        if (target) v["target"] = target;
+        bin.append(static_cast<const char*>(data), bytes);
+        return push("bufferViews", std::move(v));
+    }
+    int accessor(const void* data, size_t count, int component, const char* type, int target = 0, bool minMax = false,
+                 int components = 0) {
+        const size_t size = component == kFloat || component == kUInt ? 4 : component == kUShort ? 2 : 1;
+        const int n = components ? components : std::string(type) == "SCALAR" ? 1 : type[3] - '0';
+        const int v = view(data, count * size * size_t(n), target);
+        json a{{"bufferView", v}, {"componentType", component}, {"count", count}, {"type", type}};
+        if (minMax && component == kFloat) {
+            const float* f = static_cast<const float*>(data);
+            std::vector<double> lo(size_t(n), 1e300), hi(size_t(n), -1e300);
+            for (size_t i = 0; i < count; ++i)
+                for (int c = 0; c < n; ++c) {
+                    lo[size_t(c)] = std::min(lo[size_t(c)], double(f[i * size_t(n) + size_t(c)]));
+                    hi[size_t(c)] = std::max(hi[size_t(c)], double(f[i * size_t(n) + size_t(c)]));
+                }
+            a["min"] = lo;
+            a["max"] = hi;
+        }
+        return push("accessors", std::move(a));
+    }
+    int texture(const std::string& path, const Image& img) {
+        if (img.width <= 0 || img.height <= 0) return -1;
+        const std::string key = path.empty() ? "" : path;
+        if (!key.empty()) {
+            auto it = imageOfPath.find(key);
+            if (it != imageOfPath.end()) return push("textures", json{{"sampler", 0}, {"source", it->second}});
+        }
+        auto [bytes, mime] = imageBytes(path, img);
+        const int v = view(bytes.data(), bytes.size());
+        json im{{"bufferView", v}, {"mimeType", mime}};
+        if (!path.empty()) im["name"] = std::filesystem::path(path).filename().string();
+        const int image = push("images", std::move(im));
+        if (!key.empty()) imageOfPath[key] = image;
+        return push("textures", json{{"sampler", 0}, {"source", image}});
+    }
+};
+
+// A unit vector for the validator (it wants |n| = 1 within 0.00005), never zero.
+glm::vec3 unit(glm::vec3 v, glm::vec3 fallback) {
+    const float l = glm::length(v);
+    return l > 1e-12f && std::isfinite(l) ? v / l : fallback;
+}
+
+int writeMesh(Writer& w, const TriMesh& m, const std::string& name, int material) {
+    const size_t n = m.vertices.size();
+    std::vector<float> pos, nrm, tan, uv;
+    pos.reserve(n * 3), nrm.reserve(n * 3), tan.reserve(n * 4), uv.reserve(n * 2);
+    for (const Vertex& v : m.vertices) {
+        const glm::vec3 N = unit(v.normal, glm::vec3(0.f, 1.f, 0.f));
+        glm::vec3 T = glm::vec3(v.tangent) - N * glm::dot(N, glm::vec3(v.tangent));
+        T = unit(T, unit(glm::cross(std::abs(N.x) < 0.9f ? glm::vec3(1.f, 0.f, 0.f) : glm::vec3(0.f, 1.f, 0.f), N), glm::vec3(1.f, 0.f, 0.f)));
+        pos.insert(pos.end(), {v.position.x, v.position.y, v.position.z});
+        nrm.insert(nrm.end(), {N.x, N.y, N.z});
+        tan.insert(tan.end(), {T.x, T.y, T.z, v.tangent.w < 0.f ? -1.f : 1.f});
+        uv.insert(uv.end(), {v.uv.x, v.uv.y});  // Scree samples an image's top row at v = 0, as glTF does
+    }
+    json attrs{{"POSITION", w.accessor(pos.data(), n, kFloat, "VEC3", kArrayBuffer, true)},
+               {"NORMAL", w.accessor(nrm.data(), n, kFloat, "VEC3", kArrayBuffer)},
+               {"TANGENT", w.accessor(tan.data(), n, kFloat, "VEC4", kArrayBuffer)},
+               {"TEXCOORD_0", w.accessor(uv.data(), n, kFloat, "VEC2", kArrayBuffer)}};
+    int indices;
+    if (n < 65536) {
+        std::vector<uint16_t> i16(m.indices.begin(), m.indices.end());
+        indices = w.accessor(i16.data(), i16.size(), kUShort, "SCALAR", kElementArrayBuffer);
+    } else {
+        indices = w.accessor(m.indices.data(), m.indices.size(), kUInt, "SCALAR", kElementArrayBuffer);
+    }
+    json prim{{"attributes", attrs}, {"indices", indices}, {"mode", 4}};
+    if (material >= 0) prim["material"] = material;
+    return w.push("meshes", json{{"name", name}, {"primitives", json::array({prim})}});
+}
+
+// A chunk of the heightfield: posts [i0, i1] x [j0, j1], normals and tangents as the renderer's
+// terrain.vert computes them, uv = xz * tiling.
+TriMesh terrainChunk(const Heightfield& h, int i0, int j0, int i1, int j1, float tiling) {
+    TriMesh m;
+    const int res = h.resolution();
+    const float s = h.spacing(), x0 = -h.size() * 0.5f;
+    auto post = [&](int i, int j) { return h.post(std::clamp(i, 0, res - 1), std::clamp(j, 0, res - 1)); };
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+            const float hl = post(i - 1, j), hr = post(i + 1, j), hd = post(i, j - 1), hu = post(i, j + 1);
+            Vertex v;
+            v.position = glm::vec3(x0 + float(i) * s, post(i, j), x0 + float(j) * s);
+            v.normal = glm::normalize(glm::vec3(-(hr - hl), 2.f * s, -(hu - hd)));
+            glm::vec3 t(1.f, (hr - hl) / (2.f * s), 0.f);
+            t = glm::normalize(t - v.normal * glm::dot(v.normal, t));
+            v.tangent = glm::vec4(t, -1.f);
+            v.uv = glm::vec2(v.position.x, v.position.z) * tiling;
+            m.vertices.push_back(v);
+        }
+    const int w = i1 - i0 + 1;
+    for (int j = 0; j < j1 - j0; ++j)
+        for (int i = 0; i < i1 - i0; ++i) {
+            const uint32_t a = uint32_t(j * w + i), b = a + 1, c = a + uint32_t(w), d = c + 1;
+            m.indices.insert(m.indices.end(), {a, c, b, b, c, d});  // counter-clockwise seen from above
+        }
+    return m;
+}
+
+struct MaterialSet {
+    int material = -1;
+    json textures = json::object();
+};
+
+MaterialSet writeMaterial(Writer& w, const std::string& name, const SurfaceTextures& paths, const Scene& scene,
+                          const MaterialImages& maps, float glossiness) {
+    auto path = [&](const std::string& p) { return p.empty() ? std::string() : scene.resolve(p); };
+    MaterialSet m;
+    const int diffuse = w.texture(path(paths.diffuse), maps.diffuse);
+    const int specular = w.texture(path(paths.specular), maps.specular);
+    const int normal = w.texture(path(paths.normal), maps.normal);
+    const int cavity = w.texture(path(paths.cavity), maps.cavity);
+    const int detailDiffuse = w.texture(path(paths.detailDiffuse), maps.detailDiffuse);
+    const int detailNormal = w.texture(path(paths.detailNormal), maps.detailNormal);
+    for (auto [k, v] : {std::pair{"diffuse", diffuse}, {"specular", specular}, {"normal", normal}, {"cavity", cavity},
+                        {"detail_diffuse", detailDiffuse}, {"detail_normal", detailNormal}})
+        if (v >= 0) m.textures[k] = v;
+    // Phong's exponent to a GGX roughness (Walter et al.: alpha^2 = 2 / (n + 2), roughness = sqrt(alpha)).
+    const double roughness = std::sqrt(std::sqrt(2.0 / (double(glossiness) + 2.0)));
+    json pbr{{"metallicFactor", 0.0}, {"roughnessFactor", std::clamp(roughness, 0.0, 1.0)}};
+    if (diffuse >= 0) pbr["baseColorTexture"] = json{{"index", diffuse}};
+    json mat{{"name", name}, {"pbrMetallicRoughness", pbr}};
+    if (normal >= 0) mat["normalTexture"] = json{{"index", normal}};
+    if (cavity >= 0) mat["occlusionTexture"] = json{{"index", cavity}};
+    m.material = w.push("materials", std::move(mat));
+    return m;
+}
+
+// A glTF node's rotation that turns -Z towards `forward` with +Y as near `up` as it can be.
+glm::quat lookRotation(glm::vec3 forward, glm::vec3 up) {
+    const glm::vec3 z = -unit(forward, glm::vec3(0.f, 0.f, -1.f));
+    glm::vec3 x = glm::cross(up, z);
+    if (glm::length(x) < 1e-6f) x = glm::cross(glm::vec3(0.f, 0.f, -1.f), z);
+    x = glm::normalize(x);
+    const glm::vec3 y = glm::cross(z, x);
+    return glm::normalize(glm::quat_cast(glm::mat3(x, y, z)));
+}
+
+json quatJson(const glm::quat& q) { return json::array({double(q.x), double(q.y), double(q.z), double(q.w)}); }
+
+// T, R, S of a row's world matrix (no shear: Scree composes T * R * S); a mirrored one keeps its
+// mirror in the scale's x.
+void decompose(const glm::mat4& m, glm::vec3& t, glm::quat& r, glm::vec3& s) {
+    t = glm::vec3(m[3]);
+    s = glm::vec3(glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2])));
+    if (glm::determinant(glm::mat3(m)) < 0.f) s.x = -s.x;
+    glm::mat3 rot(glm::vec3(m[0]) / (s.x != 0.f ? s.x : 1.f), glm::vec3(m[1]) / (s.y != 0.f ? s.y : 1.f),
+                  glm::vec3(m[2]) / (s.z != 0.f ? s.z : 1.f));
+    r = glm::normalize(glm::quat_cast(rot));
+    if (r.w < 0.f) r = -r;
+}
+
+std::string upper(std::string s) {
+    for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+std::string depositAttributeName(const std::string& param) {
+    if (param == "direction") return "_DEPOSIT_DIRECTION";
+    return "_" + upper(param);
+}
+
+Result<std::string> exportLevel(const World& world, const LevelExportOptions& o, LevelExportStats* stats) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Scene& scene = world.evaluated();
+    const InstanceTable& table = world.table();
+    const PropertyTable& params = depositProperties();
+    Writer w;
+    w.doc["asset"] = json{{"version", "2.0"}, {"generator", o.generator}};
+    w.push("samplers", json{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}});
+    LevelExportStats st;
+    reportProgress(0.02f);
+
+    // Assets: a material from the maps, then the mesh of every LOD.
+    json assetsJson = json::array();
+    std::vector<int> lod0(world.assetCount(), -1);
+    for (size_t a = 0; a < world.assetCount(); ++a) {
+        const AssetDesc& desc = scene.assets[a];
+        const RockAsset& rock = world.rock(a);
+        const float gloss = world.presets().size() ? world.presets().presets().front().params.glossiness : DepositParams{}.glossiness;
+        MaterialSet mat = writeMaterial(w, desc.name, desc.textures, scene, world.rockMaps(a), gloss);
+        json lods = json::array();
+        for (size_t l = 0; l < rock.lods.size(); ++l) {
+            const int mesh = writeMesh(w, rock.lods[l], desc.name + " LOD" + std::to_string(l), mat.material);
+            lods.push_back(mesh);
+            ++st.meshes;
+        }
+        lod0[a] = lods.empty() ? -1 : lods[0].get<int>();
+        assetsJson.push_back(json{{"name", desc.name}, {"lods", lods}, {"material", mat.material}, {"radius", double(rock.radius)},
+                                  {"textures", mat.textures}});
+        if (reportProgress(0.05f + 0.15f * float(a + 1) / float(world.assetCount()))) return makeError("cancelled");
+    }
+
+    // Presets: their parameters and deposit textures.
+    json presetsJson = json::array();
+    const std::vector<PresetImages>& presetMaps = world.presetMaps();
+    for (size_t p = 0; p < world.presets().size(); ++p) {
+        const DepositPreset& preset = world.presets().presets()[p];
+        json pj{{"name", preset.name}, {"mapping", preset.mapping == DepositMapping::Triplanar ? "triplanar" : "uv"},
+                {"params", allParamsJson(preset.params)}};
+        if (p < presetMaps.size()) {
+            const int d = w.texture("", presetMaps[p].diffuseSpecular);
+            const int n = w.texture(preset.textures.normal.empty() ? std::string() : preset.resolve(preset.textures.normal), presetMaps[p].normal);
+            if (d >= 0) pj["diffuse"] = d;
+            if (n >= 0) pj["normal"] = n;
+        }
+        presetsJson.push_back(std::move(pj));
+        if (progressCancelled()) return makeError("cancelled");
+    }
+    reportProgress(0.3f);
+
+    json sceneNodes = json::array();
+    json extras;
+
+    // The terrain: chunks of terrainChunkQuads quads a side.
+    const Heightfield* field = world.terrain();
+    if (field && table.hasTerrain) {
+        const SurfaceTextures& paths = scene.terrainTextures.diffuse.empty() ? scene.assets.front().textures : scene.terrainTextures;
+        const size_t row = table.terrainRow();
+        MaterialSet mat = writeMaterial(w, "terrain", paths, scene, world.terrainMaps(), table.deposit[row].glossiness);
+        const int res = field->resolution(), q = std::max(1, o.terrainChunkQuads);
+        json children = json::array();
+        const int chunks = (res - 1 + q - 1) / q;
+        for (int cj = 0; cj < chunks; ++cj)
+            for (int ci = 0; ci < chunks; ++ci) {
+                const int i0 = ci * q, j0 = cj * q, i1 = std::min(res - 1, i0 + q), j1 = std::min(res - 1, j0 + q);
+                const std::string name = "terrain chunk " + std::to_string(ci) + "," + std::to_string(cj);
+                const int mesh = writeMesh(w, terrainChunk(*field, i0, j0, i1, j1, scene.terrain.textureTiling), name, mat.material);
+                children.push_back(w.push("nodes", json{{"name", name}, {"mesh", mesh}}));
+                ++st.terrainChunks;
+                ++st.meshes;
+            }
+        sceneNodes.push_back(w.push("nodes", json{{"name", "terrain"}, {"children", children}}));
+        extras["terrain"] = json{{"size", double(field->size())}, {"resolution", res}, {"texture_tiling", double(scene.terrain.textureTiling)},
+                                 {"material", mat.material}, {"preset", table.preset[row]}, {"deposit", allParamsJson(table.deposit[row])},
+                                 {"textures", mat.textures}};
+        if (reportProgress(0.45f)) return makeError("cancelled");
+    }
+
+    // The rocks: rows grouped by (layer, asset, cell); rows keep their table order within a group.
+    const float size = field ? field->size() : scene.terrain.size;
+    const float cell = o.cellSize > 0.f ? o.cellSize : std::max(16.f, size / 16.f);
+    const size_t rows = table.hasTerrain ? table.size() - 1 : table.size();
+    struct Key {
+        int layer;  // -1: hand-placed
+        int asset, cj, ci;
+        auto operator<=>(const Key&) const = default;
+    };
+    std::map<Key, std::vector<uint32_t>> groups;
+    for (size_t r = 0; r < rows; ++r) {
+        int layer = -1;
+        if (r >= table.placed)
+            for (size_t l = 0; l + 1 < table.layerBegin.size(); ++l)
+                if (r >= table.layerBegin[l] && r < table.layerBegin[l + 1]) layer = int(l);
+        const glm::vec3 p(table.model[r][3]);
+        const int ci = int(std::floor((p.x + size * 0.5f) / cell)), cj = int(std::floor((p.z + size * 0.5f) / cell));
+        groups[Key{layer, int(table.asset[r]), cj, ci}].push_back(uint32_t(r));
+    }
+    size_t done = 0;
+    std::vector<float> f;
+    for (const auto& [key, members] : groups) {
+        const size_t n = members.size();
+        std::vector<float> T(n * 3), R(n * 4), S(n * 3);
+        for (size_t k = 0; k < n; ++k) {
+            glm::vec3 t, s;
+            glm::quat q;
+            decompose(table.model[members[k]], t, q, s);
+            std::memcpy(&T[k * 3], &t, 12);
+            R[k * 4] = q.x, R[k * 4 + 1] = q.y, R[k * 4 + 2] = q.z, R[k * 4 + 3] = q.w;
+            std::memcpy(&S[k * 3], &s, 12);
+        }
+        const size_t before = w.bin.size();
+        json attrs{{"TRANSLATION", w.accessor(T.data(), n, kFloat, "VEC3")},
+                   {"ROTATION", w.accessor(R.data(), n, kFloat, "VEC4")},
+                   {"SCALE", w.accessor(S.data(), n, kFloat, "VEC3")}};
+        std::vector<uint8_t> preset(n);
+        for (size_t k = 0; k < n; ++k) preset[k] = uint8_t(std::clamp(table.preset[members[k]], 0, 255));
+        attrs["_PRESET"] = w.accessor(preset.data(), n, kUByte, "SCALAR");
+        json constants = json::object();
+        for (size_t i = 0; i < params.size(); ++i) {
+            const std::string name = params.properties[i].name;
+            float first[3], v[3];
+            const int c = paramValues(i, table.deposit[members[0]], first);
+            bool same = name != "coverage";
+            for (size_t k = 1; k < n && same; ++k) {
+                paramValues(i, table.deposit[members[k]], v);
+                same = std::memcmp(first, v, sizeof(float) * size_t(c)) == 0;
+            }
+            if (same) {
+                constants[name] = paramJson(i, table.deposit[members[0]]);
+                continue;
+            }
+            f.resize(n * size_t(c));
+            for (size_t k = 0; k < n; ++k) paramValues(i, table.deposit[members[k]], &f[k * size_t(c)]);
+            attrs[depositAttributeName(name)] = w.accessor(f.data(), n, kFloat, c == 1 ? "SCALAR" : c == 2 ? "VEC2" : "VEC3");
+        }
+        st.instanceBytes += w.bin.size() - before;
+        const std::string layerName = key.layer < 0 ? std::string("placed") : scene.layers[size_t(key.layer)].name;
+        const std::string assetName = scene.assets[size_t(key.asset)].name;
+        const std::string name = layerName + " " + assetName + " cell " + std::to_string(key.ci) + "," + std::to_string(key.cj);
+        json node{{"name", name},
+                  {"mesh", lod0[size_t(key.asset)]},
+                  {"extensions", json{{"EXT_mesh_gpu_instancing", json{{"attributes", attrs}}}}},
+                  {"extras", json{{"scree", json{{"layer", key.layer < 0 ? std::string() : layerName},
+                                                 {"asset", key.asset},
+                                                 {"cell", json::array({key.ci, key.cj})},
+                                                 {"count", n},
+                                                 {"deposit", constants}}}}}};
+        sceneNodes.push_back(w.push("nodes", std::move(node)));
+        st.instances += n;
+        ++st.instancedNodes;
+        ++done;
+        if (reportProgress(0.45f + 0.45f * float(done) / float(groups.size()))) return makeError("cancelled");
+    }
+
+    // Cameras (glTF looks down -Z), the sun (KHR_lights_punctual: the light shines along -Z).
+    json camerasJson = json::array();
+    const float aspect = scene.render.height > 0 ? float(scene.render.width) / float(scene.render.height) : 16.f / 9.f;
+    for (const Camera& c : scene.cameras) {
+        const int cam = w.push("cameras", json{{"name", c.name},
+                                                {"type", "perspective"},
+                                                {"perspective", json{{"yfov", double(glm::radians(c.fov))},
+                                                                     {"aspectRatio", double(aspect)},
+                                                                     {"znear", double(c.nearPlane)},
+                                                                     {"zfar", double(c.farPlane)}}}});
+        const glm::quat q = lookRotation(c.target - c.position, glm::vec3(0.f, 1.f, 0.f));
+        const int node = w.push("nodes", json{{"name", "camera " + c.name}, {"camera", cam}, {"translation", vec3Json(c.position)},
+                                              {"rotation", quatJson(q)}});
+        sceneNodes.push_back(node);
+        camerasJson.push_back(json{{"name", c.name}, {"node", node}});
+    }
+    const glm::vec3 sunDir = unit(scene.sun.direction, glm::vec3(0.f, 1.f, 0.f));
+    w.doc["extensions"]["KHR_lights_punctual"]["lights"] =
+        json::array({json{{"name", "sun"}, {"type", "directional"}, {"color", vec3Json(scene.sun.color)}, {"intensity", double(scene.sun.intensity)}}});
+    sceneNodes.push_back(w.push("nodes", json{{"name", "sun"}, {"rotation", quatJson(lookRotation(-sunDir, glm::vec3(0.f, 1.f, 0.f)))},
+                                              {"extensions", json{{"KHR_lights_punctual", json{{"light", 0}}}}}}));
+
+    extras["format"] = "scree-level-export";
+    extras["version"] = 1;
+    extras["time"] = double(world.time());
+    extras["sun"] = json{{"direction", vec3Json(sunDir)}, {"color", vec3Json(scene.sun.color)}, {"intensity", double(scene.sun.intensity)}};
+    extras["sky"] = json{{"color", vec3Json(scene.sky.color)}, {"ground_color", vec3Json(scene.sky.groundColor)},
+                         {"intensity", double(scene.sky.intensity)}, {"background", vec3Json(scene.sky.background)}};
+    extras["render"] = json{{"width", scene.render.width}, {"height", scene.render.height}, {"exposure", double(scene.render.exposure)},
+                            {"tonemap", scene.render.tonemap == Tonemap::Aces ? "aces" : "none"}};
+    extras["presets"] = presetsJson;
+    extras["assets"] = assetsJson;
+    extras["cameras"] = camerasJson;
+    w.doc["scenes"] = json::array({json{{"name", std::filesystem::path(scene.path).stem().string()}, {"nodes", sceneNodes},
+                                        {"extras", json{{"scree", extras}}}}});
+    w.doc["scene"] = 0;
+    w.doc["extensionsUsed"] = json::array({"EXT_mesh_gpu_instancing", "KHR_lights_punctual"});
+    // Required: a client that does not know the extension would draw every cell's rocks as one
+    // rock at the origin, which is wrong, not a fallback.
+    w.doc["extensionsRequired"] = json::array({"EXT_mesh_gpu_instancing"});
+    for (const char* k : {"cameras", "textures", "images", "samplers", "materials"})
+        if (w.doc[k].empty()) w.doc.erase(k);
+    while (w.bin.size() % 4) w.bin.push_back('\0');
+    st.images = w.doc.contains("images") ? w.doc["images"].size() : 0;
+    if (progressCancelled()) return makeError("cancelled");
+
+    std::string out;
+    if (o.binary) {
+        w.doc["buffers"] = json::array({json{{"byteLength", w.bin.size()}}});
+        std::string text = w.doc.dump();
+        while (text.size() % 4) text.push_back(' ');
+        const uint32_t total = uint32_t(12 + 8 + text.size() + 8 + w.bin.size());
+        out.reserve(total);
+        auto u32 = [&](uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+        u32(0x46546C67u);  // "glTF"
+        u32(2);
+        u32(total);
+        u32(uint32_t(text.size()));
+        u32(0x4E4F534Au);  // "JSON"
+        out += text;
+        u32(uint32_t(w.bin.size()));
+        u32(0x004E4942u);  // "BIN\0"
+        out += w.bin;
+    } else {
+        static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        std::string uri = "data:application/octet-stream;base64,";
+        uri.reserve(uri.size() + (w.bin.size() + 2) / 3 * 4);
+        for (size_t i = 0; i < w.bin.size(); i += 3) {
+            const uint32_t a = uint8_t(w.bin[i]), b = i + 1 < w.bin.size() ? uint8_t(w.bin[i + 1]) : 0u,
+                           c = i + 2 < w.bin.size() ? uint8_t(w.bin[i + 2]) : 0u;
+            const uint32_t v = (a << 16) | (b << 8) | c;
+            uri += b64[(v >> 18) & 63];
+            uri += b64[(v >> 12) & 63];
+            uri += i + 1 < w.bin.size() ? b64[(v >> 6) & 63] : '=';
+            uri += i + 2 < w.bin.size() ? b64[v & 63] : '=';
+        }
+        w.doc["buffers"] = json::array({json{{"byteLength", w.bin.size()}, {"uri", std::move(uri)}}});
+        out = w.doc.dump(1);
+    }
+    reportProgress(1.f);
+    st.bytes = out.size();
+    st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (stats) *stats = st;
+    return out;
+}
+
+Result<std::string> instanceTable(const World& world, const std::string& format) {
+    if (format != "csv" && format != "json") return makeError("instance table: write csv or json, not '" + format + "'");
+    const Scene& scene = world.evaluated();
+    const InstanceTable& t = world.table();
+    const size_t rows = t.hasTerrain ? t.size() - 1 : t.size();
+    const size_t coverage = size_t(depositProperties().indexOf("coverage")), direction = size_t(depositProperties().indexOf("direction"));
+    std::string out;
+    if (format == "csv") out = "id,layer,asset,px,py,pz,qx,qy,qz,qw,sx,sy,sz,preset,coverage,dx,dy,dz\n";
+    else out = "[\n";
+    char buf[512];
+    for (size_t r = 0; r < rows; ++r) {
+        std::string layer;
+        if (r >= t.placed)
+            for (size_t l = 0; l + 1 < t.layerBegin.size(); ++l)
+                if (r >= t.layerBegin[l] && r < t.layerBegin[l + 1]) layer = scene.layers[l].name;
+        glm::vec3 p, s;
+        glm::quat q;
+        decompose(t.model[r], p, q, s);
+        float cov[3], dir[3];
+        paramValues(coverage, t.deposit[r], cov);
+        paramValues(direction, t.deposit[r], dir);
+        const std::string preset = t.preset[r] >= 0 && size_t(t.preset[r]) < world.presets().size() ? world.presets().presets()[size_t(t.preset[r])].name : "";
+        const std::string id = world.addressOf(r).str();
+        const std::string& asset = scene.assets[t.asset[r]].name;
+        if (format == "csv") {
+            // Names are [A-Za-z0-9 _-] in Scree (layers may have spaces): quoted when they have a comma.
+            auto field = [](const std::string& s) { return s.find_first_of(",\"") == std::string::npos ? s : "\"" + s + "\""; };
+            std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", p.x, p.y, p.z, q.x, q.y, q.z, q.w, s.x, s.y, s.z);
+            out += field(id) + "," + field(layer) + "," + field(asset) + buf + field(preset);
+            std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g\n", cov[0], dir[0], dir[1], dir[2]);
+            out += buf;
+        } else {
+            json o{{"id", id}, {"layer", layer}, {"asset", asset}, {"position", {p.x, p.y, p.z}}, {"rotation", {q.x, q.y, q.z, q.w}},
+                   {"scale", {s.x, s.y, s.z}}, {"preset", preset}, {"coverage", cov[0]}, {"direction", {dir[0], dir[1], dir[2]}}};
+            out += "  " + o.dump() + (r + 1 < rows ? ",\n" : "\n");
+        }
+        if ((r & 4095) == 0 && reportProgress(float(r) / float(std::max<size_t>(rows, 1)))) return makeError("cancelled");
+    }
+    if (format == "json") out += "]\n";
+    return out;
+}
+
+// ---- reading an export back ------------------------------------------------------------------
+
+namespace {
+
+bool skipImages(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }
+
+Result<tinygltf::Model> parseGltf(const std::string& bytes, const std::string& name) {
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(skipImages, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                      unsigned(bytes.size()), "")
+                        : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), "");
+    if (!ok) {
+        std::string e = err.empty() ? warn : err;
+        std::replace(e.begin(), e.end(), '\n', ' ');
+        return makeError(name + ": not a readable glTF (" + e + ")");
+    }
+    return model;
+}
+
+// Accessor `index` as floats (normalised integers scaled as glTF says), `comps` per element.
+Result<std::vector<float>> readFloats(const tinygltf::Model& m, int index, int& comps, size_t& count) {
+    if (index < 0 || size_t(index) >= m.accessors.size()) return makeError("accessor " + std::to_string(index) + " does not exist");
+    const tinygltf::Accessor& a = m.accessors[size_t(index)];
+    comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+    const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+    if (comps <= 0 || csize <= 0 || a.bufferView < 0 || size_t(a.bufferView) >= m.bufferViews.size())
+        return makeError("accessor " + std::to_string(index) + " has no data");
+    const tinygltf::BufferView& v = m.bufferViews[size_t(a.bufferView)];
+    if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size()) return makeError("accessor " + std::to_string(index) + " has no buffer");
+    const std::vector<unsigned char>& b = m.buffers[size_t(v.buffer)].data;
+    const size_t stride = v.byteStride ? v.byteStride : size_t(comps * csize);
+    count = a.count;
+    const size_t begin = v.byteOffset + a.byteOffset;
+    if (count && (begin + (count - 1) * stride + size_t(comps * csize) > b.size() || v.byteOffset + v.byteLength > b.size()))
+        return makeError("accessor " + std::to_string(index) + " reads past its buffer");
+    std::vector<float> out(count * size_t(comps));
+    for (size_t i = 0; i < count; ++i)
+        for (int c = 0; c < comps; ++c) {
+            const unsigned char* p = b.data() + begin + i * stride + size_t(c * csize);
+            float value = 0.f;
+            switch (a.componentType) {
+                case kFloat: std::memcpy(&value, p, 4); break;
+                case kUByte: value = a.normalized ? float(*p) / 255.f : float(*p); break;
+                case kUShort: {
+                    uint16_t u;
+                    std::memcpy(&u, p, 2);
+                    value = a.normalized ? float(u) / 65535.f : float(u);
+                    break;
+                }
+                case 5120: value = a.normalized ? std::max(float(int8_t(*p)) / 127.f, -1.f) : float(int8_t(*p)); break;
+                case 5122: {
+                    int16_t s;
+                    std::memcpy(&s, p, 2);
+                    value = a.normalized ? std::max(float(s) / 32767.f, -1.f) : float(s);
+                    break;
+                }
+                case kUInt: {
+                    uint32_t u;
+                    std::memcpy(&u, p, 4);
+                    value = float(u);
+                    break;
+                }
+                default: return makeError("accessor " + std::to_string(index) + " has an unknown component type");
+            }
+            out[i * size_t(comps) + size_t(c)] = value;
+        }
+    return out;
+}
+
+std::vector<float> valueFloats(const tinygltf::Value& v) {
+    std::vector<float> out;
+    if (v.IsNumber() || v.IsInt()) out.push_back(float(v.GetNumberAsDouble()));
+    else if (v.IsArray())
+        for (size_t i = 0; i < v.ArrayLen(); ++i) out.push_back(float(v.Get(int(i)).GetNumberAsDouble()));
+    return out;
+}
+
+Status readInstancing(const tinygltf::Model& m, const std::string& name, std::vector<ExportedInstance>* out, InstancingReport* report) {
+    std::set<std::string> seen;
+    for (size_t ni = 0; ni < m.nodes.size(); ++ni) {
+        const tinygltf::Node& node = m.nodes[ni];
+        auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+        if (ext == node.extensions.end()) continue;
+        const std::string where = name + ": node " + std::to_string(ni) + " '" + node.name + "'";
+        if (node.mesh < 0 || size_t(node.mesh) >= m.meshes.size()) return makeError(where + ": instanced, but has no mesh");
+        const tinygltf::Value& attrs = ext->second.Get("attributes");
+        if (!attrs.IsObject() || attrs.Keys().empty()) return makeError(where + ": EXT_mesh_gpu_instancing without attributes");
+        size_t count = SIZE_MAX;
+        std::map<std::string, std::vector<float>> data;
+        std::map<std::string, int> comps;
+        for (const std::string& key : attrs.Keys()) {
+            const bool builtin = key == "TRANSLATION" || key == "ROTATION" || key == "SCALE";
+            if (!builtin && key.rfind('_', 0) != 0) return makeError(where + ": attribute " + key + " is neither TRS nor custom (_NAME)");
+            const int index = attrs.Get(key).GetNumberAsInt();
+            int c = 0;
+            size_t n = 0;
+            Result<std::vector<float>> v = readFloats(m, index, c, n);
+            if (!v) return makeError(where + ": " + key + ": " + v.error());
+            const tinygltf::Accessor& a = m.accessors[size_t(index)];
+            if ((key == "TRANSLATION" || key == "SCALE") && (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != kFloat))
+                return makeError(where + ": " + key + " must be float VEC3");
+            if (key == "ROTATION" && a.type != TINYGLTF_TYPE_VEC4) return makeError(where + ": ROTATION must be VEC4");
+            if (count != SIZE_MAX && n != count)
+                return makeError(where + ": " + key + " has " + std::to_string(n) + " elements, the others " + std::to_string(count));
+            count = n;
+            for (float x : *v)
+                if (!std::isfinite(x)) return makeError(where + ": " + key + " has a value that is not finite");
+            if (key == "ROTATION")
+                for (size_t i = 0; i < n; ++i) {
+                    const float* q = &(*v)[i * 4];
+                    const float l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+                    if (std::abs(l - 1.f) > (a.componentType == kFloat ? 1e-5f : 2e-3f))
+                        return makeError(where + ": ROTATION " + std::to_string(i) + " is not a unit quaternion (length " + std::to_string(l) + ")");
+                }
+            data[key] = std::move(*v);
+            comps[key] = c;
+            seen.insert(key);
+        }
+        if (count == 0) return makeError(where + ": no instances");
+        // Scree's own layout: every deposit parameter once, as an attribute or in the extras.
+        const tinygltf::Value& scree = node.extras.Get("scree");
+        const tinygltf::Value& constants = scree.Get("deposit");
+        std::vector<std::pair<std::string, const std::vector<float>*>> paramAttrs;
+        std::vector<std::pair<std::string, std::vector<float>>> paramConsts;
+        if (scree.IsObject()) {
+            for (size_t i = 0; i < depositProperties().size(); ++i) {
+                const std::string p = depositProperties().properties[i].name;
+                const std::string attr = depositAttributeName(p);
+                const bool isAttr = data.count(attr) > 0, isConst = constants.IsObject() && constants.Has(p);
+                if (isAttr == isConst)
+                    return makeError(where + ": deposit parameter " + p + (isAttr ? " is both an attribute and a constant" : " is missing"));
+                const int want = componentsOf(depositProperties().properties[i].type);
+                if (isAttr && comps[attr] != want) return makeError(where + ": " + attr + " has " + std::to_string(comps[attr]) + " components, not " + std::to_string(want));
+                if (isAttr) paramAttrs.push_back({p, &data[attr]});
+                else {
+                    std::vector<float> v = valueFloats(constants.Get(p));
+                    if (int(v.size()) != want) return makeError(where + ": extras deposit " + p + " has " + std::to_string(v.size()) + " values, not " + std::to_string(want));
+                    paramConsts.push_back({p, std::move(v)});
+                }
+            }
+            if (!data.count("_PRESET")) return makeError(where + ": no _PRESET attribute");
+        }
+        if (report) {
+            ++report->nodes;
+            report->instances += count;
+        }
+        if (out) {
+            const std::vector<float> one{1.f, 1.f, 1.f}, zero{0.f, 0.f, 0.f}, idq{0.f, 0.f, 0.f, 1.f};
+            for (size_t i = 0; i < count; ++i) {
+                ExportedInstance e;
+                e.node = int(ni);
+                const std::vector<float>& t = data.count("TRANSLATION") ? data["TRANSLATION"] : zero;
+                const std::vector<float>& r = data.count("ROTATION") ? data["ROTATION"] : idq;
+                const std::vector<float>& s = data.count("SCALE") ? data["SCALE"] : one;
+                const size_t ti = data.count("TRANSLATION") ? i : 0, ri = data.count("ROTATION") ? i : 0, si = data.count("SCALE") ? i : 0;
+                for (int c = 0; c < 3; ++c) e.translation[c] = t[ti * 3 + size_t(c)], e.scale[c] = s[si * 3 + size_t(c)];
+                for (int c = 0; c < 4; ++c) e.rotation[c] = r[ri * 4 + size_t(c)];
+                for (auto& [p, v] : paramAttrs) {
+                    const size_t c = v->size() / count;
+                    e.params.push_back({p, std::vector<float>(v->begin() + long(i * c), v->begin() + long((i + 1) * c))});
+                }
+                for (auto& [p, v] : paramConsts) e.params.push_back({p, v});
+                if (data.count("_PRESET")) e.params.push_back({"preset", {data["_PRESET"][i]}});
+                out->push_back(std::move(e));
+            }
+        }
+    }
+    if (report) report->attributes.assign(seen.begin(), seen.end());
+    return okStatus();
+}
+
+}  // namespace
+
+Result<InstancingReport> checkLevelGltf(const std::string& bytes, const std::string& name) {
+    Result<tinygltf::Model> m = parseGltf(bytes, name);
+    if (!m) return makeError(m.error());
+    InstancingReport r;
+    if (Status s = readInstancing(*m, name, nullptr, &r); !s) return makeError(s.error());
+    if (r.nodes == 0) return makeError(name + ": no node uses EXT_mesh_gpu_instancing");
+    return r;
+}
+
+Result<std::vector<ExportedInstance>> readExportedInstances(const std::string& bytes, const std::string& name) {
+    Result<tinygltf::Model> m = parseGltf(bytes, name);
+    if (!m) return makeError(m.error());
+    std::vector<ExportedInstance> out;
+    if (Status s = readInstancing(*m, name, &out, nullptr); !s) return makeError(s.error());
+    return out;
+}
+
+}  // namespace scree
