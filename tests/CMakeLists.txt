@@ -140,3 +140,8 @@ if(TARGET scree-editor)
     set_tests_properties(xinput_${t} PROPERTIES LABELS "gl;editor;xinput" TIMEOUT 600 COST 300 ENVIRONMENT "${GL_ENV}")
   endforeach()
 endif()
+
+# The level export, checked by the Khronos glTF Validator (npm), assimp and our own check.
+add_test(NAME cli_export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_export_test.sh
+  $<TARGET_FILE:scree-export> ${SCREE_CONTENT_DIR}/scenes/default.json node ${CMAKE_SOURCE_DIR}/tools/web ${Python3_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/cli_export)
+set_tests_properties(cli_export PROPERTIES LABELS cli COST 40)

@@ -194,7 +194,7 @@ TEST(Export, TheCheckRefusesBrokenInstancing) {
         j["nodes"][size_t(node)].erase("extras");
         EXPECT_NE(check(j).find("is not a unit quaternion"), std::string::npos) << check(j);
     }
-    EXPECT_NE(checkLevelGltf("not a glTF", "x.glb").error().find("x.glb: not a readable glTF"), std::string::npos);
+    EXPECT_NE(checkLevelGltf("not a glTF", "x.glb").error().find("x.glb: not a glTF (neither a GLB nor JSON)"), std::string::npos);
 }
 
 TEST(Export, TheInstanceTableHasEveryRockInBothFormats) {

@@ -586,6 +586,8 @@ Result<tinygltf::Model> parseGltf(const std::string& bytes, const std::string& n
     tinygltf::Model model;
     std::string err, warn;
     const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    const size_t first = bytes.find_first_not_of(" \t\r\n");
+    if (!glb && (first == std::string::npos || bytes[first] != '{')) return makeError(name + ": not a glTF (neither a GLB nor JSON)");
     const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                       unsigned(bytes.size()), "")
                         : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), "");

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# scree-export as a user runs it, checked by clients nobody here wrote: the default level to .glb
+# and .gltf, each passing the Khronos glTF Validator with no error and no warning, opened by
+# assimp, and by our own EXT_mesh_gpu_instancing check; the instance table in CSV and JSON; the
+# level at another time; Ctrl+C leaving no file; bad input as one line with exit 2.
+set -u
+export_=$1 level=$2 node=$3 web=$4 python=$5 out=$6
+source "$(dirname "$0")/cli_lib.sh"
+rm -rf "$out"; mkdir -p "$out"
+
+# [glb, gltf]
+txt=$("$export_" "$level" -o "$out/level.glb" -q); rc=$?
+[[ $rc -eq 0 && -s $out/level.glb && $txt == *"instances in"*"bytes per instance"* ]] && ok "export glb: ${txt##*$'\n'}" || bad "export glb: $rc $txt"
+txt=$("$export_" "$level" -o "$out/level.gltf" -q); rc=$?
+[[ $rc -eq 0 && -s $out/level.gltf ]] && ok "export gltf" || bad "export gltf: $rc $txt"
+for f in level.glb level.gltf; do
+    v=$("$node" "$web/validate.mjs" "$out/$f" --json "$out/$f.report.json" 2>&1); rc=$?
+    [[ $rc -eq 0 && $v == *": 0 errors, 0 warnings"* ]] && ok "validator $f: ${v#*: }" || bad "validator $f: $rc $v"
+    c=$("$export_" --check "$out/$f" 2>&1); rc=$?
+    [[ $rc -eq 0 && $c == *"instanced nodes"*"_COVERAGE"*"_PRESET"* ]] && ok "our check $f" || bad "our check $f: $rc $c"
+done
+if command -v assimp >/dev/null; then
+    assimp info "$out/level.glb" >"$out/assimp.txt" 2>&1; rc=$?
+    meshes=$(grep -oE '^Meshes: +[0-9]+' "$out/assimp.txt" | grep -oE '[0-9]+')
+    cams=$(grep -oE '^Cameras: +[0-9]+' "$out/assimp.txt" | grep -oE '[0-9]+')
+    # The terrain's 64 chunks and each asset's LOD 0 (the LODs no node draws are not imported).
+    [[ $rc -eq 0 && ${meshes:-0} -ge 66 && ${cams:-0} -eq 3 ]] && ok "assimp opens the glb ($meshes meshes, $cams cameras)" || bad "assimp: $rc $(tail -5 "$out/assimp.txt")"
+else
+    bad "assimp is not installed (tools/setup.sh installs assimp-utils)"
+fi
+
+# [the instance table]
+txt=$("$export_" "$level" -o "$out/rocks.csv" --instances csv -q); rc=$?
+rocks=$(( $(wc -l <"$out/rocks.csv") - 1 ))
+[[ $rc -eq 0 && $(head -1 "$out/rocks.csv") == "id,layer,asset,px,py,pz,qx,qy,qz,qw,sx,sy,sz,preset,coverage,dx,dy,dz" && $rocks -gt 1000 ]] \
+    && ok "instances csv ($rocks rocks)" || bad "instances csv: $rc $txt"
+"$export_" "$level" -o "$out/both.glb" --instances json -q >/dev/null && "$python" - "$out/both.instances.json" "$rocks" <<'PY' && ok "instances json beside the glb" || bad "instances json"
+import json, sys
+rows = json.load(open(sys.argv[1]))
+assert len(rows) == int(sys.argv[2]), len(rows)
+r = rows[0]
+assert set(r) == {"id", "layer", "asset", "position", "rotation", "scale", "preset", "coverage", "direction"}, r
+assert abs(sum(q * q for q in r["rotation"]) - 1) < 1e-6 and 0 <= r["coverage"] <= 1, r
+PY
+
+# [--time]: the level's coverage track moves between 0 s and the end.
+"$export_" "$level" -o "$out/t0.csv" --time 0 -q >/dev/null && "$export_" "$level" -o "$out/t10.csv" --time 10 -q >/dev/null
+"$python" - "$out/t0.csv" "$out/t10.csv" <<'PY' && ok "--time: coverage differs between 0 s and 10 s" || bad "--time"
+import csv, sys
+a = list(csv.DictReader(open(sys.argv[1]))); b = list(csv.DictReader(open(sys.argv[2])))
+assert len(a) == len(b) and any(x["coverage"] != y["coverage"] for x, y in zip(a, b))
+assert all(x["px"] == y["px"] for x, y in zip(a, b))  # the layout does not move
+PY
+
+# [Ctrl+C]: no file, exit 130.
+"$export_" "$level" -o "$out/cut.glb" -q & pid=$!
+sleep 0.5; kill -INT $pid; wait $pid; rc=$?
+[[ $rc -eq 130 && ! -e $out/cut.glb ]] && ok "Ctrl+C: exit 130, nothing written" || bad "Ctrl+C: $rc $(ls "$out" | grep cut)"
+ls "$out" | grep -q '\.tmp' && bad "a temporary file was left: $(ls "$out")" || ok "no temporary file left"
+
+# [bad input]
+run "missing level" 2 "error: $out/none.json: file not found" -- "$export_" "$out/none.json" -o "$out/x.glb"
+run "bad extension" 2 "error: $out/x.fbx: write .glb or .gltf (or .csv / .json with --instances)" -- "$export_" "$level" -o "$out/x.fbx"
+run "nothing to write" 2 "error: nothing to write: give -o OUT.glb, or --web DIR (see --help)" -- "$export_" "$level"
+run "table mismatch" 2 "error: $out/x.csv: --instances json writes a .json file" -- "$export_" "$level" -o "$out/x.csv" --instances json
+printf 'not a glb' >"$out/junk.glb"
+run "check junk" 2 "error: $out/junk.glb: not a glTF (neither a GLB nor JSON)" -- "$export_" --check "$out/junk.glb"
+printf '{"asset": {"version": "2.0"}, "scenes": [{"nodes": []}]}' >"$out/plain.gltf"
+run "check no instancing" 2 "error: $out/plain.gltf: no node uses EXT_mesh_gpu_instancing" -- "$export_" --check "$out/plain.gltf"
+run "unwritable" 1 "error: /proc/level.glb: cannot create a file in its folder (No such file or directory)" -- "$export_" "$level" -o /proc/level.glb -q
+
+[[ $fails -eq 0 ]] && echo "cli_export: all passed" || { echo "cli_export: $fails failed"; exit 1; }
