@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_precision.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -171,23 +172,36 @@ glm::vec3 unit(glm::vec3 v, glm::vec3 fallback) {
     return l > 1e-12f && std::isfinite(l) ? v / l : fallback;
 }
 
+// Normals and tangents as normalised signed bytes (KHR_mesh_quantization, as gltfpack writes
+// them: within half a degree, 8 bytes a vertex instead of 28); positions and uv stay floats.
+glm::i8vec4 snorm8(glm::vec3 v, float w) {
+    const glm::ivec3 q(glm::round(v * 127.f));
+    return glm::i8vec4(int8_t(q.x), int8_t(q.y), int8_t(q.z), int8_t(std::lround(w * 127.f)));
+}
+json snormAccessors(Writer& w, const std::vector<glm::i8vec4>& nrm, const std::vector<glm::i8vec4>& tan) {
+    const int nv = w.view(nrm.data(), nrm.size() * 4, kArrayBuffer), tv = w.view(tan.data(), tan.size() * 4, kArrayBuffer);
+    w.doc["bufferViews"][size_t(nv)]["byteStride"] = 4;
+    return json{{"NORMAL", w.push("accessors", json{{"bufferView", nv}, {"componentType", 5120}, {"normalized", true}, {"count", nrm.size()}, {"type", "VEC3"}})},
+                {"TANGENT", w.push("accessors", json{{"bufferView", tv}, {"componentType", 5120}, {"normalized", true}, {"count", tan.size()}, {"type", "VEC4"}})}};
+}
+
 int writeMesh(Writer& w, const TriMesh& m, const std::string& name, int material) {
     const size_t n = m.vertices.size();
-    std::vector<float> pos, nrm, tan, uv;
-    pos.reserve(n * 3), nrm.reserve(n * 3), tan.reserve(n * 4), uv.reserve(n * 2);
+    std::vector<float> pos, uv;
+    std::vector<glm::i8vec4> nrm, tan;
+    pos.reserve(n * 3), nrm.reserve(n), tan.reserve(n), uv.reserve(n * 2);
     for (const Vertex& v : m.vertices) {
         const glm::vec3 N = unit(v.normal, glm::vec3(0.f, 1.f, 0.f));
         glm::vec3 T = glm::vec3(v.tangent) - N * glm::dot(N, glm::vec3(v.tangent));
         T = unit(T, unit(glm::cross(std::abs(N.x) < 0.9f ? glm::vec3(1.f, 0.f, 0.f) : glm::vec3(0.f, 1.f, 0.f), N), glm::vec3(1.f, 0.f, 0.f)));
         pos.insert(pos.end(), {v.position.x, v.position.y, v.position.z});
-        nrm.insert(nrm.end(), {N.x, N.y, N.z});
-        tan.insert(tan.end(), {T.x, T.y, T.z, v.tangent.w < 0.f ? -1.f : 1.f});
+        nrm.push_back(snorm8(N, 0.f));
+        tan.push_back(snorm8(T, v.tangent.w < 0.f ? -1.f : 1.f));
         uv.insert(uv.end(), {v.uv.x, v.uv.y});  // Scree samples an image's top row at v = 0, as glTF does
     }
-    json attrs{{"POSITION", w.accessor(pos.data(), n, kFloat, "VEC3", kArrayBuffer, true)},
-               {"NORMAL", w.accessor(nrm.data(), n, kFloat, "VEC3", kArrayBuffer)},
-               {"TANGENT", w.accessor(tan.data(), n, kFloat, "VEC4", kArrayBuffer)},
-               {"TEXCOORD_0", w.accessor(uv.data(), n, kFloat, "VEC2", kArrayBuffer)}};
+    json attrs = snormAccessors(w, nrm, tan);
+    attrs["POSITION"] = w.accessor(pos.data(), n, kFloat, "VEC3", kArrayBuffer, true);
+    attrs["TEXCOORD_0"] = w.accessor(uv.data(), n, kFloat, "VEC2", kArrayBuffer);
     int indices;
     if (n < 65536) {
         std::vector<uint16_t> i16(m.indices.begin(), m.indices.end());
@@ -200,32 +214,47 @@ int writeMesh(Writer& w, const TriMesh& m, const std::string& name, int material
     return w.push("meshes", json{{"name", name}, {"primitives", json::array({prim})}});
 }
 
-// A chunk of the heightfield: posts [i0, i1] x [j0, j1], normals and tangents as the renderer's
-// terrain.vert computes them, uv = xz * tiling.
-TriMesh terrainChunk(const Heightfield& h, int i0, int j0, int i1, int j1, float tiling) {
-    TriMesh m;
+// A chunk of the heightfield, posts [i0, i1] x [j0, j1]: positions, uv = xz * tiling, and the
+// normal and tangent as the renderer's terrain.vert computes them, as normalised signed bytes
+// (KHR_mesh_quantization: 8 bytes instead of 28, within half a degree). Chunks of one size share
+// one index accessor.
+int writeTerrainChunk(Writer& w, const Heightfield& h, int i0, int j0, int i1, int j1, float tiling, const std::string& name,
+                      int material, std::map<std::pair<int, int>, int>& sharedIndices) {
     const int res = h.resolution();
     const float s = h.spacing(), x0 = -h.size() * 0.5f;
     auto post = [&](int i, int j) { return h.post(std::clamp(i, 0, res - 1), std::clamp(j, 0, res - 1)); };
+    const int cols = i1 - i0 + 1, rowsN = j1 - j0 + 1;
+    const size_t n = size_t(cols) * size_t(rowsN);
+    std::vector<float> pos, uv;
+    std::vector<glm::i8vec4> nrm, tan;
+    pos.reserve(n * 3), uv.reserve(n * 2), nrm.reserve(n), tan.reserve(n);
     for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
             const float hl = post(i - 1, j), hr = post(i + 1, j), hd = post(i, j - 1), hu = post(i, j + 1);
-            Vertex v;
-            v.position = glm::vec3(x0 + float(i) * s, post(i, j), x0 + float(j) * s);
-            v.normal = glm::normalize(glm::vec3(-(hr - hl), 2.f * s, -(hu - hd)));
-            glm::vec3 t(1.f, (hr - hl) / (2.f * s), 0.f);
-            t = glm::normalize(t - v.normal * glm::dot(v.normal, t));
-            v.tangent = glm::vec4(t, -1.f);
-            v.uv = glm::vec2(v.position.x, v.position.z) * tiling;
-            m.vertices.push_back(v);
+            const glm::vec3 p(x0 + float(i) * s, post(i, j), x0 + float(j) * s);
+            const glm::vec3 N = glm::normalize(glm::vec3(-(hr - hl), 2.f * s, -(hu - hd)));
+            glm::vec3 T(1.f, (hr - hl) / (2.f * s), 0.f);
+            T = glm::normalize(T - N * glm::dot(N, T));
+            pos.insert(pos.end(), {p.x, p.y, p.z});
+            uv.insert(uv.end(), {p.x * tiling, p.z * tiling});
+            nrm.push_back(snorm8(N, 0.f));
+            tan.push_back(snorm8(T, -1.f));  // w = -1: see Heightfield::buildMesh
         }
-    const int w = i1 - i0 + 1;
-    for (int j = 0; j < j1 - j0; ++j)
-        for (int i = 0; i < i1 - i0; ++i) {
-            const uint32_t a = uint32_t(j * w + i), b = a + 1, c = a + uint32_t(w), d = c + 1;
-            m.indices.insert(m.indices.end(), {a, c, b, b, c, d});  // counter-clockwise seen from above
-        }
-    return m;
+    json attrs = snormAccessors(w, nrm, tan);
+    attrs["POSITION"] = w.accessor(pos.data(), n, kFloat, "VEC3", kArrayBuffer, true);
+    attrs["TEXCOORD_0"] = w.accessor(uv.data(), n, kFloat, "VEC2", kArrayBuffer);
+    int& indices = sharedIndices[{cols, rowsN}];
+    if (indices == 0) {
+        std::vector<uint16_t> idx;
+        for (int j = 0; j + 1 < rowsN; ++j)
+            for (int i = 0; i + 1 < cols; ++i) {
+                const uint16_t a = uint16_t(j * cols + i), b = uint16_t(a + 1), c = uint16_t(a + cols), d = uint16_t(c + 1);
+                idx.insert(idx.end(), {a, c, b, b, c, d});  // counter-clockwise seen from above
+            }
+        indices = w.accessor(idx.data(), idx.size(), kUShort, "SCALAR", kElementArrayBuffer) + 1;
+    }
+    json prim{{"attributes", attrs}, {"indices", indices - 1}, {"mode", 4}, {"material", material}};
+    return w.push("meshes", json{{"name", name}, {"primitives", json::array({prim})}});
 }
 
 struct MaterialSet {
@@ -281,6 +310,8 @@ void decompose(const glm::mat4& m, glm::vec3& t, glm::quat& r, glm::vec3& s) {
     if (r.w < 0.f) r = -r;
 }
 
+size_t rocksIn(const InstanceTable& t) { return t.hasTerrain ? t.size() - 1 : t.size(); }
+
 std::string upper(std::string s) {
     for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
     return s;
@@ -310,6 +341,11 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
     for (size_t a = 0; a < world.assetCount(); ++a) {
         const AssetDesc& desc = scene.assets[a];
         const RockAsset& rock = world.rock(a);
+        // An asset no rock draws is listed (indices stay the scene's) but not written.
+        if (std::find(table.asset.begin(), table.asset.begin() + long(rocksIn(table)), uint16_t(a)) == table.asset.begin() + long(rocksIn(table))) {
+            assetsJson.push_back(json{{"name", desc.name}, {"lods", json::array()}, {"radius", double(rock.radius)}, {"textures", json::object()}});
+            continue;
+        }
         const float gloss = world.presets().size() ? world.presets().presets().front().params.glossiness : DepositParams{}.glossiness;
         MaterialSet mat = writeMaterial(w, desc.name, desc.textures, scene, world.rockMaps(a), gloss);
         json lods = json::array();
@@ -332,9 +368,23 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
         json pj{{"name", preset.name}, {"mapping", preset.mapping == DepositMapping::Triplanar ? "triplanar" : "uv"},
                 {"params", allParamsJson(preset.params)}};
         if (p < presetMaps.size()) {
-            const int d = w.texture("", presetMaps[p].diffuseSpecular);
-            const int n = w.texture(preset.textures.normal.empty() ? std::string() : preset.resolve(preset.textures.normal), presetMaps[p].normal);
+            // The preset's own files (DiffuseDeposit sRGB, SpecularDeposit, NormalDeposit); the
+            // loaded maps split when a preset has none.
+            const Image& ds = presetMaps[p].diffuseSpecular;
+            Image rgb(ds.width, ds.height, 3), grey(ds.width, ds.height, 1);
+            const bool split = preset.textures.diffuse.empty() || preset.textures.specular.empty();
+            if (split && ds.channels >= 4)
+                for (int y = 0; y < ds.height; ++y)
+                    for (int x = 0; x < ds.width; ++x) {
+                        for (int c = 0; c < 3; ++c) rgb.at(x, y)[c] = ds.at(x, y)[c];
+                        grey.at(x, y)[0] = ds.at(x, y)[3];
+                    }
+            auto file = [&](const std::string& f) { return f.empty() ? std::string() : preset.resolve(f); };
+            const int d = w.texture(file(preset.textures.diffuse), split ? rgb : ds);
+            const int sp = w.texture(file(preset.textures.specular), split ? grey : ds);
+            const int n = w.texture(file(preset.textures.normal), presetMaps[p].normal);
             if (d >= 0) pj["diffuse"] = d;
+            if (sp >= 0) pj["specular"] = sp;
             if (n >= 0) pj["normal"] = n;
         }
         presetsJson.push_back(std::move(pj));
@@ -353,12 +403,13 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
         MaterialSet mat = writeMaterial(w, "terrain", paths, scene, world.terrainMaps(), table.deposit[row].glossiness);
         const int res = field->resolution(), q = std::max(1, o.terrainChunkQuads);
         json children = json::array();
+        std::map<std::pair<int, int>, int> sharedIndices;
         const int chunks = (res - 1 + q - 1) / q;
         for (int cj = 0; cj < chunks; ++cj)
             for (int ci = 0; ci < chunks; ++ci) {
                 const int i0 = ci * q, j0 = cj * q, i1 = std::min(res - 1, i0 + q), j1 = std::min(res - 1, j0 + q);
                 const std::string name = "terrain chunk " + std::to_string(ci) + "," + std::to_string(cj);
-                const int mesh = writeMesh(w, terrainChunk(*field, i0, j0, i1, j1, scene.terrain.textureTiling), name, mat.material);
+                const int mesh = writeTerrainChunk(w, *field, i0, j0, i1, j1, scene.terrain.textureTiling, name, mat.material, sharedIndices);
                 children.push_back(w.push("nodes", json{{"name", name}, {"mesh", mesh}}));
                 ++st.terrainChunks;
                 ++st.meshes;
@@ -486,6 +537,9 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
     // Required: a client that does not know the extension would draw every cell's rocks as one
     // rock at the origin, which is wrong, not a fallback.
     w.doc["extensionsRequired"] = json::array({"EXT_mesh_gpu_instancing"});
+    // The byte normals and tangents.
+    w.doc["extensionsUsed"].push_back("KHR_mesh_quantization");
+    w.doc["extensionsRequired"].push_back("KHR_mesh_quantization");
     for (const char* k : {"cameras", "textures", "images", "samplers", "materials"})
         if (w.doc[k].empty()) w.doc.erase(k);
     while (w.bin.size() % 4) w.bin.push_back('\0');
