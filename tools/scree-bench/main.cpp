@@ -24,6 +24,7 @@
 #include "scatter/Scatter.h"
 #include "scene/Scene.h"
 #include "world/World.h"
+#include "export/LevelExport.h"
 
 using namespace scree;
 
@@ -113,6 +114,31 @@ Scene withRocks(const Scene& base, int n) {
     L.spacing = 0.3f;
     L.scale = {0.12f, 0.25f};
     L.rotation = RotationMode::Random;
+    L.avoidOverlap = false;
+    L.asset = s.assets.front().name;
+    s.layers = {L};
+    return s;
+}
+
+// tools/big-level.py's level in code: the default terrain stretched so that one layer of n small
+// boulders fits at the bundled level's density, no other layer, no timeline.
+Scene bigLevel(const Scene& base, int n) {
+    Scene s = base;
+    s.timeline = {};
+    s.instances.clear();
+    const float spacing = 0.5f, size = std::max(128.f, std::sqrt(1.5f * float(n) / 0.7f) * spacing);
+    s.terrain.height *= size / s.terrain.size;
+    s.terrain.size = size;
+    ScatterLayer L;
+    L.id = 1;
+    L.name = "rocks";
+    L.seed = 8;
+    L.count = n;
+    L.spacing = spacing;
+    L.scale = {0.12f, 0.3f};
+    L.rotation = RotationMode::Random;
+    L.align = 1.f;
+    L.sink = 0.2f;
     L.avoidOverlap = false;
     L.asset = s.assets.front().name;
     s.layers = {L};
@@ -299,6 +325,22 @@ int main(int argc, char** argv) {
             rows.push_back({"memory per instance, GPU", double(18 * 16 + sizeof(uint32_t)), "bytes",
                             "instance columns (model, normal matrix, 11 deposit vec4) + visible index"});
         }
+    }
+
+    // [Export rows] scree-export's glTF (EXT_mesh_gpu_instancing, one node per layer, asset and
+    // cell) of a level of n rocks; the level is built first (not timed).
+    for (int n : {100000, 1000000}) {
+        const std::string name = "export glTF, " + std::string(n == 100000 ? "10^5" : "10^6") + " rocks";
+        if (!matches(name, filter)) continue;
+        Result<std::unique_ptr<World>> w = World::create(bigLevel(*scene, n));
+        if (!w) return fail(w.error(), 1);
+        LevelExportStats st;
+        double ms = medianMs(3, [&] { (void)exportLevel(**w, {}, &st); });
+        char note[200];
+        std::snprintf(note, sizeof note, "%zu rocks in %zu nodes, %.1f MB: %.1f bytes per rock (%.1f of attributes)", st.instances,
+                      st.instancedNodes, double(st.bytes) * 1e-6, double(st.bytes) / double(st.instances), double(st.instanceBytes) / double(st.instances));
+        rows.push_back({name, ms, "ms", note});
+        rows.push_back({name + ", bytes per rock", double(st.bytes) / double(st.instances), "bytes", "whole .glb / rocks (terrain, meshes, textures included)"});
     }
 
     // [GL rows]
