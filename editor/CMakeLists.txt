@@ -6,7 +6,7 @@ add_library(scree_editor_core STATIC
   core/TimelineEdit.cpp core/Repetition.cpp core/PresetOps.cpp core/Session.cpp core/Keymap.cpp core/Commands.cpp core/CommandsFile.cpp
   core/CommandsView.cpp core/CommandsTimeline.cpp core/Menus.cpp core/ScriptVerbs.cpp core/Gizmo.cpp core/InputQueue.cpp core/AssetImport.cpp core/SessionAssets.cpp)
 target_include_directories(scree_editor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(scree_editor_core PUBLIC scree_world scree_bake PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(scree_editor_core PUBLIC scree_world scree_bake scree_export PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(scree_editor_core PRIVATE SCREE_DEFAULT_SCENE="${SCREE_CONTENT_DIR}/scenes/default.json")
 
 add_executable(scree-editor app/main.cpp app/App.cpp app/Ui.cpp app/Dialogs.cpp app/FileBrowser.cpp app/Theme.cpp

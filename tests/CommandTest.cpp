@@ -20,6 +20,7 @@
 #include "core/Menus.h"
 #include "core/ScriptVerbs.h"
 #include "core/Session.h"
+#include "export/LevelExport.h"
 
 using namespace scree;
 using namespace scree::editor;
@@ -435,4 +436,36 @@ TEST(Commands, AMeshIsImportedBakedAssignedAndRemovedAsUndoableSteps) {
     s.pollImport();
     EXPECT_EQ(s.scene().findAsset("again"), nullptr);
     fs::remove_all(dir);
+}
+
+TEST(Commands, FileExportWritesTheLevelAsItIsAtThePlayhead) {
+    const std::string dir = scratch("export");
+    Fixture f(dir, true);
+    Session& s = f.s;
+    // No path: the file browser, starting at <level>.glb beside the level.
+    ASSERT_TRUE(f.run("file.export"));
+    EXPECT_EQ(s.ui.dialog, Dialog::Export);
+    EXPECT_EQ(s.ui.dialogPath, dir + "/level.glb");
+    s.ui.dialog = Dialog::None;
+    const size_t steps = s.document().history().undoSteps().size();
+    ASSERT_TRUE(f.run("file.export", {dir + "/level.glb"}));
+    EXPECT_EQ(s.document().history().undoSteps().size(), steps);  // not an edit
+    std::ifstream in(dir + "/level.glb", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    Result<std::vector<ExportedInstance>> back = readExportedInstances(bytes, "level.glb");
+    ASSERT_TRUE(back) << back.error();
+    const InstanceTable& t = s.world().table();
+    EXPECT_EQ(back->size(), t.hasTerrain ? t.size() - 1 : t.size());
+    // The table at the playhead: the coverage of the first exported rock is the world's now.
+    ASSERT_TRUE(f.run("file.export", {dir + "/rocks.csv"}));
+    std::ifstream csv(dir + "/rocks.csv");
+    std::string header, first;
+    std::getline(csv, header);
+    std::getline(csv, first);
+    EXPECT_EQ(header.rfind("id,layer,asset,", 0), 0u);
+    EXPECT_EQ(first.rfind(s.world().addressOf(0).str() + ",", 0), 0u) << first;
+    Status bad = f.run("file.export", {dir + "/level.fbx"});
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error(), dir + "/level.fbx: export to .glb, .gltf, .csv or .json");
+    EXPECT_FALSE(fs::exists(dir + "/level.fbx"));
 }

@@ -36,6 +36,7 @@ void Dialogs::draw() {
         case Dialog::Open: openBrowser("Open", s.ui.dialogPath, {".json"}, false, Purpose::Open); break;
         case Dialog::SaveAs: openBrowser("Save As", s.ui.dialogPath, {".json"}, true, Purpose::SaveAs); break;
         case Dialog::ImportAsset: openBrowser("Import mesh", s.ui.dialogPath, {".obj", ".gltf", ".glb"}, false, Purpose::ImportAsset); break;
+        case Dialog::Export: openBrowser("Export", s.ui.dialogPath, {".glb", ".gltf", ".csv", ".json"}, true, Purpose::Export); break;
         case Dialog::Screenshot:
             ImGui::OpenPopup("Screenshot");
             mShotOpen = true;
@@ -65,6 +66,7 @@ void Dialogs::browser() {
         case Purpose::Open: mUi.run("file.open_recent", {chosen}); break;
         case Purpose::SaveAs: mUi.run("file.save_as", {chosen}); break;
         case Purpose::ImportAsset: mUi.run("asset.import", {chosen}); break;
+        case Purpose::Export: mUi.run("file.export", {chosen}); break;
         case Purpose::ScreenshotFile: mShotPath = chosen; break;
         case Purpose::Path: {
             // A path property: relative to the file that holds it — the scene, or for a preset's

@@ -23,7 +23,7 @@ public:
     void closeAll();
 
 private:
-    enum class Purpose { None, Open, SaveAs, ScreenshotFile, Path, ImportAsset };
+    enum class Purpose { None, Open, SaveAs, ScreenshotFile, Path, ImportAsset, Export };
     void browser();
     void unsaved();
     void recovery();

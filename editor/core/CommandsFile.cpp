@@ -58,6 +58,19 @@ void registerFileCommands(CommandRegistry& r) {
             }
             return s.saveAs(a[0]) ? okStatus() : makeError("save as " + a[0] + " failed");
         }, ok, "[PATH]");
+    add(r, "file.export", "Export...", "The level as it is now (at the playhead) for engines and viewers: glTF (.glb, .gltf) with instancing, or the instance table (.csv, .json)", {"Ctrl+E"},
+        [](Session& s, const CommandArgs& a) -> Status {
+            if (a.empty()) {
+                s.ui.dialog = Dialog::Export;
+                const fs::path level = s.document().path().empty() ? fs::current_path() / "untitled.json" : fs::path(s.document().path());
+                s.ui.dialogPath = (level.parent_path() / (level.stem().string() + ".glb")).string();
+                return okStatus();
+            }
+            Result<std::string> r = s.exportLevel(a[0]);
+            if (!r) return r.takeError();
+            s.status(*r);
+            return okStatus();
+        }, ok, "[PATH]");
     add(r, "file.autosave_now", "Autosave now", "Write the recovery file beside the level now (it has unsaved changes)", {},
         [](Session& s, const CommandArgs&) { return s.autosaveNow(); },
         [](const Session& s, const CommandArgs&) { return s.document().dirty() ? "" : "nothing changed since the last save"; });

@@ -33,7 +33,7 @@ MenuItem endSub() {
 const std::vector<Menu>& menuBar() {
     static const std::vector<Menu> menus = {
         {"File",
-         {c("file.new"), c("file.open"), sub("Open Recent"), list("recent"), endSub(), sep(), c("file.save"), c("file.save_as"), c("file.autosave_now"), sep(), c("asset.import"), sep(),
+         {c("file.new"), c("file.open"), sub("Open Recent"), list("recent"), endSub(), sep(), c("file.save"), c("file.save_as"), c("file.autosave_now"), sep(), c("asset.import"), c("file.export"), sep(),
           c("file.screenshot"), c("file.screenshot_at"), sep(), c("file.preferences"), sep(), c("file.quit")}},
         {"Edit",
          {c("edit.undo"), c("edit.redo"), sep(), c("edit.duplicate"), c("edit.delete"), c("edit.snap_to_ground"), c("edit.add_rock"), c("edit.release"), sep(),

@@ -36,7 +36,7 @@ enum class Tool { Select, Paint, Erase, Deposit };  // the viewport's left butto
 enum class Overlay { None, Spread, Repetition };    // colours over the rocks
 enum class CloseAction { None, Quit, Open, New };   // what waits for the unsaved-changes answer
 enum class Answer { Save, Discard, Cancel };
-enum class Dialog { None, Open, SaveAs, Screenshot, Preferences, Palette, ImportAsset };
+enum class Dialog { None, Open, SaveAs, Screenshot, Preferences, Palette, ImportAsset, Export };
 enum class LeftTab { Outliner, Presets, Assets };
 enum class BottomTab { Timeline, History, Messages, Keys };
 const char* toolName(Tool t);
@@ -138,6 +138,9 @@ public:
     // [SECTION] Messages: the log (errors on stderr, the rest on stdout in scripts) and the status line.
     void message(const std::string& text, bool error = false);
     void status(const std::string& text, double seconds = 4.0);  // the status line only, not logged
+    // Writes the level as it is now (the world at the playhead) to `path`: .glb or .gltf
+    // (export/LevelExport.h), .csv or .json (the instance table); atomically. Says what it wrote.
+    Result<std::string> exportLevel(const std::string& path);
     const std::vector<Message>& messages() const { return mMessages; }
     const std::string& statusText() const { return mStatus; }
     uint64_t saves() const { return mSaves; }  // counts saves (what caches "unsaved" answers)

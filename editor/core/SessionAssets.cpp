@@ -5,6 +5,8 @@
 
 #include "Session.h"
 #include "asset/MeshImport.h"
+#include "core/FileIO.h"
+#include "export/LevelExport.h"
 
 namespace scree::editor {
 
@@ -68,6 +70,39 @@ Status Session::assignAsset(const std::string& asset, const std::vector<Address>
                                    : "select layers or hand-placed rocks to give the asset to");
     const size_t n = edits.size();
     return tryEdit(batch(std::move(edits), "Assign " + asset + (n == 1 ? "" : " to " + std::to_string(n))));
+}
+
+}  // namespace scree::editor
+
+namespace scree::editor {
+
+Result<std::string> Session::exportLevel(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    const World& w = world();
+    std::string bytes, what;
+    if (ext == ".glb" || ext == ".gltf") {
+        LevelExportOptions o;
+        o.binary = ext == ".glb";
+        o.generator = "Scree editor";
+        LevelExportStats st;
+        Result<std::string> r = scree::exportLevel(w, o, &st);
+        if (!r) return makeError(path + ": " + r.error());
+        bytes = std::move(*r);
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%zu rocks in %zu nodes, %.1f MB", st.instances, st.instancedNodes, double(st.bytes) * 1e-6);
+        what = buf;
+    } else if (ext == ".csv" || ext == ".json") {
+        Result<std::string> r = instanceTable(w, ext.substr(1));
+        if (!r) return makeError(path + ": " + r.error());
+        bytes = std::move(*r);
+        what = "the instance table";
+    } else {
+        return makeError(path + ": export to .glb, .gltf, .csv or .json");
+    }
+    if (Status s = writeFileAtomic(path, bytes); !s) return s.takeError();
+    char t[32];
+    std::snprintf(t, sizeof t, "%.2f", double(w.time()));
+    return "Exported " + std::filesystem::path(path).filename().string() + " at " + t + " s: " + what;
 }
 
 }  // namespace scree::editor
