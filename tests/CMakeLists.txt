@@ -134,7 +134,7 @@ if(TARGET scree-editor)
   # display, what the window shows read back from --probe. One test per finding.
   foreach(t gizmo_click_is_no_edit inspector_and_key_button_at_the_playhead keys_in_text_fields_survive_slow_frames open_uses_the_typed_path
             resizing_keeps_the_layout_and_redraws status_and_messages saving_rewrites_no_number every_input_answers_at_once
-            names_a_designer_reads small_ones undo_cannot_be_fooled import_a_mesh_by_hand)
+            names_a_designer_reads small_ones undo_cannot_be_fooled import_a_mesh_by_hand export_by_hand)
     add_test(NAME xinput_${t} COMMAND xvfb-run -a -s "-screen 0 1600x900x24" ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/xinput/first_hour.py
       $<TARGET_FILE:scree-editor> ${SCREE_CONTENT_DIR} ${CMAKE_CURRENT_BINARY_DIR}/xinput/${t} ${t})
     set_tests_properties(xinput_${t} PROPERTIES LABELS "gl;editor;xinput" TIMEOUT 600 COST 300 ENVIRONMENT "${GL_ENV}")

@@ -561,6 +561,32 @@ def test_import_a_mesh_by_hand():
         ed.close()
 
 
+def test_export_by_hand():
+    """File > Export...: the menu item, the file browser at <level>.glb beside the level, OK; the
+    status says what was written, and the file is a glTF with every rock (our own check of it)."""
+    path = level()
+    ed = Editor(EDITOR, path)
+    try:
+        click_widget(ed, "menubar.File")
+        st, _ = ed.wait(lambda s: "menu.file.export" in s["widgets"], what="File > Export...")
+        click_widget(ed, "menu.file.export", st=st)
+        want = os.path.join(os.path.dirname(path), "default.glb")
+        field = lambda s, k: s["widgets"].get(k, {}).get("text")  # noqa: E731
+        st, _ = ed.wait(lambda s: field(s, "dialog.path") == os.path.dirname(want) and field(s, "dialog.name") == "default.glb",
+                        what="the file browser at " + want)
+        t0 = click_widget(ed, "dialog.ok", st=st)
+        st, dt = ed.wait(lambda s: s["status"]["text"].startswith("Exported default.glb"), since=t0, timeout=30, what="the export's status line")
+        print("response: export %.0f" % (dt * 1000), flush=True)
+        check(os.path.getsize(want) > 1000000, "the glb's size: %d" % os.path.getsize(want), st)
+        check(" rocks in " in st["status"]["text"], "the status line: %s" % st["status"]["text"], st)
+        ed.shot(os.path.join(OUT, "exported.png"))
+    finally:
+        ed.close()
+    with open(want, "rb") as f:
+        head = f.read(4)
+    check(head == b"glTF", "the file's magic: %r" % head)
+
+
 TESTS = {name[5:]: f for name, f in sorted(globals().items()) if name.startswith("test_")}
 
 
