@@ -145,3 +145,9 @@ endif()
 add_test(NAME cli_export COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_export_test.sh
   $<TARGET_FILE:scree-export> ${SCREE_CONTENT_DIR}/scenes/default.json node ${CMAKE_SOURCE_DIR}/tools/web ${Python3_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/cli_export)
 set_tests_properties(cli_export PROPERTIES LABELS cli COST 40)
+
+# The level as a web page, in headless Chromium (WebGL 2 on SwiftShader): no console error, and its
+# masks view agrees with scree-render's on >= 97 % of pixels.
+add_test(NAME web_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_page_test.sh
+  $<TARGET_FILE:scree-export> $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/web_page)
+set_tests_properties(web_page PROPERTIES LABELS "cli;gl" COST 40 ENVIRONMENT "${GL_ENV}")

@@ -45,7 +45,8 @@ add_dependencies(scree-render content)
 
 add_executable(scree-bench scree-bench/main.cpp scree-bench/FillBench.cpp)
 target_link_libraries(scree-bench PRIVATE scree_engine CLI11::CLI11 benchmark::benchmark nlohmann_json::nlohmann_json TBB::tbb)
-target_compile_definitions(scree-bench PRIVATE SCREE_CONTENT_DIR_DEFAULT="${SCREE_CONTENT_DIR}")
+target_compile_definitions(scree-bench PRIVATE SCREE_CONTENT_DIR_DEFAULT="${SCREE_CONTENT_DIR}" SCREE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SCREE_EXPORT_TOOL="$<TARGET_FILE:scree-export>")
 add_dependencies(scree-bench content)
 
 add_executable(scree-export scree-export/main.cpp)
@@ -53,3 +54,4 @@ target_link_libraries(scree-export PRIVATE scree_engine CLI11::CLI11)
 # The web page's files: tools/web/page (ours) and three.js from npm (tools/web/node_modules, made by tools/setup.sh).
 target_compile_definitions(scree-export PRIVATE SCREE_WEB_DIR_DEFAULT="${CMAKE_SOURCE_DIR}/tools/web")
 add_dependencies(scree-export content)
+add_dependencies(scree-bench scree-export)

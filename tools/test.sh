@@ -49,6 +49,8 @@ if [[ $full -eq 1 ]]; then
         tar --exclude='./build*' --exclude=./editor -cf - . | tar -C build-asan-src -xf -
     fi
     [[ ! -e build-asan-src/editor ]] || { echo "test.sh: editor/ was copied" >&2; exit 1; }
+    # The npm packages (git-ignored, so not copied): the validator, three.js and playwright-core.
+    ln -s "$PWD/tools/web/node_modules" build-asan-src/tools/web/node_modules
     cmake -S build-asan-src -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSCREE_SANITIZE=ON >/dev/null
     cmake --build build-asan -j2
     # The sanitizer options (and tests/lsan.supp) are set per test by tests/CMakeLists.txt.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_precision.hpp>
@@ -105,6 +106,16 @@ std::pair<std::string, const char*> imageBytes(const std::string& path, const Im
         }
     }
     return {encodePng(img), "image/png"};
+}
+
+// A PNG file's width and height from its header; (0, 0) when it is not a readable PNG.
+glm::ivec2 pngSize(const std::string& path) {
+    if (path.empty()) return glm::ivec2(0);
+    std::ifstream in(path, std::ios::binary);
+    unsigned char h[24] = {};
+    if (!in.read(reinterpret_cast<char*>(h), 24) || std::memcmp(h, "\x89PNG\r\n\x1a\n", 8) != 0) return glm::ivec2(0);
+    auto be = [&](int at) { return int((uint32_t(h[at]) << 24) | (uint32_t(h[at + 1]) << 16) | (uint32_t(h[at + 2]) << 8) | h[at + 3]); };
+    return glm::ivec2(be(16), be(20));
 }
 
 // ---- the glTF being written ----------------------------------------------------------------
@@ -372,16 +383,19 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
             // loaded maps split when a preset has none.
             const Image& ds = presetMaps[p].diffuseSpecular;
             Image rgb(ds.width, ds.height, 3), grey(ds.width, ds.height, 1);
-            const bool split = preset.textures.diffuse.empty() || preset.textures.specular.empty();
+            auto file = [&](const std::string& f) { return f.empty() ? std::string() : preset.resolve(f); };
+            // The files when they are PNGs of the size the renderer uses (the page packs them into
+            // one RGBA texture, as the renderer does); else the loaded maps, split.
+            const bool split = pngSize(file(preset.textures.diffuse)) != glm::ivec2(ds.width, ds.height) ||
+                               pngSize(file(preset.textures.specular)) != glm::ivec2(ds.width, ds.height);
             if (split && ds.channels >= 4)
                 for (int y = 0; y < ds.height; ++y)
                     for (int x = 0; x < ds.width; ++x) {
                         for (int c = 0; c < 3; ++c) rgb.at(x, y)[c] = ds.at(x, y)[c];
                         grey.at(x, y)[0] = ds.at(x, y)[3];
                     }
-            auto file = [&](const std::string& f) { return f.empty() ? std::string() : preset.resolve(f); };
-            const int d = w.texture(file(preset.textures.diffuse), split ? rgb : ds);
-            const int sp = w.texture(file(preset.textures.specular), split ? grey : ds);
+            const int d = split ? w.texture("", rgb) : w.texture(file(preset.textures.diffuse), ds);
+            const int sp = split ? w.texture("", grey) : w.texture(file(preset.textures.specular), ds);
             const int n = w.texture(file(preset.textures.normal), presetMaps[p].normal);
             if (d >= 0) pj["diffuse"] = d;
             if (sp >= 0) pj["specular"] = sp;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -341,6 +342,33 @@ int main(int argc, char** argv) {
                       st.instancedNodes, double(st.bytes) * 1e-6, double(st.bytes) / double(st.instances), double(st.instanceBytes) / double(st.instances));
         rows.push_back({name, ms, "ms", note});
         rows.push_back({name + ", bytes per rock", double(st.bytes) / double(st.instances), "bytes", "whole .glb / rocks (terrain, meshes, textures included)"});
+    }
+
+    // [Web rows] the exported page opening a 10^5-rock level in headless Chromium (WebGL 2 on
+    // SwiftShader, the CPU): tools/big-level.py's level, scree-export --web, tests/web/page_test.mjs.
+    // Needs node, chromium and tools/web/node_modules (tools/setup.sh); skipped with a note otherwise.
+    if (matches("web page, 10^5 rocks", filter)) {
+        const std::string src = SCREE_SOURCE_DIR, dir = (std::filesystem::temp_directory_path() / "scree-bench-web").string();
+        const std::string cmd = "python3 '" + src + "/tools/big-level.py' 100000 '" + dir + ".json' >/dev/null && '" + SCREE_EXPORT_TOOL +
+                                "' '" + dir + ".json' --web '" + dir + "' -q >/dev/null && node '" + src +
+                                "/tests/web/page_test.mjs' --serve '" + dir + "' --camera main --width 960 --height 540 --timeout 600 2>&1";
+        std::string out;
+        if (FILE* p = popen(cmd.c_str(), "r")) {
+            char buf[512];
+            while (std::fgets(buf, sizeof buf, p)) out += buf;
+            pclose(p);
+        }
+        double ready = 0, load = 0, frame = 0;
+        const size_t at = out.find("view ready in ");
+        if (at != std::string::npos &&
+            std::sscanf(out.c_str() + at, "view ready in %lf s, load %lf s, first_frame %lf s", &ready, &load, &frame) == 3) {
+            rows.push_back({"web page, 10^5 rocks: load level.glb", load * 1000.0, "ms", "fetch, parse, buffers and textures (three.js)"});
+            rows.push_back({"web page, 10^5 rocks: first frame 960x540", frame * 1000.0, "ms", "headless Chromium, WebGL 2 on SwiftShader (CPU)"});
+        } else {
+            std::string last = out.substr(out.rfind('\n', out.size() >= 2 ? out.size() - 2 : 0) + 1);
+            while (!last.empty() && last.back() == '\n') last.pop_back();
+            rows.push_back({"web page, 10^5 rocks", 0.0, "-", "not measured: " + (last.empty() ? std::string("no output") : last)});
+        }
     }
 
     // [GL rows]

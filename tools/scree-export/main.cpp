@@ -50,7 +50,7 @@ std::vector<WebFile> webFiles() {
     f.push_back({defaultShaderDirectory() + "/deposit_law.glsl", "deposit_law.glsl"});
     for (const char* p : {"LICENSE", "build/three.module.js", "build/three.core.js"})
         f.push_back({three + p, std::string("three/") + fs::path(p).filename().string()});
-    for (const char* p : {"loaders/GLTFLoader.js", "utils/BufferGeometryUtils.js", "controls/OrbitControls.js"})
+    for (const char* p : {"loaders/GLTFLoader.js", "utils/BufferGeometryUtils.js", "utils/SkeletonUtils.js", "controls/OrbitControls.js"})
         f.push_back({three + "examples/jsm/" + p, std::string("three/addons/") + p});
     return f;
 }
