@@ -24,6 +24,7 @@
 #include "asset/Image.h"
 #include "core/FileIO.h"
 #include "core/Progress.h"
+#include "scene/DepositResolution.h"
 
 namespace scree {
 namespace {
@@ -532,6 +533,24 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
         json::array({json{{"name", "sun"}, {"type", "directional"}, {"color", vec3Json(scene.sun.color)}, {"intensity", double(scene.sun.intensity)}}});
     sceneNodes.push_back(w.push("nodes", json{{"name", "sun"}, {"rotation", quatJson(lookRotation(-sunDir, glm::vec3(0.f, 1.f, 0.f)))},
                                               {"extensions", json{{"KHR_lights_punctual", json{{"light", 0}}}}}}));
+
+    // What each layer (and the terrain) would be drawn with under each preset: the web page's
+    // "preset per layer" (the layer's chain resolved again with the preset replaced; the rocks'
+    // own variation and overrides on top are not in it).
+    auto bases = [&](const DepositOverride* block, bool terrain) {
+        json out = json::array();
+        for (const DepositPreset& preset : world.presets().presets()) {
+            DepositOverride pick;  // names the preset, changes nothing else
+            pick.preset = preset.name;
+            out.push_back(allParamsJson(resolveDeposit(scene, world.presets(), {.block = block, .terrain = terrain, .own = &pick}).params));
+        }
+        return out;
+    };
+    json layersJson = json::array();
+    for (const ScatterLayer& L : scene.layers) layersJson.push_back(json{{"name", L.name}, {"bases", bases(&L.deposit, false)}});
+    layersJson.push_back(json{{"name", "placed"}, {"bases", bases(nullptr, false)}});
+    extras["layers"] = layersJson;
+    if (extras.contains("terrain")) extras["terrain"]["bases"] = bases(&scene.terrainDeposit, true);
 
     extras["format"] = "scree-level-export";
     extras["version"] = 1;

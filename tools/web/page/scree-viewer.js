@@ -546,28 +546,34 @@ const presetChoice = new Map();  // layer name -> preset index, or absent: as ex
 
 function applyMaterials(level) {
     const P = level.deposit;
-    const build = (base, choice) => {
+    // The layer's own block under each preset (extras: layers[].bases, terrain.bases): what
+    // scree-render draws the layer with when its preset is that one.
+    const basesOf = (layer, terrain) => (terrain ? level.X.terrain?.bases
+        : level.X.layers?.find((l) => l.name === (layer || 'placed'))?.bases) || P.map((x) => x.params);
+    const build = (base, choice, layer, terrain) => {
         if (choice === undefined) return depositMaterial(base);
+        const B = basesOf(layer, terrain);
+        const chosen = B[choice];
         // The chosen preset's textures, mapping and parameters; the rocks keep their texture offset
         // and rotation, and their coverage variation (shifted by the two presets' difference).
         const attrs = base.attrs.filter((n) => KEPT_ON_PRESET_CHANGE.has(n) && (n !== 'coverage' || base.layerAttr));
         const values = {};
-        for (const n of Object.keys(PARAMS)) if (!attrs.includes(n)) values[n] = P[choice].params[n];
-        const shift = attrs.includes('coverage') ? P.map((x) => P[choice].params.coverage - x.params.coverage) : null;
+        for (const n of Object.keys(PARAMS)) if (!attrs.includes(n)) values[n] = chosen[n];
+        const shift = attrs.includes('coverage') ? B.map((x) => chosen.coverage - x.coverage) : null;
         return depositMaterial({ ...base, attrs, values, presets: [choice], layerConst: choice, shift });
     };
     for (const node of level.nodes) {
         const base = { instanced: true, attrs: node.attrs, values: node.values, presets: node.presets,
                        layerAttr: node.layerAttr, layerConst: node.layerAttr ? -1 : node.presets[0], shift: null,
                        textures: node.textures, textureIds: node.textureIds, deposit: P };
-        const m = build(base, presetChoice.get(node.layer));
+        const m = build(base, presetChoice.get(node.layer), node.layer, false);
         for (const list of node.lodMeshes) for (const mesh of list) mesh.material = m;
     }
     if (level.terrain) {
         const t = level.terrain;
         const base = { instanced: false, attrs: [], values: t.values, presets: [t.preset], layerAttr: false,
                        layerConst: t.preset, shift: null, textures: t.textures, textureIds: 'terrain', deposit: P };
-        const m = build(base, presetChoice.get('terrain'));
+        const m = build(base, presetChoice.get('terrain'), 'terrain', true);
         for (const mesh of t.meshes) mesh.material = m;
     }
 }
