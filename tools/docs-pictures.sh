@@ -46,3 +46,4 @@ if [[ "${1:-}" != "--no-video" ]]; then
     "$render" "$scene" -o "$tmp/v_%04d.png" --frames 0:192:2 --size 480x270 --video docs/default-animation.mp4 >/dev/null
 fi
 git status --short docs
+tools/web-pictures.sh  # the web page's pictures
