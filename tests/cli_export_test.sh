@@ -29,6 +29,29 @@ else
     bad "assimp is not installed (tools/setup.sh installs assimp-utils)"
 fi
 
+# [a level without terrain: three hand-placed rocks, one scaled unevenly, one with its own deposit]
+"$python" - "$level" "$out/placed.json" <<'PY'
+import json, os, sys
+src, dest = sys.argv[1:]
+d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
+fix = lambda p: os.path.normpath(os.path.join(base, p))
+for a in d["assets"]:
+    a["mesh"] = fix(a["mesh"])
+    for k in a["textures"]: a["textures"][k] = fix(a["textures"][k])
+del d["terrain"]; d["layers"] = []; d.pop("timeline", None)
+d["instances"] = [
+    {"id": 1, "position": [0, 0, 0]},
+    {"id": 2, "position": [3, 0, 0], "rotation": [10, 40, 5], "scale": [1.5, 1, 2], "asset": "slab"},
+    {"id": 3, "position": [-3, 1, 0], "scale": [0.5, 0.5, 0.5], "deposit": {"coverage": 0.9, "preset": "moss"}},
+]
+json.dump(d, open(dest, "w"), indent=1)
+PY
+txt=$("$export_" "$out/placed.json" -o "$out/placed.glb" -q); rc=$?
+[[ $rc -eq 0 && $txt == *"3 instances in"*"(0 terrain chunks)"* ]] && ok "a level without terrain: ${txt##*$'\n'}" || bad "no terrain: $rc $txt"
+v=$("$node" "$web/validate.mjs" "$out/placed.glb" 2>&1); rc=$?
+[[ $rc -eq 0 && $v == *": 0 errors, 0 warnings"* ]] && ok "validator placed.glb" || bad "validator placed.glb: $rc $v"
+c=$("$export_" --check "$out/placed.glb" 2>&1) && ok "our check placed.glb" || bad "our check placed.glb: $c"
+
 # [the instance table]
 txt=$("$export_" "$level" -o "$out/rocks.csv" --instances csv -q); rc=$?
 rocks=$(( $(wc -l <"$out/rocks.csv") - 1 ))
