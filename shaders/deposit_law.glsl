@@ -13,6 +13,20 @@
 
 float lawSat(float x) { return clamp(x, 0.0, 1.0); }
 
+// Tangent-space normal from an RGB-encoded map (OpenGL convention, +Y green up).
+vec3 unpackNormal(vec3 rgb) { return rgb * 2.0 - 1.0; }
+
+// The tangent frame of a surface point: the tangent made orthogonal to the normal (any
+// perpendicular when it is degenerate), the bitangent's sign from tangent.w.
+mat3 tangentFrame(vec3 normal, vec4 tangent) {
+    vec3 N = normalize(normal);
+    vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
+    float tl = length(T);
+    T = tl > 1e-6 ? T / tl : normalize(cross(abs(N.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0), N));
+    vec3 B = cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
+    return mat3(T, B, N);
+}
+
 // One deposit texel: linear colour, specular (before SpecularDepositStrength), tangent-space normal.
 struct DepositTexel {
     vec3 color;

@@ -37,15 +37,3 @@ DepositLights frameLights() {
 vec3 phongLighting(vec3 N, vec3 V, vec3 albedo, vec3 specularColor, float exponent, float shadow) {
     return lawPhong(frameLights(), N, V, albedo, specularColor, exponent, shadow);
 }
-
-// Tangent-space normal from an RGB-encoded map (OpenGL convention, +Y green up).
-vec3 unpackNormal(vec3 rgb) { return rgb * 2.0 - 1.0; }
-
-mat3 tangentFrame(vec3 normal, vec4 tangent) {
-    vec3 N = normalize(normal);
-    vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
-    float tl = length(T);
-    T = tl > 1e-6 ? T / tl : normalize(cross(abs(N.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0), N));
-    vec3 B = cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
-    return mat3(T, B, N);
-}

@@ -114,17 +114,8 @@ void main() {
 }
 `;
 
-// Mirrors shaders/deposit.frag's main(); tangentFrame and unpackNormal as shaders/lighting.glsl.
+// Mirrors shaders/deposit.frag's main() (tangentFrame and unpackNormal are the law's).
 const FRAGMENT_MAIN = /* glsl */ `
-vec3 unpackNormal(vec3 rgb) { return rgb * 2.0 - 1.0; }
-mat3 tangentFrame(vec3 normal, vec4 tangent) {
-    vec3 N = normalize(normal);
-    vec3 T = tangent.xyz - N * dot(N, tangent.xyz);
-    float tl = length(T);
-    T = tl > 1e-6 ? T / tl : normalize(cross(abs(N.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0), N));
-    vec3 B = cross(N, T) * (tangent.w < 0.0 ? -1.0 : 1.0);
-    return mat3(T, B, N);
-}
 void main() {
     mat3 TBN = tangentFrame(vNormal, vTangent);
     vec3 baseColor = texture(tDiffuse, vUv).rgb;
@@ -261,7 +252,7 @@ DepositTexel fetchDeposit(vec2 st, float layer) {
     DepositTexel d;
     d.color = c.rgb * P_deposit_color;
     d.specular = c.a;
-    d.normal = n * 2.0 - 1.0;
+    d.normal = unpackNormal(n);
     d.normal.xy *= P_normal_deposit_strength;
     return d;
 }
