@@ -4,10 +4,19 @@
 //   if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
 //   if (!scene) return fail(scene.error(), 2);
 #pragma once
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
+#include <thread>
+
+#include "core/Progress.h"
 
 namespace scree {
 
@@ -38,4 +47,34 @@ inline std::optional<int> parseArgs(CLI::App& app, int argc, char** argv) {
     return std::nullopt;
 }
 
+// Runs `job` on a worker thread with a core/Progress.h installed: a bar on stderr when it is a
+// terminal (and not `quiet`), labelled by `stage()`; `interrupted` (set by the tool's SIGINT and
+// SIGTERM handler) cancels the job, which then stops early. Returns what the job returned.
+template <class F>
+auto runWithProgress(F job, const std::atomic<bool>& interrupted, bool quiet, const std::function<std::string()>& stage) {
+    Progress progress;
+    std::atomic<bool> finished{false};
+    std::optional<decltype(job())> result;
+    std::thread worker([&] {
+        ProgressScope scope(&progress);
+        result.emplace(job());
+        finished = true;
+    });
+    const bool tty = !quiet && isatty(STDERR_FILENO);
+    while (!finished.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (interrupted.load()) progress.cancel = true;
+        if (tty) {
+            const float f = std::clamp(progress.fraction.load(), 0.f, 1.f);
+            const int w = 30, fill = int(f * w + 0.5f);
+            std::fprintf(stderr, "\r%-28s [%s%s] %3d%%", stage().substr(0, 28).c_str(), std::string(size_t(fill), '#').c_str(),
+                         std::string(size_t(w - fill), '.').c_str(), int(f * 100.f + 0.5f));
+        }
+    }
+    worker.join();
+    if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
+    return std::move(*result);
+}
+
 }  // namespace scree
+

@@ -80,38 +80,21 @@ int main(int argc, char** argv) {
 
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
-    Progress progress;
-    std::atomic<bool> finished{false};
     std::string stageName = "start";
     std::mutex stageMutex;
-    std::optional<Result<AssetBakeResult>> result;
     auto t0 = std::chrono::steady_clock::now();
-    std::thread worker([&] {
-        ProgressScope scope(&progress);
-        result.emplace(runAssetBake(q, [&](const std::string& s) {
-            std::lock_guard<std::mutex> lock(stageMutex);
-            stageName = s;
-        }));
-        finished = true;
-    });
-    const bool tty = !quiet && isatty(STDERR_FILENO);
-    while (!finished.load()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        if (gInterrupted.load()) progress.cancel = true;
-        if (tty) {
-            std::string s;
-            {
+    std::optional<Result<AssetBakeResult>> result = runWithProgress(
+        [&] {
+            return std::optional<Result<AssetBakeResult>>(runAssetBake(q, [&](const std::string& s) {
                 std::lock_guard<std::mutex> lock(stageMutex);
-                s = stageName;
-            }
-            const float f = std::clamp(progress.fraction.load(), 0.f, 1.f);
-            const int w = 30, fill = int(f * w + 0.5f);
-            std::fprintf(stderr, "\r%-28s [%s%s] %3d%%", s.substr(0, 28).c_str(), std::string(size_t(fill), '#').c_str(),
-                         std::string(size_t(w - fill), '.').c_str(), int(f * 100.f + 0.5f));
-        }
-    }
-    worker.join();
-    if (tty) std::fprintf(stderr, "\r%*s\r", 70, "");
+                stageName = s;
+            }));
+        },
+        gInterrupted, quiet,
+        [&] {
+            std::lock_guard<std::mutex> lock(stageMutex);
+            return stageName;
+        });
     if (gInterrupted.load()) {
         std::fprintf(stderr, "scree-bake: interrupted; nothing written\n");
         return 130;

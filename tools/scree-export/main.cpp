@@ -92,31 +92,9 @@ Status writeWeb(const std::string& dir, const std::string& glb) {
     return okStatus();
 }
 
-// Runs `job` on a worker thread with a progress bar on a terminal; Ctrl+C cancels it.
 template <class F>
 auto withProgress(const char* stage, bool quiet, F job) {
-    Progress progress;
-    std::atomic<bool> finished{false};
-    decltype(job()) result = makeError("not run");
-    std::thread worker([&] {
-        ProgressScope scope(&progress);
-        result = job();
-        finished = true;
-    });
-    const bool tty = !quiet && isatty(STDERR_FILENO);
-    while (!finished.load()) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        if (gInterrupted.load()) progress.cancel = true;
-        if (tty) {
-            const float f = std::clamp(progress.fraction.load(), 0.f, 1.f);
-            const int w = 30, fill = int(f * w + 0.5f);
-            std::fprintf(stderr, "\r%-20s [%s%s] %3d%%", stage, std::string(size_t(fill), '#').c_str(), std::string(size_t(w - fill), '.').c_str(),
-                         int(f * 100.f + 0.5f));
-        }
-    }
-    worker.join();
-    if (tty) std::fprintf(stderr, "\r%*s\r", 60, "");
-    return result;
+    return runWithProgress(job, gInterrupted, quiet, [stage] { return std::string(stage); });
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
