@@ -50,6 +50,7 @@ fi
 WEB="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/web"
 if ! cmp -s "$WEB/package-lock.json" "$WEB/node_modules/.scree-lock" 2>/dev/null; then
   echo "setup: installing the npm packages (tools/web/package-lock.json)" >&2
-  (cd "$WEB" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  (cd "$WEB" && npm ci --no-audit --no-fund --loglevel=error >/dev/null) \
+    || { echo "setup: npm ci failed in tools/web (the npm registry must be reachable over HTTPS)" >&2; exit 1; }
   cp "$WEB/package-lock.json" "$WEB/node_modules/.scree-lock"
 fi
