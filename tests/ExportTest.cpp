@@ -12,6 +12,7 @@
 
 #include "core/Progress.h"
 #include "export/LevelExport.h"
+#include "scene/Scene.h"
 #include "world/World.h"
 
 using namespace scree;
@@ -110,8 +111,10 @@ TEST(Export, TheDefaultLevelReadsBackRockForRock) {
     ASSERT_TRUE(r) << r.error();
     EXPECT_EQ(r->instances, rockRows(w->table()));
     // The level varies coverage, direction and colour per rock: those are attributes.
-    for (const char* a : {"TRANSLATION", "ROTATION", "SCALE", "_COVERAGE", "_PRESET", "_DEPOSIT_DIRECTION", "_DEPOSIT_COLOR"})
+    for (const char* a : {"TRANSLATION", "ROTATION", "SCALE", "_COVERAGE", "_DEPOSIT_DIRECTION", "_DEPOSIT_COLOR"})
         EXPECT_NE(std::find(r->attributes.begin(), r->attributes.end(), a), r->attributes.end()) << a;
+    // Each layer has one preset: a constant of its nodes, not an attribute.
+    EXPECT_EQ(std::find(r->attributes.begin(), r->attributes.end(), "_PRESET"), r->attributes.end());
 }
 
 TEST(Export, AnotherTimeExportsTheLevelAsItIsThen) {
@@ -241,4 +244,49 @@ TEST(Export, ACancelledExportStopsWithoutAResult) {
     Result<std::string> r = exportLevel(*w, {});
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error(), "cancelled");
+}
+
+TEST(Export, APresetThatDiffersWithinANodeIsAnAttributeAndNamesAreQuotedInTheTable) {
+    Result<Scene> sc = loadScene(std::string(SCREE_CONTENT_DIR) + "/scenes/default.json");
+    ASSERT_TRUE(sc) << sc.error();
+    std::unique_ptr<World> first = defaultLevel();
+    ASSERT_TRUE(first);
+    const size_t row = first->table().layerBegin[2];  // the first stone: a dense layer, many rocks a node
+    ASSERT_EQ(first->table().ids[row].kind, RowKind::Scattered);
+    Scene s = *sc;
+    s.layers[2].overrideFor(first->table().ids[row].id).deposit.preset = "moss";
+    s.layers[0].name = "big \"ones\", north";
+    Result<std::unique_ptr<World>> w = World::create(s);
+    ASSERT_TRUE(w) << w.error();
+    const long mossRow = (*w)->rowOf(first->addressOf(row));
+    ASSERT_GE(mossRow, 0);
+    ASSERT_EQ((*w)->table().preset[size_t(mossRow)], (*w)->presets().indexOf("moss"));
+    const std::string glb = exportOf(**w);
+    expectRoundTrip(**w, glb);  // the moss rock's preset included
+    Result<InstancingReport> r = checkLevelGltf(glb, "moss.glb");
+    ASSERT_TRUE(r) << r.error();
+    EXPECT_NE(std::find(r->attributes.begin(), r->attributes.end(), "_PRESET"), r->attributes.end());
+    Result<std::string> csv = instanceTable(**w, "csv");
+    ASSERT_TRUE(csv) << csv.error();
+    EXPECT_NE(csv->find(",\"big \"\"ones\"\", north\","), std::string::npos);
+}
+
+TEST(Export, ALevelWithNothingToInstanceIsAValidExportWithoutTheExtension) {
+    Result<Scene> sc = loadScene(std::string(SCREE_CONTENT_DIR) + "/scenes/default.json");
+    ASSERT_TRUE(sc) << sc.error();
+    Scene s = *sc;
+    s.layers.clear();
+    s.instances.clear();
+    s.timeline = {};
+    Result<std::unique_ptr<World>> w = World::create(s);
+    ASSERT_TRUE(w) << w.error();
+    LevelExportStats st;
+    const std::string glb = exportOf(**w, true, &st);
+    EXPECT_EQ(st.instances, 0u);
+    EXPECT_EQ(st.terrainChunks, 64u);
+    const json j = json::parse(glb.substr(20, *reinterpret_cast<const uint32_t*>(glb.data() + 12)));
+    EXPECT_EQ(j["extensionsRequired"], json::array({"KHR_mesh_quantization"}));  // no instancing asked of the client
+    Result<InstancingReport> r = checkLevelGltf(glb, "bare.glb");
+    ASSERT_TRUE(r) << r.error();
+    EXPECT_EQ(r->nodes, 0u);
 }

@@ -17,7 +17,7 @@ for f in level.glb level.gltf; do
     v=$("$node" "$web/validate.mjs" "$out/$f" --json "$out/$f.report.json" 2>&1); rc=$?
     [[ $rc -eq 0 && $v == *": 0 errors, 0 warnings"* ]] && ok "validator $f: ${v#*: }" || bad "validator $f: $rc $v"
     c=$("$export_" --check "$out/$f" 2>&1); rc=$?
-    [[ $rc -eq 0 && $c == *"instanced nodes"*"_COVERAGE"*"_PRESET"* ]] && ok "our check $f" || bad "our check $f: $rc $c"
+    [[ $rc -eq 0 && $c == *"instanced nodes"*"_COVERAGE"*"_DEPOSIT_DIRECTION"* ]] && ok "our check $f" || bad "our check $f: $rc $c"
 done
 if command -v assimp >/dev/null; then
     assimp info "$out/level.glb" >"$out/assimp.txt" 2>&1; rc=$?
@@ -52,6 +52,13 @@ v=$("$node" "$web/validate.mjs" "$out/placed.glb" 2>&1); rc=$?
 [[ $rc -eq 0 && $v == *": 0 errors, 0 warnings"* ]] && ok "validator placed.glb" || bad "validator placed.glb: $rc $v"
 c=$("$export_" --check "$out/placed.glb" 2>&1) && ok "our check placed.glb" || bad "our check placed.glb: $c"
 
+# [a level with nothing to instance: no terrain, no rocks]
+"$python" -c 'import json,sys; d=json.load(open(sys.argv[1])); d["instances"]=[]; json.dump(d, open(sys.argv[2],"w"))' "$out/placed.json" "$out/empty.json"
+txt=$("$export_" "$out/empty.json" -o "$out/empty.glb" -q); rc=$?
+v=$("$node" "$web/validate.mjs" "$out/empty.glb" 2>&1); vr=$?
+c=$("$export_" --check "$out/empty.glb" 2>&1); cr=$?
+[[ $rc -eq 0 && $vr -eq 0 && $v == *": 0 errors, 0 warnings"* && $cr -eq 0 && $c == *"0 instanced nodes"* ]] && ok "an empty level: valid, checked" || bad "empty level: $rc $v / $c"
+
 # [the instance table]
 txt=$("$export_" "$level" -o "$out/rocks.csv" --instances csv -q); rc=$?
 rocks=$(( $(wc -l <"$out/rocks.csv") - 1 ))
@@ -75,11 +82,19 @@ assert len(a) == len(b) and any(x["coverage"] != y["coverage"] for x, y in zip(a
 assert all(x["px"] == y["px"] for x, y in zip(a, b))  # the layout does not move
 PY
 
-# [Ctrl+C]: no file, exit 130.
-"$export_" "$level" -o "$out/cut.glb" -q & pid=$!
-sleep 0.5; kill -INT $pid; wait $pid; rc=$?
-[[ $rc -eq 130 && ! -e $out/cut.glb ]] && ok "Ctrl+C: exit 130, nothing written" || bad "Ctrl+C: $rc $(ls "$out" | grep cut)"
-ls "$out" | grep -q '\.tmp' && bad "a temporary file was left: $(ls "$out")" || ok "no temporary file left"
+# [Ctrl+C]: no file, exit 130 (while the level loads: it takes over a second; the export itself
+# takes 0.05 s).
+"$export_" "$level" -o "$out/cut.glb" --web "$out/cut_site" -q & pid=$!
+sleep 0.6; kill -INT $pid; wait $pid; rc=$?
+[[ $rc -eq 130 && ! -e $out/cut.glb && ! -e $out/cut_site/level.glb ]] && ok "Ctrl+C: exit 130, nothing written" || bad "Ctrl+C: $rc $(ls -A "$out" | grep cut)"
+ls -A "$out" "$out"/cut_site 2>/dev/null | grep -q '\.tmp\|partial' && bad "a temporary file was left: $(ls -A "$out")" || ok "no temporary file left"
+
+# [--web with the other outputs]: a .gltf beside the page is text, a table beside a new folder.
+txt=$("$export_" "$level" --web "$out/site" -o "$out/beside.gltf" --instances csv -q); rc=$?
+[[ $rc -eq 0 && $(head -c 1 "$out/beside.gltf") == "{" && $(head -c 4 "$out/site/level.glb") == "glTF" && -s $out/beside.instances.csv ]] \
+    && ok "--web with -o .gltf and a table" || bad "--web with -o .gltf: $rc $txt"
+txt=$("$export_" "$level" --web "$out/site2" -o "$out/only.csv" -q); rc=$?
+[[ $rc -eq 0 && $(stat -c %s "$out/site2/level.glb") -gt 1000000 && -s $out/only.csv ]] && ok "--web with -o .csv" || bad "--web with -o .csv: $rc $txt"
 
 # [bad input]
 run "missing level" 2 "error: $out/none.json: file not found" -- "$export_" "$out/none.json" -o "$out/x.glb"
@@ -89,7 +104,8 @@ run "table mismatch" 2 "error: $out/x.csv: --instances json writes a .json file"
 printf 'not a glb' >"$out/junk.glb"
 run "check junk" 2 "error: $out/junk.glb: not a glTF (neither a GLB nor JSON)" -- "$export_" --check "$out/junk.glb"
 printf '{"asset": {"version": "2.0"}, "scenes": [{"nodes": []}]}' >"$out/plain.gltf"
-run "check no instancing" 2 "error: $out/plain.gltf: no node uses EXT_mesh_gpu_instancing" -- "$export_" --check "$out/plain.gltf"
+run "check no instancing" 2 "error: $out/plain.gltf: no node uses EXT_mesh_gpu_instancing (and it is not a Scree level export)" -- "$export_" --check "$out/plain.gltf"
+run "cell size" 2 "error: --cell-size: at least 0.5 m (or 0: a sixteenth of the terrain)" -- "$export_" "$level" -o "$out/x.glb" --cell-size 0.001
 run "unwritable" 1 "error: /proc/level.glb: cannot create a file in its folder (No such file or directory)" -- "$export_" "$level" -o /proc/level.glb -q
 
 [[ $fails -eq 0 ]] && echo "cli_export: all passed" || { echo "cli_export: $fails failed"; exit 1; }

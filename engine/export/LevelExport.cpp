@@ -215,7 +215,7 @@ int writeMesh(Writer& w, const TriMesh& m, const std::string& name, int material
     attrs["POSITION"] = w.accessor(pos.data(), n, kFloat, "VEC3", kArrayBuffer, true);
     attrs["TEXCOORD_0"] = w.accessor(uv.data(), n, kFloat, "VEC2", kArrayBuffer);
     int indices;
-    if (n < 65536) {
+    if (n <= 65535) {  // 65535 is glTF's primitive restart value: never an index
         std::vector<uint16_t> i16(m.indices.begin(), m.indices.end());
         indices = w.accessor(i16.data(), i16.size(), kUShort, "SCALAR", kElementArrayBuffer);
     } else {
@@ -336,7 +336,29 @@ std::string depositAttributeName(const std::string& param) {
     return "_" + upper(param);
 }
 
+namespace {
+Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions& o, LevelExportStats* stats);
+Result<std::string> instanceTableImpl(const World& world, const std::string& format);
+}  // namespace
+
+// Whatever a library throws (memory, JSON) becomes an error, not an abort.
 Result<std::string> exportLevel(const World& world, const LevelExportOptions& o, LevelExportStats* stats) {
+    try {
+        return exportLevelImpl(world, o, stats);
+    } catch (const std::exception& e) {
+        return makeError(std::string("cannot write the glTF: ") + e.what());
+    }
+}
+Result<std::string> instanceTable(const World& world, const std::string& format) {
+    try {
+        return instanceTableImpl(world, format);
+    } catch (const std::exception& e) {
+        return makeError(std::string("cannot write the instance table: ") + e.what());
+    }
+}
+
+namespace {
+Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions& o, LevelExportStats* stats) {
     const auto t0 = std::chrono::steady_clock::now();
     const Scene& scene = world.evaluated();
     const InstanceTable& table = world.table();
@@ -416,7 +438,7 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
         const SurfaceTextures& paths = scene.terrainTextures.diffuse.empty() ? scene.assets.front().textures : scene.terrainTextures;
         const size_t row = table.terrainRow();
         MaterialSet mat = writeMaterial(w, "terrain", paths, scene, world.terrainMaps(), table.deposit[row].glossiness);
-        const int res = field->resolution(), q = std::max(1, o.terrainChunkQuads);
+        const int res = field->resolution(), q = std::clamp(o.terrainChunkQuads, 1, 254);  // 16-bit indices
         json children = json::array();
         std::map<std::pair<int, int>, int> sharedIndices;
         const int chunks = (res - 1 + q - 1) / q;
@@ -438,7 +460,8 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
 
     // The rocks: rows grouped by (layer, asset, cell); rows keep their table order within a group.
     const float size = field ? field->size() : scene.terrain.size;
-    const float cell = o.cellSize > 0.f ? o.cellSize : std::max(16.f, size / 16.f);
+    // At most 4096 cells a side (the cell index stays small whatever --cell-size asks).
+    const float cell = std::max(o.cellSize > 0.f ? o.cellSize : std::max(16.f, size / 16.f), size / 4096.f);
     const size_t rows = table.hasTerrain ? table.size() - 1 : table.size();
     struct Key {
         int layer;  // -1: hand-placed
@@ -472,10 +495,20 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
         json attrs{{"TRANSLATION", w.accessor(T.data(), n, kFloat, "VEC3")},
                    {"ROTATION", w.accessor(R.data(), n, kFloat, "VEC4")},
                    {"SCALE", w.accessor(S.data(), n, kFloat, "VEC3")}};
-        std::vector<uint8_t> preset(n);
-        for (size_t k = 0; k < n; ++k) preset[k] = uint8_t(std::clamp(table.preset[members[k]], 0, 255));
-        attrs["_PRESET"] = w.accessor(preset.data(), n, kUByte, "SCALAR");
         json constants = json::object();
+        // The preset: one for the node (its extras), or per rock an unsigned byte in a 4-byte
+        // element (vertex attributes' alignment, which instance attributes follow).
+        bool onePreset = true;
+        for (size_t k = 1; k < n && onePreset; ++k) onePreset = table.preset[members[k]] == table.preset[members[0]];
+        if (onePreset) {
+            constants["preset"] = std::clamp(table.preset[members[0]], 0, 255);
+        } else {
+            std::vector<uint8_t> preset(n * 4, 0);
+            for (size_t k = 0; k < n; ++k) preset[k * 4] = uint8_t(std::clamp(table.preset[members[k]], 0, 255));
+            const int v = w.view(preset.data(), preset.size());
+            w.doc["bufferViews"][size_t(v)]["byteStride"] = 4;
+            attrs["_PRESET"] = w.push("accessors", json{{"bufferView", v}, {"componentType", kUByte}, {"count", n}, {"type", "SCALAR"}});
+        }
         for (size_t i = 0; i < params.size(); ++i) {
             const std::string name = params.properties[i].name;
             float first[3], v[3];
@@ -566,25 +599,35 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
     w.doc["scenes"] = json::array({json{{"name", std::filesystem::path(scene.path).stem().string()}, {"nodes", sceneNodes},
                                         {"extras", json{{"scree", extras}}}}});
     w.doc["scene"] = 0;
-    w.doc["extensionsUsed"] = json::array({"EXT_mesh_gpu_instancing", "KHR_lights_punctual"});
-    // Required: a client that does not know the extension would draw every cell's rocks as one
-    // rock at the origin, which is wrong, not a fallback.
-    w.doc["extensionsRequired"] = json::array({"EXT_mesh_gpu_instancing"});
-    // The byte normals and tangents.
-    w.doc["extensionsUsed"].push_back("KHR_mesh_quantization");
-    w.doc["extensionsRequired"].push_back("KHR_mesh_quantization");
-    for (const char* k : {"cameras", "textures", "images", "samplers", "materials"})
+    // Required when used: a client that does not know EXT_mesh_gpu_instancing would draw every
+    // cell's rocks as one rock at the origin, which is wrong, not a fallback; one that does not know
+    // KHR_mesh_quantization cannot read the byte normals.
+    w.doc["extensionsUsed"] = json::array({"KHR_lights_punctual"});
+    w.doc["extensionsRequired"] = json::array();
+    for (auto [used, name] : {std::pair{st.instancedNodes > 0, "EXT_mesh_gpu_instancing"}, {!w.doc["meshes"].empty(), "KHR_mesh_quantization"}})
+        if (used) {
+            w.doc["extensionsUsed"].push_back(name);
+            w.doc["extensionsRequired"].push_back(name);
+        }
+    if (w.doc["extensionsRequired"].empty()) w.doc.erase("extensionsRequired");
+    for (const char* k : {"cameras", "textures", "images", "samplers", "materials", "meshes", "accessors", "bufferViews"})
         if (w.doc[k].empty()) w.doc.erase(k);
+    if (!w.doc.contains("textures")) w.doc.erase("samplers");
     while (w.bin.size() % 4) w.bin.push_back('\0');
     st.images = w.doc.contains("images") ? w.doc["images"].size() : 0;
     if (progressCancelled()) return makeError("cancelled");
 
     std::string out;
+    if (w.bin.size() > size_t(UINT32_MAX) - (size_t(64) << 20))
+        return makeError("the level is too large for one glTF buffer (" + std::to_string(w.bin.size() >> 20) + " MiB; glTF's limit is 4 GiB): use a larger --cell-size or fewer rocks");
+    // Names from the file system may not be UTF-8: such bytes become U+FFFD rather than an error.
+    const auto dump = [&](int indent) { return w.doc.dump(indent, ' ', false, json::error_handler_t::replace); };
+    if (w.bin.empty()) w.doc.erase("buffers");
     if (o.binary) {
-        w.doc["buffers"] = json::array({json{{"byteLength", w.bin.size()}}});
-        std::string text = w.doc.dump();
+        if (!w.bin.empty()) w.doc["buffers"] = json::array({json{{"byteLength", w.bin.size()}}});
+        std::string text = dump(-1);
         while (text.size() % 4) text.push_back(' ');
-        const uint32_t total = uint32_t(12 + 8 + text.size() + 8 + w.bin.size());
+        const uint32_t total = uint32_t(12 + 8 + text.size() + (w.bin.empty() ? 0 : 8 + w.bin.size()));
         out.reserve(total);
         auto u32 = [&](uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
         u32(0x46546C67u);  // "glTF"
@@ -593,9 +636,11 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
         u32(uint32_t(text.size()));
         u32(0x4E4F534Au);  // "JSON"
         out += text;
-        u32(uint32_t(w.bin.size()));
-        u32(0x004E4942u);  // "BIN\0"
-        out += w.bin;
+        if (!w.bin.empty()) {
+            u32(uint32_t(w.bin.size()));
+            u32(0x004E4942u);  // "BIN\0"
+            out += w.bin;
+        }
     } else {
         static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
         std::string uri = "data:application/octet-stream;base64,";
@@ -609,8 +654,8 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
             uri += i + 1 < w.bin.size() ? b64[(v >> 6) & 63] : '=';
             uri += i + 2 < w.bin.size() ? b64[v & 63] : '=';
         }
-        w.doc["buffers"] = json::array({json{{"byteLength", w.bin.size()}, {"uri", std::move(uri)}}});
-        out = w.doc.dump(1);
+        if (!w.bin.empty()) w.doc["buffers"] = json::array({json{{"byteLength", w.bin.size()}, {"uri", std::move(uri)}}});
+        out = dump(1);
     }
     reportProgress(1.f);
     st.bytes = out.size();
@@ -619,7 +664,7 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
     return out;
 }
 
-Result<std::string> instanceTable(const World& world, const std::string& format) {
+Result<std::string> instanceTableImpl(const World& world, const std::string& format) {
     if (format != "csv" && format != "json") return makeError("instance table: write csv or json, not '" + format + "'");
     const Scene& scene = world.evaluated();
     const InstanceTable& t = world.table();
@@ -644,8 +689,13 @@ Result<std::string> instanceTable(const World& world, const std::string& format)
         const std::string id = world.addressOf(r).str();
         const std::string& asset = scene.assets[t.asset[r]].name;
         if (format == "csv") {
-            // Names are [A-Za-z0-9 _-] in Scree (layers may have spaces): quoted when they have a comma.
-            auto field = [](const std::string& s) { return s.find_first_of(",\"") == std::string::npos ? s : "\"" + s + "\""; };
+            // RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
+            auto field = [](const std::string& s) {
+                if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+                std::string q = "\"";
+                for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+                return q + "\"";
+            };
             std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", p.x, p.y, p.z, q.x, q.y, q.z, q.w, s.x, s.y, s.z);
             out += field(id) + "," + field(layer) + "," + field(asset) + buf + field(preset);
             std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g\n", cov[0], dir[0], dir[1], dir[2]);
@@ -653,7 +703,7 @@ Result<std::string> instanceTable(const World& world, const std::string& format)
         } else {
             json o{{"id", id}, {"layer", layer}, {"asset", asset}, {"position", {p.x, p.y, p.z}}, {"rotation", {q.x, q.y, q.z, q.w}},
                    {"scale", {s.x, s.y, s.z}}, {"preset", preset}, {"coverage", cov[0]}, {"direction", {dir[0], dir[1], dir[2]}}};
-            out += "  " + o.dump() + (r + 1 < rows ? ",\n" : "\n");
+            out += "  " + o.dump(-1, ' ', false, json::error_handler_t::replace) + (r + 1 < rows ? ",\n" : "\n");
         }
         if ((r & 4095) == 0 && reportProgress(float(r) / float(std::max<size_t>(rows, 1)))) return makeError("cancelled");
     }
@@ -663,7 +713,6 @@ Result<std::string> instanceTable(const World& world, const std::string& format)
 
 // ---- reading an export back ------------------------------------------------------------------
 
-namespace {
 
 bool skipImages(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }
 
@@ -700,7 +749,7 @@ Result<std::vector<float>> readFloats(const tinygltf::Model& m, int index, int& 
     const size_t stride = v.byteStride ? v.byteStride : size_t(comps * csize);
     count = a.count;
     const size_t begin = v.byteOffset + a.byteOffset;
-    if (count && (begin + (count - 1) * stride + size_t(comps * csize) > b.size() || v.byteOffset + v.byteLength > b.size()))
+    if (count && (begin + (count - 1) * stride + size_t(comps * csize) > v.byteOffset + v.byteLength || v.byteOffset + v.byteLength > b.size()))
         return makeError("accessor " + std::to_string(index) + " reads past its buffer");
     std::vector<float> out(count * size_t(comps));
     for (size_t i = 0; i < count; ++i)
@@ -768,7 +817,8 @@ Status readInstancing(const tinygltf::Model& m, const std::string& name, std::ve
             const tinygltf::Accessor& a = m.accessors[size_t(index)];
             if ((key == "TRANSLATION" || key == "SCALE") && (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != kFloat))
                 return makeError(where + ": " + key + " must be float VEC3");
-            if (key == "ROTATION" && a.type != TINYGLTF_TYPE_VEC4) return makeError(where + ": ROTATION must be VEC4");
+            if (key == "ROTATION" && (a.type != TINYGLTF_TYPE_VEC4 || !(a.componentType == kFloat || (a.normalized && (a.componentType == 5120 || a.componentType == 5122)))))
+                return makeError(where + ": ROTATION must be VEC4 of floats or of normalised signed bytes or shorts");
             if (count != SIZE_MAX && n != count)
                 return makeError(where + ": " + key + " has " + std::to_string(n) + " elements, the others " + std::to_string(count));
             count = n;
@@ -807,7 +857,8 @@ Status readInstancing(const tinygltf::Model& m, const std::string& name, std::ve
                     paramConsts.push_back({p, std::move(v)});
                 }
             }
-            if (!data.count("_PRESET")) return makeError(where + ": no _PRESET attribute");
+            if (!data.count("_PRESET") && !(constants.IsObject() && constants.Has("preset")))
+                return makeError(where + ": the preset is neither an attribute (_PRESET) nor in the extras");
         }
         if (report) {
             ++report->nodes;
@@ -830,6 +881,7 @@ Status readInstancing(const tinygltf::Model& m, const std::string& name, std::ve
                 }
                 for (auto& [p, v] : paramConsts) e.params.push_back({p, v});
                 if (data.count("_PRESET")) e.params.push_back({"preset", {data["_PRESET"][i]}});
+                else if (constants.IsObject() && constants.Has("preset")) e.params.push_back({"preset", valueFloats(constants.Get("preset"))});
                 out->push_back(std::move(e));
             }
         }
@@ -845,7 +897,9 @@ Result<InstancingReport> checkLevelGltf(const std::string& bytes, const std::str
     if (!m) return makeError(m.error());
     InstancingReport r;
     if (Status s = readInstancing(*m, name, nullptr, &r); !s) return makeError(s.error());
-    if (r.nodes == 0) return makeError(name + ": no node uses EXT_mesh_gpu_instancing");
+    // A Scree export of a level without rocks has none; anything else without one is not ours.
+    const bool scree = !m->scenes.empty() && m->scenes[0].extras.Get("scree").IsObject();
+    if (r.nodes == 0 && !scree) return makeError(name + ": no node uses EXT_mesh_gpu_instancing (and it is not a Scree level export)");
     return r;
 }
 

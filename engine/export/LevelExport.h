@@ -3,9 +3,9 @@
 //
 // The glTF holds the terrain as chunk meshes; each asset's mesh once per LOD; every rock through
 // EXT_mesh_gpu_instancing, one node per (layer, asset, scatter cell) so that clients can cull;
-// per instance the deposit state as custom attributes (_COVERAGE and _PRESET always, every other
-// deposit parameter as `_NAME` when it differs within the node, else once in the node's
-// extras.scree.deposit); PBR metallic-roughness materials from the maps, so that a client without
+// per instance the deposit state as custom attributes (_COVERAGE always; the preset, _PRESET, and
+// every other deposit parameter, `_NAME`, when it differs within the node, else once in the
+// node's extras.scree.deposit); PBR metallic-roughness materials from the maps, so that a client without
 // the deposit shader shows the bare rock in place; the cameras as glTF cameras, the sun as a
 // KHR_lights_punctual light, the presets, the sky and the render settings in the scene's extras.
 // What the web page reads: docs/ARCHITECTURE.md, "Export".
@@ -24,7 +24,7 @@
 namespace scree {
 
 struct LevelExportOptions {
-    bool binary = true;         // .glb; else .gltf with the buffer and images embedded as data URIs
+    bool binary = true;         // .glb; else .gltf with its buffer (images included) embedded as a data URI
     float cellSize = 0.f;       // metres; 0: max(16 m, terrain size / 16)
     int terrainChunkQuads = 64; // quads along a terrain chunk's side
     std::string generator = "Scree scree-export";

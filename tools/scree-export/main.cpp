@@ -123,7 +123,10 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.f, 1e5f));
     app.add_option("--check", checkPath, "Check an export's EXT_mesh_gpu_instancing nodes (counts, unit quaternions, finite values, meshes)");
     app.add_flag("-q,--quiet", quiet, "No progress bar");
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
     if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
+    if (cellSize != 0.f && cellSize < 0.5f) return fail("--cell-size: at least 0.5 m (or 0: a sixteenth of the terrain)", 2);
 
     if (!checkPath.empty()) {
         Result<std::string> bytes = readTextFile(checkPath, size_t(4) << 30);
@@ -144,8 +147,6 @@ int main(int argc, char** argv) {
     if (tableOnly && instances.empty()) instances = ext.substr(1);
     if (tableOnly && "." + instances != ext) return fail(outPath + ": --instances " + instances + " writes a ." + instances + " file", 2);
 
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
     const auto t0 = std::chrono::steady_clock::now();
     Result<std::unique_ptr<World>> world = withProgress("loading", quiet, [&] { return World::load(levelPath); });
     if (gInterrupted.load()) {
@@ -175,36 +176,47 @@ int main(int argc, char** argv) {
         files.push_back({path, std::move(*table)});
     }
     LevelExportStats stats;
-    std::string glb;
-    if (!tableOnly) {
-        LevelExportOptions o;
-        o.binary = webDir.size() || ext == ".glb";
-        o.cellSize = cellSize;
-        Result<std::string> bytes = withProgress("glTF", quiet, [&] { return exportLevel(**world, o, &stats); });
-        if (gInterrupted.load()) {
-            std::fprintf(stderr, "scree-export: interrupted; nothing written\n");
-            return 130;
+    std::string glb;  // for the page
+    if (!tableOnly || !webDir.empty()) {
+        // The page wants a .glb; -o OUT.gltf its text form (a second, quick pass over the world).
+        const bool text = !outPath.empty() && ext == ".gltf";
+        for (const bool binary : {true, false}) {
+            if (binary ? webDir.empty() && text : !text) continue;
+            LevelExportOptions o;
+            o.binary = binary;
+            o.cellSize = cellSize;
+            Result<std::string> bytes = withProgress("glTF", quiet, [&] { return exportLevel(**world, o, &stats); });
+            if (gInterrupted.load()) {
+                std::fprintf(stderr, "scree-export: interrupted; nothing written\n");
+                return 130;
+            }
+            if (!bytes) return fail(levelPath + ": " + bytes.error(), 1);
+            if (!tableOnly && !outPath.empty() && binary == (ext == ".glb")) files.push_back({outPath, *bytes});
+            if (binary) glb = std::move(*bytes);
         }
-        if (!bytes) return fail(levelPath + ": " + bytes.error(), 1);
-        if (!outPath.empty()) files.push_back({outPath, *bytes});
-        glb = std::move(*bytes);
-        if (!webDir.empty() && o.binary == false) return fail("internal: the web page needs a .glb", 1);
     }
-    for (auto& [path, bytes] : files) {
-        if (Status s = writeFileAtomic(path, bytes); !s) return fail(s.error(), 1);
-        std::printf("wrote %s (%zu bytes)\n", path.c_str(), bytes.size());
-    }
+    // The page first (staged, renamed into place at the end), then the files: an interruption
+    // before the end leaves what was there.
     if (!webDir.empty()) {
         if (Status s = writeWeb(webDir, glb); !s) {
             if (gInterrupted.load()) {
-                std::fprintf(stderr, "scree-export: interrupted; the page was not written\n");
+                std::fprintf(stderr, "scree-export: interrupted; nothing written\n");
                 return 130;
             }
             return fail(s.error(), s.error().find("missing") != std::string::npos ? 2 : 1);
         }
+    }
+    for (auto& [path, bytes] : files) {
+        if (gInterrupted.load()) {
+            std::fprintf(stderr, "scree-export: interrupted; %s not written\n", path.c_str());
+            return 130;
+        }
+        if (Status s = writeFileAtomic(path, bytes); !s) return fail(s.error(), 1);
+        std::printf("wrote %s (%zu bytes)\n", path.c_str(), bytes.size());
+    }
+    if (!webDir.empty())
         std::printf("wrote %s/index.html (with level.glb, %zu bytes; serve it: cd %s && python3 -m http.server)\n", webDir.c_str(), glb.size(),
                     webDir.c_str());
-    }
     if (!tableOnly)
         std::printf("%zu instances in %zu instanced nodes, %zu meshes (%zu terrain chunks), %zu images; %.1f bytes per instance "
                     "(attributes %.1f); load %.2f s, export %.2f s, at t = %.3g s\n",
