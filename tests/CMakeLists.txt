@@ -150,4 +150,5 @@ set_tests_properties(cli_export PROPERTIES LABELS cli COST 40)
 # masks view agrees with scree-render's on >= 97 % of pixels.
 add_test(NAME web_page COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/web_page_test.sh
   $<TARGET_FILE:scree-export> $<TARGET_FILE:scree-render> ${SCREE_CONTENT_DIR}/scenes/default.json ${CMAKE_CURRENT_BINARY_DIR}/web_page)
-set_tests_properties(web_page PROPERTIES LABELS "cli;gl" COST 40 ENVIRONMENT "${GL_ENV}")
+# Chromium's CPU renderer takes both cores: alone, so the timing-sensitive tests (xinput) never share them with it.
+set_tests_properties(web_page PROPERTIES LABELS "cli;gl" COST 40 PROCESSORS 2 ENVIRONMENT "${GL_ENV}")
