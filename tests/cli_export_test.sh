@@ -9,10 +9,15 @@ source "$(dirname "$0")/cli_lib.sh"
 rm -rf "$out"; mkdir -p "$out"
 
 # [glb, gltf]
-txt=$("$export_" "$level" -o "$out/level.glb" -q); rc=$?
-[[ $rc -eq 0 && -s $out/level.glb && $txt == *"instances in"*"bytes per instance"* ]] && ok "export glb: ${txt##*$'\n'}" || bad "export glb: $rc $txt"
-txt=$("$export_" "$level" -o "$out/level.gltf" -q); rc=$?
-[[ $rc -eq 0 && -s $out/level.gltf ]] && ok "export gltf" || bad "export gltf: $rc $txt"
+# (The level loads once per run, and the tests run under the sanitizers too: few runs, each
+# writing several things.)
+txt=$("$export_" "$level" -o "$out/level.glb" --instances json -q); rc=$?
+[[ $rc -eq 0 && -s $out/level.glb && -s $out/level.instances.json && $txt == *"instances in"*"bytes per instance"* ]] \
+    && ok "export glb and a json table: ${txt##*$'\n'}" || bad "export glb: $rc $txt"
+# The .gltf, the page beside it (a .glb) and the csv table.
+txt=$("$export_" "$level" -o "$out/level.gltf" --web "$out/site" --instances csv -q); rc=$?
+[[ $rc -eq 0 && $(head -c 1 "$out/level.gltf") == "{" && $(head -c 4 "$out/site/level.glb") == "glTF" && -s $out/level.instances.csv ]] \
+    && ok "export gltf, the page and a table in one run" || bad "export gltf + --web + --instances: $rc $txt"
 for f in level.glb level.gltf; do
     v=$("$node" "$web/validate.mjs" "$out/$f" --json "$out/$f.report.json" 2>&1); rc=$?
     [[ $rc -eq 0 && $v == *": 0 errors, 0 warnings"* ]] && ok "validator $f: ${v#*: }" || bad "validator $f: $rc $v"
@@ -60,11 +65,10 @@ c=$("$export_" --check "$out/empty.glb" 2>&1); cr=$?
 [[ $rc -eq 0 && $vr -eq 0 && $v == *": 0 errors, 0 warnings"* && $cr -eq 0 && $c == *"0 instanced nodes"* ]] && ok "an empty level: valid, checked" || bad "empty level: $rc $v / $c"
 
 # [the instance table]
-txt=$("$export_" "$level" -o "$out/rocks.csv" --instances csv -q); rc=$?
-rocks=$(( $(wc -l <"$out/rocks.csv") - 1 ))
-[[ $rc -eq 0 && $(head -1 "$out/rocks.csv") == "id,layer,asset,px,py,pz,qx,qy,qz,qw,sx,sy,sz,preset,coverage,dx,dy,dz" && $rocks -gt 1000 ]] \
-    && ok "instances csv ($rocks rocks)" || bad "instances csv: $rc $txt"
-"$export_" "$level" -o "$out/both.glb" --instances json -q >/dev/null && "$python" - "$out/both.instances.json" "$rocks" <<'PY' && ok "instances json beside the glb" || bad "instances json"
+rocks=$(( $(wc -l <"$out/level.instances.csv") - 1 ))
+[[ $(head -1 "$out/level.instances.csv") == "id,layer,asset,px,py,pz,qx,qy,qz,qw,sx,sy,sz,preset,coverage,dx,dy,dz" && $rocks -gt 1000 ]] \
+    && ok "instances csv ($rocks rocks)" || bad "instances csv: $(head -2 "$out/level.instances.csv")"
+"$python" - "$out/level.instances.json" "$rocks" <<'PY' && ok "instances json beside the glb" || bad "instances json"
 import json, sys
 rows = json.load(open(sys.argv[1]))
 assert len(rows) == int(sys.argv[2]), len(rows)
@@ -89,10 +93,7 @@ sleep 0.6; kill -INT $pid; wait $pid; rc=$?
 [[ $rc -eq 130 && ! -e $out/cut.glb && ! -e $out/cut_site/level.glb ]] && ok "Ctrl+C: exit 130, nothing written" || bad "Ctrl+C: $rc $(ls -A "$out" | grep cut)"
 ls -A "$out" "$out"/cut_site 2>/dev/null | grep -q '\.tmp\|partial' && bad "a temporary file was left: $(ls -A "$out")" || ok "no temporary file left"
 
-# [--web with the other outputs]: a .gltf beside the page is text, a table beside a new folder.
-txt=$("$export_" "$level" --web "$out/site" -o "$out/beside.gltf" --instances csv -q); rc=$?
-[[ $rc -eq 0 && $(head -c 1 "$out/beside.gltf") == "{" && $(head -c 4 "$out/site/level.glb") == "glTF" && -s $out/beside.instances.csv ]] \
-    && ok "--web with -o .gltf and a table" || bad "--web with -o .gltf: $rc $txt"
+# [--web with a table only]: the page still gets its glb, into a new folder.
 txt=$("$export_" "$level" --web "$out/site2" -o "$out/only.csv" -q); rc=$?
 [[ $rc -eq 0 && $(stat -c %s "$out/site2/level.glb") -gt 1000000 && -s $out/only.csv ]] && ok "--web with -o .csv" || bad "--web with -o .csv: $rc $txt"
 
@@ -106,6 +107,6 @@ run "check junk" 2 "error: $out/junk.glb: not a glTF (neither a GLB nor JSON)" -
 printf '{"asset": {"version": "2.0"}, "scenes": [{"nodes": []}]}' >"$out/plain.gltf"
 run "check no instancing" 2 "error: $out/plain.gltf: no node uses EXT_mesh_gpu_instancing (and it is not a Scree level export)" -- "$export_" --check "$out/plain.gltf"
 run "cell size" 2 "error: --cell-size: at least 0.5 m (or 0: a sixteenth of the terrain)" -- "$export_" "$level" -o "$out/x.glb" --cell-size 0.001
-run "unwritable" 1 "error: /proc/level.glb: cannot create a file in its folder (No such file or directory)" -- "$export_" "$level" -o /proc/level.glb -q
+run "unwritable" 1 "error: /proc/level.glb: cannot create a file in its folder (No such file or directory)" -- "$export_" "$out/placed.json" -o /proc/level.glb -q
 
 [[ $fails -eq 0 ]] && echo "cli_export: all passed" || { echo "cli_export: $fails failed"; exit 1; }
