@@ -59,7 +59,7 @@ target_compile_definitions(scree_render PRIVATE SCREE_SHADER_DIR="${SCREE_SHADER
 scree_module(bake SOURCES bake/Bake.cpp bake/BakeJob.cpp DEPS asset PRIVATE OpenVDB::openvdb TBB::tbb nlohmann_json::nlohmann_json)
 
 # The level out: glTF with EXT_mesh_gpu_instancing, the instance table, the check of an export.
-scree_module(export SOURCES export/LevelExport.cpp DEPS world PRIVATE nlohmann_json::nlohmann_json)
+scree_module(export SOURCES export/LevelExport.cpp export/ExportCommon.cpp export/InstanceTable.cpp export/ExportRead.cpp DEPS world PRIVATE nlohmann_json::nlohmann_json)
 
 # Everything, for the tools and tests that use the whole engine.
 add_library(scree_engine INTERFACE)

@@ -1,11 +1,5 @@
 #include "export/LevelExport.h"
 
-#include <tiny_gltf.h>
-
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb/stb_image_write.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +18,7 @@
 #include "asset/Image.h"
 #include "core/FileIO.h"
 #include "core/Progress.h"
+#include "export/ExportCommon.h"
 #include "scene/DepositResolution.h"
 
 namespace scree {
@@ -34,40 +29,9 @@ using json = nlohmann::json;
 constexpr int kFloat = 5126, kUShort = 5123, kUInt = 5125, kUByte = 5121;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 
-// ---- the deposit parameters as numbers ---------------------------------------------------
-
-int componentsOf(PropType t) {
-    switch (t) {
-        case PropType::Vec2: return 2;
-        case PropType::Vec3:
-        case PropType::Color:
-        case PropType::Direction: return 3;
-        default: return 1;
-    }
-}
-
-// Parameter i of `p` as floats (profile as a float; the direction normalised, as the shader reads it).
-int paramValues(size_t i, const DepositParams& p, float out[3]) {
-    const Property& prop = depositProperties().properties[i];
-    void* at = prop.field(const_cast<DepositParams*>(&p));
-    const int n = componentsOf(prop.type);
-    if (prop.type == PropType::Int || prop.type == PropType::Enum) {
-        out[0] = float(*static_cast<const int*>(at));
-    } else {
-        std::memcpy(out, at, sizeof(float) * size_t(n));
-        if (prop.type == PropType::Direction) {
-            // Unit, exactly as the renderer uploads it (render/InstanceLayout.cpp).
-            glm::vec3 d(out[0], out[1], out[2]);
-            d = glm::length(d) > 1e-6f ? glm::normalize(d) : glm::vec3(0.f, 1.f, 0.f);
-            out[0] = d.x, out[1] = d.y, out[2] = d.z;
-        }
-    }
-    return n;
-}
-
 json paramJson(size_t i, const DepositParams& p) {
     float v[3];
-    const int n = paramValues(i, p, v);
+    const int n = exportParamValues(i, p, v);
     const Property& prop = depositProperties().properties[i];
     if (prop.type == PropType::Int || prop.type == PropType::Enum) return int(v[0]);
     if (n == 1) return double(v[0]);
@@ -83,41 +47,6 @@ json allParamsJson(const DepositParams& p) {
 }
 
 json vec3Json(const glm::vec3& v) { return json::array({double(v.x), double(v.y), double(v.z)}); }
-
-// ---- images -----------------------------------------------------------------------------
-
-void pngWrite(void* context, void* data, int size) { static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size)); }
-
-std::string encodePng(const Image& img) {
-    std::vector<uint8_t> bytes(img.pixels.size());
-    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = uint8_t(std::lround(std::clamp(img.pixels[i], 0.f, 1.f) * 255.f));
-    std::string out;
-    stbi_write_png_to_func(pngWrite, &out, img.width, img.height, img.channels, bytes.data(), img.width * img.channels);
-    return out;
-}
-
-// The file's own bytes when it is a PNG or a JPEG (what the renderer loaded: exact, and no
-// re-encoding); else the image as a PNG.
-std::pair<std::string, const char*> imageBytes(const std::string& path, const Image& img) {
-    if (!path.empty()) {
-        Result<std::string> bytes = readTextFile(path, size_t(256) << 20);
-        if (bytes && bytes->size() > 8) {
-            if (bytes->compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return {std::move(*bytes), "image/png"};
-            if (uint8_t((*bytes)[0]) == 0xFF && uint8_t((*bytes)[1]) == 0xD8) return {std::move(*bytes), "image/jpeg"};
-        }
-    }
-    return {encodePng(img), "image/png"};
-}
-
-// A PNG file's width and height from its header; (0, 0) when it is not a readable PNG.
-glm::ivec2 pngSize(const std::string& path) {
-    if (path.empty()) return glm::ivec2(0);
-    std::ifstream in(path, std::ios::binary);
-    unsigned char h[24] = {};
-    if (!in.read(reinterpret_cast<char*>(h), 24) || std::memcmp(h, "\x89PNG\r\n\x1a\n", 8) != 0) return glm::ivec2(0);
-    auto be = [&](int at) { return int((uint32_t(h[at]) << 24) | (uint32_t(h[at + 1]) << 16) | (uint32_t(h[at + 2]) << 8) | h[at + 3]); };
-    return glm::ivec2(be(16), be(20));
-}
 
 // ---- the glTF being written ----------------------------------------------------------------
 
@@ -168,7 +97,7 @@ struct Writer {
             auto it = imageOfPath.find(key);
             if (it != imageOfPath.end()) return push("textures", json{{"sampler", 0}, {"source", it->second}});
         }
-        auto [bytes, mime] = imageBytes(path, img);
+        auto [bytes, mime] = exportImageBytes(path, img);
         const int v = view(bytes.data(), bytes.size());
         json im{{"bufferView", v}, {"mimeType", mime}};
         if (!path.empty()) im["name"] = std::filesystem::path(path).filename().string();
@@ -310,35 +239,12 @@ glm::quat lookRotation(glm::vec3 forward, glm::vec3 up) {
 
 json quatJson(const glm::quat& q) { return json::array({double(q.x), double(q.y), double(q.z), double(q.w)}); }
 
-// T, R, S of a row's world matrix (no shear: Scree composes T * R * S); a mirrored one keeps its
-// mirror in the scale's x.
-void decompose(const glm::mat4& m, glm::vec3& t, glm::quat& r, glm::vec3& s) {
-    t = glm::vec3(m[3]);
-    s = glm::vec3(glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2])));
-    if (glm::determinant(glm::mat3(m)) < 0.f) s.x = -s.x;
-    glm::mat3 rot(glm::vec3(m[0]) / (s.x != 0.f ? s.x : 1.f), glm::vec3(m[1]) / (s.y != 0.f ? s.y : 1.f),
-                  glm::vec3(m[2]) / (s.z != 0.f ? s.z : 1.f));
-    r = glm::normalize(glm::quat_cast(rot));
-    if (r.w < 0.f) r = -r;
-}
-
-size_t rocksIn(const InstanceTable& t) { return t.hasTerrain ? t.size() - 1 : t.size(); }
-
-std::string upper(std::string s) {
-    for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
-    return s;
-}
 
 }  // namespace
 
-std::string depositAttributeName(const std::string& param) {
-    if (param == "direction") return "_DEPOSIT_DIRECTION";
-    return "_" + upper(param);
-}
 
 namespace {
 Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions& o, LevelExportStats* stats);
-Result<std::string> instanceTableImpl(const World& world, const std::string& format);
 }  // namespace
 
 // Whatever a library throws (memory, JSON) becomes an error, not an abort.
@@ -347,13 +253,6 @@ Result<std::string> exportLevel(const World& world, const LevelExportOptions& o,
         return exportLevelImpl(world, o, stats);
     } catch (const std::exception& e) {
         return makeError(std::string("cannot write the glTF: ") + e.what());
-    }
-}
-Result<std::string> instanceTable(const World& world, const std::string& format) {
-    try {
-        return instanceTableImpl(world, format);
-    } catch (const std::exception& e) {
-        return makeError(std::string("cannot write the instance table: ") + e.what());
     }
 }
 
@@ -376,7 +275,7 @@ Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions
         const AssetDesc& desc = scene.assets[a];
         const RockAsset& rock = world.rock(a);
         // An asset no rock draws is listed (indices stay the scene's) but not written.
-        if (std::find(table.asset.begin(), table.asset.begin() + long(rocksIn(table)), uint16_t(a)) == table.asset.begin() + long(rocksIn(table))) {
+        if (std::find(table.asset.begin(), table.asset.begin() + long(exportRockRows(table)), uint16_t(a)) == table.asset.begin() + long(exportRockRows(table))) {
             assetsJson.push_back(json{{"name", desc.name}, {"lods", json::array()}, {"radius", double(rock.radius)}, {"textures", json::object()}});
             continue;
         }
@@ -409,8 +308,8 @@ Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions
             auto file = [&](const std::string& f) { return f.empty() ? std::string() : preset.resolve(f); };
             // The files when they are PNGs of the size the renderer uses (the page packs them into
             // one RGBA texture, as the renderer does); else the loaded maps, split.
-            const bool split = pngSize(file(preset.textures.diffuse)) != glm::ivec2(ds.width, ds.height) ||
-                               pngSize(file(preset.textures.specular)) != glm::ivec2(ds.width, ds.height);
+            const bool split = exportPngSize(file(preset.textures.diffuse)) != glm::ivec2(ds.width, ds.height) ||
+                               exportPngSize(file(preset.textures.specular)) != glm::ivec2(ds.width, ds.height);
             if (split && ds.channels >= 4)
                 for (int y = 0; y < ds.height; ++y)
                     for (int x = 0; x < ds.width; ++x) {
@@ -486,7 +385,7 @@ Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions
         for (size_t k = 0; k < n; ++k) {
             glm::vec3 t, s;
             glm::quat q;
-            decompose(table.model[members[k]], t, q, s);
+            exportDecompose(table.model[members[k]], t, q, s);
             std::memcpy(&T[k * 3], &t, 12);
             R[k * 4] = q.x, R[k * 4 + 1] = q.y, R[k * 4 + 2] = q.z, R[k * 4 + 3] = q.w;
             std::memcpy(&S[k * 3], &s, 12);
@@ -512,10 +411,10 @@ Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions
         for (size_t i = 0; i < params.size(); ++i) {
             const std::string name = params.properties[i].name;
             float first[3], v[3];
-            const int c = paramValues(i, table.deposit[members[0]], first);
+            const int c = exportParamValues(i, table.deposit[members[0]], first);
             bool same = name != "coverage";
             for (size_t k = 1; k < n && same; ++k) {
-                paramValues(i, table.deposit[members[k]], v);
+                exportParamValues(i, table.deposit[members[k]], v);
                 same = std::memcmp(first, v, sizeof(float) * size_t(c)) == 0;
             }
             if (same) {
@@ -523,7 +422,7 @@ Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions
                 continue;
             }
             f.resize(n * size_t(c));
-            for (size_t k = 0; k < n; ++k) paramValues(i, table.deposit[members[k]], &f[k * size_t(c)]);
+            for (size_t k = 0; k < n; ++k) exportParamValues(i, table.deposit[members[k]], &f[k * size_t(c)]);
             attrs[depositAttributeName(name)] = w.accessor(f.data(), n, kFloat, c == 1 ? "SCALAR" : c == 2 ? "VEC2" : "VEC3");
         }
         st.instanceBytes += w.bin.size() - before;
@@ -664,251 +563,5 @@ Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions
     return out;
 }
 
-Result<std::string> instanceTableImpl(const World& world, const std::string& format) {
-    if (format != "csv" && format != "json") return makeError("instance table: write csv or json, not '" + format + "'");
-    const Scene& scene = world.evaluated();
-    const InstanceTable& t = world.table();
-    const size_t rows = t.hasTerrain ? t.size() - 1 : t.size();
-    const size_t coverage = size_t(depositProperties().indexOf("coverage")), direction = size_t(depositProperties().indexOf("direction"));
-    std::string out;
-    if (format == "csv") out = "id,layer,asset,px,py,pz,qx,qy,qz,qw,sx,sy,sz,preset,coverage,dx,dy,dz\n";
-    else out = "[\n";
-    char buf[512];
-    for (size_t r = 0; r < rows; ++r) {
-        std::string layer;
-        if (r >= t.placed)
-            for (size_t l = 0; l + 1 < t.layerBegin.size(); ++l)
-                if (r >= t.layerBegin[l] && r < t.layerBegin[l + 1]) layer = scene.layers[l].name;
-        glm::vec3 p, s;
-        glm::quat q;
-        decompose(t.model[r], p, q, s);
-        float cov[3], dir[3];
-        paramValues(coverage, t.deposit[r], cov);
-        paramValues(direction, t.deposit[r], dir);
-        const std::string preset = t.preset[r] >= 0 && size_t(t.preset[r]) < world.presets().size() ? world.presets().presets()[size_t(t.preset[r])].name : "";
-        const std::string id = world.addressOf(r).str();
-        const std::string& asset = scene.assets[t.asset[r]].name;
-        if (format == "csv") {
-            // RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
-            auto field = [](const std::string& s) {
-                if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-                std::string q = "\"";
-                for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-                return q + "\"";
-            };
-            std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", p.x, p.y, p.z, q.x, q.y, q.z, q.w, s.x, s.y, s.z);
-            out += field(id) + "," + field(layer) + "," + field(asset) + buf + field(preset);
-            std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.9g\n", cov[0], dir[0], dir[1], dir[2]);
-            out += buf;
-        } else {
-            json o{{"id", id}, {"layer", layer}, {"asset", asset}, {"position", {p.x, p.y, p.z}}, {"rotation", {q.x, q.y, q.z, q.w}},
-                   {"scale", {s.x, s.y, s.z}}, {"preset", preset}, {"coverage", cov[0]}, {"direction", {dir[0], dir[1], dir[2]}}};
-            out += "  " + o.dump(-1, ' ', false, json::error_handler_t::replace) + (r + 1 < rows ? ",\n" : "\n");
-        }
-        if ((r & 4095) == 0 && reportProgress(float(r) / float(std::max<size_t>(rows, 1)))) return makeError("cancelled");
-    }
-    if (format == "json") out += "]\n";
-    return out;
-}
-
-// ---- reading an export back ------------------------------------------------------------------
-
-
-bool skipImages(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }
-
-Result<tinygltf::Model> parseGltf(const std::string& bytes, const std::string& name) {
-    tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(skipImages, nullptr);
-    tinygltf::Model model;
-    std::string err, warn;
-    const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-    const size_t first = bytes.find_first_not_of(" \t\r\n");
-    if (!glb && (first == std::string::npos || bytes[first] != '{')) return makeError(name + ": not a glTF (neither a GLB nor JSON)");
-    const bool ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                      unsigned(bytes.size()), "")
-                        : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), "");
-    if (!ok) {
-        std::string e = err.empty() ? warn : err;
-        std::replace(e.begin(), e.end(), '\n', ' ');
-        return makeError(name + ": not a readable glTF (" + e + ")");
-    }
-    return model;
-}
-
-// Accessor `index` as floats (normalised integers scaled as glTF says), `comps` per element.
-Result<std::vector<float>> readFloats(const tinygltf::Model& m, int index, int& comps, size_t& count) {
-    if (index < 0 || size_t(index) >= m.accessors.size()) return makeError("accessor " + std::to_string(index) + " does not exist");
-    const tinygltf::Accessor& a = m.accessors[size_t(index)];
-    comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
-    const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-    if (comps <= 0 || csize <= 0 || a.bufferView < 0 || size_t(a.bufferView) >= m.bufferViews.size())
-        return makeError("accessor " + std::to_string(index) + " has no data");
-    const tinygltf::BufferView& v = m.bufferViews[size_t(a.bufferView)];
-    if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size()) return makeError("accessor " + std::to_string(index) + " has no buffer");
-    const std::vector<unsigned char>& b = m.buffers[size_t(v.buffer)].data;
-    const size_t stride = v.byteStride ? v.byteStride : size_t(comps * csize);
-    count = a.count;
-    const size_t begin = v.byteOffset + a.byteOffset;
-    if (count && (begin + (count - 1) * stride + size_t(comps * csize) > v.byteOffset + v.byteLength || v.byteOffset + v.byteLength > b.size()))
-        return makeError("accessor " + std::to_string(index) + " reads past its buffer");
-    std::vector<float> out(count * size_t(comps));
-    for (size_t i = 0; i < count; ++i)
-        for (int c = 0; c < comps; ++c) {
-            const unsigned char* p = b.data() + begin + i * stride + size_t(c * csize);
-            float value = 0.f;
-            switch (a.componentType) {
-                case kFloat: std::memcpy(&value, p, 4); break;
-                case kUByte: value = a.normalized ? float(*p) / 255.f : float(*p); break;
-                case kUShort: {
-                    uint16_t u;
-                    std::memcpy(&u, p, 2);
-                    value = a.normalized ? float(u) / 65535.f : float(u);
-                    break;
-                }
-                case 5120: value = a.normalized ? std::max(float(int8_t(*p)) / 127.f, -1.f) : float(int8_t(*p)); break;
-                case 5122: {
-                    int16_t s;
-                    std::memcpy(&s, p, 2);
-                    value = a.normalized ? std::max(float(s) / 32767.f, -1.f) : float(s);
-                    break;
-                }
-                case kUInt: {
-                    uint32_t u;
-                    std::memcpy(&u, p, 4);
-                    value = float(u);
-                    break;
-                }
-                default: return makeError("accessor " + std::to_string(index) + " has an unknown component type");
-            }
-            out[i * size_t(comps) + size_t(c)] = value;
-        }
-    return out;
-}
-
-std::vector<float> valueFloats(const tinygltf::Value& v) {
-    std::vector<float> out;
-    if (v.IsNumber() || v.IsInt()) out.push_back(float(v.GetNumberAsDouble()));
-    else if (v.IsArray())
-        for (size_t i = 0; i < v.ArrayLen(); ++i) out.push_back(float(v.Get(int(i)).GetNumberAsDouble()));
-    return out;
-}
-
-Status readInstancing(const tinygltf::Model& m, const std::string& name, std::vector<ExportedInstance>* out, InstancingReport* report) {
-    std::set<std::string> seen;
-    for (size_t ni = 0; ni < m.nodes.size(); ++ni) {
-        const tinygltf::Node& node = m.nodes[ni];
-        auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
-        if (ext == node.extensions.end()) continue;
-        const std::string where = name + ": node " + std::to_string(ni) + " '" + node.name + "'";
-        if (node.mesh < 0 || size_t(node.mesh) >= m.meshes.size()) return makeError(where + ": instanced, but has no mesh");
-        const tinygltf::Value& attrs = ext->second.Get("attributes");
-        if (!attrs.IsObject() || attrs.Keys().empty()) return makeError(where + ": EXT_mesh_gpu_instancing without attributes");
-        size_t count = SIZE_MAX;
-        std::map<std::string, std::vector<float>> data;
-        std::map<std::string, int> comps;
-        for (const std::string& key : attrs.Keys()) {
-            const bool builtin = key == "TRANSLATION" || key == "ROTATION" || key == "SCALE";
-            if (!builtin && key.rfind('_', 0) != 0) return makeError(where + ": attribute " + key + " is neither TRS nor custom (_NAME)");
-            const int index = attrs.Get(key).GetNumberAsInt();
-            int c = 0;
-            size_t n = 0;
-            Result<std::vector<float>> v = readFloats(m, index, c, n);
-            if (!v) return makeError(where + ": " + key + ": " + v.error());
-            const tinygltf::Accessor& a = m.accessors[size_t(index)];
-            if ((key == "TRANSLATION" || key == "SCALE") && (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != kFloat))
-                return makeError(where + ": " + key + " must be float VEC3");
-            if (key == "ROTATION" && (a.type != TINYGLTF_TYPE_VEC4 || !(a.componentType == kFloat || (a.normalized && (a.componentType == 5120 || a.componentType == 5122)))))
-                return makeError(where + ": ROTATION must be VEC4 of floats or of normalised signed bytes or shorts");
-            if (count != SIZE_MAX && n != count)
-                return makeError(where + ": " + key + " has " + std::to_string(n) + " elements, the others " + std::to_string(count));
-            count = n;
-            for (float x : *v)
-                if (!std::isfinite(x)) return makeError(where + ": " + key + " has a value that is not finite");
-            if (key == "ROTATION")
-                for (size_t i = 0; i < n; ++i) {
-                    const float* q = &(*v)[i * 4];
-                    const float l = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-                    if (std::abs(l - 1.f) > (a.componentType == kFloat ? 1e-5f : 2e-3f))
-                        return makeError(where + ": ROTATION " + std::to_string(i) + " is not a unit quaternion (length " + std::to_string(l) + ")");
-                }
-            data[key] = std::move(*v);
-            comps[key] = c;
-            seen.insert(key);
-        }
-        if (count == 0) return makeError(where + ": no instances");
-        // Scree's own layout: every deposit parameter once, as an attribute or in the extras.
-        const tinygltf::Value& scree = node.extras.Get("scree");
-        const tinygltf::Value& constants = scree.Get("deposit");
-        std::vector<std::pair<std::string, const std::vector<float>*>> paramAttrs;
-        std::vector<std::pair<std::string, std::vector<float>>> paramConsts;
-        if (scree.IsObject()) {
-            for (size_t i = 0; i < depositProperties().size(); ++i) {
-                const std::string p = depositProperties().properties[i].name;
-                const std::string attr = depositAttributeName(p);
-                const bool isAttr = data.count(attr) > 0, isConst = constants.IsObject() && constants.Has(p);
-                if (isAttr == isConst)
-                    return makeError(where + ": deposit parameter " + p + (isAttr ? " is both an attribute and a constant" : " is missing"));
-                const int want = componentsOf(depositProperties().properties[i].type);
-                if (isAttr && comps[attr] != want) return makeError(where + ": " + attr + " has " + std::to_string(comps[attr]) + " components, not " + std::to_string(want));
-                if (isAttr) paramAttrs.push_back({p, &data[attr]});
-                else {
-                    std::vector<float> v = valueFloats(constants.Get(p));
-                    if (int(v.size()) != want) return makeError(where + ": extras deposit " + p + " has " + std::to_string(v.size()) + " values, not " + std::to_string(want));
-                    paramConsts.push_back({p, std::move(v)});
-                }
-            }
-            if (!data.count("_PRESET") && !(constants.IsObject() && constants.Has("preset")))
-                return makeError(where + ": the preset is neither an attribute (_PRESET) nor in the extras");
-        }
-        if (report) {
-            ++report->nodes;
-            report->instances += count;
-        }
-        if (out) {
-            const std::vector<float> one{1.f, 1.f, 1.f}, zero{0.f, 0.f, 0.f}, idq{0.f, 0.f, 0.f, 1.f};
-            for (size_t i = 0; i < count; ++i) {
-                ExportedInstance e;
-                e.node = int(ni);
-                const std::vector<float>& t = data.count("TRANSLATION") ? data["TRANSLATION"] : zero;
-                const std::vector<float>& r = data.count("ROTATION") ? data["ROTATION"] : idq;
-                const std::vector<float>& s = data.count("SCALE") ? data["SCALE"] : one;
-                const size_t ti = data.count("TRANSLATION") ? i : 0, ri = data.count("ROTATION") ? i : 0, si = data.count("SCALE") ? i : 0;
-                for (int c = 0; c < 3; ++c) e.translation[c] = t[ti * 3 + size_t(c)], e.scale[c] = s[si * 3 + size_t(c)];
-                for (int c = 0; c < 4; ++c) e.rotation[c] = r[ri * 4 + size_t(c)];
-                for (auto& [p, v] : paramAttrs) {
-                    const size_t c = v->size() / count;
-                    e.params.push_back({p, std::vector<float>(v->begin() + long(i * c), v->begin() + long((i + 1) * c))});
-                }
-                for (auto& [p, v] : paramConsts) e.params.push_back({p, v});
-                if (data.count("_PRESET")) e.params.push_back({"preset", {data["_PRESET"][i]}});
-                else if (constants.IsObject() && constants.Has("preset")) e.params.push_back({"preset", valueFloats(constants.Get("preset"))});
-                out->push_back(std::move(e));
-            }
-        }
-    }
-    if (report) report->attributes.assign(seen.begin(), seen.end());
-    return okStatus();
-}
-
 }  // namespace
-
-Result<InstancingReport> checkLevelGltf(const std::string& bytes, const std::string& name) {
-    Result<tinygltf::Model> m = parseGltf(bytes, name);
-    if (!m) return makeError(m.error());
-    InstancingReport r;
-    if (Status s = readInstancing(*m, name, nullptr, &r); !s) return makeError(s.error());
-    // A Scree export of a level without rocks has none; anything else without one is not ours.
-    const bool scree = !m->scenes.empty() && m->scenes[0].extras.Get("scree").IsObject();
-    if (r.nodes == 0 && !scree) return makeError(name + ": no node uses EXT_mesh_gpu_instancing (and it is not a Scree level export)");
-    return r;
-}
-
-Result<std::vector<ExportedInstance>> readExportedInstances(const std::string& bytes, const std::string& name) {
-    Result<tinygltf::Model> m = parseGltf(bytes, name);
-    if (!m) return makeError(m.error());
-    std::vector<ExportedInstance> out;
-    if (Status s = readInstancing(*m, name, &out, nullptr); !s) return makeError(s.error());
-    return out;
-}
-
 }  // namespace scree
