@@ -35,14 +35,12 @@ else
 fi
 
 # [a level without terrain: three hand-placed rocks, one scaled unevenly, one with its own deposit]
-"$python" - "$level" "$out/placed.json" <<'PY'
-import json, os, sys
-src, dest = sys.argv[1:]
-d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
-fix = lambda p: os.path.normpath(os.path.join(base, p))
-for a in d["assets"]:
-    a["mesh"] = fix(a["mesh"])
-    for k in a["textures"]: a["textures"][k] = fix(a["textures"][k])
+"$python" - "$level" "$out/placed.json" "$(dirname "$0")/../tools" <<'PY'
+import json, sys
+src, dest, tools = sys.argv[1:]
+sys.path.insert(0, tools)
+from level_paths import load_absolute
+d = load_absolute(src)
 del d["terrain"]; d["layers"] = []; d.pop("timeline", None)
 d["instances"] = [
     {"id": 1, "position": [0, 0, 0]},

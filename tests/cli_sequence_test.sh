@@ -11,17 +11,12 @@ same() { cmp -s "$2" "$3" && ok "$1" || bad "$1: $2 and $3 differ"; }
 
 # A quick copy of the default scene (little erosion, a small terrain), paths made absolute.
 quick=$out/quick.json
-python3 - "$scene" "$quick" <<'PY'
-import json, os, sys
-src, dest = sys.argv[1:]
-d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
-fix = lambda p: os.path.normpath(os.path.join(base, p))
-for a in d["assets"]:
-    a["mesh"] = fix(a["mesh"])
-for g in [a["textures"] for a in d["assets"]] + [d["terrain"]["textures"]]:
-    for k in g: g[k] = fix(g[k])
-for l in d["layers"]:
-    if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])
+python3 - "$scene" "$quick" "$(dirname "$0")/../tools" <<'PY'
+import json, sys
+src, dest, tools = sys.argv[1:]
+sys.path.insert(0, tools)
+from level_paths import load_absolute
+d = load_absolute(src)
 d["terrain"]["erosion"]["droplets"] = 2000
 d["terrain"]["resolution"] = 129
 json.dump(d, open(dest, "w"), indent=1)

@@ -11,18 +11,12 @@ ok() { echo "ok   $1"; }
 bad() { echo "FAIL $1"; fails=$((fails+1)); }
 
 import_scene() {  # block.json dest.json
-"$python" - "$scene" "$1" "$2" <<'PY'
-import json, os, sys
-scene, block, dest = sys.argv[1:]
-d = json.load(open(scene)); b = json.load(open(block))
-base = os.path.dirname(os.path.abspath(scene))
-fix = lambda p: os.path.normpath(os.path.join(base, p))
-for a in d["assets"]:
-    a["mesh"] = fix(a["mesh"])
-for group in [a["textures"] for a in d["assets"]] + [d["terrain"]["textures"]]:
-    for k in group: group[k] = fix(group[k])
-for l in d.get("layers", []):
-    if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])
+"$python" - "$scene" "$1" "$2" "$(dirname "$0")/../tools" <<'PY'
+import json, sys
+scene, block, dest, tools = sys.argv[1:]
+sys.path.insert(0, tools)
+from level_paths import load_absolute
+d = load_absolute(scene); b = json.load(open(block))
 t = d["terrain"]
 for k in ("size", "resolution", "erosion"): t.pop(k, None)   # the heightmap is already eroded
 t["heightmap"] = b["heightmap"]

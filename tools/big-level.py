@@ -16,21 +16,10 @@ if len(sys.argv) != 3:
     sys.exit("usage: tools/big-level.py N OUT.json")
 n, out = int(sys.argv[1]), sys.argv[2]
 here = os.path.dirname(os.path.abspath(__file__))
-src = os.path.join(here, "..", "content", "scenes", "default.json")
-scene = json.load(open(src))
-base = os.path.dirname(os.path.abspath(src))
+sys.path.insert(0, here)
+from level_paths import load_absolute  # noqa: E402
 
-
-def absolute(node):
-    """Every relative file path in the scene, resolved against the default level's folder."""
-    if isinstance(node, dict):
-        return {k: (os.path.normpath(os.path.join(base, v)) if isinstance(v, str) and (v.startswith("../") or v.endswith((".png", ".obj", ".gltf", ".glb"))) and not os.path.isabs(v) else absolute(v)) for k, v in node.items()}
-    if isinstance(node, list):
-        return [absolute(v) for v in node]
-    return node
-
-
-scene = absolute(scene)
+scene = load_absolute(os.path.join(here, "..", "content", "scenes", "default.json"))
 spacing = 0.5
 # Room for N rocks: the Poisson candidates of a square of side s at this spacing are about
 # 0.7 (s / spacing)^2; ask for 1.5 N of them.

@@ -13,18 +13,12 @@ trap 'rm -rf "$tmp"' EXIT
 # The presets on the level without its timeline (its tracks key the scene's deposit direction,
 # which would override each preset's own).
 python3 - "$scene" "$tmp/still.json" <<'PY'
-import json, os, sys
-src, dest = sys.argv[1:]
-d = json.load(open(src)); base = os.path.dirname(os.path.abspath(src))
-fix = lambda p: os.path.normpath(os.path.join(base, p))
-for a in d["assets"]:
-    a["mesh"] = fix(a["mesh"])
-    for k in a["textures"]: a["textures"][k] = fix(a["textures"][k])
-for k in d["terrain"]["textures"]: d["terrain"]["textures"][k] = fix(d["terrain"]["textures"][k])
-for l in d["layers"]:
-    if "density_mask" in l: l["density_mask"] = fix(l["density_mask"])
+import json, sys
+sys.path.insert(0, "tools")
+from level_paths import load_absolute
+d = load_absolute(sys.argv[1])
 d.pop("timeline", None)
-json.dump(d, open(dest, "w"), indent=1)
+json.dump(d, open(sys.argv[2], "w"), indent=1)
 PY
 for p in snow moss sand dust; do "$render" "$tmp/still.json" -o "$tmp/p_$p.png" --camera close --preset $p --size 480x270 >/dev/null; done
 oiiotool "$tmp/p_snow.png" "$tmp/p_moss.png" "$tmp/p_sand.png" "$tmp/p_dust.png" --mosaic 2x2 -d uint8 -o docs/presets.png
