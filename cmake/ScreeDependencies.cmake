@@ -35,6 +35,8 @@ find_package(glfw3 REQUIRED)
 if(SCREE_BUILD_EDITOR AND EXISTS ${CMAKE_SOURCE_DIR}/editor/CMakeLists.txt)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 endif()
+# meshoptimizer: the rocks' simplified LODs below the coarsest subdivision (asset/LodChain.cpp).
+find_package(meshoptimizer REQUIRED)
 # TBB (installed with OpenVDB): the scatter's and the world's parallel loops.
 find_package(TBB REQUIRED)
 

@@ -29,8 +29,8 @@ scree_module(core SOURCES core/Log.cpp core/Progress.cpp core/Noise.cpp core/Fil
 target_link_libraries(scree_core PUBLIC glm::glm Threads::Threads)
 
 scree_module(asset SOURCES asset/Mesh.cpp asset/ObjImport.cpp asset/GltfImport.cpp asset/MeshImport.cpp asset/Polygon.cpp asset/UvAtlas.cpp asset/TinyGltfImpl.cpp asset/MeshInfo.cpp asset/MeshExport.cpp
-  asset/Subdivision.cpp asset/Image.cpp asset/UvRaster.cpp
-  DEPS core PRIVATE Scree::OpenSubdiv Scree::OpenImageIO nlohmann_json::nlohmann_json)
+  asset/Subdivision.cpp asset/Image.cpp asset/UvRaster.cpp asset/LodChain.cpp
+  DEPS core PRIVATE Scree::OpenSubdiv Scree::OpenImageIO nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 set(SCREE_TINYGLTF_DEFS TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE CACHE INTERNAL "")
 target_compile_definitions(scree_asset PUBLIC ${SCREE_TINYGLTF_DEFS})
 

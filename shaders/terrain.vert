@@ -2,8 +2,9 @@
 // (64 quads a side at LOD 0, half as many per LOD step) drawn instanced, one draw per LOD; a
 // chunk's first post and post stride come from the Chunks buffer. Heights are fetched exactly at
 // the posts; the normal and tangent come from the neighbouring posts at full resolution, as
-// Heightfield::buildMesh computes them. Patch-edge "skirt" vertices hang below the edge so that
-// a coarser neighbour never opens a crack. DEPTH_ONLY: the sun shadow and shelter passes.
+// Heightfield::buildMesh computes them. Patch-edge "skirt" vertices hang below the edge (as deep
+// as the chunk's and its neighbours' errors: the renderer's Chunks.w) so that a coarser neighbour
+// never opens a crack. DEPTH_ONLY: the sun shadow and shelter passes.
 #define SCREE_VERTEX
 #include "common.glsl"
 #include "varyings.glsl"
@@ -11,14 +12,14 @@
 layout(location = 0) in vec3 aGrid;  // xy: post offset within the patch (in LOD steps), z: 1 on the skirt
 
 layout(std430, binding = 3) readonly buffer Chunks {
-    ivec4 chunks[];  // xy: first post, z: post stride (1 << lod), w: unused
+    ivec4 chunks[];  // xy: first post, z: post stride (1 << lod), w: skirt depth in metres (float bits)
 };
 layout(binding = 10) uniform sampler2D uHeights;  // R32F, one texel per post
 
 uniform int uChunkBase;
 uniform int uTerrainInstance;  // index of the terrain's block in Instances
 uniform int uResolution;       // posts per side
-uniform vec4 uTerrain;         // x: world x (= z) of post 0, y: post spacing, z: skirt depth per stride, w: texture tiling
+uniform vec4 uTerrain;         // x: world x (= z) of post 0, y: post spacing, z: unused, w: texture tiling
 
 uniform mat4 uDepthViewProj;  // DEPTH_ONLY
 
@@ -36,7 +37,7 @@ void main() {
     vec3 n = normalize(vec3(-(hr - hl), 2.0 * s, -(hu - hd)));
     vec3 t = vec3(1.0, (hr - hl) / (2.0 * s), 0.0);
     t = normalize(t - n * dot(n, t));
-    vec3 world = vec3(uTerrain.x + float(post.x) * s, h - aGrid.z * uTerrain.z * float(c.z), uTerrain.x + float(post.y) * s);
+    vec3 world = vec3(uTerrain.x + float(post.x) * s, h - aGrid.z * intBitsToFloat(c.w), uTerrain.x + float(post.y) * s);
 #if defined(DEPTH_ONLY)
     gl_Position = uDepthViewProj * vec4(world, 1.0);
 #elif defined(PICK)

@@ -212,10 +212,12 @@ TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
         Camera low{"low", {-25.f, p.world->terrain()->height(-25.f, 25.f) + 2.f, 25.f}, {0.f, 0.f, 0.f}, 50.f};
         ASSERT_TRUE(p.render(low, {.width = 96, .height = 96, .samples = 1, .lodScale = 10.f}));
         const FrameStats& st = p.renderer->lastStats();
-        for (size_t lod : st.lodInstances) EXPECT_GT(lod, 0u) << st.lodInstances[0] << " " << st.lodInstances[1] << " " << st.lodInstances[2];
+        int used = 0;
+        for (size_t lod : st.lodInstances) used += lod > 0;
+        EXPECT_GE(used, 3) << "LODs in use";
         EXPECT_GT(st.culled, 0u);
         EXPECT_GT(st.instances, size_t(n) / 10);
-        EXPECT_LE(st.drawCalls, 2 * (kTerrainLodCount + 3));
+        EXPECT_LE(st.drawCalls, 2 * (kTerrainLodCount + kMaxRockLods));
         if (draws < 0) draws = st.drawCalls;
         EXPECT_EQ(st.drawCalls, draws);
     }
@@ -241,7 +243,7 @@ TEST_F(GL, FrustumCullingNeverRemovesAVisibleRock) {
     EXPECT_EQ(p.renderer->lastStats().terrainChunks, 0u);
 }
 
-TEST_F(GL, LodFollowsProjectedSize) {
+TEST_F(GL, LodFollowsProjectedError) {
     Scene s = scatteredScene(10);
     s.layers.clear();
     for (float z : {1.f, -60.f}) {  // one rock near the camera, one far away
@@ -255,9 +257,19 @@ TEST_F(GL, LodFollowsProjectedSize) {
     Camera cam{"c", {0.f, 1.f, 4.f}, {0.f, 0.f, -10.f}, 50.f};
     ASSERT_TRUE(p.render(cam, {.width = 256, .height = 256, .samples = 1}));
     const FrameStats& st = p.renderer->lastStats();
-    EXPECT_EQ(st.lodInstances[0], 1u);
-    EXPECT_EQ(st.lodInstances[2], 1u);
+    // The near rock (about 200 px across) at a subdivision level, the far one (a few pixels) at
+    // one of the simplified levels; a budget 100 times smaller takes the near one to the finest.
+    int nearLod = -1, farLod = -1;
+    for (int l = 0; l < kMaxRockLods; ++l)
+        if (st.lodInstances[l]) (nearLod < 0 ? nearLod : farLod) = l;
+    EXPECT_GE(nearLod, 0);
+    EXPECT_LT(nearLod, p.world->rock().subdivisionLods - 1);
+    EXPECT_GE(farLod, p.world->rock().subdivisionLods);
     EXPECT_EQ(st.instances, 2u);
+    RenderOptions strict{.width = 256, .height = 256, .samples = 1};
+    strict.rockErrorPixels = 0.01f;
+    ASSERT_TRUE(p.render(cam, strict));
+    EXPECT_GE(p.renderer->lastStats().lodInstances[0], 1u);
 }
 
 TEST_F(GL, SunShadowDarkensTheGroundBehindARock) {

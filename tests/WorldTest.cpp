@@ -152,7 +152,10 @@ TEST(World, AnEditThatDoesNotChangeAnAssetsInputsNeverReloadsIt) {
     // The mesh's level is an input of the rock.
     ASSERT_TRUE(w->apply(setProperty(*parseAddress("asset/subdivision"), 1)));
     EXPECT_EQ(w->cache().stats().rockBuilds, before.rockBuilds + 1);
-    EXPECT_EQ(w->rock().lods.size(), 2u);
+    EXPECT_EQ(w->rock().subdivisionLods, 2);  // levels 1 and 0, then the simplified ones, each coarser
+    ASSERT_GT(w->rock().lods.size(), 2u);
+    for (size_t l = 1; l < w->rock().lods.size(); ++l) EXPECT_LT(w->rock().lods[l].triangleCount(), w->rock().lods[l - 1].triangleCount());
+    EXPECT_EQ(w->rock().lodErrors.size(), w->rock().lods.size());
     EXPECT_TRUE(w->table() == w->rebuiltTable());
 }
 

@@ -7,7 +7,7 @@ set -euo pipefail
 
 PKGS=(
   build-essential cmake ninja-build ccache git pkg-config ca-certificates
-  libglfw3-dev libglm-dev libosd-dev
+  libglfw3-dev libglm-dev libosd-dev libmeshoptimizer-dev
   libopenvdb-dev libboost-dev libboost-iostreams-dev libtbb-dev zlib1g-dev
   libopenimageio-dev openimageio-tools
   libegl-dev libgl-dev libepoxy-dev libegl-mesa0 libgl1-mesa-dri libgbm1

@@ -120,8 +120,9 @@ void ScriptRunner::measure(const ScriptCommand& c) {
     const FrameStats& st = vp.frameStats();
     std::printf("measure %s: %d frames, viewport %dx%d (shown %dx%d, %d samples): frame mean %.1f ms, median %.1f, p90 %.1f, max %.1f; render mean %.1f ms", what.c_str(), n,
                 int(size.x), int(size.y), t ? t->width() : 0, t ? t->height() : 0, t ? t->samples() : 0, f.mean, f.median, f.p90, f.max, r.mean);
-    std::printf("; last frame: rocks by LOD %zu/%zu/%zu, %zu terrain chunks, %d draw calls", st.lodInstances[0], st.lodInstances[1], st.lodInstances[2], st.terrainChunks,
-                st.drawCalls);
+    std::printf("; last frame: rocks by LOD");
+    for (int l = 0; l < kMaxRockLods; ++l) std::printf("%s%zu", l ? "/" : " ", st.lodInstances[l]);
+    std::printf(", %zu terrain chunks, %d draw calls", st.terrainChunks, st.drawCalls);
     if (stopToRefined >= 0) std::printf("; refined %.0f ms after letting go; %.2f M triangles a frame, %d shadow and %d shelter map renders", stopToRefined, triangles / 1e6, shadowMaps, shelterMaps);
     std::printf("\n");
     std::fflush(stdout);

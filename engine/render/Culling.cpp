@@ -1,5 +1,7 @@
 #include "render/Culling.h"
 
+#include <algorithm>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -30,6 +32,18 @@ bool Frustum::box(const glm::vec3& lo, const glm::vec3& hi) const {
     return true;
 }
 
-int rockLodForPixels(float px) { return px > 60.f ? 0 : px > 20.f ? 1 : 2; }
+int terrainLodOnScreen(const TerrainChunk& c, const glm::vec3& eye, float pixelsPerRadian, float chunkSize, float lodScale) {
+    const float d = glm::length(glm::clamp(eye, c.lo, c.hi) - eye);
+    const float px = chunkSize / std::max(d, 1e-3f) * pixelsPerRadian * lodScale;
+    int lod = 0;
+    while (lod + 1 < kTerrainLodCount && px < 320.f / float(1 << lod)) ++lod;
+    return lod;
+}
+
+int terrainLodForTexel(float spacing, float texel) {
+    int lod = 0;
+    while (lod + 1 < kTerrainLodCount && spacing * float(2 << lod) <= texel) ++lod;
+    return lod;
+}
 
 }  // namespace scree::gpu

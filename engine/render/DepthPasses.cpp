@@ -56,19 +56,18 @@ DirectionalFit fitDirectional(const glm::vec3& dir, float distance, int size, co
 
 int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, GLuint fbo, int size, bool terrainCasts) {
     const Frustum frustum(viewProj);
-    // LODs by size in the map, not on screen, so the map does not depend on the camera: a stone a
-    // few texels wide needs no more than the cage's limit surface, and terrain posts are drawn at
-    // the stride closest to the map's texel.
-    auto lodInMap = [texel](const glm::vec4& sph) { return rockLodForPixels(sph.w / std::max(texel, 1e-6f)); };
+    // LODs by the map's texel, not the screen, so the map does not depend on the camera: rocks
+    // within half a texel of error (the lookups' normal offset covers it), terrain posts at the
+    // stride closest to the texel.
+    auto lodInMap = [&S, texel](const glm::vec4& sph, size_t asset) { return S.rockLods.within(asset, sph.w, 0.5f * texel); };
     std::vector<uint32_t> rocks;
     RockGroups rockCounts;
-    selectInstances(S.instances.spheres(), S.instances.assets(), S.assetLods, frustum, true, lodInMap, rocks, rockCounts);
+    selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, true, lodInMap, rocks, rockCounts);
     std::vector<glm::ivec4> chunks;
-    size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
+    size_t chunkCounts[kTerrainLodCount] = {};
     if (S.terrain.has() && terrainCasts) {
-        int lod = 0;
-        while (lod + 1 < kTerrainLodCount && S.terrain.spacing() * float(2 << lod) <= texel) ++lod;
-        selectChunks(S.terrain.chunks(), frustum, true, [lod](const TerrainChunk&) { return lod; }, chunks, chunkCounts);
+        const int lod = terrainLodForTexel(S.terrain.spacing(), texel);
+        selectChunks(S.terrain.chunks(), S.terrain.side(), frustum, true, [lod](const TerrainChunk&) { return lod; }, chunks, chunkCounts);
     }
     S.casters.upload(rocks.data(), rocks.size() * sizeof(uint32_t));
     S.casterChunks.upload(chunks.data(), chunks.size() * sizeof(glm::ivec4));

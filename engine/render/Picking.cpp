@@ -43,24 +43,23 @@ Status drawIds(Renderer::State& S, const Camera& cam, int width, int height, int
     S.terrain.bind();
 
     const float pixelsPerRadian = 0.5f * float(height) / std::tan(glm::radians(cam.fov) * 0.5f);
-    auto rockLod = [&](const glm::vec4& s) {
-        float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
-        return gpu::rockLodForPixels(s.w / d * pixelsPerRadian);
+    // Rocks and terrain as the main pass draws them at the default RenderOptions (to the pixel).
+    const RenderOptions defaults;
+    auto rockLod = [&](const glm::vec4& s, size_t asset) {
+        const float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
+        return S.rockLods.within(asset, s.w, defaults.rockErrorPixels * d / pixelsPerRadian);
     };
+    // The terrain as the main pass draws it at the default RenderOptions (its surface, to the pixel).
     auto chunkLod = [&](const gpu::TerrainChunk& c) {
-        glm::vec3 q = glm::clamp(cam.position, c.lo, c.hi);
-        float px = float(kTerrainChunkQuads) * S.terrain.spacing() / std::max(glm::length(q - cam.position), 1e-3f) * pixelsPerRadian;
-        int lod = 0;
-        while (lod + 1 < kTerrainLodCount && px < 320.f / float(1 << lod)) ++lod;
-        return lod;
+        return gpu::terrainLodOnScreen(c, cam.position, pixelsPerRadian, float(kTerrainChunkQuads) * S.terrain.spacing(), defaults.lodScale);
     };
     const gpu::Frustum frustum(f.viewProj);
     std::vector<uint32_t> visible;
     gpu::RockGroups lodCounts;
-    gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.assetLods, frustum, true, rockLod, visible, lodCounts, &S.hiddenRows);
+    gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, true, rockLod, visible, lodCounts, &S.hiddenRows);
     std::vector<glm::ivec4> chunks;
-    size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
-    if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), frustum, true, chunkLod, chunks, chunkCounts);
+    size_t chunkCounts[kTerrainLodCount] = {};
+    if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), S.terrain.side(), frustum, true, chunkLod, chunks, chunkCounts);
     S.visible.upload(visible.data(), visible.size() * sizeof(uint32_t));
     S.chunks.upload(chunks.data(), chunks.size() * sizeof(glm::ivec4));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());

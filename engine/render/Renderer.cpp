@@ -26,6 +26,35 @@ void DynamicBuffer::upload(const void* data, size_t bytes) {
     if (bytes) glNamedBufferSubData(buffer.id(), 0, GLsizeiptr(bytes), data);
 }
 
+namespace {
+constexpr GLenum kPipelineTargets[4] = {GL_VERTEX_SHADER_INVOCATIONS_ARB, GL_PRIMITIVES_SUBMITTED_ARB, GL_CLIPPING_OUTPUT_PRIMITIVES_ARB,
+                                        GL_FRAGMENT_SHADER_INVOCATIONS_ARB};
+}
+
+void PipelineQuery::begin() {
+    for (int k = 0; k < 4; ++k) {
+        if (!q[k]) {
+            GLuint id = 0;
+            glGenQueries(1, &id);  // glCreateQueries refuses these targets in a 4.5 context (Mesa)
+            q[k] = gl::Query(id);
+        }
+        glBeginQuery(kPipelineTargets[k], q[k].id());
+    }
+    active = true;
+}
+
+void PipelineQuery::end() {
+    for (int k = 0; k < 4; ++k) glEndQuery(kPipelineTargets[k]);
+}
+
+void PipelineQuery::read(PipelineCounts& out) {
+    if (!active) return;
+    GLuint64 v[4] = {0, 0, 0, 0};
+    for (int k = 0; k < 4; ++k) glGetQueryObjectui64v(q[k].id(), GL_QUERY_RESULT, &v[k]);
+    out = {v[0], v[1], v[2], v[3]};
+    active = false;
+}
+
 Result<GLuint> Renderer::State::program(const ShaderVariant& v) {
     const char* vs = v.terrain ? "terrain.vert" : "mesh.vert";
     Result<unsigned> p = shaders.program(vs, v.model == ShadingModel::BasicPhong ? "basic_phong.frag" : "deposit.frag", v.defines());
@@ -80,25 +109,27 @@ void Renderer::State::uploadPresetMaps(const std::vector<PresetImages>& maps) {
 }
 
 int Renderer::State::drawRocks(GLuint p, const gpu::RockGroups& groups, size_t base, size_t* triangles) const {
-    const GLuint programs[3] = {p, p, p};
+    GLuint programs[kMaxRockLods];
+    for (GLuint& q : programs) q = p;
     return drawRocks(programs, groups, base, triangles);
 }
 
-int Renderer::State::drawRocks(const GLuint programs[3], const gpu::RockGroups& groups, size_t base, size_t* triangles, const bool* merged) const {
+int Renderer::State::drawRocks(const GLuint programs[kMaxRockLods], const gpu::RockGroups& groups, size_t base, size_t* triangles,
+                               const bool* merged) const {
     size_t first = base;
     int draws = 0;
     GLuint current = 0;
     GLint baseLoc = -1;
     for (size_t a = 0; a < groups.assets() && a < assets.size(); ++a) {
         const Asset& A = assets[a];
-        if (groups.count(a, 0) + groups.count(a, 1) + groups.count(a, 2) == 0) continue;
+        if (groups.assetTotal(a) == 0) continue;
         if (merged) gpu::bindMaterial(A.maps, *merged, depositArrays);
         glBindVertexArray(A.mesh.vao.id());
-        for (size_t l = 0; l < A.lodIndexCount.size(); ++l) {
+        for (size_t l = 0; l < A.lodIndexCount.size() && l < size_t(kMaxRockLods); ++l) {
             const size_t n = groups.count(a, int(l));
             if (n == 0) continue;
-            if (programs[std::min<size_t>(l, 2)] != current) {
-                current = programs[std::min<size_t>(l, 2)];
+            if (programs[l] != current) {
+                current = programs[l];
                 glUseProgram(current);
                 baseLoc = glGetUniformLocation(current, "uVisibleBase");
             }
@@ -162,7 +193,8 @@ Status Renderer::sync(const World& w) {
         S.assets.resize(w.assetCount());
         ++S.castersGeneration;
     }
-    S.assetLods.resize(w.assetCount());
+    S.rockLods.count.resize(w.assetCount());
+    S.rockLods.relativeError.resize(w.assetCount());
     for (size_t a = 0; a < w.assetCount(); ++a) {
         Renderer::State::Asset& A = S.assets[a];
         if (A.rock != &w.rock(a)) {
@@ -187,7 +219,11 @@ Status Renderer::sync(const World& w) {
             A.images = &w.rockMaps(a);
             mSync.assetsUploaded = true;
         }
-        S.assetLods[a] = int(A.lodIndexCount.size());
+        const RockAsset& rock = w.rock(a);
+        S.rockLods.count[a] = std::min(int(A.lodIndexCount.size()), kMaxRockLods);
+        S.rockLods.relativeError[a].fill(0.f);
+        for (size_t l = 0; l < rock.lodErrors.size() && l < size_t(kMaxRockLods); ++l)
+            S.rockLods.relativeError[a][l] = rock.lodErrors[l] / std::max(rock.radius, 1e-9f);
     }
     if (all || S.terrainAsset != w.terrain()) {
         if (w.terrain()) S.terrain.upload(*w.terrain(), w.scene().terrain.textureTiling);
@@ -243,11 +279,12 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     if (!prog) return prog.takeError();
     ShaderVariant coarseVariant = rockVariant;
     coarseVariant.pixelParams = true;
-    GLuint rockPrograms[3] = {*prog, *prog, *prog};
-    for (int l = std::max(o.pixelParamsFromLod, 0); l < 3; ++l) {
+    GLuint rockPrograms[kMaxRockLods];
+    for (int l = 0; l < kMaxRockLods; ++l) rockPrograms[l] = *prog;
+    if (o.pixelParamsFromLod < kMaxRockLods) {
         Result<GLuint> coarse = S.program(coarseVariant);
         if (!coarse) return coarse.takeError();
-        rockPrograms[l] = *coarse;
+        for (int l = std::max(o.pixelParamsFromLod, 0); l < kMaxRockLods; ++l) rockPrograms[l] = *coarse;
     }
     Result<GLuint> terrainProg = S.program(terrainVariant);
     if (!terrainProg) return terrainProg.takeError();
@@ -322,29 +359,23 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
 
     // The view: rocks by projected size, terrain chunks by distance.
     const float pixelsPerRadian = 0.5f * float(height) / std::tan(glm::radians(cam.fov) * 0.5f);
-    auto rockLod = [&](const glm::vec4& s) {
-        float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
-        float px = s.w / d * pixelsPerRadian * o.lodScale;  // projected radius in pixels
+    // A rock's LOD: the coarsest whose geometric error projects to at most rockErrorPixels.
+    auto rockLod = [&](const glm::vec4& s, size_t asset) {
+        const float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
         if (o.minPixels > 0.f && s.w / d * pixelsPerRadian < o.minPixels) return -1;
-        return gpu::rockLodForPixels(px);
+        if (o.forceRockLod >= 0) return o.forceRockLod;
+        return S.rockLods.within(asset, s.w, o.rockErrorPixels / std::max(o.lodScale, 1e-3f) * d / pixelsPerRadian);
     };
     auto chunkLod = [&](const gpu::TerrainChunk& c) {
-        glm::vec3 q = glm::clamp(cam.position, c.lo, c.hi);
-        float d = glm::length(q - cam.position);
-        float worldChunk = float(kTerrainChunkQuads) * S.terrain.spacing();
-        // Post spacing on screen stays near a few pixels: one LOD step per doubling of distance.
-        float px = worldChunk / std::max(d, 1e-3f) * pixelsPerRadian * o.lodScale;
-        int lod = 0;
-        while (lod + 1 < kTerrainLodCount && px < 320.f / float(1 << lod)) ++lod;
-        return lod;
+        return gpu::terrainLodOnScreen(c, cam.position, pixelsPerRadian, float(kTerrainChunkQuads) * S.terrain.spacing(), o.lodScale);
     };
     const gpu::Frustum frustum(f.viewProj);
     std::vector<uint32_t> visible;
     gpu::RockGroups groups;
-    gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.assetLods, frustum, o.cull, rockLod, visible, groups, &S.hiddenRows);
+    gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, o.cull, rockLod, visible, groups, &S.hiddenRows);
     std::vector<glm::ivec4> chunkList;
-    size_t chunkCounts[kTerrainLodCount] = {0, 0, 0, 0};
-    if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), frustum, o.cull, chunkLod, chunkList, chunkCounts);
+    size_t chunkCounts[kTerrainLodCount] = {};
+    if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), S.terrain.side(), frustum, o.cull, chunkLod, chunkList, chunkCounts, &cam.position);
     S.visible.upload(visible.data(), visible.size() * sizeof(uint32_t));
     S.chunks.upload(chunkList.data(), chunkList.size() * sizeof(glm::ivec4));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());
@@ -364,25 +395,36 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     float one = 1.f;
     glClearNamedFramebufferfv(T.drawFbo(), GL_DEPTH, 0, &one);
 
+    if (S.pipelineQueries < 0) S.pipelineQueries = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query") ? 1 : 0;
+    const bool counting = o.pipelineStats && S.pipelineQueries == 1;
     if (S.terrain.has()) {
         gpu::bindMaterial(S.terrainMaps, o.merged, S.depositArrays);
+        if (counting) S.terrainQuery.begin();
         mStats.drawCalls += S.terrain.draw(*terrainProg, S.instances.terrainRow(), chunkCounts, 0);
+        if (counting) S.terrainQuery.end();
         for (int l = 0; l < kTerrainLodCount; ++l) {
             mStats.terrainChunks += chunkCounts[l];
             mStats.triangles += chunkCounts[l] * S.terrain.trianglesOfLod(l);
         }
     }
     if (!visible.empty()) {
+        if (counting) S.rockQuery.begin();
         mStats.drawCalls += S.drawRocks(rockPrograms, groups, 0, &mStats.triangles, &o.merged);
+        if (counting) S.rockQuery.end();
         const int fromLod = std::max(o.pixelParamsFromLod, 0);
         bool coarse = false;
-        for (int l = fromLod; l < 3; ++l) coarse |= groups.lodTotal(l) > 0;
+        for (int l = fromLod; l < kMaxRockLods; ++l) coarse |= groups.lodTotal(l) > 0;
         if (coarse)
             mStats.variant += "; LOD " + std::to_string(fromLod) + "+: params per pixel";
     }
     mStats.instances = visible.size();
     mStats.culled = S.instances.rockCount() - visible.size();
-    for (int l = 0; l < 3; ++l) mStats.lodInstances[l] = groups.lodTotal(l);
+    for (int l = 0; l < kMaxRockLods; ++l) mStats.lodInstances[l] = groups.lodTotal(l);
+    if (counting) {
+        S.terrainQuery.read(mStats.terrainCounts);
+        S.rockQuery.read(mStats.rockCounts);
+        mStats.pipelineCounted = true;
+    }
     glBindVertexArray(0);
     T.resolve();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

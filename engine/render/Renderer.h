@@ -9,10 +9,13 @@
 // fitted so that a camera orbit keeps it).
 //
 // Per frame: rock instances are frustum-culled on the CPU (bounding spheres) and sorted into
-// LODs by projected size (the OpenSubdiv levels L, L-1 and 0); each LOD is one instanced draw
-// reading its range of a Visible index buffer. The terrain is chunked (64² quads per chunk at
-// LOD 0) over a height texture; chunks are culled and given a LOD by distance, one instanced draw
-// per LOD. Draw calls per frame are bounded by 2 x (terrain LODs + rock LODs), whatever the count.
+// LODs by screen-space error (RockAsset::lods: the OpenSubdiv levels L, L-1 and 0, then
+// meshoptimizer's simplifications; the coarsest whose geometric error projects within
+// rockErrorPixels); each LOD is one instanced draw reading its range of a Visible index buffer.
+// The terrain is chunked (64² quads per chunk at LOD 0) over a height texture; chunks are culled
+// and given a LOD by distance, nearest first, one instanced draw per LOD; skirts as deep as the
+// height error a neighbour's LOD can open. Draw calls per frame are bounded
+// by 2 x (terrain LODs + rock LODs x assets), whatever the count.
 //
 //   auto r = Renderer::create();                       // needs a current GL 4.5 context
 //   auto target = RenderTarget::create(256, 256, 4);
@@ -20,6 +23,7 @@
 //   Result<Image> img = (*r)->readPixels(**target);     // linear; saveRender() writes PNG/EXR
 #pragma once
 #include <glm/vec3.hpp>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,7 +60,9 @@ struct RenderOptions {
     bool shadows = true;        // sun shadow map
     int shadowMapSize = 2048;
     float shadowDistance = 0.f; // metres of view covered by the shadow map; 0: the camera's far plane, at most 400 m
-    float lodScale = 1.f;       // >1 keeps finer LODs further away
+    float lodScale = 1.f;       // >1 keeps finer LODs further away (divides the error budgets below)
+    float rockErrorPixels = 1.f;  // a rock takes the coarsest LOD whose geometric error projects to
+                                // no more than this many pixels (RockAsset::lodErrors)
     float minPixels = 0.f;      // rocks whose projected radius is under this many pixels are not drawn
                                 // (the editor's picture while the view moves); 0: all
     bool keepDepthMaps = false; // keep the shadow and shelter maps when only their casters changed (the
@@ -65,11 +71,22 @@ struct RenderOptions {
                                 // while its direction is within this angle of the wanted one (the editor's
                                 // playback of an animated direction); 0: re-rendered on any change
     bool cull = true;           // frustum culling (off: every instance at LOD 0, for tests)
+    int forceRockLod = -1;      // >= 0: every rock at this LOD (clamped to its asset's), for tests
     int pixelParamsFromLod = 2; // rocks drawn at this LOD or coarser read their parameters per pixel,
-                                // finer ones per vertex (3: none); the picture is the same either way
+                                // finer ones per vertex (kMaxRockLods: none); the picture is the same either way
+    bool pipelineStats = false; // count vertices, primitives and fragments of the main pass
+                                // (ARB_pipeline_statistics_query; waits for the GPU: benchmarks only)
 };
 
-constexpr int kTerrainLodCount = 4;
+// What the GPU did for one part of the main pass (RenderOptions::pipelineStats).
+struct PipelineCounts {
+    uint64_t vertices = 0;      // vertex shader invocations
+    uint64_t primitives = 0;    // primitives submitted
+    uint64_t clipped = 0;       // primitives out of the clipper (what was rasterised)
+    uint64_t fragments = 0;     // fragment shader invocations
+};
+
+constexpr int kTerrainLodCount = 4;  // post strides 1, 2, 4, 8
 constexpr int kTerrainChunkQuads = 64;  // per chunk side at LOD 0
 
 struct FrameStats {
@@ -77,13 +94,15 @@ struct FrameStats {
     int shadowDrawCalls = 0;    // of which in the shadow pass
     size_t instances = 0;       // rock instances drawn in the main pass
     size_t culled = 0;          // rock instances outside the view
-    size_t lodInstances[3] = {0, 0, 0};
+    size_t lodInstances[kMaxRockLods] = {};  // rocks drawn at each LOD (RockAsset::lods)
     size_t terrainChunks = 0;   // drawn in the main pass
     size_t triangles = 0;       // main pass
     int shelterMaps = 0;        // shelter maps in use this frame
     int shelterRefreshed = 0;   // of which re-rendered (direction, placement or casters changed)
     bool shadowRefreshed = false;  // the sun's shadow map was re-rendered this frame
     std::string variant;        // the rock program's ShaderVariant::name()
+    bool pipelineCounted = false;  // the counts below were measured (RenderOptions::pipelineStats)
+    PipelineCounts terrainCounts, rockCounts;
 };
 
 struct SyncStats {

@@ -43,6 +43,15 @@ struct DepthMapCache {
     float texel = 0.f;  // the rendered map's texel (its bias)
 };
 
+// The four pipeline-statistics counters around a part of the main pass.
+struct PipelineQuery {
+    gl::Query q[4];
+    bool active = false;
+    void begin();
+    void end();
+    void read(PipelineCounts& out);
+};
+
 struct Renderer::State {
     explicit State(std::string dir) : shaders(std::move(dir)) {}
     ShaderLibrary shaders;
@@ -58,7 +67,7 @@ struct Renderer::State {
         const MaterialImages* images = nullptr;
     };
     std::vector<Asset> assets;
-    std::vector<int> assetLods;  // per asset: its LOD count (selectInstances)
+    gpu::RockLods rockLods;  // per asset: its LODs' count and errors (selectInstances)
     gpu::Material terrainMaps;
     gl::Texture depositArrays[3];  // per preset: diffuse+specular, normal, packed (units 6, 7, 8)
     gpu::TerrainPatches terrain;
@@ -81,6 +90,8 @@ struct Renderer::State {
     // Presenting (tone map into a display texture or a window).
     gl::VertexArray emptyVao;
     std::unique_ptr<RenderTarget> scratch;  // renderImage()'s target
+    PipelineQuery terrainQuery, rockQuery;
+    int pipelineQueries = -1;  // ARB_pipeline_statistics_query: -1 not asked yet, 0 no, 1 yes
     // What the GPU copy was made from.
     const World* world = nullptr;
     uint64_t revision = 0;
@@ -100,7 +111,7 @@ struct Renderer::State {
     // each asset's maps are bound first (the shaded pass; depth and picking passes need none).
     int drawRocks(GLuint program, const gpu::RockGroups& groups, size_t base, size_t* triangles) const;
     // The same with a program per LOD (the coarse LODs read their parameters per pixel).
-    int drawRocks(const GLuint programs[3], const gpu::RockGroups& groups, size_t base, size_t* triangles, const bool* merged = nullptr) const;
+    int drawRocks(const GLuint programs[kMaxRockLods], const gpu::RockGroups& groups, size_t base, size_t* triangles, const bool* merged = nullptr) const;
 };
 
 namespace gpu {

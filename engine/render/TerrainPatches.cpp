@@ -1,6 +1,7 @@
 #include "render/TerrainPatches.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace scree::gpu {
 
@@ -46,6 +47,33 @@ PatchMesh makePatch(int q) {
     m.indexCount = GLsizei(idx.size());
     return m;
 }
+// A chunk's error at each LOD: the largest vertical distance between a post and the LOD's
+// triangles (the patch's split: a-c-b, b-c-e, the diagonal from (i+1, j) to (i, j+1)) over it.
+// Cells that the terrain's last post clamps (a resolution that is not 64k + 1) are measured
+// against the nearest LOD post instead.
+void measureErrors(const Heightfield& T, TerrainChunk& c, int i1, int j1) {
+    const int res = T.resolution();
+    for (int l = 1; l < kTerrainLodCount; ++l) {
+        const int s = 1 << l;
+        float worst = c.error[l - 1];
+        for (int j = c.firstPost.y; j <= j1; ++j)
+            for (int i = c.firstPost.x; i <= i1; ++i) {
+                const int ci = (i - c.firstPost.x) / s, cj = (j - c.firstPost.y) / s;
+                const int ia = c.firstPost.x + ci * s, ja = c.firstPost.y + cj * s;
+                const int ib = ia + s, jc = ja + s;
+                float h;
+                if (ib > res - 1 || jc > res - 1) {
+                    h = T.post(std::min(ia + ((i - ia) * 2 >= s ? s : 0), res - 1), std::min(ja + ((j - ja) * 2 >= s ? s : 0), res - 1));
+                } else {
+                    const float u = float(i - ia) / float(s), v = float(j - ja) / float(s);
+                    const float ha = T.post(ia, ja), hb = T.post(ib, ja), hc = T.post(ia, jc), he = T.post(ib, jc);
+                    h = u + v <= 1.f ? ha + u * (hb - ha) + v * (hc - ha) : he + (1.f - u) * (hc - he) + (1.f - v) * (hb - he);
+                }
+                worst = std::max(worst, std::fabs(h - T.post(i, j)));
+            }
+        c.error[l] = worst;
+    }
+}
 }  // namespace
 
 void TerrainPatches::upload(const Heightfield& T, float textureTiling) {
@@ -74,11 +102,13 @@ void TerrainPatches::upload(const Heightfield& T, float textureTiling) {
         for (int l = 0; l < kTerrainLodCount; ++l) mPatches[l] = makePatch(kTerrainChunkQuads >> l);
     mChunks.clear();
     const int n = std::max(1, (mRes - 2) / kTerrainChunkQuads + 1);
+    mSide = n;
     const float skirt = 2.f * mSpacing * float(1 << (kTerrainLodCount - 1));
     for (int cj = 0; cj < n; ++cj)
         for (int ci = 0; ci < n; ++ci) {
             TerrainChunk c;
             c.firstPost = {ci * kTerrainChunkQuads, cj * kTerrainChunkQuads};
+            c.cell = {ci, cj};
             int i1 = std::min(c.firstPost.x + kTerrainChunkQuads, mRes - 1);
             int j1 = std::min(c.firstPost.y + kTerrainChunkQuads, mRes - 1);
             float cl = 1e30f, ch = -1e30f;
@@ -87,6 +117,7 @@ void TerrainPatches::upload(const Heightfield& T, float textureTiling) {
                     cl = std::min(cl, T.post(i, j));
                     ch = std::max(ch, T.post(i, j));
                 }
+            measureErrors(T, c, i1, j1);
             float x0 = -0.5f * mSize;
             c.lo = {x0 + float(c.firstPost.x) * mSpacing, cl - skirt, x0 + float(c.firstPost.y) * mSpacing};
             c.hi = {x0 + float(i1) * mSpacing, ch, x0 + float(j1) * mSpacing};
@@ -102,8 +133,7 @@ int TerrainPatches::draw(GLuint p, int terrainRow, const size_t counts[kTerrainL
     glUseProgram(p);
     glUniform1i(glGetUniformLocation(p, "uTerrainInstance"), terrainRow);
     glUniform1i(glGetUniformLocation(p, "uResolution"), mRes);
-    const float skirt = 2.f * mSpacing;
-    glUniform4f(glGetUniformLocation(p, "uTerrain"), -0.5f * mSize, mSpacing, skirt, mTiling);
+    glUniform4f(glGetUniformLocation(p, "uTerrain"), -0.5f * mSize, mSpacing, 0.f, mTiling);
     const GLint baseLoc = glGetUniformLocation(p, "uChunkBase");
     size_t first = base;
     int draws = 0;

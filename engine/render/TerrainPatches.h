@@ -1,7 +1,7 @@
 // Internal to render/: the terrain on the GPU. The heights live in one R32F texture (one texel per
 // post); the terrain is drawn as chunks of 64x64 quads, every chunk the same grid patch instanced,
-// one draw per LOD (post strides 1, 2, 4, 8). Chunk borders carry skirts so coarser neighbours
-// leave no cracks.
+// one draw per LOD (post strides 1, 2, 4, 8). Chunk borders carry skirts as deep as the gap a
+// neighbour's LOD can open (TerrainChunk::error, measured on upload), so no crack shows.
 #pragma once
 #include <glm/vec2.hpp>
 #include <vector>
@@ -24,6 +24,7 @@ public:
     void clear() { mHas = false; }
     bool has() const { return mHas; }
     const std::vector<TerrainChunk>& chunks() const { return mChunks; }
+    int side() const { return mSide; }  // chunks per side
     float size() const { return mSize; }
     float spacing() const { return mSpacing; }
     glm::vec2 heightRange() const { return mRange; }
@@ -39,7 +40,7 @@ private:
     gl::Texture mHeights;
     PatchMesh mPatches[kTerrainLodCount];
     std::vector<TerrainChunk> mChunks;
-    int mRes = 0;
+    int mRes = 0, mSide = 0;
     float mSize = 0.f, mSpacing = 0.f, mTiling = 1.f;
     glm::vec2 mRange{0.f};
 };

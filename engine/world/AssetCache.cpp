@@ -1,6 +1,8 @@
 // [SECTION] index: Packing · Terrain · Rock · Images and materials · Presets
 #include "world/AssetCache.h"
 
+#include "asset/LodChain.h"
+
 #include <algorithm>
 #include <glm/geometric.hpp>
 
@@ -139,6 +141,15 @@ Result<std::shared_ptr<const RockAsset>> AssetCache::rock(const std::string& sce
         if (!m) return makeError(scenePath + ": " + where + ": " + m.error());
         rock->lods.push_back(std::move(*m));
     }
+    rock->subdivisionLods = int(rock->lods.size());
+    // Below the cage: simplified levels down to about 100 triangles. Coarser ones (48, 24) kept
+    // their silhouette within the pixel budget but not their shading: with so few vertices the
+    // interpolated normals drift (14/255 mean error inside the rock at its switch distance).
+    for (TriMesh& m : simplifiedLods(rock->lods.front(), rock->lods.back().triangleCount(), 64)) {
+        if (rock->lods.size() >= size_t(kMaxRockLods)) break;
+        rock->lods.push_back(std::move(m));
+    }
+    rock->lodErrors = lodErrors(rock->lods);
     std::vector<glm::vec3> positions;
     positions.reserve(rock->lods.front().vertices.size());
     for (const Vertex& v : rock->lods.front().vertices) positions.push_back(v.position);

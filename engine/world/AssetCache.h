@@ -25,10 +25,14 @@
 
 namespace scree {
 
-constexpr int kRockLodCount = 3;  // subdivision levels L, L-1 and 0 (the cage's limit surface)
+// A rock's LODs: subdivision levels L, L-1 and 0 (the cage's limit surface), then up to five
+// meshoptimizer simplifications of level L, each about half the triangles of the one before.
+constexpr int kMaxRockLods = 8;
 
 struct RockAsset {
-    std::vector<TriMesh> lods;           // LOD 0: level L; LOD 1: L-1; LOD 2: level 0
+    std::vector<TriMesh> lods;           // LOD 0: level L; LOD 1: L-1; LOD 2: level 0; 3+: simplified
+    std::vector<float> lodErrors;        // per LOD: its geometric error against LOD 0 (mesh units)
+    int subdivisionLods = 1;             // how many of `lods` are subdivision levels
     float radius = 1.f;                  // bounding sphere about the mesh origin
     std::vector<glm::vec3> supportPoints;// extreme points, for resting instances on the ground
 };

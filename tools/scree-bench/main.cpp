@@ -104,6 +104,37 @@ Image benchMask() {
 }
 
 // The default terrain with one layer of n small rocks (the frame rows and the 10^5-row edit).
+// The drawn rocks' share of each LOD, "L0 3% L1 20% ..." (LODs no rock used left out).
+std::string lodShares(const FrameStats& st) {
+    std::string out;
+    for (int l = 0; l < kMaxRockLods; ++l) {
+        if (!st.lodInstances[l]) continue;
+        char b[32];
+        std::snprintf(b, sizeof b, "%sL%d %.0f%%", out.empty() ? "" : " ", l, 100.0 * double(st.lodInstances[l]) / double(std::max<size_t>(st.instances, 1)));
+        out += b;
+    }
+    return out.empty() ? "-" : out;
+}
+
+// The main pass's pipeline statistics for one more frame of a row (not timed: the query waits).
+void addPipelineRows(std::vector<Row>& rows, const std::string& name, Renderer& r, const World& w, const Camera& cam, RenderOptions o) {
+    o.pipelineStats = true;
+    (void)r.renderImage(w, cam, o);
+    const FrameStats& st = r.lastStats();
+    if (!st.pipelineCounted) {
+        rows.push_back({name + ": pipeline", 0.0, "-", "not measured: no ARB_pipeline_statistics_query"});
+        return;
+    }
+    auto add = [&](const char* part, const PipelineCounts& c) {
+        char note[200];
+        std::snprintf(note, sizeof note, "%.2f M primitives submitted, %.2f M rasterised, %.2f M fragment invocations", double(c.primitives) * 1e-6,
+                      double(c.clipped) * 1e-6, double(c.fragments) * 1e-6);
+        rows.push_back({name + ": " + part + " vertices", double(c.vertices) * 1e-6, "M", note});
+    };
+    add("terrain", st.terrainCounts);
+    add("rocks", st.rockCounts);
+}
+
 Scene withRocks(const Scene& base, int n) {
     Scene s = base;
     s.timeline = {};  // the default level's tracks name its own layers
@@ -400,10 +431,11 @@ int main(int argc, char** argv) {
         double ms = medianMs(3, [&] { (void)(*r)->renderImage(**w, *scene->findCamera(""), o); });
         const FrameStats& st = (*r)->lastStats();
         char note[200];
-        std::snprintf(note, sizeof note, "%d draw calls (%d shadow), %zu drawn / %zu culled, LOD %zu/%zu/%zu, %.1f M triangles, %d samples",
-                      st.drawCalls, st.shadowDrawCalls, st.instances, st.culled, st.lodInstances[0], st.lodInstances[1], st.lodInstances[2],
-                      double(st.triangles) * 1e-6, scene->render.samples);
+        std::snprintf(note, sizeof note, "%d draw calls (%d shadow), %zu drawn / %zu culled, by LOD %s, %.2f M triangles, %d samples",
+                      st.drawCalls, st.shadowDrawCalls, st.instances, st.culled, lodShares(st).c_str(), double(st.triangles) * 1e-6,
+                      scene->render.samples);
         rows.push_back({name, ms, "ms", note});
+        addPipelineRows(rows, name, **r, **w, *scene->findCamera(""), o);
     }
 
     // [Edit rows] an edit to new pixels: apply (document + world), upload (sync), and a 960x540
@@ -611,6 +643,11 @@ int main(int argc, char** argv) {
         std::snprintf(note, sizeof note, "median of 24 frames orbiting 120 deg; maps re-rendered: %d; %d draw calls, %zu rocks drawn", refreshed,
                       st.drawCalls, st.instances);
         rows.push_back({"viewport 960x540, 1 sample, orbiting", median(t), "ms", note});
+        {
+            RenderOptions po;
+            po.width = 960, po.height = 540, po.samples = 1;
+            addPipelineRows(rows, "viewport 960x540", **r, **world, orbit(120.f), po);
+        }
     }
     if (matches("fill", filter)) {
         Result<std::vector<FillResult>> fill = runFillBenchmark(**world, 1920, 1080, rounds, 4);

@@ -13,8 +13,9 @@
 // _COVERAGE, _DEPOSIT_DIRECTION, _PRESET and every parameter that varies within the node, read as
 // flat varyings); a parameter the same for the whole node comes from its extras.scree.deposit as a
 // uniform (the shader is generated per node: P_<param> is a varying or a uniform). LODs follow
-// scree-render's rules: a rock by its projected radius (60 / 20 pixels), a terrain chunk by its
-// projected size, with the renderer's chunk patches and skirts. three culls nodes by their bounds.
+// scree-render's rules, nearly: a rock by its projected radius (60 / 20 pixels, the subdivision
+// levels; scree-render now picks by projected error and has simplified levels below), a terrain
+// chunk by its projected size, with the renderer's chunk patches. three culls nodes by their bounds.
 // Frames are drawn as scree-render's: linear into a multisampled half-float target, then exposure,
 // ACES (shaded view only) and sRGB encoding in one present pass; textures carry a mip chain built
 // here as the CI's Mesa llvmpipe builds its own (see MIP_LLVMPIPE).

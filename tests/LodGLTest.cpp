@@ -1,0 +1,123 @@
+// The rocks' LOD chain and the terrain's LOD, as pictures: a coarse LOD where the renderer picks it
+// looks like the finest, and the picks follow the projected error.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "GlTest.h"
+
+namespace scree::test {
+namespace {
+
+// One boulder (the default level's asset and preset) on no terrain, seen from `distance` metres.
+Scene loneRock() {
+    Scene s = defaultScene();
+    s.layers.clear();
+    s.hasTerrain = false;
+    Instance i;
+    i.id = 1;
+    i.position = {0.f, 0.f, 0.f};
+    i.rotation = glm::vec3(20.f, 35.f, 0.f);
+    s.instances = {i};
+    return s;
+}
+
+struct Agreement {
+    double meanError = 0;   // over the pixels either picture covers, max over R, G, B
+    double maskAgree = 0;   // share of those pixels whose masks agree within 0.1 on R and G
+    size_t pixels = 0;
+};
+
+}  // namespace
+
+// At the distance where the renderer switches to each LOD (its error projects to the budget), the
+// LOD and the finest agree inside the rock (the silhouette moves by up to the budget): mean error
+// <= 6/255 and the deposit mask on >= 85% of its pixels. A simplification that lost its UVs,
+// normals or shape fails here; the renderer's own pick at that distance is that LOD.
+TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
+    Uploaded u = prepare(loneRock());
+    const RockAsset& rock = u.world->rock();
+    ASSERT_GE(rock.lods.size(), 5u) << "the chain has simplified levels";
+    const float fov = 40.f;
+    const RenderOptions defaults;
+    for (size_t l = 1; l < rock.lods.size(); ++l) {
+        SCOPED_TRACE("LOD " + std::to_string(l));
+        if (rock.lodErrors[l] <= rock.lodErrors[l - 1]) continue;  // never chosen on its own error
+        // The picture's size puts the switch distance at least 2.5 radii away (a fine LOD switches
+        // close: it is checked on a bigger picture).
+        const float rel = rock.lodErrors[l] / rock.radius;
+        const int size = std::clamp(int(std::ceil(2.f * 2.5f / rel * defaults.rockErrorPixels * std::tan(glm::radians(fov) * 0.5f))), 96, 512);
+        const float ppr = 0.5f * float(size) / std::tan(glm::radians(fov) * 0.5f);
+        // The nearest distance at which the renderer takes LOD l (scale 1: the radius is the rock's).
+        const float d = rock.lodErrors[l] * ppr / defaults.rockErrorPixels * 1.001f;
+        ASSERT_GT(d, 2.f * rock.radius);
+        Camera cam{"c", glm::normalize(glm::vec3(0.3f, 0.5f, 1.f)) * d, {0.f, 0.f, 0.f}, fov, 0.05f, 1000.f};
+        Agreement a;
+        Image shaded[2], masks[2];
+        for (int k = 0; k < 2; ++k) {
+            RenderOptions o{.width = size, .height = size, .samples = 4};
+            o.forceRockLod = k == 0 ? 0 : int(l);
+            Result<Image> s = u.render(cam, o);
+            ASSERT_TRUE(s) << s.error();
+            EXPECT_EQ(u.renderer->lastStats().lodInstances[k == 0 ? 0 : l], 1u);
+            shaded[k] = *s;
+            o.view = DebugView::Masks;
+            Result<Image> m = u.render(cam, o);
+            ASSERT_TRUE(m) << m.error();
+            masks[k] = *m;
+        }
+        // Without forcing, the renderer picks this LOD at this distance.
+        ASSERT_TRUE(u.render(cam, {.width = size, .height = size, .samples = 1}));
+        {
+            const FrameStats& st = u.renderer->lastStats();
+            int picked = -1;
+            for (int k = 0; k < kMaxRockLods; ++k)
+                if (st.lodInstances[k]) picked = k;
+            size_t coarsest = l;  // LODs of equal error: the renderer takes the coarsest
+            while (coarsest + 1 < rock.lods.size() && rock.lodErrors[coarsest + 1] <= rock.lodErrors[l]) ++coarsest;
+            EXPECT_EQ(picked, int(coarsest)) << "the renderer's pick at the switch distance";
+        }
+        // The rock's inside: pixels that both pictures cover with their 3x3 neighbourhood (the
+        // silhouette moves by the error budget, a pixel at most; what is inside must shade alike).
+        auto covered = [&](int x, int y) {
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int xx = std::clamp(x + dx, 0, size - 1), yy = std::clamp(y + dy, 0, size - 1);
+                    if (masks[0].at(xx, yy)[3] < 1.f || masks[1].at(xx, yy)[3] < 1.f) return false;
+                }
+            return true;
+        };
+        size_t agree = 0, edge = 0;
+        double err = 0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const float* m0 = masks[0].at(x, y);
+                const float* m1 = masks[1].at(x, y);
+                if (m0[3] == 0.f && m1[3] == 0.f) continue;  // sky in both
+                if (!covered(x, y)) {
+                    ++edge;
+                    continue;
+                }
+                ++a.pixels;
+                agree += std::fabs(m0[0] - m1[0]) <= 0.1f && std::fabs(m0[1] - m1[1]) <= 0.1f;
+                const float* s0 = shaded[0].at(x, y);
+                const float* s1 = shaded[1].at(x, y);
+                float e = 0.f;
+                for (int c = 0; c < 3; ++c) e = std::max(e, std::fabs(linearToSrgb(s0[c]) - linearToSrgb(s1[c])));
+                err += e;
+            }
+        ASSERT_GT(a.pixels, 20u);
+        a.meanError = err / double(a.pixels);
+        a.maskAgree = double(agree) / double(a.pixels);
+        std::printf("LOD %zu (%zu triangles) at %.1f m, %zu pixels inside, %zu at the edge: mean error %.2f/255, masks agree %.1f%%\n", l,
+                    rock.lods[l].triangleCount(), double(d), a.pixels, edge, a.meanError * 255.0, a.maskAgree * 100.0);
+        // Measured (llvmpipe): LOD 1 0.9/255 and 98.8%, the cage 2.1/255 and 93.8%, 96 triangles
+        // 4.8/255 and 89.4%. The silhouette's pixel is left out: it moves by the budget.
+        EXPECT_LE(a.meanError, 6.0 / 255.0);
+        EXPECT_GE(a.maskAgree, 0.85);
+    }
+}
+
+}  // namespace scree::test
