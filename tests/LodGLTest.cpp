@@ -1,5 +1,5 @@
-// The rocks' LOD chain and the terrain's LOD, as pictures: a coarse LOD where the renderer picks it
-// looks like the finest, and the picks follow the projected error.
+// The rocks' LOD chain and culling, as pictures: a coarse LOD where the renderer picks it looks
+// like the finest, and frustum culling keeps every rock whose bounds reach into the view.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,6 +118,52 @@ TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
         EXPECT_LE(a.meanError, 6.0 / 255.0);
         EXPECT_GE(a.maskAgree, 0.85);
     }
+}
+
+// A rock whose bounding sphere crosses any of the six frustum planes (its centre a fifth of a
+// radius outside) is drawn, and its pixels are those of an unculled render; one whole radius and
+// a half outside is not drawn.
+TEST_F(GL, CullingKeepsARockCrossingEachFrustumPlaneAndDropsOneOutside) {
+    Uploaded u = prepare(loneRock());
+    const float r = u.world->rock().radius;  // scale 1
+    const float fov = 50.f, a = glm::radians(fov) * 0.5f, D = 12.f, nearPlane = 4.f, farPlane = 30.f;
+    // Inward normals of the side planes of a camera at the origin looking down -z (aspect 1).
+    const glm::vec3 sides[4] = {{std::cos(a), 0.f, -std::sin(a)}, {-std::cos(a), 0.f, -std::sin(a)}, {0.f, std::cos(a), -std::sin(a)},
+                                {0.f, -std::cos(a), -std::sin(a)}};
+    const char* names[6] = {"left", "right", "bottom", "top", "near", "far"};
+    for (int plane = 0; plane < 6; ++plane)
+        for (float outside : {0.2f, 1.5f}) {
+            SCOPED_TRACE(std::string(names[plane]) + " plane, centre " + std::to_string(outside) + " radii outside");
+            glm::vec3 centre;
+            if (plane < 4) {
+                const glm::vec3 p0(0.f, 0.f, -D), n = sides[plane];
+                centre = p0 - n * (glm::dot(n, p0) + outside * r);
+            } else if (plane == 4) {
+                centre = {0.f, 0.f, -(nearPlane - outside * r)};
+            } else {
+                centre = {0.f, 0.f, -(farPlane + outside * r)};
+            }
+            // The camera moves instead of the rock (the rock stays at the origin).
+            Camera cam{"c", -centre, -centre + glm::vec3(0.f, 0.f, -1.f), fov, nearPlane, farPlane};
+            RenderOptions o{.width = 64, .height = 64, .samples = 1, .view = DebugView::InstanceId};
+            o.forceRockLod = 0;  // as the unculled render draws it
+            Result<Image> culled = u.render(cam, o);
+            ASSERT_TRUE(culled) << culled.error();
+            const size_t drawn = u.renderer->lastStats().instances;
+            o.cull = false;
+            Result<Image> all = u.render(cam, o);
+            ASSERT_TRUE(all) << all.error();
+            size_t covered = 0;
+            for (size_t i = 0; i < all->pixels.size(); i += 4) covered += all->pixels[i] > 0.f;
+            if (outside < 1.f) {  // (near: only back faces are left beyond the plane, culled)
+                EXPECT_EQ(drawn, 1u);
+                EXPECT_EQ(culled->pixels, all->pixels);
+                if (plane != 4) EXPECT_GT(covered, 0u) << "part of the rock is in view";
+            } else {
+                EXPECT_EQ(drawn, 0u);
+                EXPECT_EQ(covered, 0u) << "wholly outside: nothing of it in view either";
+            }
+        }
 }
 
 }  // namespace scree::test

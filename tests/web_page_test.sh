@@ -12,8 +12,5 @@ for f in index.html scree-viewer.js deposit_law.glsl level.glb three/three.modul
 done
 cmp -s "$out/site/deposit_law.glsl" "$(dirname "$0")/../shaders/deposit_law.glsl" || { echo "FAIL the page's law is not the renderer's"; exit 1; }
 "$render" "$level" -o "$out/scree_masks.png" --size 320x180 --camera main --view masks >/dev/null || { echo "FAIL scree-render"; exit 1; }
-# 0.96: the page keeps the subdivision-level LOD rule (60 / 20 px); scree-render picks rocks by
-# projected error, with meshoptimizer's simplified levels below the cage, in its view and its
-# shelter and shadow maps. 98.0% of pixels agreed before that, 96.8% since (issue 23's note).
-node "$(dirname "$0")/web/page_test.mjs" --serve "$out/site" --camera main --expect "$out/scree_masks.png" --min-agree 0.96 \
+node "$(dirname "$0")/web/page_test.mjs" --serve "$out/site" --camera main --expect "$out/scree_masks.png" --min-agree 0.97 \
     --masks-out "$out/page_masks.png" --shaded-out "$out/page_shaded.png"

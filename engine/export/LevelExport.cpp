@@ -288,8 +288,13 @@ Result<std::string> exportLevelImpl(const World& world, const LevelExportOptions
             ++st.meshes;
         }
         lod0[a] = lods.empty() ? -1 : lods[0].get<int>();
-        assetsJson.push_back(json{{"name", desc.name}, {"lods", lods}, {"material", mat.material}, {"radius", double(rock.radius)},
-                                  {"textures", mat.textures}});
+        // Each LOD's geometric error against LOD 0 over the radius: scree-render's pick (the
+        // coarsest LOD whose error, projected, is within rock_error_pixels) and the page's.
+        json lodErrors = json::array();
+        for (size_t l = 0; l < rock.lods.size(); ++l)
+            lodErrors.push_back(l < rock.lodErrors.size() ? double(rock.lodErrors[l] / std::max(rock.radius, 1e-9f)) : 0.0);
+        assetsJson.push_back(json{{"name", desc.name}, {"lods", lods}, {"lod_errors", lodErrors}, {"rock_error_pixels", double(kRockErrorPixels)},
+                                  {"material", mat.material}, {"radius", double(rock.radius)}, {"textures", mat.textures}});
         if (reportProgress(0.05f + 0.15f * float(a + 1) / float(world.assetCount()))) return makeError("cancelled");
     }
 

@@ -61,7 +61,7 @@ struct RenderOptions {
     int shadowMapSize = 2048;
     float shadowDistance = 0.f; // metres of view covered by the shadow map; 0: the camera's far plane, at most 400 m
     float lodScale = 1.f;       // >1 keeps finer LODs further away (divides the error budgets below)
-    float rockErrorPixels = 1.f;  // a rock takes the coarsest LOD whose geometric error projects to
+    float rockErrorPixels = kRockErrorPixels;  // a rock takes the coarsest LOD whose geometric error projects to
                                 // no more than this many pixels (RockAsset::lodErrors)
     float minPixels = 0.f;      // rocks whose projected radius is under this many pixels are not drawn
                                 // (the editor's picture while the view moves); 0: all

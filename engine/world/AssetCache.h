@@ -28,6 +28,9 @@ namespace scree {
 // A rock's LODs: subdivision levels L, L-1 and 0 (the cage's limit surface), then up to five
 // meshoptimizer simplifications of level L, each about half the triangles of the one before.
 constexpr int kMaxRockLods = 8;
+// The renderer's default pick (RenderOptions::rockErrorPixels): the coarsest LOD whose error,
+// projected, is within this many pixels; the export writes it for the web page.
+constexpr float kRockErrorPixels = 1.f;
 
 struct RockAsset {
     std::vector<TriMesh> lods;           // LOD 0: level L; LOD 1: L-1; LOD 2: level 0; 3+: simplified

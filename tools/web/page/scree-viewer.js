@@ -13,9 +13,9 @@
 // _COVERAGE, _DEPOSIT_DIRECTION, _PRESET and every parameter that varies within the node, read as
 // flat varyings); a parameter the same for the whole node comes from its extras.scree.deposit as a
 // uniform (the shader is generated per node: P_<param> is a varying or a uniform). LODs follow
-// scree-render's rules, nearly: a rock by its projected radius (60 / 20 pixels, the subdivision
-// levels; scree-render now picks by projected error and has simplified levels below), a terrain
-// chunk by its projected size, with the renderer's chunk patches. three culls nodes by their bounds.
+// scree-render's rules: a rock takes the coarsest LOD whose geometric error (the asset's
+// lod_errors) projects within rock_error_pixels, a terrain chunk a LOD by its projected size, with
+// the renderer's chunk patches. three culls nodes by their bounds.
 // Frames are drawn as scree-render's: linear into a multisampled half-float target, then exposure,
 // ACES (shaded view only) and sRGB encoding in one present pass; textures carry a mip chain built
 // here as the CI's Mesa llvmpipe builds its own (see MIP_LLVMPIPE).
@@ -511,6 +511,7 @@ async function loadLevel(url) {
         obj.removeFromParent();
         const values = { ...(sc.deposit || {}) };
         level.nodes.push({ name: group.name, layer: sc.layer, asset: sc.asset, group, lodMeshes, count, attrs, values,
+                           lodErrors: X.assets[sc.asset].lod_errors, errorPixels: X.assets[sc.asset].rock_error_pixels ?? 1,
                            presets, layerAttr: !!accessors._PRESET, textures: assetTextures.get(sc.asset),
                            textureIds: `a${sc.asset}`, centre, extent, rMin, rMax, positions, radii,
                            full: { matrix: instanceMatrix, attrs: instanceAttrs }, split: null, lod: -1 });
@@ -666,11 +667,20 @@ function updateLods(level, camera, heightPx) {
     }
     // Rocks: a node whose rocks all fall in one LOD draws its own buffers at that LOD; one that
     // straddles a threshold is split, rock by rock, into per-LOD copies of its instance buffers.
-    const counts = [0, 0, 0];
+    const counts = [];
     const cam = camera.position;
     for (const node of level.nodes) {
         const nl = node.lodMeshes.length;
-        const lodOf = (px) => Math.min(px > 60 ? 0 : px > 20 ? 1 : 2, nl - 1);
+        while (counts.length < nl) counts.push(0);
+        // scree-render's pick: the coarsest LOD whose error (relative to the radius) projects
+        // within rock_error_pixels for a rock of projected radius px; an export without the
+        // errors gets the old rule (60 / 20 px).
+        const errors = node.lodErrors, budget = node.errorPixels;
+        const lodOf = errors ? (px) => {
+            let l = 0;
+            while (l + 1 < nl && errors[l + 1] * px <= budget) ++l;
+            return l;
+        } : (px) => Math.min(px > 60 ? 0 : px > 20 ? 1 : 2, nl - 1);
         const dc = cam.distanceTo(node.centre);
         const fine = lodOf(node.rMax / Math.max(dc - node.extent, 1e-3) * pixelsPerRadian);
         const coarse = lodOf(node.rMin / Math.max(dc + node.extent, 1e-3) * pixelsPerRadian);
@@ -944,7 +954,7 @@ async function main() {
         invalidate();
     });
 
-    let lodCounts = [0, 0, 0], sceneDraws = 0;
+    let lodCounts = [0], sceneDraws = 0;
     const render = () => {
         const [w, h] = size();
         if (camera.aspect !== w / h) { camera.aspect = w / h; camera.updateProjectionMatrix(); }
