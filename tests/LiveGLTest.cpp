@@ -46,6 +46,33 @@ TEST_F(GL, AnEditUploadsOnlyTheColumnsAndRowsItChanged) {
     EXPECT_GE(u.renderer->lastSync().bytesUploaded, 16u * 7u);
 }
 
+// On a level wider than the depth maps reach (the bundled large level: 512 m), the maps are fitted
+// around the orbit pivot; the radius from the view's corners moved in its last bits as the camera
+// turned, and every orbit frame re-rendered both maps (1.1 s a frame in the editor on 10^5 rocks).
+TEST_F(GL, DepthMapsSurviveAnOrbitOnALevelWiderThanTheirReach) {
+    Scene s = quickLevel(defaultScene());
+    s.terrain.size = 512.f;
+    for (Camera& c : s.cameras) {
+        c.position *= 4.f;
+        c.target *= 4.f;
+        c.farPlane = 2048.f;
+    }
+    Uploaded u = prepare(s);
+    const Camera start = *u.scene().findCamera("");
+    auto orbit = [&](float deg) {
+        Camera c = start;
+        c.position = c.target + glm::vec3(glm::rotate(glm::mat4(1.f), glm::radians(deg), glm::vec3(0, 1, 0)) * glm::vec4(c.position - c.target, 0.f));
+        return c;
+    };
+    ASSERT_TRUE(u.render(orbit(0.f), kSmall));
+    EXPECT_TRUE(u.renderer->lastStats().shadowRefreshed);
+    for (float deg : {3.3f, 7.9f, 13.1f, 41.7f, 101.3f, 187.9f, 263.3f}) {
+        ASSERT_TRUE(u.render(orbit(deg), kSmall));
+        EXPECT_FALSE(u.renderer->lastStats().shadowRefreshed) << deg;
+        EXPECT_EQ(u.renderer->lastStats().shelterRefreshed, 0) << deg;
+    }
+}
+
 TEST_F(GL, DepthMapsAreKeptUntilTheirCastersOrDirectionsChange) {
     Uploaded u = quickDefault();
     const Camera start = *u.scene().findCamera("");

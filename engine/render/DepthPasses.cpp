@@ -41,6 +41,13 @@ DirectionalFit fitDirectional(const glm::vec3& dir, float distance, int size, co
             centre = glm::vec3(0.f, 0.5f * (range.x + range.y), 0.f);
         }
     }
+    // The radius from the corners moves in its last bits as the camera turns about the target
+    // (float rounding): rounded up to 1/64 of its power of two, so that an orbit keeps the map
+    // bit for bit (on the 512 m large level every orbit frame re-rendered both maps before).
+    {
+        const float q = std::exp2(std::floor(std::log2(std::max(radius, 1e-6f)))) / 64.f;
+        radius = std::ceil(radius / q) * q;
+    }
     glm::vec3 up = std::fabs(dir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
     glm::mat4 lightView = glm::lookAt(glm::vec3(0.f), -dir, up);
     glm::vec3 lc = glm::vec3(lightView * glm::vec4(centre, 1.f));

@@ -614,40 +614,53 @@ int main(int argc, char** argv) {
             if (int rc = drag(**big, tr.target, 1, 2.f, "key drag: a 100 000-rock layer's spread track, apply + upload")) return rc;
         }
     }
-    // [Viewport] the default level at 960x540, one sample, the camera orbiting its target.
-    if (matches("viewport", filter)) {
+    // [Viewport] the default level and the bundled large one (10^5 rocks) at 960x540, one
+    // sample, the camera orbiting its target; with the main pass's pipeline statistics.
+    auto viewportRows = [&](const World& w, const Camera& start, const std::string& name) -> int {
         auto r = Renderer::create();
         if (!r) return fail(r.error(), 1);
         Result<std::unique_ptr<RenderTarget>> target = RenderTarget::create(960, 540, 1);
         if (!target) return fail(target.error(), 1);
-        const Camera start = *scene->findCamera("");
         auto orbit = [&](float degrees) {
             Camera c = start;
             const glm::vec3 off = c.position - c.target;
             c.position = c.target + glm::vec3(glm::rotate(glm::mat4(1.f), glm::radians(degrees), glm::vec3(0, 1, 0)) * glm::vec4(off, 0.f));
             return c;
         };
-        (void)(*r)->render(**world, orbit(0.f), {}, **target);
+        (void)(*r)->render(w, orbit(0.f), {}, **target);
         (*r)->finish();
         std::vector<double> t;
         int refreshed = 0;
         for (int k = 1; k <= 24; ++k) {
             auto t0 = std::chrono::steady_clock::now();
-            (void)(*r)->render(**world, orbit(float(k) * 5.f), {}, **target);
+            (void)(*r)->render(w, orbit(float(k) * 5.f), {}, **target);
             (*r)->finish();
             t.push_back(msSince(t0));
             refreshed += (*r)->lastStats().shadowRefreshed + (*r)->lastStats().shelterRefreshed;
         }
         const FrameStats& st = (*r)->lastStats();
-        char note[200];
-        std::snprintf(note, sizeof note, "median of 24 frames orbiting 120 deg; maps re-rendered: %d; %d draw calls, %zu rocks drawn", refreshed,
-                      st.drawCalls, st.instances);
-        rows.push_back({"viewport 960x540, 1 sample, orbiting", median(t), "ms", note});
-        {
-            RenderOptions po;
-            po.width = 960, po.height = 540, po.samples = 1;
-            addPipelineRows(rows, "viewport 960x540", **r, **world, orbit(120.f), po);
-        }
+        char note[240];
+        std::snprintf(note, sizeof note, "median of 24 frames orbiting 120 deg; maps re-rendered: %d; %d draw calls, %zu rocks drawn, by LOD %s", refreshed,
+                      st.drawCalls, st.instances, lodShares(st).c_str());
+        rows.push_back({name + ", 1 sample, orbiting", median(t), "ms", note});
+        RenderOptions po;
+        po.width = 960, po.height = 540, po.samples = 1;
+        addPipelineRows(rows, name, **r, w, orbit(120.f), po);
+        return 0;
+    };
+    if (matches("viewport 960x540", filter))
+        if (int rc = viewportRows(**world, *scene->findCamera(""), "viewport 960x540")) return rc;
+    if (matches("viewport large level", filter)) {
+        const std::string path = std::string(SCREE_CONTENT_DIR_DEFAULT) + "/scenes/large.json";
+        auto t0 = std::chrono::steady_clock::now();
+        Result<Scene> big = loadScene(path);
+        if (!big) return fail(big.error(), 2);
+        Result<std::unique_ptr<World>> w = World::create(std::move(*big));
+        if (!w) return fail(w.error(), 2);
+        char note[160];
+        std::snprintf(note, sizeof note, "content/scenes/large.json: %zu rocks; JSON, terrain (1025^2, eroded), scatter, table", (*w)->table().size());
+        rows.push_back({"large level: load", msSince(t0), "ms", note});
+        if (int rc = viewportRows(**w, *(*w)->scene().findCamera(""), "viewport large level 960x540")) return rc;
     }
     if (matches("fill", filter)) {
         Result<std::vector<FillResult>> fill = runFillBenchmark(**world, 1920, 1080, rounds, 4);
