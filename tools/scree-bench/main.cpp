@@ -6,6 +6,9 @@
 #include <tbb/global_control.h>
 
 #include "ToolCli.h"
+
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -174,6 +177,11 @@ Scene bigLevel(const Scene& base, int n) {
     L.avoidOverlap = false;
     L.asset = s.assets.front().name;
     s.layers = {L};
+    for (Camera& c : s.cameras) {  // as tools/big-level.py: the views grow with the terrain
+        c.position *= size / 128.f;
+        c.target *= size / 128.f;
+        c.farPlane = std::max(c.farPlane, 4.f * size);
+    }
     return s;
 }
 
@@ -438,6 +446,27 @@ int main(int argc, char** argv) {
         addPipelineRows(rows, name, **r, **w, *scene->findCamera(""), o);
     }
 
+    // 10^6 rocks (tools/big-level.py's level) at 640x360, 4 samples; the process's peak memory
+    // (the level, its world and the GPU copies) after the frames.
+    if (matches("frame 640x360, 10^6 rocks", filter)) {
+        Result<std::unique_ptr<World>> w = World::create(bigLevel(*scene, 1000000));
+        if (!w) return fail(w.error(), 1);
+        auto r = Renderer::create();
+        if (!r) return fail(r.error(), 1);
+        RenderOptions o{.width = 640, .height = 360, .samples = 4};
+        const Camera cam = *(*w)->scene().findCamera("");
+        (void)(*r)->renderImage(**w, cam, o);
+        double ms = medianMs(3, [&] { (void)(*r)->renderImage(**w, cam, o); });
+        const FrameStats& st = (*r)->lastStats();
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        char note[220];
+        std::snprintf(note, sizeof note, "%zu drawn / %zu culled, by LOD %s, %.2f M triangles; peak memory %.0f MB", st.instances, st.culled,
+                      lodShares(st).c_str(), double(st.triangles) * 1e-6, double(ru.ru_maxrss) / 1024.0);
+        rows.push_back({"frame 640x360, 10^6 rocks", ms, "ms", note});
+        addPipelineRows(rows, "frame 640x360, 10^6 rocks", **r, **w, cam, o);
+    }
+
     // [Edit rows] an edit to new pixels: apply (document + world), upload (sync), and a 960x540
     // one-sample frame, on the default level (still); medians over alternating values.
     if (matches("edit", filter) || matches("timeline", filter) || matches("key drag", filter)) {
@@ -661,6 +690,23 @@ int main(int argc, char** argv) {
         std::snprintf(note, sizeof note, "content/scenes/large.json: %zu rocks; JSON, terrain (1025^2, eroded), scatter, table", (*w)->table().size());
         rows.push_back({"large level: load", msSince(t0), "ms", note});
         if (int rc = viewportRows(**w, *(*w)->scene().findCamera(""), "viewport large level 960x540")) return rc;
+        // A click: the id pass over the one pixel (scissored) at points across the view, the
+        // renderer's pick as the editor calls it (culling and LODs for the whole view included).
+        auto r = Renderer::create();
+        if (!r) return fail(r.error(), 1);
+        const Camera cam = *(*w)->scene().findCamera("");
+        (void)(*r)->pick(**w, cam, 960, 540, 480, 270);  // upload
+        std::vector<double> t;
+        size_t hits = 0;
+        for (int k = 0; k < 12; ++k) {
+            auto t0 = std::chrono::steady_clock::now();
+            Result<PickHit> h = (*r)->pick(**w, cam, 960, 540, 80 + 70 * k, 200 + 20 * (k % 5));
+            t.push_back(msSince(t0));
+            hits += h && h->hit && h->row >= 0 && h->address.kind != ObjectKind::Terrain;
+        }
+        char pnote[120];
+        std::snprintf(pnote, sizeof pnote, "median of 12 clicks across the main view, %zu of them on a rock", hits);
+        rows.push_back({"large level: click pick 960x540", median(t), "ms", pnote});
     }
     if (matches("fill", filter)) {
         Result<std::vector<FillResult>> fill = runFillBenchmark(**world, 1920, 1080, rounds, 4);
