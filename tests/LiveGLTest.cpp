@@ -15,6 +15,12 @@ using namespace scree::test;
 namespace {
 Uploaded quickDefault() { return prepare(quickLevel(defaultScene())); }
 const RenderOptions kSmall{.width = 96, .height = 64, .samples = 1};
+// The camera turned `deg` degrees about the vertical through its target.
+Camera orbited(const Camera& start, float deg) {
+    Camera c = start;
+    c.position = c.target + glm::vec3(glm::rotate(glm::mat4(1.f), glm::radians(deg), glm::vec3(0, 1, 0)) * glm::vec4(c.position - c.target, 0.f));
+    return c;
+}
 }  // namespace
 
 TEST_F(GL, AnEditUploadsOnlyTheColumnsAndRowsItChanged) {
@@ -59,11 +65,7 @@ TEST_F(GL, DepthMapsSurviveAnOrbitOnALevelWiderThanTheirReach) {
     }
     Uploaded u = prepare(s);
     const Camera start = *u.scene().findCamera("");
-    auto orbit = [&](float deg) {
-        Camera c = start;
-        c.position = c.target + glm::vec3(glm::rotate(glm::mat4(1.f), glm::radians(deg), glm::vec3(0, 1, 0)) * glm::vec4(c.position - c.target, 0.f));
-        return c;
-    };
+    auto orbit = [&](float deg) { return orbited(start, deg); };
     ASSERT_TRUE(u.render(orbit(0.f), kSmall));
     EXPECT_TRUE(u.renderer->lastStats().shadowRefreshed);
     for (float deg : {3.3f, 7.9f, 13.1f, 41.7f, 101.3f, 187.9f, 263.3f}) {
@@ -76,11 +78,7 @@ TEST_F(GL, DepthMapsSurviveAnOrbitOnALevelWiderThanTheirReach) {
 TEST_F(GL, DepthMapsAreKeptUntilTheirCastersOrDirectionsChange) {
     Uploaded u = quickDefault();
     const Camera start = *u.scene().findCamera("");
-    auto orbit = [&](float deg) {
-        Camera c = start;
-        c.position = c.target + glm::vec3(glm::rotate(glm::mat4(1.f), glm::radians(deg), glm::vec3(0, 1, 0)) * glm::vec4(c.position - c.target, 0.f));
-        return c;
-    };
+    auto orbit = [&](float deg) { return orbited(start, deg); };
     ASSERT_TRUE(u.render(orbit(0.f), kSmall));
     EXPECT_TRUE(u.renderer->lastStats().shadowRefreshed);
     EXPECT_GT(u.renderer->lastStats().shelterRefreshed, 0);
