@@ -45,6 +45,9 @@ TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
     for (size_t l = 1; l < rock.lods.size(); ++l) {
         SCOPED_TRACE("LOD " + std::to_string(l));
         if (rock.lodErrors[l] <= rock.lodErrors[l - 1]) continue;  // never chosen on its own error
+        // LODs of equal error: the renderer takes the coarsest, so that is the one compared.
+        size_t drawn = l;
+        while (drawn + 1 < rock.lods.size() && rock.lodErrors[drawn + 1] <= rock.lodErrors[l]) ++drawn;
         // The picture's size puts the switch distance at least 2.5 radii away (a fine LOD switches
         // close: it is checked on a bigger picture).
         const float rel = rock.lodErrors[l] / rock.radius;
@@ -58,10 +61,10 @@ TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
         Image shaded[2], masks[2];
         for (int k = 0; k < 2; ++k) {
             RenderOptions o{.width = size, .height = size, .samples = 4};
-            o.forceRockLod = k == 0 ? 0 : int(l);
+            o.forceRockLod = k == 0 ? 0 : int(drawn);
             Result<Image> s = u.render(cam, o);
             ASSERT_TRUE(s) << s.error();
-            EXPECT_EQ(u.renderer->lastStats().lodInstances[k == 0 ? 0 : l], 1u);
+            EXPECT_EQ(u.renderer->lastStats().lodInstances[k == 0 ? 0 : drawn], 1u);
             shaded[k] = *s;
             o.view = DebugView::Masks;
             Result<Image> m = u.render(cam, o);
@@ -75,9 +78,7 @@ TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
             int picked = -1;
             for (int k = 0; k < kMaxRockLods; ++k)
                 if (st.lodInstances[k]) picked = k;
-            size_t coarsest = l;  // LODs of equal error: the renderer takes the coarsest
-            while (coarsest + 1 < rock.lods.size() && rock.lodErrors[coarsest + 1] <= rock.lodErrors[l]) ++coarsest;
-            EXPECT_EQ(picked, int(coarsest)) << "the renderer's pick at the switch distance";
+            EXPECT_EQ(picked, int(drawn)) << "the renderer's pick at the switch distance";
         }
         // The rock's inside: pixels that both pictures cover with their 3x3 neighbourhood (the
         // silhouette moves by the error budget, a pixel at most; what is inside must shade alike).
@@ -111,9 +112,10 @@ TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
         ASSERT_GT(a.pixels, 20u);
         a.meanError = err / double(a.pixels);
         a.maskAgree = double(agree) / double(a.pixels);
-        std::printf("LOD %zu (%zu triangles) at %.1f m, %zu pixels inside, %zu at the edge: mean error %.2f/255, masks agree %.1f%%\n", l,
-                    rock.lods[l].triangleCount(), double(d), a.pixels, edge, a.meanError * 255.0, a.maskAgree * 100.0);
-        // Measured (llvmpipe): LOD 1 0.9/255 and 98.8%, the cage 2.1/255 and 93.8%, 96 triangles
+        std::printf("LOD %zu drawn at LOD %zu's switch (%zu triangles) at %.1f m, %zu pixels inside, %zu at the edge: mean error %.2f/255, masks agree %.1f%%\n",
+                    drawn, l, rock.lods[drawn].triangleCount(), double(d), a.pixels, edge, a.meanError * 255.0, a.maskAgree * 100.0);
+        // Measured (llvmpipe): LOD 1 0.9/255 and 98.8%, at the cage's switch (192 triangles drawn:
+        // the simplified levels of equal error) 3.1/255 and 88.2%, 96 triangles
         // 4.8/255 and 89.4%. The silhouette's pixel is left out: it moves by the budget.
         EXPECT_LE(a.meanError, 6.0 / 255.0);
         EXPECT_GE(a.maskAgree, 0.85);
@@ -158,7 +160,9 @@ TEST_F(GL, CullingKeepsARockCrossingEachFrustumPlaneAndDropsOneOutside) {
             if (outside < 1.f) {  // (near: only back faces are left beyond the plane, culled)
                 EXPECT_EQ(drawn, 1u);
                 EXPECT_EQ(culled->pixels, all->pixels);
-                if (plane != 4) EXPECT_GT(covered, 0u) << "part of the rock is in view";
+                if (plane != 4) {
+                    EXPECT_GT(covered, 0u) << "part of the rock is in view";
+                }
             } else {
                 EXPECT_EQ(drawn, 0u);
                 EXPECT_EQ(covered, 0u) << "wholly outside: nothing of it in view either";
