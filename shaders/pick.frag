@@ -5,4 +5,13 @@
 
 layout(location = 0) out uint outId;
 
-void main() { outId = uint(v.instance + 1); }
+void main() {
+#ifdef IMPOSTOR
+    ImpostorSample hit;
+    if (!impostorTrace(hit)) discard;
+    gl_FragDepth = impostorDepth(frame.viewProj, instanceModel(iv.instance), hit.position);
+    outId = uint(iv.instance + 1);
+#else
+    outId = uint(v.instance + 1);
+#endif
+}

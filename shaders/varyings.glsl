@@ -19,6 +19,20 @@
 #define SCREE_VARYING in
 #endif
 
+#if defined(IMPOSTOR) && !defined(SCREE_VERTEX)
+// An impostor's pixel: the same fields, found by tracing the pixel's ray (impostor.glsl), the
+// parameters read per pixel.
+#include "impostor.glsl"
+struct ImpostorSurface {
+    vec3 worldPos;
+    vec3 normal;
+    vec4 tangent;
+    vec2 uv;
+    vec2 detailUv;
+    vec2 depositUv;
+    int instance;
+} v;
+#else
 SCREE_VARYING VsOut {
     vec3 worldPos;
     vec3 normal;
@@ -31,6 +45,7 @@ SCREE_VARYING VsOut {
 #endif
     flat int instance;  // index into Instances (the terrain's block for the terrain): the id view
 } v;
+#endif
 
 #ifdef SCREE_VERTEX
 void writeInstanceVaryings(int index, vec2 uv) {
@@ -46,8 +61,30 @@ void writeInstanceVaryings(int index, vec2 uv) {
 }
 #else
 InstanceParams P;
+#ifdef IMPOSTOR
+// Traces the pixel (discarding it where the ray misses the rock), writes its depth and fills v.
+void impostorSurface() {
+    ImpostorSample hit;
+    if (!impostorTrace(hit)) discard;
+    int index = iv.instance;
+    mat4 model = instanceModel(index);
+    gl_FragDepth = impostorDepth(frame.viewProj, model, hit.position);
+    ImpostorTexel t = impostorFetch(hit);
+    v.worldPos = (model * vec4(hit.position, 1.0)).xyz;
+    v.normal = instanceNormalMatrix(index) * t.normal;
+    v.tangent = vec4(mat3(model) * t.tangent.xyz, t.tangent.w);
+    v.uv = t.uv;
+    v.instance = index;
+}
+#endif
 void loadInstanceParams() {
-#ifdef PIXEL_PARAMS
+#ifdef IMPOSTOR
+    impostorSurface();
+    P = readInstanceParams(v.instance);
+    v.detailUv = v.uv * P.detailTiling;
+    vec2 cs = P.depositXform.xy;
+    v.depositUv = vec2(cs.x * v.uv.x - cs.y * v.uv.y, cs.y * v.uv.x + cs.x * v.uv.y) + P.textureOffset;
+#elif defined(PIXEL_PARAMS)
     P = readInstanceParams(v.instance);
 #else
     P = SCREE_VARYING_INSTANCE_PARAMS;

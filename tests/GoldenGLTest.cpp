@@ -60,6 +60,7 @@ TEST_F(GL, ParametersPerPixelOrPerVertexGiveTheSamePicture) {
     for (float lodScale : {1.f, 60.f})
         for (DebugView view : {DebugView::Shaded, DebugView::Masks}) {
             RenderOptions o{.width = 256, .height = 256, .samples = 1, .view = view, .lodScale = lodScale};
+            o.impostors = false;  // (an impostor reads them per pixel, always)
             o.pixelParamsFromLod = 0;
             Result<Image> perPixel = u.render(*u.scene().findCamera("main"), o);
             ASSERT_TRUE(perPixel) << perPixel.error();

@@ -210,7 +210,9 @@ TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
         // Low over the ground; lodScale 10: LOD 0 reaches ten times further, so that a small
         // frame uses every LOD.
         Camera low{"low", {-25.f, p.world->terrain()->height(-25.f, 25.f) + 2.f, 25.f}, {0.f, 0.f, 0.f}, 50.f};
-        ASSERT_TRUE(p.render(low, {.width = 96, .height = 96, .samples = 1, .lodScale = 10.f}));
+        RenderOptions meshes{.width = 96, .height = 96, .samples = 1, .lodScale = 10.f};
+        meshes.impostors = false;  // the mesh LODs; impostors below
+        ASSERT_TRUE(p.render(low, meshes));
         const FrameStats& st = p.renderer->lastStats();
         int used = 0;
         for (size_t lod : st.lodInstances) used += lod > 0;
@@ -220,6 +222,10 @@ TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
         EXPECT_LE(st.drawCalls, 2 * (kTerrainLodCount + kMaxRockLods));
         if (draws < 0) draws = st.drawCalls;
         EXPECT_EQ(st.drawCalls, draws);
+        // With impostors (the far rocks): one more draw per asset at most.
+        ASSERT_TRUE(p.render(low, {.width = 96, .height = 96, .samples = 1, .lodScale = 10.f}));
+        EXPECT_GT(p.renderer->lastStats().impostorInstances, size_t(n) / 20);
+        EXPECT_LE(p.renderer->lastStats().drawCalls, 2 * (kTerrainLodCount + kMaxRockLods + 1));
     }
 }
 
@@ -255,10 +261,13 @@ TEST_F(GL, LodFollowsProjectedError) {
     s.hasTerrain = false;
     Uploaded p = prepare(s);
     Camera cam{"c", {0.f, 1.f, 4.f}, {0.f, 0.f, -10.f}, 50.f};
-    ASSERT_TRUE(p.render(cam, {.width = 256, .height = 256, .samples = 1}));
+    RenderOptions meshes{.width = 256, .height = 256, .samples = 1};
+    meshes.impostors = false;
+    ASSERT_TRUE(p.render(cam, meshes));
     const FrameStats& st = p.renderer->lastStats();
-    // The near rock (about 200 px across) at a subdivision level, the far one (a few pixels) at
-    // one of the simplified levels; a budget 100 times smaller takes the near one to the finest.
+    // Impostors off: the near rock (about 200 px across) at a subdivision level, the far one (a
+    // few pixels) at one of the simplified levels; a budget 100 times smaller takes the near one
+    // to the finest. With impostors, the far one is an impostor and the near one the same mesh.
     int nearLod = -1, farLod = -1;
     for (int l = 0; l < kMaxRockLods; ++l)
         if (st.lodInstances[l]) (nearLod < 0 ? nearLod : farLod) = l;
@@ -266,6 +275,10 @@ TEST_F(GL, LodFollowsProjectedError) {
     EXPECT_LT(nearLod, p.world->rock().subdivisionLods - 1);
     EXPECT_GE(farLod, p.world->rock().subdivisionLods);
     EXPECT_EQ(st.instances, 2u);
+    const int nearMeshLod = nearLod;
+    ASSERT_TRUE(p.render(cam, {.width = 256, .height = 256, .samples = 1}));
+    EXPECT_EQ(p.renderer->lastStats().impostorInstances, 1u);
+    EXPECT_EQ(p.renderer->lastStats().lodInstances[nearMeshLod], 1u);
     RenderOptions strict{.width = 256, .height = 256, .samples = 1};
     strict.rockErrorPixels = 0.01f;
     ASSERT_TRUE(p.render(cam, strict));
@@ -423,8 +436,8 @@ TEST_F(GL, EveryShaderVariantCompilesAndLinks) {
     auto r = Renderer::create();
     ASSERT_TRUE(r) << r.error();
     std::vector<ShaderVariant> all = allShaderVariants();
-    // (mesh per vertex, mesh per pixel, terrain) x sun shadows x (BasicPhong + 24 deposit forms)
-    EXPECT_EQ(all.size(), size_t(3 * 2 * (1 + 2 * 2 * 3 * 2)));
+    // (mesh per vertex, mesh per pixel, impostor, terrain) x sun shadows x (BasicPhong + 24 deposit forms)
+    EXPECT_EQ(all.size(), size_t(4 * 2 * (1 + 2 * 2 * 3 * 2)));
     std::set<std::vector<std::string>> distinct;
     for (const ShaderVariant& v : all) {
         Status st = (*r)->compileVariant(v);

@@ -1,5 +1,9 @@
 #include "render/Culling.h"
 
+#include <glm/geometric.hpp>
+
+#include "render/Impostors.h"
+
 #include <algorithm>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -38,6 +42,17 @@ int terrainLodOnScreen(const TerrainChunk& c, const glm::vec3& eye, float pixels
     int lod = 0;
     while (lod + 1 < kTerrainLodCount && px < 320.f / float(1 << lod)) ++lod;
     return lod;
+}
+
+int rockLodOnScreen(const RockLods& lods, const glm::vec4& s, size_t asset, const glm::vec3& eye, float pixelsPerRadian,
+                    const RenderOptions& o) {
+    const float d = std::max(glm::length(glm::vec3(s) - eye), 1e-3f);
+    if (o.minPixels > 0.f && s.w / d * pixelsPerRadian < o.minPixels) return -1;
+    if (o.forceRockLod >= 0) return o.forceRockLod;
+    const float scale = std::max(o.lodScale, 1e-3f);
+    // An impostor's texel spans the frame's two radii over kImpostorFrame.
+    if (o.impostors && 2.f * s.w / float(kImpostorFrame) / d * pixelsPerRadian * scale <= o.impostorTexelPixels) return kImpostorSlot;
+    return lods.within(asset, s.w, o.rockErrorPixels / scale * d / pixelsPerRadian);
 }
 
 int terrainLodForTexel(float spacing, float texel) {

@@ -61,14 +61,24 @@ struct RockLods {
     }
 };
 
-// Rock rows grouped for one instanced draw per asset and LOD: group asset * kMaxRockLods + lod.
+// A rock's LOD in a view with options `o`: -1 (not drawn) when its projected radius is under
+// o.minPixels, o.forceRockLod when set, the impostor (kImpostorLod) where a texel of its
+// impostor projects within o.impostorTexelPixels, else the coarsest LOD whose error projects
+// within o.rockErrorPixels (both budgets divided by o.lodScale).
+int rockLodOnScreen(const RockLods& lods, const glm::vec4& sphere, size_t asset, const glm::vec3& eye, float pixelsPerRadian,
+                    const RenderOptions& o);
+
+// Rock rows grouped for one instanced draw per asset and LOD, and one per asset for its
+// impostors: group asset * kRockSlots + lod, the impostors at lod kImpostorSlot.
+constexpr int kImpostorSlot = kImpostorLod;
+constexpr int kRockSlots = kMaxRockLods + 1;
 struct RockGroups {
     std::vector<size_t> counts;  // per group
-    size_t assets() const { return counts.size() / kMaxRockLods; }
-    size_t count(size_t asset, int lod) const { return counts[asset * kMaxRockLods + size_t(lod)]; }
+    size_t assets() const { return counts.size() / kRockSlots; }
+    size_t count(size_t asset, int lod) const { return counts[asset * kRockSlots + size_t(lod)]; }
     size_t assetTotal(size_t asset) const {
         size_t n = 0;
-        for (int l = 0; l < kMaxRockLods; ++l) n += count(asset, l);
+        for (int l = 0; l < kRockSlots; ++l) n += count(asset, l);
         return n;
     }
     size_t lodTotal(int lod) const {
@@ -79,14 +89,14 @@ struct RockGroups {
 };
 
 // Rock instances inside `frustum`, grouped by asset (assetOf[row]) and LOD (lodOf(sphere, asset),
-// clamped to the asset's LOD count; a negative LOD leaves the rock out). `out` gets the rows, group
+// clamped to the asset's LOD count; kImpostorSlot: an impostor; a negative LOD leaves the rock out). `out` gets the rows, group
 // by group. Rows flagged in `hidden` are left out.
 template <class LodOf>
 void selectInstances(const std::vector<glm::vec4>& spheres, const std::vector<uint16_t>& assetOf, const RockLods& lods,
                      const Frustum& frustum, bool cull, LodOf lodOf, std::vector<uint32_t>& out, RockGroups& groups,
                      const std::vector<uint8_t>* hidden = nullptr) {
     const size_t assets = std::max<size_t>(lods.assets(), 1);
-    std::vector<std::vector<uint32_t>> byGroup(assets * kMaxRockLods);
+    std::vector<std::vector<uint32_t>> byGroup(assets * kRockSlots);
     for (size_t i = 0; i < spheres.size(); ++i) {
         if (hidden && i < hidden->size() && (*hidden)[i]) continue;
         const glm::vec4& s = spheres[i];
@@ -94,11 +104,11 @@ void selectInstances(const std::vector<glm::vec4>& spheres, const std::vector<ui
         const size_t a = i < assetOf.size() && assetOf[i] < assets ? assetOf[i] : 0;
         int lod = cull ? lodOf(s, a) : 0;
         if (lod < 0) continue;  // lodOf's way of leaving an instance out (too small to draw)
-        lod = std::min(lod, (a < lods.count.size() ? lods.count[a] : 1) - 1);
-        byGroup[a * kMaxRockLods + size_t(std::max(lod, 0))].push_back(uint32_t(i));
+        if (lod != kImpostorSlot) lod = std::min(lod, (a < lods.count.size() ? lods.count[a] : 1) - 1);
+        byGroup[a * kRockSlots + size_t(std::max(lod, 0))].push_back(uint32_t(i));
     }
     out.clear();
-    groups.counts.assign(assets * kMaxRockLods, 0);
+    groups.counts.assign(assets * kRockSlots, 0);
     for (size_t g = 0; g < byGroup.size(); ++g) {
         groups.counts[g] = byGroup[g].size();
         out.insert(out.end(), byGroup[g].begin(), byGroup[g].end());

@@ -96,7 +96,7 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     }
     int draws = 0;
     if (S.terrain.has() && terrainCasts) draws += S.terrain.draw(*dTerrain, S.instances.terrainRow(), chunkCounts, 0);
-    draws += S.drawRocks(*dRock, rockCounts, 0, nullptr);
+    draws += S.drawRocks(*dRock, 0, rockCounts, 0, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
     return draws;
 }

@@ -46,8 +46,7 @@ Status drawIds(Renderer::State& S, const Camera& cam, int width, int height, int
     // Rocks and terrain as the main pass draws them at the default RenderOptions (to the pixel).
     const RenderOptions defaults;
     auto rockLod = [&](const glm::vec4& s, size_t asset) {
-        const float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
-        return S.rockLods.within(asset, s.w, defaults.rockErrorPixels * d / pixelsPerRadian);
+        return gpu::rockLodOnScreen(S.rockLods, s, asset, cam.position, pixelsPerRadian, defaults);
     };
     // The terrain as the main pass draws it at the default RenderOptions (its surface, to the pixel).
     auto chunkLod = [&](const gpu::TerrainChunk& c) {
@@ -65,8 +64,11 @@ Status drawIds(Renderer::State& S, const Camera& cam, int width, int height, int
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, S.chunks.buffer.id());
 
-    Result<GLuint> rockProg = S.pickProgram(false), terrainProg = S.pickProgram(true);
+    Result<GLuint> rockProg = S.pickProgram(false), terrainProg = S.pickProgram(true), impostorProg = S.impostorPickProgram();
     if (!rockProg) return rockProg.takeError();
+    if (!impostorProg) return impostorProg.takeError();
+    if (Status st = S.ensureImpostors(lodCounts); !st) return st;
+    S.raySource = glm::vec4(cam.position, 1.f);
     if (!terrainProg) return terrainProg.takeError();
     glBindFramebuffer(GL_FRAMEBUFFER, S.pickFbo.id());
     glViewport(0, 0, width, height);
@@ -82,7 +84,7 @@ Status drawIds(Renderer::State& S, const Camera& cam, int width, int height, int
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     if (S.terrain.has()) S.terrain.draw(*terrainProg, S.instances.terrainRow(), chunkCounts, 0);
-    if (!visible.empty()) S.drawRocks(*rockProg, lodCounts, 0, nullptr);
+    if (!visible.empty()) S.drawRocks(*rockProg, *impostorProg, lodCounts, 0, nullptr);
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
     return okStatus();

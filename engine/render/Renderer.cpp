@@ -56,7 +56,7 @@ void PipelineQuery::read(PipelineCounts& out) {
 }
 
 Result<GLuint> Renderer::State::program(const ShaderVariant& v) {
-    const char* vs = v.terrain ? "terrain.vert" : "mesh.vert";
+    const char* vs = v.terrain ? "terrain.vert" : v.impostor ? "impostor.vert" : "mesh.vert";
     Result<unsigned> p = shaders.program(vs, v.model == ShadingModel::BasicPhong ? "basic_phong.frag" : "deposit.frag", v.defines());
     if (!p) return p.takeError();
     return GLuint(*p);
@@ -108,13 +108,41 @@ void Renderer::State::uploadPresetMaps(const std::vector<PresetImages>& maps) {
     depositArrays[2] = gpu::uploadImages(GL_TEXTURE_2D_ARRAY, pk, false);
 }
 
-int Renderer::State::drawRocks(GLuint p, const gpu::RockGroups& groups, size_t base, size_t* triangles) const {
-    GLuint programs[kMaxRockLods];
+Result<GLuint> Renderer::State::impostorDepthProgram() {
+    Result<unsigned> p = shaders.program("impostor.vert", "depth_only.frag", {"DEPTH_ONLY", "IMPOSTOR"});
+    if (!p) return p.takeError();
+    return GLuint(*p);
+}
+
+Result<GLuint> Renderer::State::impostorPickProgram() {
+    Result<unsigned> p = shaders.program("impostor.vert", "pick.frag", {"PICK", "IMPOSTOR"});
+    if (!p) return p.takeError();
+    return GLuint(*p);
+}
+
+Status Renderer::State::ensureImpostors(const gpu::RockGroups& groups) {
+    for (size_t a = 0; a < groups.assets() && a < assets.size(); ++a) {
+        Asset& A = assets[a];
+        if (A.impostor.baked || groups.count(a, gpu::kImpostorSlot) == 0 || A.lodIndexCount.empty()) continue;
+        // The second-finest LOD: within 0.3 % of the finest's shape (the default boulder), a
+        // quarter of its triangles; the frames' texels are far coarser.
+        const size_t l = A.lodIndexCount.size() > 1 ? 1 : 0;
+        if (Status s = gpu::bakeImpostor(shaders, A.mesh, A.lodBaseVertex[l], A.lodFirstIndex[l], A.lodIndexCount[l], A.rock->radius,
+                                         A.impostor);
+            !s)
+            return s;
+    }
+    return okStatus();
+}
+
+int Renderer::State::drawRocks(GLuint p, GLuint impostorProgram, const gpu::RockGroups& groups, size_t base, size_t* triangles) const {
+    GLuint programs[gpu::kRockSlots];
     for (GLuint& q : programs) q = p;
+    programs[gpu::kImpostorSlot] = impostorProgram;
     return drawRocks(programs, groups, base, triangles);
 }
 
-int Renderer::State::drawRocks(const GLuint programs[kMaxRockLods], const gpu::RockGroups& groups, size_t base, size_t* triangles,
+int Renderer::State::drawRocks(const GLuint programs[gpu::kRockSlots], const gpu::RockGroups& groups, size_t base, size_t* triangles,
                                const bool* merged) const {
     size_t first = base;
     int draws = 0;
@@ -140,6 +168,21 @@ int Renderer::State::drawRocks(const GLuint programs[kMaxRockLods], const gpu::R
             if (triangles) *triangles += size_t(A.lodIndexCount[l] / 3) * n;
             first += n;
             ++draws;
+        }
+        if (const size_t n = groups.count(a, gpu::kImpostorSlot); n > 0 && A.impostor.baked && programs[gpu::kImpostorSlot]) {
+            const GLuint ip = programs[gpu::kImpostorSlot];
+            glUseProgram(ip);
+            current = ip;
+            baseLoc = glGetUniformLocation(ip, "uVisibleBase");
+            gpu::bindImpostor(A.impostor, ip, raySource);
+            glUniform1i(baseLoc, GLint(first));
+            glBindVertexArray(emptyVao.id());
+            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(n));
+            if (triangles) *triangles += 2 * n;
+            first += n;
+            ++draws;
+        } else {
+            first += n;  // keeps the ranges of the assets after it
         }
     }
     return draws;
@@ -279,8 +322,13 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     if (!prog) return prog.takeError();
     ShaderVariant coarseVariant = rockVariant;
     coarseVariant.pixelParams = true;
-    GLuint rockPrograms[kMaxRockLods];
+    GLuint rockPrograms[gpu::kRockSlots];
     for (int l = 0; l < kMaxRockLods; ++l) rockPrograms[l] = *prog;
+    ShaderVariant impostorVariant = rockVariant;
+    impostorVariant.impostor = true;
+    Result<GLuint> impostorProg = S.program(impostorVariant);
+    if (!impostorProg) return impostorProg.takeError();
+    rockPrograms[gpu::kImpostorSlot] = *impostorProg;
     if (o.pixelParamsFromLod < kMaxRockLods) {
         Result<GLuint> coarse = S.program(coarseVariant);
         if (!coarse) return coarse.takeError();
@@ -359,13 +407,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
 
     // The view: rocks by projected size, terrain chunks by distance.
     const float pixelsPerRadian = 0.5f * float(height) / std::tan(glm::radians(cam.fov) * 0.5f);
-    // A rock's LOD: the coarsest whose geometric error projects to at most rockErrorPixels.
-    auto rockLod = [&](const glm::vec4& s, size_t asset) {
-        const float d = std::max(glm::length(glm::vec3(s) - cam.position), 1e-3f);
-        if (o.minPixels > 0.f && s.w / d * pixelsPerRadian < o.minPixels) return -1;
-        if (o.forceRockLod >= 0) return o.forceRockLod;
-        return S.rockLods.within(asset, s.w, o.rockErrorPixels / std::max(o.lodScale, 1e-3f) * d / pixelsPerRadian);
-    };
+    auto rockLod = [&](const glm::vec4& s, size_t asset) { return gpu::rockLodOnScreen(S.rockLods, s, asset, cam.position, pixelsPerRadian, o); };
     auto chunkLod = [&](const gpu::TerrainChunk& c) {
         return gpu::terrainLodOnScreen(c, cam.position, pixelsPerRadian, float(kTerrainChunkQuads) * S.terrain.spacing(), o.lodScale);
     };
@@ -376,6 +418,8 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     std::vector<glm::ivec4> chunkList;
     size_t chunkCounts[kTerrainLodCount] = {};
     if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), S.terrain.side(), frustum, o.cull, chunkLod, chunkList, chunkCounts, &cam.position);
+    if (Status st = S.ensureImpostors(groups); !st) return st;
+    S.raySource = glm::vec4(cam.position, 1.f);
     S.visible.upload(visible.data(), visible.size() * sizeof(uint32_t));
     S.chunks.upload(chunkList.data(), chunkList.size() * sizeof(glm::ivec4));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());
@@ -420,6 +464,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     mStats.instances = visible.size();
     mStats.culled = S.instances.rockCount() - visible.size();
     for (int l = 0; l < kMaxRockLods; ++l) mStats.lodInstances[l] = groups.lodTotal(l);
+    mStats.impostorInstances = groups.lodTotal(gpu::kImpostorSlot);
     if (counting) {
         S.terrainQuery.read(mStats.terrainCounts);
         S.rockQuery.read(mStats.rockCounts);

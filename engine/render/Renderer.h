@@ -71,7 +71,10 @@ struct RenderOptions {
                                 // while its direction is within this angle of the wanted one (the editor's
                                 // playback of an animated direction); 0: re-rendered on any change
     bool cull = true;           // frustum culling (off: every instance at LOD 0, for tests)
-    int forceRockLod = -1;      // >= 0: every rock at this LOD (clamped to its asset's), for tests
+    int forceRockLod = -1;      // >= 0: every rock at this LOD (clamped to its asset's; kImpostorLod: impostors), for tests
+    bool impostors = true;      // far rocks as octahedral impostors (the deposit shader on every pixel)
+    float impostorTexelPixels = 1.f;  // a rock is drawn as an impostor where a texel of its impostor
+                                // projects within this many pixels (lodScale divides it)
     int pixelParamsFromLod = 2; // rocks drawn at this LOD or coarser read their parameters per pixel,
                                 // finer ones per vertex (kMaxRockLods: none); the picture is the same either way
     bool pipelineStats = false; // count vertices, primitives and fragments of the main pass
@@ -86,6 +89,9 @@ struct PipelineCounts {
     uint64_t fragments = 0;     // fragment shader invocations
 };
 
+// RenderOptions::forceRockLod's value for impostors (FrameStats::lodInstances has no slot for them).
+constexpr int kImpostorLod = kMaxRockLods;
+
 constexpr int kTerrainLodCount = 4;  // post strides 1, 2, 4, 8
 constexpr int kTerrainChunkQuads = 64;  // per chunk side at LOD 0
 
@@ -95,6 +101,7 @@ struct FrameStats {
     size_t instances = 0;       // rock instances drawn in the main pass
     size_t culled = 0;          // rock instances outside the view
     size_t lodInstances[kMaxRockLods] = {};  // rocks drawn at each LOD (RockAsset::lods)
+    size_t impostorInstances = 0;  // rocks drawn as impostors
     size_t terrainChunks = 0;   // drawn in the main pass
     size_t triangles = 0;       // main pass
     int shelterMaps = 0;        // shelter maps in use this frame

@@ -9,6 +9,7 @@
 #include "render/GlObjects.h"
 #include "render/GpuLayout.h"
 #include "render/GpuResources.h"
+#include "render/Impostors.h"
 #include "render/InstanceBuffer.h"
 #include "render/RenderTargetImpl.h"
 #include "render/Renderer.h"
@@ -65,6 +66,7 @@ struct Renderer::State {
         gpu::Material maps;
         const RockAsset* rock = nullptr;       // what the GPU copy was made from
         const MaterialImages* images = nullptr;
+        gpu::Impostor impostor;                // baked on first use (ensureImpostors)
     };
     std::vector<Asset> assets;
     gpu::RockLods rockLods;  // per asset: its LODs' count and errors (selectInstances)
@@ -103,15 +105,23 @@ struct Renderer::State {
     Result<GLuint> program(const ShaderVariant& v);
     Result<GLuint> depthProgram(bool terrain);
     Result<GLuint> pickProgram(bool terrain);
+    Result<GLuint> impostorDepthProgram();
+    Result<GLuint> impostorPickProgram();
+    // Bakes the impostors of the assets `groups` draws as impostors and has not baked yet.
+    Status ensureImpostors(const gpu::RockGroups& groups);
+    glm::vec4 raySource{0.f};  // the impostors' rays this pass (impostor.glsl's uRaySource)
     void ensureShadowMap(int size);
     void ensureShelterMaps(int size);
     void uploadPresetMaps(const std::vector<PresetImages>& maps);
     // Draws the rocks of each asset and LOD group from the visible list bound at binding 2,
-    // starting at `base`: one instanced draw per non-empty group. With `merged` set (not null)
-    // each asset's maps are bound first (the shaded pass; depth and picking passes need none).
-    int drawRocks(GLuint program, const gpu::RockGroups& groups, size_t base, size_t* triangles) const;
-    // The same with a program per LOD (the coarse LODs read their parameters per pixel).
-    int drawRocks(const GLuint programs[kMaxRockLods], const gpu::RockGroups& groups, size_t base, size_t* triangles, const bool* merged = nullptr) const;
+    // starting at `base`: one instanced draw per non-empty group (impostors: a strip of 4
+    // vertices per instance, with `impostorProgram`, rays from raySource). With `merged` set (not
+    // null) each asset's maps are bound first (the shaded pass; depth and picking passes need none).
+    int drawRocks(GLuint program, GLuint impostorProgram, const gpu::RockGroups& groups, size_t base, size_t* triangles) const;
+    // The same with a program per group slot (the coarse LODs read their parameters per pixel;
+    // slot gpu::kImpostorSlot draws the impostors).
+    int drawRocks(const GLuint programs[gpu::kRockSlots], const gpu::RockGroups& groups, size_t base, size_t* triangles,
+                  const bool* merged = nullptr) const;
 };
 
 namespace gpu {

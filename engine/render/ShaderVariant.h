@@ -20,11 +20,12 @@ struct ShaderVariant {
     bool shelter = false;
     bool sunShadows = false;
     bool pixelParams = false; // the instance's parameters read per pixel, not per vertex (small rocks; same picture)
+    bool impostor = false;    // impostor.vert: far rocks as impostors (parameters per pixel)
     std::vector<std::string> defines() const;
     std::string name() const;  // "merged, drop shadow, triplanar, ..." for messages and the bench
 };
-// Every combination of the flags (BasicPhong takes only sunShadows, terrain and pixelParams;
-// pixelParams is for rocks only).
+// Every combination of the flags (BasicPhong takes only sunShadows, terrain, pixelParams and
+// impostor; pixelParams and impostor are for rocks only, impostor without pixelParams).
 std::vector<ShaderVariant> allShaderVariants();
 
 }  // namespace scree

@@ -6,6 +6,7 @@ std::vector<std::string> ShaderVariant::defines() const {
     std::vector<std::string> d;
     if (sunShadows) d.push_back("SUN_SHADOWS");
     if (pixelParams) d.push_back("PIXEL_PARAMS");
+    if (impostor) d.push_back("IMPOSTOR");
     if (model == ShadingModel::BasicPhong) return d;
     if (dropShadow) d.push_back("DROP_SHADOW");
     if (merged) d.push_back("MERGED");
@@ -15,7 +16,7 @@ std::vector<std::string> ShaderVariant::defines() const {
 }
 
 std::string ShaderVariant::name() const {
-    const char* perPixel = pixelParams ? ", params per pixel" : "";
+    const char* perPixel = impostor ? ", impostor" : pixelParams ? ", params per pixel" : "";
     if (model == ShadingModel::BasicPhong) return std::string("BasicPhong") + (sunShadows ? ", sun shadows" : "") + perPixel;
     std::string n = merged ? "merged (4 textures)" : "8 textures";
     n += dropShadow ? ", drop shadow" : ", no drop shadow";
@@ -28,16 +29,18 @@ std::string ShaderVariant::name() const {
 std::vector<ShaderVariant> allShaderVariants() {
     std::vector<ShaderVariant> out;
     for (bool terrain : {false, true})
-        for (bool perPixel : {false, true}) {
-            if (terrain && perPixel) continue;
+        for (int form : {0, 1, 2}) {  // per vertex, params per pixel, impostor
+            const bool perPixel = form == 1, impostor = form == 2;
+            if (terrain && form != 0) continue;
             for (bool sun : {false, true}) {
-                out.push_back({.model = ShadingModel::BasicPhong, .terrain = terrain, .sunShadows = sun, .pixelParams = perPixel});
+                out.push_back({.model = ShadingModel::BasicPhong, .terrain = terrain, .sunShadows = sun, .pixelParams = perPixel, .impostor = impostor});
                 for (bool drop : {false, true})
                     for (bool merged : {false, true})
                         for (int mapping : {0, 1, 2})
                             for (bool shelter : {false, true})
                                 out.push_back({.model = ShadingModel::Deposit, .terrain = terrain, .dropShadow = drop, .merged = merged,
-                                               .mapping = mapping, .shelter = shelter, .sunShadows = sun, .pixelParams = perPixel});
+                                               .mapping = mapping, .shelter = shelter, .sunShadows = sun, .pixelParams = perPixel,
+                                               .impostor = impostor});
             }
         }
     return out;

@@ -119,6 +119,8 @@ int main(int argc, char** argv) {
     app.add_option("--mapping", mapping, "auto (from the presets) | uv | triplanar")
         ->check(CLI::IsMember({"auto", "uv", "triplanar"}))->capture_default_str();
     app.add_flag("--no-shelter", noShelter, "Render without the shelter maps");
+    bool noImpostors = false;
+    app.add_flag("--no-impostors", noImpostors, "Draw far rocks as meshes, not impostors");
     app.add_flag("-v,--verbose", verbose, "Print timings and the GL renderer on stderr");
     double timeArg = -1.0;
     long frameArg = -1;
@@ -180,6 +182,7 @@ int main(int argc, char** argv) {
     opts.merged = textures == "merged";
     opts.mapping = mapping == "uv" ? 0 : mapping == "triplanar" ? 1 : -1;
     opts.shelter = !noShelter;
+    opts.impostors = !noImpostors;
     opts.view = view == "masks" ? DebugView::Masks : view == "normals" ? DebugView::BaseNormal
               : view == "geometric-normals" ? DebugView::GeometricNormal : view == "triplanar" ? DebugView::TriplanarWeights : DebugView::Shaded;
 
@@ -233,8 +236,8 @@ int main(int argc, char** argv) {
         lap("render");
         if (verbose) {
             const FrameStats& st = (*renderer)->lastStats();
-            std::fprintf(stderr, "scree-render: %s; %d draw calls, %zu rocks drawn, %d shelter maps\n", st.variant.c_str(), st.drawCalls,
-                         st.instances, st.shelterMaps);
+            std::fprintf(stderr, "scree-render: %s; %d draw calls, %zu rocks drawn (%zu as impostors), %d shelter maps\n", st.variant.c_str(),
+                         st.drawCalls, st.instances, st.impostorInstances, st.shelterMaps);
         }
         std::error_code ec;
         std::filesystem::path parent = std::filesystem::path(path).parent_path();

@@ -1,0 +1,75 @@
+#include "render/Impostors.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace scree::gpu {
+
+namespace {
+gl::Texture atlasTexture(GLenum format, int size) {
+    gl::Texture t = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(t.id(), 1, format, size, size);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+}  // namespace
+
+Status bakeImpostor(ShaderLibrary& shaders, const Mesh& mesh, GLint baseVertex, size_t firstIndex, GLsizei count, float radius,
+                    Impostor& out) {
+    Result<unsigned> p = shaders.program("impostor_bake.vert", "impostor_bake.frag", {});
+    if (!p) return p.takeError();
+    const int size = kImpostorGrid * kImpostorFrame;
+    out.pos = atlasTexture(GL_RGBA16F, size);
+    out.frame = atlasTexture(GL_RGBA16F, size);
+    out.uv = atlasTexture(GL_RG16F, size);
+    out.radius = radius;
+    gl::Renderbuffer depth = gl::createRenderbuffer();
+    glNamedRenderbufferStorage(depth.id(), GL_DEPTH_COMPONENT24, size, size);
+    gl::Framebuffer fbo = gl::createFramebuffer();
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, out.pos.id(), 0);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT1, out.frame.id(), 0);
+    glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT2, out.uv.id(), 0);
+    glNamedFramebufferRenderbuffer(fbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+    const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glNamedFramebufferDrawBuffers(fbo.id(), 3, buffers);
+    if (glCheckNamedFramebufferStatus(fbo.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return makeError("impostor: the atlas framebuffer is incomplete");
+    const float zero[4] = {0.f, 0.f, 0.f, 0.f}, one = 1.f;
+    for (int k = 0; k < 3; ++k) glClearNamedFramebufferfv(fbo.id(), GL_COLOR, k, zero);
+    glClearNamedFramebufferfv(fbo.id(), GL_DEPTH, 0, &one);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glUseProgram(*p);
+    glUniform1i(glGetUniformLocation(*p, "uImpostorGrid"), kImpostorGrid);
+    glUniform1f(glGetUniformLocation(*p, "uImpostorRadius"), radius);
+    const GLint frameLoc = glGetUniformLocation(*p, "uFrame");
+    glBindVertexArray(mesh.vao.id());
+    for (int j = 0; j < kImpostorGrid; ++j)
+        for (int i = 0; i < kImpostorGrid; ++i) {
+            glViewport(i * kImpostorFrame, j * kImpostorFrame, kImpostorFrame, kImpostorFrame);
+            glUniform2i(frameLoc, i, j);
+            glDrawElementsBaseVertex(GL_TRIANGLES, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(firstIndex * sizeof(uint32_t)),
+                                     baseVertex);
+        }
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    out.baked = true;
+    return okStatus();
+}
+
+void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySource) {
+    glBindTextureUnit(13, imp.pos.id());
+    glBindTextureUnit(14, imp.frame.id());
+    glBindTextureUnit(15, imp.uv.id());
+    glUniform1i(glGetUniformLocation(program, "uImpostorGrid"), kImpostorGrid);
+    glUniform1f(glGetUniformLocation(program, "uImpostorRadius"), imp.radius);
+    glUniform4fv(glGetUniformLocation(program, "uRaySource"), 1, glm::value_ptr(raySource));
+}
+
+}  // namespace scree::gpu

@@ -1,0 +1,31 @@
+// Internal to render/: octahedral impostors (shaders/impostor.glsl has the layout and the trace).
+// Per asset an atlas of kImpostorGrid² frames of kImpostorFrame² texels, baked on the GPU from
+// the asset's second-finest LOD the first time a frame draws one of its rocks as an impostor:
+// mesh-space position, normal, tangent and UV per texel, 20 bytes (5.2 MB an asset). Nothing of
+// the shading is baked, so the deposit shader shades impostor pixels with each instance's own
+// coverage, direction, preset and timeline.
+#pragma once
+#include "core/Result.h"
+#include "render/GlObjects.h"
+#include "render/GpuResources.h"
+#include "render/ShaderLibrary.h"
+
+namespace scree::gpu {
+
+constexpr int kImpostorGrid = 16;   // frames per side (256 directions, about 13 degrees apart)
+constexpr int kImpostorFrame = 64;  // texels per frame side
+
+struct Impostor {
+    gl::Texture pos, frame, uv;  // units 13, 14, 15
+    bool baked = false;
+    float radius = 1.f;          // the asset's bounding radius (mesh units)
+};
+
+// Renders the frames from `mesh`'s index range (baseVertex, firstIndex, count). Leaves the
+// framebuffer, viewport and program changed.
+Status bakeImpostor(ShaderLibrary& shaders, const Mesh& mesh, GLint baseVertex, size_t firstIndex, GLsizei count, float radius,
+                    Impostor& out);
+// Binds the atlas (units 13-15) and sets the program's impostor uniforms.
+void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySource);
+
+}  // namespace scree::gpu

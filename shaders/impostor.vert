@@ -1,0 +1,46 @@
+// Impostor billboards (impostor.glsl): one quad per instance (4 vertices, a strip), facing the
+// eye (or against the depth map's direction), large enough to cover the rock's bounding sphere
+// in perspective. Each pixel then traces its ray in mesh space through the frame nearest the
+// direction the rock is seen from.
+#define SCREE_VERTEX
+#include "common.glsl"
+#include "impostor.glsl"
+
+uniform int uVisibleBase;
+
+out ImpostorVs {
+    vec3 objPos;
+    flat vec3 objEye;
+    flat vec3 objDir;
+    flat int instance;
+    flat ivec2 frameCell;
+} iv;
+
+void main() {
+    int index = int(visible[uVisibleBase + gl_InstanceID]);
+    mat4 model = instanceModel(index);
+    mat4 inv = inverse(model);
+    vec3 c = model[3].xyz;
+    float s = max(length(model[0].xyz), max(length(model[1].xyz), length(model[2].xyz)));
+    float R = uImpostorRadius * s;
+    bool perspective = uRaySource.w > 0.5;
+    vec3 toViewer = perspective ? uRaySource.xyz - c : -uRaySource.xyz;
+    float dist = max(length(toViewer), 1e-6);
+    vec3 f = toViewer / dist, right, up;
+    impostorBasis(f, right, up);
+    // The silhouette of the sphere in the plane through its centre: R d / sqrt(d^2 - R^2).
+    float extent = perspective ? R * dist / sqrt(max(dist * dist - R * R, 0.01 * dist * dist)) : R;
+    extent *= 1.01;
+    vec2 corner = vec2((gl_VertexID & 1) != 0 ? 1.0 : -1.0, (gl_VertexID & 2) != 0 ? 1.0 : -1.0);
+    vec3 world = c + (right * corner.x + up * corner.y) * extent;
+    iv.objPos = (inv * vec4(world, 1.0)).xyz;
+    iv.objEye = perspective ? (inv * vec4(uRaySource.xyz, 1.0)).xyz : vec3(0.0);
+    iv.objDir = perspective ? vec3(0.0) : normalize((inv * vec4(uRaySource.xyz, 0.0)).xyz);
+    iv.frameCell = impostorFrameOf(perspective ? iv.objEye : -iv.objDir);
+    iv.instance = index;
+#if defined(DEPTH_ONLY)
+    gl_Position = uDepthViewProj * vec4(world, 1.0);
+#else
+    gl_Position = frame.viewProj * vec4(world, 1.0);
+#endif
+}
