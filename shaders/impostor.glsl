@@ -14,6 +14,8 @@ uniform int uImpostorGrid;      // frames per side of the atlas
 uniform float uImpostorRadius;  // the asset's bounding radius (mesh units)
 uniform vec4 uRaySource;        // w = 1: the eye (world); w = 0: the direction the rays travel (depth maps)
 uniform mat4 uDepthViewProj;    // DEPTH_ONLY: the depth map's projection
+uniform float uDepthBias;       // DEPTH_ONLY: metres the depth is pushed back along the ray
+uniform float uPixelsPerMetre;  // at unit distance (perspective; 0: the finest trace), for the trace's step count
 
 vec2 signNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
 // A unit vector to [-1, 1]^2 (+Y the centre, -Y the corners) and back.
@@ -45,18 +47,23 @@ layout(binding = 13) uniform sampler2D ImpostorPos;    // xyz mesh position / ra
 layout(binding = 14) uniform sampler2D ImpostorFrame;  // xy octahedral normal, zw octahedral tangent
 layout(binding = 15) uniform sampler2D ImpostorUv;     // the mesh UV
 
+layout(depth_greater) out float gl_FragDepth;  // the quad is in front of the rock (impostor.vert)
+
 in ImpostorVs {
     vec3 objPos;          // the billboard's point, mesh space
     flat vec3 objEye;     // the eye, mesh space (perspective)
     flat vec3 objDir;     // the rays' direction, mesh space (depth maps)
     flat int instance;
     flat ivec2 frameCell;
+    flat ivec2 steps;     // linear steps, bisections (by the rock's size on screen)
 } iv;
 
 struct ImpostorSample {
     vec3 position;  // mesh space, on the view ray
     ivec2 texel;    // the nearest texel
     vec2 coord;     // in texels, continuous
+    vec3 ray;       // the ray's direction, mesh space
+    float texelSize;  // a frame texel, mesh units
 };
 
 // Is mesh-space point q (/ radius) behind the surface the frame sees? texel: where it projects.
@@ -88,16 +95,17 @@ bool impostorBehindSmooth(vec3 q, vec3 d, vec3 right, vec3 up, int res) {
     return dot(q, d) <= depth;
 }
 
-// The view ray of this pixel against the nearest frame; false where it misses the rock.
-bool impostorTrace(out ImpostorSample hit) {
+// The ray through billboard point `objPoint` against the nearest frame; false where it misses
+// the rock. Without `refine`, the march alone (coverage).
+bool impostorTraceAt(vec3 objPoint, bool refine, out ImpostorSample hit) {
     const float R = uImpostorRadius;
     vec3 ro, rd;
     if (uRaySource.w > 0.5) {
         ro = iv.objEye / R;
-        rd = normalize(iv.objPos - iv.objEye);
+        rd = normalize(objPoint - iv.objEye);
     } else {
         rd = normalize(iv.objDir);
-        ro = iv.objPos / R - 2.0 * rd;
+        ro = objPoint / R - 2.0 * rd;
     }
     float b = dot(ro, rd), c = dot(ro, ro) - 1.0, h = b * b - c;
     if (h < 0.0) return false;
@@ -106,11 +114,11 @@ bool impostorTrace(out ImpostorSample hit) {
     vec3 d = impostorFrameDir(iv.frameCell), right, up;
     impostorBasis(d, right, up);
     int res = textureSize(ImpostorPos, 0).x / uImpostorGrid;
-    const int kSteps = 16;
+    const int steps = iv.steps.x;
     float outside = t0, inside = -1.0;
     ivec2 texel;
-    for (int k = 0; k <= kSteps; ++k) {
-        float t = mix(t0, t1, float(k) / float(kSteps));
+    for (int k = 0; k <= steps; ++k) {
+        float t = mix(t0, t1, float(k) / float(steps));
         if (impostorBehind(ro + rd * t, d, right, up, res, texel)) {
             inside = t;
             break;
@@ -118,7 +126,8 @@ bool impostorTrace(out ImpostorSample hit) {
         outside = t;
     }
     if (inside < 0.0) return false;
-    for (int k = 0; k < 7; ++k) {
+    if (!refine) return true;
+    for (int k = 0; k < iv.steps.y; ++k) {
         float m = 0.5 * (outside + inside);
         if (impostorBehindSmooth(ro + rd * m, d, right, up, res)) inside = m;
         else outside = m;
@@ -127,7 +136,28 @@ bool impostorTrace(out ImpostorSample hit) {
     impostorBehind(q, d, right, up, res, texel);
     hit.position = q * R;
     hit.texel = texel;
+    hit.ray = rd;
+    hit.texelSize = 2.0 * R / float(res);
     hit.coord = (vec2(dot(q, right), dot(q, up)) * 0.5 + 0.5) * float(res) + vec2(iv.frameCell * res);
+    return true;
+}
+
+// This pixel: traced at its centre (what it shades), and in a multisampled target at each
+// sample for the coverage (gl_SampleMask), so an impostor's edge is antialiased like a mesh's;
+// where only some samples hit, the first of them is shaded. False where nothing is hit.
+bool impostorTrace(out ImpostorSample hit) {
+    bool found = impostorTraceAt(iv.objPos, true, hit);
+    if (gl_NumSamples <= 1) return found;
+    int mask = 0;
+    for (int i = 0; i < gl_NumSamples && i < 16; ++i) {
+        vec3 p = interpolateAtSample(iv.objPos, i);
+        ImpostorSample s;
+        if (!impostorTraceAt(p, false, s)) continue;
+        mask |= 1 << i;
+        if (!found) found = impostorTraceAt(p, true, hit);
+    }
+    if (!found || mask == 0) return false;
+    gl_SampleMask[0] = mask;
     return true;
 }
 

@@ -14,6 +14,7 @@ out ImpostorVs {
     flat vec3 objDir;
     flat int instance;
     flat ivec2 frameCell;
+    flat ivec2 steps;
 } iv;
 
 void main() {
@@ -28,16 +29,23 @@ void main() {
     float dist = max(length(toViewer), 1e-6);
     vec3 f = toViewer / dist, right, up;
     impostorBasis(f, right, up);
-    // The silhouette of the sphere in the plane through its centre: R d / sqrt(d^2 - R^2).
-    float extent = perspective ? R * dist / sqrt(max(dist * dist - R * R, 0.01 * dist * dist)) : R;
+    // The quad touches the sphere's front, so every surface point lies behind it (the fragment
+    // shaders declare depth_greater: the depth test can run before them); it covers the sphere's
+    // silhouette there: (d - R) R / sqrt(d^2 - R^2) in perspective.
+    float front = perspective ? min(R, 0.99 * dist) : R;
+    float extent = perspective ? (dist - front) * R / sqrt(max(dist * dist - R * R, 1e-4 * dist * dist)) : R;
     extent *= 1.01;
     vec2 corner = vec2((gl_VertexID & 1) != 0 ? 1.0 : -1.0, (gl_VertexID & 2) != 0 ? 1.0 : -1.0);
-    vec3 world = c + (right * corner.x + up * corner.y) * extent;
+    vec3 world = c + f * front + (right * corner.x + up * corner.y) * extent;
     iv.objPos = (inv * vec4(world, 1.0)).xyz;
     iv.objEye = perspective ? (inv * vec4(uRaySource.xyz, 1.0)).xyz : vec3(0.0);
     iv.objDir = perspective ? vec3(0.0) : normalize((inv * vec4(uRaySource.xyz, 0.0)).xyz);
     iv.frameCell = impostorFrameOf(perspective ? iv.objEye : -iv.objDir);
     iv.instance = index;
+    // The march needs about a step per texel the ray crosses in the frame, the bisection about
+    // log2 of the rock's pixels: a rock of a few pixels traces in a few steps.
+    float pixels = uPixelsPerMetre > 0.0 ? R / dist * uPixelsPerMetre : 1e6;
+    iv.steps = ivec2(clamp(int(pixels * 0.5), 4, 16), clamp(int(log2(max(pixels, 1.0))) + 2, 3, 7));
 #if defined(DEPTH_ONLY)
     gl_Position = uDepthViewProj * vec4(world, 1.0);
 #else

@@ -19,27 +19,20 @@
 #define SCREE_VARYING in
 #endif
 
+// The surface's fields, the same for a mesh's varyings and an impostor's traced pixel.
+#define SCREE_SURFACE_FIELDS vec3 worldPos; vec3 normal; vec4 tangent; vec2 uv; vec2 detailUv; vec2 depositUv;
+
 #if defined(IMPOSTOR) && !defined(SCREE_VERTEX)
-// An impostor's pixel: the same fields, found by tracing the pixel's ray (impostor.glsl), the
+// An impostor's pixel: the fields found by tracing the pixel's ray (impostor.glsl), the
 // parameters read per pixel.
 #include "impostor.glsl"
 struct ImpostorSurface {
-    vec3 worldPos;
-    vec3 normal;
-    vec4 tangent;
-    vec2 uv;
-    vec2 detailUv;
-    vec2 depositUv;
+    SCREE_SURFACE_FIELDS
     int instance;
 } v;
 #else
 SCREE_VARYING VsOut {
-    vec3 worldPos;
-    vec3 normal;
-    vec4 tangent;
-    vec2 uv;
-    vec2 detailUv;
-    vec2 depositUv;
+    SCREE_SURFACE_FIELDS
 #ifndef PIXEL_PARAMS
     SCREE_INSTANCE_VARYINGS
 #endif

@@ -122,7 +122,7 @@ void ScriptRunner::measure(const ScriptCommand& c) {
                 int(size.x), int(size.y), t ? t->width() : 0, t ? t->height() : 0, t ? t->samples() : 0, f.mean, f.median, f.p90, f.max, r.mean);
     std::printf("; last frame: rocks by LOD");
     for (int l = 0; l < kMaxRockLods; ++l) std::printf("%s%zu", l ? "/" : " ", st.lodInstances[l]);
-    std::printf(", %zu terrain chunks, %d draw calls", st.terrainChunks, st.drawCalls);
+    std::printf(" + %zu impostors, %zu terrain chunks, %d draw calls", st.impostorInstances, st.terrainChunks, st.drawCalls);
     if (stopToRefined >= 0) std::printf("; refined %.0f ms after letting go; %.2f M triangles a frame, %d shadow and %d shelter map renders", stopToRefined, triangles / 1e6, shadowMaps, shelterMaps);
     std::printf("\n");
     std::fflush(stdout);

@@ -66,7 +66,11 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     // LODs by the map's texel, not the screen, so the map does not depend on the camera: rocks
     // within half a texel of error (the lookups' normal offset covers it), terrain posts at the
     // stride closest to the texel.
-    auto lodInMap = [&S, texel](const glm::vec4& sph, size_t asset) { return S.rockLods.within(asset, sph.w, 0.5f * texel); };
+    // Impostors where their texels are within half a map texel too (their depth is as close).
+    auto lodInMap = [&S, texel](const glm::vec4& sph, size_t asset) {
+        if (2.f * sph.w / float(kImpostorFrame) <= 0.5f * texel) return kImpostorSlot;
+        return S.rockLods.within(asset, sph.w, 0.5f * texel);
+    };
     std::vector<uint32_t> rocks;
     RockGroups rockCounts;
     selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, true, lodInMap, rocks, rockCounts);
@@ -81,8 +85,12 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.casters.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, S.casterChunks.buffer.id());
 
-    Result<GLuint> dRock = S.depthProgram(false), dTerrain = S.depthProgram(true);
-    if (!dRock || !dTerrain) return 0;
+    Result<GLuint> dRock = S.depthProgram(false), dTerrain = S.depthProgram(true), dImpostor = S.impostorDepthProgram();
+    if (!dRock || !dTerrain || !dImpostor) return 0;
+    if (!S.ensureImpostors(rockCounts)) return 0;
+    // The rays travel the way the map looks (depth grows along it).
+    S.raySource = glm::vec4(glm::normalize(glm::vec3(glm::inverse(viewProj) * glm::vec4(0.f, 0.f, 1.f, 0.f))), 0.f);
+    S.pixelsPerRadian = 0.f;
     glDisable(GL_CULL_FACE);  // rocks are closed; both faces keep thin parts casting
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.f);
@@ -90,13 +98,15 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     glViewport(0, 0, size, size);
     float one = 1.f;
     glClearNamedFramebufferfv(fbo, GL_DEPTH, 0, &one);
-    for (GLuint p : {*dRock, *dTerrain}) {
+    for (GLuint p : {*dRock, *dTerrain, *dImpostor}) {
         glUseProgram(p);
         glUniformMatrix4fv(glGetUniformLocation(p, "uDepthViewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
     }
+    glUseProgram(*dImpostor);
+    glUniform1f(glGetUniformLocation(*dImpostor, "uDepthBias"), 1.5f * texel);
     int draws = 0;
     if (S.terrain.has() && terrainCasts) draws += S.terrain.draw(*dTerrain, S.instances.terrainRow(), chunkCounts, 0);
-    draws += S.drawRocks(*dRock, 0, rockCounts, 0, nullptr);
+    draws += S.drawRocks(*dRock, *dImpostor, rockCounts, 0, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
     return draws;
 }

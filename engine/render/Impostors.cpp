@@ -63,13 +63,14 @@ Status bakeImpostor(ShaderLibrary& shaders, const Mesh& mesh, GLint baseVertex, 
     return okStatus();
 }
 
-void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySource) {
+void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySource, float pixelsPerRadian) {
     glBindTextureUnit(13, imp.pos.id());
     glBindTextureUnit(14, imp.frame.id());
     glBindTextureUnit(15, imp.uv.id());
     glUniform1i(glGetUniformLocation(program, "uImpostorGrid"), kImpostorGrid);
     glUniform1f(glGetUniformLocation(program, "uImpostorRadius"), imp.radius);
     glUniform4fv(glGetUniformLocation(program, "uRaySource"), 1, glm::value_ptr(raySource));
+    glUniform1f(glGetUniformLocation(program, "uPixelsPerMetre"), pixelsPerRadian);
 }
 
 }  // namespace scree::gpu

@@ -25,7 +25,8 @@ struct Impostor {
 // framebuffer, viewport and program changed.
 Status bakeImpostor(ShaderLibrary& shaders, const Mesh& mesh, GLint baseVertex, size_t firstIndex, GLsizei count, float radius,
                     Impostor& out);
-// Binds the atlas (units 13-15) and sets the program's impostor uniforms.
-void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySource);
+// Binds the atlas (units 13-15) and sets the program's impostor uniforms (pixelsPerRadian: the
+// view's, 0 for the depth maps: the trace's finest steps).
+void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySource, float pixelsPerRadian);
 
 }  // namespace scree::gpu

@@ -69,6 +69,7 @@ Status drawIds(Renderer::State& S, const Camera& cam, int width, int height, int
     if (!impostorProg) return impostorProg.takeError();
     if (Status st = S.ensureImpostors(lodCounts); !st) return st;
     S.raySource = glm::vec4(cam.position, 1.f);
+    S.pixelsPerRadian = pixelsPerRadian;
     if (!terrainProg) return terrainProg.takeError();
     glBindFramebuffer(GL_FRAMEBUFFER, S.pickFbo.id());
     glViewport(0, 0, width, height);

@@ -174,7 +174,7 @@ int Renderer::State::drawRocks(const GLuint programs[gpu::kRockSlots], const gpu
             glUseProgram(ip);
             current = ip;
             baseLoc = glGetUniformLocation(ip, "uVisibleBase");
-            gpu::bindImpostor(A.impostor, ip, raySource);
+            gpu::bindImpostor(A.impostor, ip, raySource, pixelsPerRadian);
             glUniform1i(baseLoc, GLint(first));
             glBindVertexArray(emptyVao.id());
             glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(n));
@@ -420,6 +420,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), S.terrain.side(), frustum, o.cull, chunkLod, chunkList, chunkCounts, &cam.position);
     if (Status st = S.ensureImpostors(groups); !st) return st;
     S.raySource = glm::vec4(cam.position, 1.f);
+    S.pixelsPerRadian = pixelsPerRadian;
     S.visible.upload(visible.data(), visible.size() * sizeof(uint32_t));
     S.chunks.upload(chunkList.data(), chunkList.size() * sizeof(glm::ivec4));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());

@@ -12,10 +12,12 @@
 // LODs by screen-space error (RockAsset::lods: the OpenSubdiv levels L, L-1 and 0, then
 // meshoptimizer's simplifications; the coarsest whose geometric error projects within
 // rockErrorPixels); each LOD is one instanced draw reading its range of a Visible index buffer.
+// Rocks whose impostor texel projects within impostorTexelPixels draw as octahedral impostors
+// (Impostors.h, shaders/impostor.glsl): one quad each, the deposit shader on every pixel.
 // The terrain is chunked (64² quads per chunk at LOD 0) over a height texture; chunks are culled
 // and given a LOD by distance, nearest first, one instanced draw per LOD; skirts as deep as the
 // height error a neighbour's LOD can open. Draw calls per frame are bounded
-// by 2 x (terrain LODs + rock LODs x assets), whatever the count.
+// by 2 x (terrain LODs + (rock LODs + 1) x assets), whatever the count.
 //
 //   auto r = Renderer::create();                       // needs a current GL 4.5 context
 //   auto target = RenderTarget::create(256, 256, 4);

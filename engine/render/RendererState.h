@@ -110,6 +110,7 @@ struct Renderer::State {
     // Bakes the impostors of the assets `groups` draws as impostors and has not baked yet.
     Status ensureImpostors(const gpu::RockGroups& groups);
     glm::vec4 raySource{0.f};  // the impostors' rays this pass (impostor.glsl's uRaySource)
+    float pixelsPerRadian = 0.f;  // this pass's (0: a depth map)
     void ensureShadowMap(int size);
     void ensureShelterMaps(int size);
     void uploadPresetMaps(const std::vector<PresetImages>& maps);

@@ -116,6 +116,11 @@ std::string lodShares(const FrameStats& st) {
         std::snprintf(b, sizeof b, "%sL%d %.0f%%", out.empty() ? "" : " ", l, 100.0 * double(st.lodInstances[l]) / double(std::max<size_t>(st.instances, 1)));
         out += b;
     }
+    if (st.impostorInstances) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%simpostors %.0f%%", out.empty() ? "" : " ", 100.0 * double(st.impostorInstances) / double(std::max<size_t>(st.instances, 1)));
+        out += b;
+    }
     return out.empty() ? "-" : out;
 }
 
