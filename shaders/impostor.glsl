@@ -10,8 +10,9 @@
 // where the mesh's would be, and its depth (gl_FragDepth) is the surface's.
 #pragma once
 
+#include "fade.glsl"
+
 uniform int uImpostorGrid;      // frames per side of the atlas
-uniform float uImpostorRadius;  // the asset's bounding radius (mesh units)
 uniform vec4 uRaySource;        // w = 1: the eye (world); w = 0: the direction the rays travel (depth maps)
 uniform mat4 uDepthViewProj;    // DEPTH_ONLY: the depth map's projection
 uniform float uDepthBias;       // DEPTH_ONLY: metres the depth is pushed back along the ray
@@ -56,6 +57,7 @@ in ImpostorVs {
     flat int instance;
     flat ivec2 frameCell;
     flat ivec2 steps;     // linear steps, bisections (by the rock's size on screen)
+    flat float fade;      // the impostor's share of the pixels (fade.glsl)
 } iv;
 
 struct ImpostorSample {
@@ -146,6 +148,7 @@ bool impostorTraceAt(vec3 objPoint, bool refine, out ImpostorSample hit) {
 // sample for the coverage (gl_SampleMask), so an impostor's edge is antialiased like a mesh's;
 // where only some samples hit, the first of them is shaded. False where nothing is hit.
 bool impostorTrace(out ImpostorSample hit) {
+    if (impostorFadesOut(iv.fade)) return false;
     bool found = impostorTraceAt(iv.objPos, true, hit);
     if (gl_NumSamples <= 1) return found;
     int mask = 0;

@@ -15,6 +15,7 @@ out ImpostorVs {
     flat int instance;
     flat ivec2 frameCell;
     flat ivec2 steps;
+    flat float fade;
 } iv;
 
 void main() {
@@ -42,6 +43,7 @@ void main() {
     iv.objDir = perspective ? vec3(0.0) : normalize((inv * vec4(uRaySource.xyz, 0.0)).xyz);
     iv.frameCell = impostorFrameOf(perspective ? iv.objEye : -iv.objDir);
     iv.instance = index;
+    iv.fade = perspective ? impostorShare(model) : 1.0;
     // The march needs about a step per texel the ray crosses in the frame, the bisection about
     // log2 of the rock's pixels: a rock of a few pixels traces in a few steps.
     float pixels = uPixelsPerMetre > 0.0 ? R / dist * uPixelsPerMetre : 1e6;

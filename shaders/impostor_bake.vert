@@ -1,6 +1,7 @@
 // Bakes one frame of an impostor atlas (impostor.glsl): the mesh seen along the frame's
 // direction, orthographic over its bounding sphere, into the frame's tile (the viewport).
 #define SCREE_VERTEX
+#define IMPOSTOR_BAKE
 #include "impostor.glsl"
 
 layout(location = 0) in vec3 aPosition;

@@ -22,12 +22,14 @@ void main() {
     gl_Position = uDepthViewProj * world;
 #elif defined(PICK)
     v.instance = index;
+    v.fade = meshShare(model);
     gl_Position = frame.viewProj * world;
 #else
     v.worldPos = world.xyz;
     v.normal = instanceNormalMatrix(index) * aNormal;
     v.tangent = vec4(mat3(model) * aTangent.xyz, aTangent.w);
     writeInstanceVaryings(index, aUv);
+    v.fade = meshShare(model);
     gl_Position = frame.viewProj * world;
 #endif
 }

@@ -12,6 +12,7 @@ void main() {
     gl_FragDepth = impostorDepth(frame.viewProj, instanceModel(iv.instance), hit.position);
     outId = uint(iv.instance + 1);
 #else
+    if (meshFadesOut(v.fade)) discard;
     outId = uint(v.instance + 1);
 #endif
 }

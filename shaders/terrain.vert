@@ -42,6 +42,7 @@ void main() {
     gl_Position = uDepthViewProj * vec4(world, 1.0);
 #elif defined(PICK)
     v.instance = uTerrainInstance;
+    v.fade = 0.0;
     gl_Position = frame.viewProj * vec4(world, 1.0);
 #else
     v.worldPos = world;

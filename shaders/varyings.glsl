@@ -22,6 +22,9 @@
 // The surface's fields, the same for a mesh's varyings and an impostor's traced pixel.
 #define SCREE_SURFACE_FIELDS vec3 worldPos; vec3 normal; vec4 tangent; vec2 uv; vec2 detailUv; vec2 depositUv;
 
+// (Included here, outside the #if: the include resolver's once-only list does not see #if.)
+#include "fade.glsl"
+
 #if defined(IMPOSTOR) && !defined(SCREE_VERTEX)
 // An impostor's pixel: the fields found by tracing the pixel's ray (impostor.glsl), the
 // parameters read per pixel.
@@ -37,6 +40,7 @@ SCREE_VARYING VsOut {
     SCREE_INSTANCE_VARYINGS
 #endif
     flat int instance;  // index into Instances (the terrain's block for the terrain): the id view
+    flat float fade;    // rocks: the impostor's share of the pixels in the cross-fade (fade.glsl); the terrain 0
 } v;
 #endif
 
@@ -47,6 +51,7 @@ void writeInstanceVaryings(int index, vec2 uv) {
     SCREE_WRITE_INSTANCE_VARYINGS(index)
 #endif
     v.instance = index;
+    v.fade = 0.0;
     v.uv = uv;
     v.detailUv = uv * q.detailTiling;
     vec2 cs = q.depositXform.xy;
@@ -71,6 +76,11 @@ void impostorSurface() {
 }
 #endif
 void loadInstanceParams() {
+#if !defined(IMPOSTOR) && !defined(TERRAIN)
+    // (Not in the terrain's program: a discard there costs llvmpipe its early depth test, and
+    // the terrain is most of the frame.)
+    if (meshFadesOut(v.fade)) discard;
+#endif
 #ifdef IMPOSTOR
     impostorSurface();
     P = readInstanceParams(v.instance);

@@ -142,8 +142,8 @@ TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
 // At the distance where the renderer switches a rock to its impostor (a frame texel projects to
 // a pixel), the impostor and the finest mesh agree inside the rock (mean error, deposit masks),
 // for three orientations (upright, upside down: seen from the atlas's lower half, on its side)
-// each from three directions between the atlas's frames; a little nearer the renderer draws
-// the mesh.
+// each from three directions between the atlas's frames; the cross-fade draws both only in its
+// band.
 TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
   double sumError = 0, sumMasks = 0;
   int cases = 0;
@@ -165,9 +165,7 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
         for (int k = 0; k < 2; ++k) {
             RenderOptions o{.width = size, .height = size, .samples = 4};
             if (k == 0) o.forceRockLod = 0;
-            if (const char* v = std::getenv("SCREE_IMPOSTOR_VIEW")) o.view = DebugView(std::atoi(v));
-            if (std::getenv("SCREE_IMPOSTOR_NOSHADOW")) o.shadows = false;
-            if (std::getenv("SCREE_IMPOSTOR_NOSHELTER")) o.shelter = false;
+            o.impostorFade = 0.f;  // the impostor itself (at the switch the cross-fade draws half of each)
             Result<Image> s = u.render(cam, o);
             ASSERT_TRUE(s) << s.error();
             EXPECT_EQ(u.renderer->lastStats().impostorInstances, k == 0 ? 0u : 1u);
@@ -201,18 +199,111 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
         sumError += a.meanError;
         sumMasks += a.maskAgree;
         ++cases;
-        // A little nearer: the mesh.
-        Camera nearer = cam;
-        nearer.position = dir * (d * 0.98f);
-        ASSERT_TRUE(u.render(nearer, {.width = size, .height = size, .samples = 1}));
-        EXPECT_EQ(u.renderer->lastStats().impostorInstances, 0u);
-        EXPECT_EQ(u.renderer->lastStats().instances, 1u);
+        // With the default cross-fade: both at the switch, the mesh alone nearer than its band
+        // (a tenth of the distance each side), the impostor alone beyond it.
+        for (float at : {0.88f, 1.f, 1.12f}) {
+            Camera c = cam;
+            c.position = dir * (d * at);
+            ASSERT_TRUE(u.render(c, {.width = size, .height = size, .samples = 1}));
+            const FrameStats& st = u.renderer->lastStats();
+            size_t meshes = 0;
+            for (size_t n : st.lodInstances) meshes += n;
+            EXPECT_EQ(st.impostorInstances, at < 0.9f ? 0u : 1u) << at;
+            EXPECT_EQ(meshes, at > 1.1f ? 0u : 1u) << at;
+        }
     }
   }
   ASSERT_EQ(cases, 9);
   std::printf("impostor against mesh, all views: mean error %.2f/255, masks agree %.1f%%\n", sumError / cases * 255.0, sumMasks / cases * 100.0);
   EXPECT_LE(sumError / cases, 4.0 / 255.0);
   EXPECT_GE(sumMasks / cases, 0.95);
+}
+
+// No pop where a rock turns into an impostor: 24 frames pulling back from 0.8 to 1.25 times the
+// switch distance. A frame's pop is the part of its change from the frame before that the
+// finest mesh's own change (the same cameras, impostors off, LOD 0) does not have: the mean over
+// the rock's inside of |(F_k - F_k-1) - (M_k - M_k-1)|, in sRGB steps. The frames in the
+// cross-fade band pop no more than 1.5 times the largest pop elsewhere (the mesh LODs' own
+// switches included). The same pull-back with a hard switch (impostorFade 0) is printed beside it.
+TEST_F(GL, NoPopWhereRocksTurnIntoImpostors) {
+    Uploaded u = prepare(loneRock());
+    const RockAsset& rock = u.world->rock();
+    const float fov = 40.f;
+    const int size = 192;
+    const float ppr = 0.5f * float(size) / std::tan(glm::radians(fov) * 0.5f);
+    const float ds = 2.f * rock.radius / 64.f * ppr;  // the switch (impostorTexelPixels 1)
+    const glm::vec3 dir = glm::normalize(glm::vec3(0.3f, 0.5f, 1.f));
+    auto render = [&](const Camera& cam, RenderOptions o) {
+        Image img = *u.render(cam, o);
+        o.view = DebugView::Masks;  // its alpha: the coverage (the shaded view's is 1 on the sky too)
+        const Image mask = *u.render(cam, o);
+        for (size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = mask.pixels[i];
+        return img;
+    };
+    auto pop = [&](const Image& f0, const Image& f1, const Image& m0, const Image& m1) {
+        double sum = 0;
+        size_t n = 0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                // The rock's inside in all four (its 3x3 neighbourhood covered): the silhouette
+                // moves with the camera and by the LODs' error budget.
+                const Image* all[4] = {&f0, &f1, &m0, &m1};
+                bool inside = true;
+                for (const Image* im : all)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx)
+                            inside = inside && im->at(std::clamp(x + dx, 0, size - 1), std::clamp(y + dy, 0, size - 1))[3] >= 1.f;
+                if (!inside) continue;
+                float e = 0.f;
+                for (int c = 0; c < 3; ++c) {
+                    auto v = [&](const Image& im) { return linearToSrgb(im.at(x, y)[c]); };
+                    e = std::max(e, std::fabs((v(f1) - v(f0)) - (v(m1) - v(m0))));
+                }
+                sum += e;
+                ++n;
+            }
+        return n ? sum / double(n) : 0.0;
+    };
+    double bandPop[2] = {0, 0}, otherPop[2] = {0, 0};
+    for (int hard = 0; hard < 2; ++hard) {
+        Image prevF, prevM;
+        int bandFrames = 0;
+        bool prevImpostor = false;
+        for (int f = 0; f < 24; ++f) {
+            const float d = ds * (0.8f + 0.45f * float(f) / 23.f);
+            const Camera cam{"c", dir * d, {0.f, 0.f, 0.f}, fov, 0.05f, 1000.f};
+            RenderOptions o{.width = size, .height = size, .samples = 4};
+            o.impostorFade = hard ? 0.f : 0.2f;
+            const Image F = render(cam, o);
+            const FrameStats& st = u.renderer->lastStats();
+            size_t meshes = 0;
+            for (size_t k : st.lodInstances) meshes += k;
+            const bool impostor = st.impostorInstances > 0, switching = (impostor && meshes > 0) || impostor != prevImpostor;
+            RenderOptions finest = o;
+            finest.impostors = false;
+            finest.forceRockLod = 0;
+            const Image M = render(cam, finest);
+            if (f > 0) {
+                const double p = pop(prevF, F, prevM, M);
+                double& worst = switching ? bandPop[hard] : otherPop[hard];
+                worst = std::max(worst, p);
+                bandFrames += switching;
+            }
+            prevF = F;
+            prevM = M;
+            prevImpostor = impostor;
+        }
+        std::printf("%s: %d frames switching, largest pop there %.2f/255, elsewhere %.2f/255\n", hard ? "hard switch" : "cross-fade",
+                    bandFrames, bandPop[hard] * 255.0, otherPop[hard] * 255.0);
+        EXPECT_GE(bandFrames, hard ? 1 : 3);
+    }
+    // Measured (llvmpipe): cross-fade 2.77/255 in the band, 2.94 elsewhere; hard switch 2.11 at
+    // its frame, 3.23 elsewhere. "Elsewhere" is the impostor's own frame-to-frame shimmer
+    // against the mesh (its 64² frames resampled at a changing scale: about 2.5/255 a frame
+    // beyond the band, 0.3 for the meshes before it), which is larger than the hard switch's
+    // pop; the fade spreads the switch over 11 frames. A hole or a double draw in the dither
+    // (both draws keeping or dropping the same pixels) pops far beyond this bound.
+    EXPECT_LE(bandPop[0], 1.5 * otherPop[0]) << "the cross-fade pops";
 }
 
 // A rock whose bounding sphere crosses any of the six frustum planes (its centre a fifth of a

@@ -50,9 +50,23 @@ int rockLodOnScreen(const RockLods& lods, const glm::vec4& s, size_t asset, cons
     if (o.minPixels > 0.f && s.w / d * pixelsPerRadian < o.minPixels) return -1;
     if (o.forceRockLod >= 0) return o.forceRockLod;
     const float scale = std::max(o.lodScale, 1e-3f);
-    // An impostor's texel spans the frame's two radii over kImpostorFrame.
-    if (o.impostors && 2.f * s.w / float(kImpostorFrame) / d * pixelsPerRadian * scale <= o.impostorTexelPixels) return kImpostorSlot;
-    return lods.within(asset, s.w, o.rockErrorPixels / scale * d / pixelsPerRadian);
+    const int mesh = lods.within(asset, s.w, o.rockErrorPixels / scale * d / pixelsPerRadian);
+    if (!o.impostors) return mesh;
+    // The distance where the impostor's texel (the frame's two radii over kImpostorFrame)
+    // projects to the budget; the band around it (fade.glsl's share, a little wider so that the
+    // shaders' share is 0 or 1 outside it).
+    const float r = d / (impostorSwitchPerMetre(pixelsPerRadian, o) * s.w);
+    const float band = std::max(o.impostorFade, 0.f);
+    if (band <= 0.f) return r >= 1.f ? kImpostorSlot : mesh;
+    const float share = (r - (1.f - 0.5f * band)) / band;
+    if (share >= 1.02f) return kImpostorSlot;
+    if (share <= -0.02f) return mesh;
+    return kBothLods + mesh;
+}
+
+float impostorSwitchPerMetre(float pixelsPerRadian, const RenderOptions& o) {
+    if (!o.impostors || o.forceRockLod >= 0) return 0.f;
+    return 2.f / float(kImpostorFrame) * pixelsPerRadian * std::max(o.lodScale, 1e-3f) / std::max(o.impostorTexelPixels, 1e-6f);
 }
 
 int terrainLodForTexel(float spacing, float texel) {

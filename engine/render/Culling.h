@@ -64,9 +64,14 @@ struct RockLods {
 // A rock's LOD in a view with options `o`: -1 (not drawn) when its projected radius is under
 // o.minPixels, o.forceRockLod when set, the impostor (kImpostorLod) where a texel of its
 // impostor projects within o.impostorTexelPixels, else the coarsest LOD whose error projects
-// within o.rockErrorPixels (both budgets divided by o.lodScale).
+// within o.rockErrorPixels (both budgets divided by o.lodScale). In the cross-fade band around
+// the impostor's switch (o.impostorFade): kBothLods + the mesh's LOD (drawn both ways).
+constexpr int kBothLods = kImpostorLod + 1;
 int rockLodOnScreen(const RockLods& lods, const glm::vec4& sphere, size_t asset, const glm::vec3& eye, float pixelsPerRadian,
                     const RenderOptions& o);
+// The impostor's switch distance per metre of bounding radius in a view (0: no impostors), for
+// the shaders' cross-fade (fade.glsl's uImpostorFade.x).
+float impostorSwitchPerMetre(float pixelsPerRadian, const RenderOptions& o);
 
 // Rock rows grouped for one instanced draw per asset and LOD, and one per asset for its
 // impostors: group asset * kRockSlots + lod, the impostors at lod kImpostorSlot.
@@ -104,7 +109,12 @@ void selectInstances(const std::vector<glm::vec4>& spheres, const std::vector<ui
         const size_t a = i < assetOf.size() && assetOf[i] < assets ? assetOf[i] : 0;
         int lod = cull ? lodOf(s, a) : 0;
         if (lod < 0) continue;  // lodOf's way of leaving an instance out (too small to draw)
-        if (lod != kImpostorSlot) lod = std::min(lod, (a < lods.count.size() ? lods.count[a] : 1) - 1);
+        const int lodCount = a < lods.count.size() ? lods.count[a] : 1;
+        if (lod >= kBothLods) {  // the cross-fade: the mesh and the impostor
+            byGroup[a * kRockSlots + size_t(std::min(lod - kBothLods, lodCount - 1))].push_back(uint32_t(i));
+            lod = kImpostorSlot;
+        }
+        if (lod != kImpostorSlot) lod = std::min(lod, lodCount - 1);
         byGroup[a * kRockSlots + size_t(std::max(lod, 0))].push_back(uint32_t(i));
     }
     out.clear();

@@ -91,6 +91,7 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     // The rays travel the way the map looks (depth grows along it).
     S.raySource = glm::vec4(glm::normalize(glm::vec3(glm::inverse(viewProj) * glm::vec4(0.f, 0.f, 1.f, 0.f))), 0.f);
     S.pixelsPerRadian = 0.f;
+    S.impostorFade = glm::vec2(0.f);  // no cross-fade in a depth map
     glDisable(GL_CULL_FACE);  // rocks are closed; both faces keep thin parts casting
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.f);

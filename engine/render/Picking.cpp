@@ -70,6 +70,7 @@ Status drawIds(Renderer::State& S, const Camera& cam, int width, int height, int
     if (Status st = S.ensureImpostors(lodCounts); !st) return st;
     S.raySource = glm::vec4(cam.position, 1.f);
     S.pixelsPerRadian = pixelsPerRadian;
+    S.impostorFade = glm::vec2(gpu::impostorSwitchPerMetre(pixelsPerRadian, defaults), std::max(defaults.impostorFade, 0.f));
     if (!terrainProg) return terrainProg.takeError();
     glBindFramebuffer(GL_FRAMEBUFFER, S.pickFbo.id());
     glViewport(0, 0, width, height);

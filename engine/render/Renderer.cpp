@@ -162,6 +162,8 @@ int Renderer::State::drawRocks(const GLuint programs[gpu::kRockSlots], const gpu
                 baseLoc = glGetUniformLocation(current, "uVisibleBase");
             }
             glUniform1i(baseLoc, GLint(first));
+            glUniform1f(glGetUniformLocation(current, "uImpostorRadius"), A.rock ? A.rock->radius : 1.f);
+            glUniform2f(glGetUniformLocation(current, "uImpostorFade"), impostorFade.x, impostorFade.y);
             glDrawElementsInstancedBaseVertex(GL_TRIANGLES, A.lodIndexCount[l], GL_UNSIGNED_INT,
                                               reinterpret_cast<const void*>(A.lodFirstIndex[l] * sizeof(uint32_t)), GLsizei(n),
                                               A.lodBaseVertex[l]);
@@ -175,6 +177,7 @@ int Renderer::State::drawRocks(const GLuint programs[gpu::kRockSlots], const gpu
             current = ip;
             baseLoc = glGetUniformLocation(ip, "uVisibleBase");
             gpu::bindImpostor(A.impostor, ip, raySource, pixelsPerRadian);
+            glUniform2f(glGetUniformLocation(ip, "uImpostorFade"), impostorFade.x, impostorFade.y);
             glUniform1i(baseLoc, GLint(first));
             glBindVertexArray(emptyVao.id());
             glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(n));
@@ -421,6 +424,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     if (Status st = S.ensureImpostors(groups); !st) return st;
     S.raySource = glm::vec4(cam.position, 1.f);
     S.pixelsPerRadian = pixelsPerRadian;
+    S.impostorFade = glm::vec2(gpu::impostorSwitchPerMetre(pixelsPerRadian, o), std::max(o.impostorFade, 0.f));
     S.visible.upload(visible.data(), visible.size() * sizeof(uint32_t));
     S.chunks.upload(chunkList.data(), chunkList.size() * sizeof(glm::ivec4));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());

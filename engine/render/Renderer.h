@@ -77,6 +77,8 @@ struct RenderOptions {
     bool impostors = true;      // far rocks as octahedral impostors (the deposit shader on every pixel)
     float impostorTexelPixels = 1.f;  // a rock is drawn as an impostor where a texel of its impostor
                                 // projects within this many pixels (lodScale divides it)
+    float impostorFade = 0.2f;  // the band of distances, relative to the switch, over which mesh and impostor
+                                // cross-fade (a dither: both drawn, each on its share of the pixels); 0: a hard switch
     int pixelParamsFromLod = 2; // rocks drawn at this LOD or coarser read their parameters per pixel,
                                 // finer ones per vertex (kMaxRockLods: none); the picture is the same either way
     bool pipelineStats = false; // count vertices, primitives and fragments of the main pass

@@ -111,6 +111,7 @@ struct Renderer::State {
     Status ensureImpostors(const gpu::RockGroups& groups);
     glm::vec4 raySource{0.f};  // the impostors' rays this pass (impostor.glsl's uRaySource)
     float pixelsPerRadian = 0.f;  // this pass's (0: a depth map)
+    glm::vec2 impostorFade{0.f};  // this pass's cross-fade (fade.glsl's uImpostorFade; 0: none)
     void ensureShadowMap(int size);
     void ensureShelterMaps(int size);
     void uploadPresetMaps(const std::vector<PresetImages>& maps);

@@ -7,6 +7,7 @@ std::vector<std::string> ShaderVariant::defines() const {
     if (sunShadows) d.push_back("SUN_SHADOWS");
     if (pixelParams) d.push_back("PIXEL_PARAMS");
     if (impostor) d.push_back("IMPOSTOR");
+    if (terrain) d.push_back("TERRAIN");
     if (model == ShadingModel::BasicPhong) return d;
     if (dropShadow) d.push_back("DROP_SHADOW");
     if (merged) d.push_back("MERGED");
