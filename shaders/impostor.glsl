@@ -150,7 +150,22 @@ bool impostorTraceAt(vec3 objPoint, bool refine, out ImpostorSample hit) {
 bool impostorTrace(out ImpostorSample hit) {
     if (impostorFadesOut(iv.fade)) return false;
     bool found = impostorTraceAt(iv.objPos, true, hit);
+    // (A shader that writes gl_SampleMask anywhere must write it on every path: unwritten, the
+    // mask is undefined.)
+    gl_SampleMask[0] = -1;
     if (gl_NumSamples <= 1) return found;
+    if (found) {
+        // Inside the rock's picture (the hit texel's eight neighbours in the frame all on the
+        // surface; an impostor's pixel is at most a texel wide): every sample is covered.
+        int res = textureSize(ImpostorPos, 0).x / uImpostorGrid;
+        ivec2 lo = iv.frameCell * res, hi = lo + ivec2(res - 1);
+        bool interior = true;
+        for (int k = 0; k < 9 && interior; ++k)
+            interior = texelFetch(ImpostorPos, clamp(hit.texel + ivec2(k % 3 - 1, k / 3 - 1), lo, hi), 0).w != 0.0;
+        if (interior) return true;
+    } else if (iv.steps.x >= 8) {
+        return false;  // a rock of 16 px radius or more: a pixel whose centre misses is left out
+    }
     int mask = 0;
     for (int i = 0; i < gl_NumSamples && i < 16; ++i) {
         vec3 p = interpolateAtSample(iv.objPos, i);

@@ -202,6 +202,10 @@ int main(int argc, char** argv) {
     app.add_option("--scene", scenePath, "Scene for the load, first-frame, edit and fill rows")->capture_default_str();
     app.add_option("--rounds", rounds, "Interleaved rounds of the fill measurement")->check(CLI::Range(1, 100))->capture_default_str();
     app.add_option("--threads", threads, "Worker threads for the parallel parts (0: all cores)")->check(CLI::Range(0, 256));
+    float impostorTexelPixels = RenderOptions{}.impostorTexelPixels;
+    app.add_option("--impostor-texel-pixels", impostorTexelPixels,
+                   "The frame and viewport rows' impostor switch (RenderOptions::impostorTexelPixels; 0: no impostors)")
+        ->capture_default_str();
     if (std::optional<int> rc = parseArgs(app, argc, argv)) return *rc;
     std::unique_ptr<tbb::global_control> limit;
     if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
@@ -440,6 +444,7 @@ int main(int argc, char** argv) {
         auto r = Renderer::create();
         if (!r) return fail(r.error(), 1);
         RenderOptions o{.width = 1280, .height = 720};
+        o.impostorTexelPixels = impostorTexelPixels;
         (void)(*r)->renderImage(**w, *scene->findCamera(""), o);  // warm-up: programs, buffers, maps
         double ms = medianMs(3, [&] { (void)(*r)->renderImage(**w, *scene->findCamera(""), o); });
         const FrameStats& st = (*r)->lastStats();
@@ -459,6 +464,7 @@ int main(int argc, char** argv) {
         auto r = Renderer::create();
         if (!r) return fail(r.error(), 1);
         RenderOptions o{.width = 640, .height = 360, .samples = 4};
+        o.impostorTexelPixels = impostorTexelPixels;
         const Camera cam = *(*w)->scene().findCamera("");
         (void)(*r)->renderImage(**w, cam, o);
         double ms = medianMs(3, [&] { (void)(*r)->renderImage(**w, cam, o); });
@@ -661,13 +667,15 @@ int main(int argc, char** argv) {
             c.position = c.target + glm::vec3(glm::rotate(glm::mat4(1.f), glm::radians(degrees), glm::vec3(0, 1, 0)) * glm::vec4(off, 0.f));
             return c;
         };
-        (void)(*r)->render(w, orbit(0.f), {}, **target);
+        RenderOptions vo;
+        vo.impostorTexelPixels = impostorTexelPixels;
+        (void)(*r)->render(w, orbit(0.f), vo, **target);
         (*r)->finish();
         std::vector<double> t;
         int refreshed = 0;
         for (int k = 1; k <= 24; ++k) {
             auto t0 = std::chrono::steady_clock::now();
-            (void)(*r)->render(w, orbit(float(k) * 5.f), {}, **target);
+            (void)(*r)->render(w, orbit(float(k) * 5.f), vo, **target);
             (*r)->finish();
             t.push_back(msSince(t0));
             refreshed += (*r)->lastStats().shadowRefreshed + (*r)->lastStats().shelterRefreshed;
@@ -677,7 +685,7 @@ int main(int argc, char** argv) {
         std::snprintf(note, sizeof note, "median of 24 frames orbiting 120 deg; maps re-rendered: %d; %d draw calls, %zu rocks drawn, by LOD %s", refreshed,
                       st.drawCalls, st.instances, lodShares(st).c_str());
         rows.push_back({name + ", 1 sample, orbiting", median(t), "ms", note});
-        RenderOptions po;
+        RenderOptions po = vo;
         po.width = 960, po.height = 540, po.samples = 1;
         addPipelineRows(rows, name, **r, w, orbit(120.f), po);
         return 0;
