@@ -18,8 +18,12 @@ float impostorShare(mat4 model) {
     float r = length(frame.cameraPos.xyz - model[3].xyz) / (uImpostorFade.x * uImpostorRadius * s);
     return clamp((r - (1.0 - 0.5 * uImpostorFade.y)) / uImpostorFade.y, 0.0, 1.0);
 }
-// A mesh's: the same share, 0 when there is no fade (the mesh then owns all its pixels).
-float meshShare(mat4 model) { return uImpostorFade.x > 0.0 && uImpostorFade.y > 0.0 ? impostorShare(model) : 0.0; }
+// A visible-list entry: the row, and whether it is in the cross-fade's band (marked by the CPU,
+// render/Culling.h's kFadeBit). Outside the band a mesh owns all its pixels, and so does an impostor.
+int visibleRow(uint entry) { return int(entry & 0x7fffffffu); }
+bool inFadeBand(uint entry) { return (entry & 0x80000000u) != 0u; }
+float meshShare(uint entry, mat4 model) { return inFadeBand(entry) && uImpostorFade.x > 0.0 && uImpostorFade.y > 0.0 ? impostorShare(model) : 0.0; }
+float impostorShareOf(uint entry, mat4 model) { return inFadeBand(entry) ? impostorShare(model) : 1.0; }
 #endif
 
 #if !defined(SCREE_VERTEX) && !defined(IMPOSTOR_BAKE)

@@ -19,7 +19,8 @@ out ImpostorVs {
 } iv;
 
 void main() {
-    int index = int(visible[uVisibleBase + gl_InstanceID]);
+    uint entry = visible[uVisibleBase + gl_InstanceID];
+    int index = visibleRow(entry);
     mat4 model = instanceModel(index);
     mat4 inv = inverse(model);
     vec3 c = model[3].xyz;
@@ -43,7 +44,7 @@ void main() {
     iv.objDir = perspective ? vec3(0.0) : normalize((inv * vec4(uRaySource.xyz, 0.0)).xyz);
     iv.frameCell = impostorFrameOf(perspective ? iv.objEye : -iv.objDir);
     iv.instance = index;
-    iv.fade = perspective ? impostorShare(model) : 1.0;
+    iv.fade = perspective ? impostorShareOf(entry, model) : 1.0;
     // The march's steps and the bisections grow with the rock's size on screen (a rock of a few
     // pixels traces in a few steps); half these counts gave the same pictures to 0.02/255 in the
     // impostor test.

@@ -15,21 +15,22 @@ uniform int uVisibleBase;
 uniform mat4 uDepthViewProj;
 
 void main() {
-    int index = int(visible[uVisibleBase + gl_InstanceID]);
+    uint entry = visible[uVisibleBase + gl_InstanceID];
+    int index = visibleRow(entry);
     mat4 model = instanceModel(index);
     vec4 world = model * vec4(aPosition, 1.0);
 #if defined(DEPTH_ONLY)
     gl_Position = uDepthViewProj * world;
 #elif defined(PICK)
     v.instance = index;
-    v.fade = meshShare(model);
+    v.fade = meshShare(entry, model);
     gl_Position = frame.viewProj * world;
 #else
     v.worldPos = world.xyz;
     v.normal = instanceNormalMatrix(index) * aNormal;
     v.tangent = vec4(mat3(model) * aTangent.xyz, aTangent.w);
     writeInstanceVaryings(index, aUv);
-    v.fade = meshShare(model);
+    v.fade = meshShare(entry, model);
     gl_Position = frame.viewProj * world;
 #endif
 }

@@ -67,6 +67,9 @@ struct RockLods {
 // within o.rockErrorPixels (both budgets divided by o.lodScale). In the cross-fade band around
 // the impostor's switch (o.impostorFade): kBothLods + the mesh's LOD (drawn both ways).
 constexpr int kBothLods = kImpostorLod + 1;
+// The mark on a visible-list entry of the cross-fade's band (fade.glsl): only those draws share
+// their pixels; a mesh without it owns all of its own, and so does an impostor.
+constexpr uint32_t kFadeBit = 0x80000000u;
 int rockLodOnScreen(const RockLods& lods, const glm::vec4& sphere, size_t asset, const glm::vec3& eye, float pixelsPerRadian,
                     const RenderOptions& o);
 // The impostor's switch distance per metre of bounding radius in a view (0: no impostors), for
@@ -79,6 +82,7 @@ constexpr int kImpostorSlot = kImpostorLod;
 constexpr int kRockSlots = kMaxRockLods + 1;
 struct RockGroups {
     std::vector<size_t> counts;  // per group
+    size_t both = 0;             // rows in two groups (the cross-fade's band: a mesh LOD and the impostor)
     size_t assets() const { return counts.size() / kRockSlots; }
     size_t count(size_t asset, int lod) const { return counts[asset * kRockSlots + size_t(lod)]; }
     size_t assetTotal(size_t asset) const {
@@ -94,7 +98,8 @@ struct RockGroups {
 };
 
 // Rock instances inside `frustum`, grouped by asset (assetOf[row]) and LOD (lodOf(sphere, asset),
-// clamped to the asset's LOD count; kImpostorSlot: an impostor; a negative LOD leaves the rock out). `out` gets the rows, group
+// clamped to the asset's LOD count; kImpostorSlot: an impostor; kBothLods + LOD: both, the rows
+// marked with kFadeBit; a negative LOD leaves the rock out). `out` gets the rows, group
 // by group. Rows flagged in `hidden` are left out.
 template <class LodOf>
 void selectInstances(const std::vector<glm::vec4>& spheres, const std::vector<uint16_t>& assetOf, const RockLods& lods,
@@ -102,6 +107,7 @@ void selectInstances(const std::vector<glm::vec4>& spheres, const std::vector<ui
                      const std::vector<uint8_t>* hidden = nullptr) {
     const size_t assets = std::max<size_t>(lods.assets(), 1);
     std::vector<std::vector<uint32_t>> byGroup(assets * kRockSlots);
+    size_t both = 0;
     for (size_t i = 0; i < spheres.size(); ++i) {
         if (hidden && i < hidden->size() && (*hidden)[i]) continue;
         const glm::vec4& s = spheres[i];
@@ -110,15 +116,18 @@ void selectInstances(const std::vector<glm::vec4>& spheres, const std::vector<ui
         int lod = cull ? lodOf(s, a) : 0;
         if (lod < 0) continue;  // lodOf's way of leaving an instance out (too small to draw)
         const int lodCount = a < lods.count.size() ? lods.count[a] : 1;
-        if (lod >= kBothLods) {  // the cross-fade: the mesh and the impostor
-            byGroup[a * kRockSlots + size_t(std::min(lod - kBothLods, lodCount - 1))].push_back(uint32_t(i));
-            lod = kImpostorSlot;
+        if (lod >= kBothLods) {  // the cross-fade: the mesh and the impostor, both marked
+            byGroup[a * kRockSlots + size_t(std::min(lod - kBothLods, lodCount - 1))].push_back(uint32_t(i) | kFadeBit);
+            byGroup[a * kRockSlots + size_t(kImpostorSlot)].push_back(uint32_t(i) | kFadeBit);
+            ++both;
+            continue;
         }
         if (lod != kImpostorSlot) lod = std::min(lod, lodCount - 1);
         byGroup[a * kRockSlots + size_t(std::max(lod, 0))].push_back(uint32_t(i));
     }
     out.clear();
     groups.counts.assign(assets * kRockSlots, 0);
+    groups.both = both;
     for (size_t g = 0; g < byGroup.size(); ++g) {
         groups.counts[g] = byGroup[g].size();
         out.insert(out.end(), byGroup[g].begin(), byGroup[g].end());

@@ -466,8 +466,8 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
         if (coarse)
             mStats.variant += "; LOD " + std::to_string(fromLod) + "+: params per pixel";
     }
-    mStats.instances = visible.size();
-    mStats.culled = S.instances.rockCount() - visible.size();
+    mStats.instances = visible.size() - groups.both;  // (a rock in the cross-fade is drawn twice, counted once)
+    mStats.culled = S.instances.rockCount() - mStats.instances;
     for (int l = 0; l < kMaxRockLods; ++l) mStats.lodInstances[l] = groups.lodTotal(l);
     mStats.impostorInstances = groups.lodTotal(gpu::kImpostorSlot);
     if (counting) {
