@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <glm/geometric.hpp>
 
 #include "GlTest.h"
@@ -176,13 +175,12 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
             masks[k] = *m;
         }
         const Agreement a = agreement(shaded, masks);
-        if (const char* dump = std::getenv("SCREE_DUMP_IMPOSTOR")) {
-            static int n = 0;
-            for (int k = 0; k < 2; ++k) {
-                (void)saveRender(std::string(dump) + "/imp" + std::to_string(n) + (k ? "_impostor.png" : "_mesh.png"), shaded[k], 1.f);
-                (void)saveRender(std::string(dump) + "/imp" + std::to_string(n) + (k ? "_impostor_masks.png" : "_mesh_masks.png"), masks[k], 1.f, Tonemap::None);
-            }
-            ++n;
+        {  // (SCREE_TEST_DUMP_DIR: the pictures, to look at)
+            const std::string name = "impostor_case" + std::to_string(cases);
+            dumpRender(shaded[0], name + "_mesh");
+            dumpRender(shaded[1], name + "_impostor");
+            dumpRender(masks[0], name + "_mesh_masks");
+            dumpRender(masks[1], name + "_impostor_masks");
         }
         std::printf("impostor at %.1f m: %zu pixels inside, %zu at the edge: mean error %.2f/255, masks agree %.1f%%\n", double(d), a.pixels,
                     a.edge, a.meanError * 255.0, a.maskAgree * 100.0);
