@@ -185,8 +185,8 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
         std::printf("impostor at %.1f m: %zu pixels inside, %zu at the edge: mean error %.2f/255, masks agree %.1f%%\n", double(d), a.pixels,
                     a.edge, a.meanError * 255.0, a.maskAgree * 100.0);
         ASSERT_GT(a.pixels, 500u);
-        // Measured (llvmpipe), by orientation and direction: 2.00, 3.35, 2.74 / 6.73, 2.83, 2.02 /
-        // 2.95, 3.76, 1.76 per 255; masks 97.0, 95.8, 98.5 / 91.4, 97.6, 99.7 / 95.7, 91.9, 97.3%
+        // Measured (llvmpipe), by orientation and direction: 2.00, 3.37, 2.81 / 6.62, 2.84, 2.05 /
+        // 2.88, 3.62, 1.78 per 255; masks 96.8, 95.6, 98.4 / 91.3, 97.6, 99.7 / 95.7, 92.6, 97.2%
         // (mean 3.1/255 and 96.1%): short of the 2/255 and 98%. The geometric normals
         // agree within 0.9-1.7/255; what differs is the normal map's fine detail (crack lines a
         // fraction of a pixel apart: the frames' bilinear reconstruction of UV and depth) and,
