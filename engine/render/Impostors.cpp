@@ -2,6 +2,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/RendererState.h"
+
 namespace scree::gpu {
 
 namespace {
@@ -74,3 +76,35 @@ void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySourc
 }
 
 }  // namespace scree::gpu
+
+namespace scree {
+
+// The renderer's impostor programs and its lazy bake (RendererState.h).
+Result<GLuint> Renderer::State::impostorDepthProgram() {
+    Result<unsigned> p = shaders.program("impostor.vert", "depth_only.frag", {"DEPTH_ONLY", "IMPOSTOR"});
+    if (!p) return p.takeError();
+    return GLuint(*p);
+}
+
+Result<GLuint> Renderer::State::impostorPickProgram() {
+    Result<unsigned> p = shaders.program("impostor.vert", "pick.frag", {"PICK", "IMPOSTOR"});
+    if (!p) return p.takeError();
+    return GLuint(*p);
+}
+
+Status Renderer::State::ensureImpostors(const gpu::RockGroups& groups) {
+    for (size_t a = 0; a < groups.assets() && a < assets.size(); ++a) {
+        Asset& A = assets[a];
+        if (A.impostor.baked || groups.count(a, gpu::kImpostorSlot) == 0 || A.lodIndexCount.empty()) continue;
+        // The second-finest LOD: within 0.3 % of the finest's shape (the default boulder), a
+        // quarter of its triangles; the frames' texels are far coarser.
+        const size_t l = A.lodIndexCount.size() > 1 ? 1 : 0;
+        if (Status s = gpu::bakeImpostor(shaders, A.mesh, A.lodBaseVertex[l], A.lodFirstIndex[l], A.lodIndexCount[l], A.rock->radius,
+                                         A.impostor);
+            !s)
+            return s;
+    }
+    return okStatus();
+}
+
+}  // namespace scree

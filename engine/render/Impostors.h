@@ -1,4 +1,5 @@
-// Internal to render/: octahedral impostors (shaders/impostor.glsl has the layout and the trace).
+// Internal to render/: octahedral impostors (shaders/impostor.glsl has the layout and the trace);
+// Impostors.cpp also holds the renderer's impostor programs and lazy bake (RendererState.h).
 // Per asset an atlas of kImpostorGrid² frames of kImpostorFrame² texels, baked on the GPU from
 // the asset's second-finest LOD the first time a frame draws one of its rocks as an impostor:
 // mesh-space position, normal, tangent and UV per texel, 20 bytes (5.2 MB an asset). Nothing of
