@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <glm/gtc/quaternion.hpp>
 
 #include "RandomEdits.h"
@@ -592,6 +593,69 @@ TEST(EditorBrush, ADabPaintsExactlyTheCandidatesTheStrengthAndTheRulesAllow) {
     ASSERT_TRUE(doc->undo());
     EXPECT_EQ(layerRockCount(w, layer), e - b);
     EXPECT_EQ(w.table(), w.rebuiltTable());
+}
+
+// A frame's dabs are one edit (the world re-thins once a frame): the later dabs see what the
+// earlier ones painted or erased — no candidate twice, no painted rock on another — and the
+// layer after it is the one a re-thin from scratch gives.
+TEST(EditorBrush, AFramesDabsAreOneEditThatPaintsAndErasesEachRockOnce) {
+    const std::string dir = scratch("dabs");
+    auto doc = openLevel(dir);
+    ASSERT_TRUE(doc);
+    World& w = doc->world();
+    const uint32_t layer = 3;  // stones: many, small
+    const int li = w.scene().layerIndex(layer);
+    ASSERT_GE(li, 0);
+    BrushSettings bs;
+    bs.radius = 5.f;
+    bs.strength = 60.f;
+    bs.falloff = 0.7f;  // the weight under a candidate grows from dab to dab
+    const std::vector<glm::vec2> path{{-6.f, 2.f}, {-5.f, 2.4f}, {-4.f, 2.8f}, {-3.f, 3.2f}, {-2.f, 3.6f}};
+    const size_t before = layerRockCount(w, layer);
+    BrushStroke paint(BrushTool::Paint, layer, bs);
+    Edit e = paint.dabs(w, path);
+    std::set<uint32_t> ids;
+    size_t inserts = 0;
+    for (const Edit& x : std::get<EditBatch>(e.op).edits)
+        if (const auto* ins = std::get_if<InsertOverride>(&x.op)) {
+            EXPECT_TRUE(ids.insert(ins->record.id).second) << "candidate " << ins->record.id << " painted twice";
+            ++inserts;
+        }
+    ASSERT_GE(inserts, 4u) << "the test needs a stroke that paints several rocks";
+    ASSERT_TRUE(doc->applyGrouped(e, e.label));
+    EXPECT_EQ(w.scatter().stats[size_t(li)].painted, inserts) << "every painted rock is placed";
+    EXPECT_TRUE(ruleViolations(w, layer).empty()) << ruleViolations(w, layer).front();
+    EXPECT_EQ(w.table(), w.rebuiltTable());
+    doc->seal();
+    // Erase along the same path: each rock once, and all of them under a share of 1.
+    bs.eraseShare = 1.f;
+    BrushStroke erase(BrushTool::Erase, layer, bs);
+    Edit er = erase.dabs(w, path);
+    std::set<std::string> erased;
+    for (const Edit& x : std::get<EditBatch>(er.op).edits) {
+        const auto* set = std::get_if<SetProperty>(&x.op);
+        ASSERT_TRUE(set);
+        EXPECT_TRUE(erased.insert(set->address.str()).second) << set->address.str() << " erased twice";
+    }
+    ASSERT_GE(erased.size(), 4u);
+    const size_t beforeErase = layerRockCount(w, layer);
+    ASSERT_TRUE(doc->applyGrouped(er, er.label));
+    EXPECT_EQ(layerRockCount(w, layer), beforeErase - erased.size());
+    doc->seal();
+    ASSERT_TRUE(doc->undo());
+    ASSERT_TRUE(doc->undo());
+    EXPECT_EQ(layerRockCount(w, layer), before);
+    EXPECT_EQ(w.table(), w.rebuiltTable());
+    // With the rules off no overlap test stops a candidate the stroke already painted.
+    bs.ignoreRules = true;
+    BrushStroke free(BrushTool::Paint, layer, bs);
+    Edit f = free.dabs(w, path);
+    ids.clear();
+    for (const Edit& x : std::get<EditBatch>(f.op).edits)
+        if (const auto* ins = std::get_if<InsertOverride>(&x.op)) EXPECT_TRUE(ids.insert(ins->record.id).second) << "candidate " << ins->record.id << " painted twice";
+    ASSERT_GE(ids.size(), 4u);
+    ASSERT_TRUE(doc->applyGrouped(f, f.label));
+    EXPECT_EQ(w.scatter().stats[size_t(li)].painted, ids.size());
 }
 
 TEST(EditorBrush, EraseMarksRocksDeletedByIdAndIgnoreRulesPaintsAnySlope) {

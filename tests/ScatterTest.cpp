@@ -620,3 +620,97 @@ TEST(ScatterTest, RescatterFromAnEditedLayerEqualsAScatterFromScratch) {
     scratch = scatterLayers(layers, fresh);
     EXPECT_TRUE(same(kept, *scratch));
 }
+
+// A brush stroke's re-thins replay the layer's kept plan (ScatterCache::plans): each must equal a
+// scatter from scratch bit for bit, whatever the overrides — painted (with and without the
+// rules), erased, moved, re-scaled — in density and exact-count layers, and after an earlier
+// layer's footprints changed under the plan.
+TEST(ScatterTest, ReplayedPlansGiveTheSameLayoutAsAScatterFromScratch) {
+    Heightfield f = hillyField();
+    ScatterLayer a = stones(1), b = stones(2);
+    a.name = "a";
+    a.spacing = 2.5f;
+    a.scale = {1.f, 1.6f};
+    b.name = "b";
+    b.count = 400;
+    b.spacing = 0.9f;
+    b.slope = {0.f, 30.f};
+    ScatterCache cache;
+    ScatterInput in = inputFor(f, 2);
+    in.cache = &cache;
+    std::vector<ScatterLayer> layers{a, b};
+    ScatterResult kept;
+    ASSERT_TRUE(rescatterFrom(layers, in, 0, kept));
+    const ScatterInput fresh = inputFor(f, 2);
+    auto check = [&](const char* step) {
+        auto scratch = scatterLayers(layers, fresh);
+        ASSERT_TRUE(scratch) << step;
+        ASSERT_EQ(kept.instances.size(), scratch->instances.size()) << step;
+        EXPECT_EQ(std::memcmp(kept.instances.data(), scratch->instances.data(), kept.instances.size() * sizeof(ScatterInstance)), 0) << step;
+        EXPECT_TRUE(kept.stats == scratch->stats) << step;
+        EXPECT_TRUE(kept.footprints == scratch->footprints) << step;
+        EXPECT_EQ(kept.layerBegin, scratch->layerBegin) << step;
+    };
+    const std::vector<glm::vec2>& candB = cache.candidates.at({b.seed, b.spacing, f.size(), int(b.poisson)});
+    auto placedIn = [&](size_t li) {
+        std::vector<uint32_t> ids;
+        for (size_t k = kept.layerBegin[li]; k < kept.layerBegin[li + 1]; ++k) ids.push_back(kept.instances[k].id);
+        return ids;
+    };
+    // Candidates of b that are not placed: paint a run of them (some land on rocks, some on steep
+    // ground), one with the rules off.
+    std::vector<uint32_t> placedB = placedIn(1), unplaced;
+    for (uint32_t id = 0; id < candB.size() && unplaced.size() < 40; id += 7)
+        if (!std::binary_search(placedB.begin(), placedB.end(), id)) unplaced.push_back(id);
+    ASSERT_GE(unplaced.size(), 40u);
+    for (size_t k = 0; k < 30; ++k) {
+        InstanceOverride& o = layers[1].overrideFor(unplaced[k]);
+        o.painted = true;
+        o.ignoreRules = k == 5;
+        ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));
+        if (k % 6 == 0) check(("painted " + std::to_string(k)).c_str());
+    }
+    ASSERT_EQ(cache.plans.count(1), 1u);
+    const std::shared_ptr<ScatterCache::LayerPlan> planB = cache.plans.at(1);
+    // Erased, moved (pinned), re-scaled (a big footprint over its neighbours) and a painted one erased.
+    placedB = placedIn(1);
+    layers[1].overrideFor(placedB[3]).deleted = true;
+    ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));
+    check("erased");
+    layers[1].overrideFor(placedB[10]).position = kept.instances[kept.layerBegin[1] + 40].position + glm::vec3(0.3f, 0.f, 0.2f);
+    ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));
+    check("moved onto another rock");
+    layers[1].overrideFor(placedB[20]).scale = glm::vec3(3.f);
+    layers[1].overrideFor(placedB[21]).scale = glm::vec3(0.1f);
+    ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));
+    check("re-scaled");
+    layers[1].overrideFor(unplaced[2]).deleted = true;
+    ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));
+    check("a painted rock erased");
+    EXPECT_EQ(cache.plans.at(1), planB) << "override edits replay the same plan";
+    // The first layer painted and erased: b is re-thinned against a's new footprints with its plan.
+    const std::vector<glm::vec2>& candA = cache.candidates.at({a.seed, a.spacing, f.size(), int(a.poisson)});
+    std::vector<uint32_t> placedA = placedIn(0);
+    for (uint32_t id = 1; id < candA.size(); id += 5)
+        if (!std::binary_search(placedA.begin(), placedA.end(), id)) {
+            layers[0].overrideFor(id).painted = true;
+            break;
+        }
+    layers[0].overrideFor(placedA[2]).deleted = true;
+    std::vector<bool> changed;
+    ASSERT_TRUE(rescatterFrom(layers, in, 0, kept, &changed));
+    EXPECT_TRUE(changed[0]);
+    check("the first layer edited");
+    EXPECT_EQ(cache.plans.at(1), planB);
+    // A rule edit makes a new plan; the density layer the same way.
+    layers[1].slope = {0.f, 25.f};
+    ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));
+    check("b's slope");
+    EXPECT_NE(cache.plans.at(1), planB);
+    layers[0].overrideFor(placedA[7]).scale = glm::vec3(2.5f);
+    ASSERT_TRUE(rescatterFrom(layers, in, 0, kept));
+    check("a re-scaled");
+    layers[0].density = 12.f;
+    ASSERT_TRUE(rescatterFrom(layers, in, 0, kept));
+    check("a's density");
+}

@@ -75,18 +75,21 @@ void ViewportPanel::brushInput(glm::vec2 mouse) {
     const float len = glm::length(at - from);
     if (mLastDab.x < 1e29f && len < stepLen) return;
     const int n = mLastDab.x > 1e29f ? 1 : std::min(64, int(len / stepLen));
+    // This frame's dabs as one edit: the world re-thins the layer once a frame, not once a dab.
+    std::vector<glm::vec2> centres;
     for (int i = 1; i <= n; ++i) {
         const glm::vec2 p = mLastDab.x > 1e29f ? at : from + (at - from) * (float(i) * stepLen / len);
-        Edit e = mStroke->dab(s.world(), p);
+        centres.push_back(p);
         mStrokeStats.dabs++;
-        mLastDab = p;
-        if (std::get<EditBatch>(e.op).edits.empty()) continue;
-        mDabApplied = true;
-        const std::string label = e.label;
-        if (Status st = s.document().applyGrouped(e, label); !st) {
-            s.message(st.error(), true);
-            return endStroke();
-        }
+    }
+    mLastDab = centres.back();
+    Edit e = mStroke->dabs(s.world(), centres);
+    if (std::get<EditBatch>(e.op).edits.empty()) return;
+    mDabApplied = true;
+    const std::string label = e.label;
+    if (Status st = s.document().applyGrouped(e, label); !st) {
+        s.message(st.error(), true);
+        return endStroke();
     }
 }
 

@@ -37,13 +37,21 @@ bool isPlaced(const ScatterResult& sr, size_t b, size_t e, uint32_t id) {
 
 }  // namespace
 
-Edit BrushStroke::dab(const World& w, glm::vec2 c) {
+Edit BrushStroke::dab(const World& w, glm::vec2 c) { return dabs(w, {c}); }
+
+Edit BrushStroke::dabs(const World& w, const std::vector<glm::vec2>& centres) {
     std::vector<Edit> edits;
+    Pending pending;
+    for (glm::vec2 c : centres) dabInto(w, c, edits, pending);
+    return batch(std::move(edits), mTool == BrushTool::Paint ? "Paint rocks" : mTool == BrushTool::Erase ? "Erase rocks" : "Paint deposit");
+}
+
+void BrushStroke::dabInto(const World& w, glm::vec2 c, std::vector<Edit>& edits, Pending& pending) {
     const char* label = mTool == BrushTool::Paint ? "Paint rocks" : mTool == BrushTool::Erase ? "Erase rocks" : "Paint deposit";
     const Scene& scene = w.scene();
     const int li = scene.layerIndex(mLayer);
     const Heightfield* T = w.terrain();
-    if (li < 0 || !T) return batch({}, label);
+    if (li < 0 || !T) return;
     const ScatterLayer& L = scene.layers[size_t(li)];
     const ScatterResult& sr = w.scatter();
     const size_t b = sr.layerBegin[size_t(li)], e = sr.layerBegin[size_t(li) + 1];
@@ -51,7 +59,7 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
 
     if (mTool == BrushTool::Paint) {
         const std::vector<glm::vec2>* cand = w.candidatesOf(size_t(li));
-        if (!cand || cand->empty()) return batch({}, label);
+        if (!cand || cand->empty()) return;
         const double area = double(T->size()) * double(T->size());
         const double candPer100 = double(cand->size()) / area * 100.0;
         const double perWeight = std::max(0.0, double(mS.strength)) / candPer100;
@@ -67,7 +75,8 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
             const float lim = R + f.z + 2.f * reach + 4.f * assetR * std::max(L.scale.y, 1.f);
             if (glm::length(glm::vec2(f.x, f.y) - c) < lim) near.push_back(f);
         }
-        size_t inserted = 0;
+        // What the earlier dabs of this edit painted (the world has not placed them yet).
+        near.insert(near.end(), pending.footprints.begin(), pending.footprints.end());
         for (size_t k = 0; k < cand->size(); ++k) {
             const glm::vec2 p = (*cand)[k];
             const float d = glm::length(p - c);
@@ -79,7 +88,7 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
             wm = wt;
             const uint32_t id = uint32_t(k);
             if (double(candidateAcceptance(L, id)) >= perWeight * double(wt)) continue;  // not at this strength
-            if (isPlaced(sr, b, e, id)) continue;
+            if (isPlaced(sr, b, e, id) || pending.ids.count(id)) continue;
             const InstanceOverride* o = L.findOverride(id);
             if (o && o->painted && !o->deleted && !(mS.ignoreRules && !o->ignoreRules)) continue;  // painted, refused by a rule
             if (!mS.ignoreRules) {
@@ -100,10 +109,13 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
                     }
                     if (hit) continue;
                     near.push_back({p.x, p.y, r});
+                    pending.footprints.push_back({p.x, p.y, r});
                 }
             } else if (L.avoidOverlap) {
                 near.push_back({p.x, p.y, candidateFootprint(L, id, assetR)});
+                pending.footprints.push_back(near.back());
             }
+            pending.ids.insert(id);
             const Address a = Address::scattered(mLayer, id);
             if (o) {
                 if (o->deleted) edits.push_back(setProperty(a.with("deleted"), false));
@@ -114,10 +126,10 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
                 rec.id = id;
                 rec.painted = true;
                 rec.ignoreRules = mS.ignoreRules;
-                edits.push_back(Edit{InsertOverride{mLayer, rec, L.overrides.size() + inserted++}, label});
+                edits.push_back(Edit{InsertOverride{mLayer, rec, L.overrides.size() + pending.inserted++}, label});
             }
         }
-        return batch(std::move(edits), label);
+        return;
     }
 
     // Erase and deposit work on the rocks the layer places now.
@@ -133,7 +145,10 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
         wm = std::max(wm, wt);
         const Address a = Address::scattered(mLayer, s.id);
         if (mTool == BrushTool::Erase) {
-            if (eraseNumber(L, s.id) < std::clamp(mS.eraseShare, 0.f, 1.f) * wm) edits.push_back(setProperty(a.with("deleted"), true));
+            if (!pending.ids.count(s.id) && eraseNumber(L, s.id) < std::clamp(mS.eraseShare, 0.f, 1.f) * wm) {
+                edits.push_back(setProperty(a.with("deleted"), true));
+                pending.ids.insert(s.id);
+            }
             continue;
         }
         const InstanceOverride* o = s.overrideIndex >= 0 ? &L.overrides[size_t(s.overrideIndex)] : nullptr;
@@ -152,7 +167,6 @@ Edit BrushStroke::dab(const World& w, glm::vec2 c) {
         if (o && o->deposit.isSet(0) && o->deposit.values.coverage == target) continue;
         edits.push_back(setProperty(a.with(Block::Deposit, "coverage"), target));
     }
-    return batch(std::move(edits), label);
 }
 
 size_t layerRockCount(const World& w, uint32_t layer) {

@@ -13,11 +13,12 @@
 // marks rocks deleted by id.
 //
 //   BrushStroke stroke(BrushTool::Paint, layerId, settings);
-//   doc.applyGrouped(stroke.dab(doc.world(), {x, z}), "Paint rocks");   // per dab, then doc.seal()
+//   doc.applyGrouped(stroke.dabs(doc.world(), {{x, z}, ...}), "Paint rocks");  // per frame, then doc.seal()
 #pragma once
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -49,11 +50,20 @@ public:
     BrushStroke(BrushTool tool, uint32_t layer, BrushSettings settings);
     // The edit of one dab centred at ground point (x, z); an empty batch when nothing changes.
     Edit dab(const World& w, glm::vec2 centre);
+    // The dabs of one frame as one edit, so the world re-thins once: each dab sees the world and
+    // the rocks the earlier dabs of the same edit paint or erase.
+    Edit dabs(const World& w, const std::vector<glm::vec2>& centres);
     BrushTool tool() const { return mTool; }
     uint32_t layer() const { return mLayer; }
     const BrushSettings& settings() const { return mS; }
 
 private:
+    struct Pending {  // what the earlier dabs of one edit did
+        size_t inserted = 0;                 // override records inserted
+        std::vector<glm::vec3> footprints;   // painted rocks (x, z, radius)
+        std::set<uint32_t> ids;              // candidates painted or erased
+    };
+    void dabInto(const World& w, glm::vec2 centre, std::vector<Edit>& edits, Pending& pending);
     BrushTool mTool;
     uint32_t mLayer;
     BrushSettings mS;

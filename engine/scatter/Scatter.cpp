@@ -11,11 +11,13 @@
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtx/quaternion.hpp>
 #include <numeric>
+#include <optional>
 
 #include "core/Rng.h"
 
@@ -34,8 +36,19 @@ public:
         mCell = size / float(mN);
         mHead.assign(size_t(mN) * size_t(mN), -1);
     }
-    bool empty() const { return mEntries.empty(); }
+    bool empty() const { return mEntries.empty() && mDeferred.empty(); }
+    // Footprints to insert when the grid is next needed (flush()): a re-thin that replays a plan
+    // seldom needs the earlier layers' footprints in a grid. `f` must outlive the flush.
+    void defer(const glm::vec3* f, size_t n) {
+        if (n) mDeferred.push_back({f, n});
+    }
+    void flush() {
+        for (auto [f, n] : mDeferred)
+            for (size_t k = 0; k < n; ++k) insert({f[k].x, f[k].y}, f[k].z);
+        mDeferred.clear();
+    }
     bool overlaps(glm::vec2 p, float r) const {
+        assert(mDeferred.empty());
         int x0, x1, y0, y1;
         range(p, r, x0, x1, y0, y1);
         for (int y = y0; y <= y1; ++y)
@@ -49,6 +62,7 @@ public:
         return false;
     }
     void insert(glm::vec2 p, float r) {
+        assert(mDeferred.empty());
         int x0, x1, y0, y1;
         range(p, r, x0, x1, y0, y1);
         for (int y = y0; y <= y1; ++y)
@@ -74,6 +88,52 @@ private:
     int mN = 1;
     std::vector<int32_t> mHead;
     std::vector<Entry> mEntries;
+    std::vector<std::pair<const glm::vec3*, size_t>> mDeferred;
+};
+
+// Footprints that do not change, each in the cell of its centre (CSR): the overlap test of the
+// grid above, in its arithmetic, over a set that was fixed when it was built.
+class DiscIndex {
+public:
+    DiscIndex() = default;
+    DiscIndex(float size, std::vector<glm::vec3> discs) : mDiscs(std::move(discs)) {
+        for (const glm::vec3& d : mDiscs) mRmax = std::max(mRmax, d.z);
+        mHalf = 0.5f * size;
+        mN = std::clamp(int(std::ceil(size / std::max(2.f * mRmax, size / 1024.f))), 1, 1024);
+        mCell = size / float(mN);
+        std::vector<uint32_t> count(size_t(mN) * size_t(mN) + 1, 0);
+        for (const glm::vec3& d : mDiscs) count[cellIndex(d) + 1]++;
+        for (size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+        mBegin = count;
+        std::vector<glm::vec3> sorted(mDiscs.size());
+        for (const glm::vec3& d : mDiscs) sorted[count[cellIndex(d)]++] = d;
+        mSorted = std::move(sorted);
+    }
+    const std::vector<glm::vec3>& discs() const { return mDiscs; }
+    bool overlaps(glm::vec2 p, float r) const {
+        if (mSorted.empty()) return false;
+        const float reach = r + mRmax;
+        const int x0 = cellOf(p.x - reach), x1 = cellOf(p.x + reach), y0 = cellOf(p.y - reach), y1 = cellOf(p.y + reach);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                const size_t c = size_t(y) * size_t(mN) + size_t(x);
+                for (uint32_t k = mBegin[c]; k < mBegin[c + 1]; ++k) {
+                    const glm::vec3& q = mSorted[k];
+                    const glm::vec2 d = glm::vec2(q.x, q.y) - p;
+                    const float rr = q.z + r;
+                    if (d.x * d.x + d.y * d.y < rr * rr) return true;
+                }
+            }
+        return false;
+    }
+
+private:
+    int cellOf(float v) const { return std::clamp(int(std::floor((v + mHalf) / mCell)), 0, mN - 1); }
+    size_t cellIndex(const glm::vec3& d) const { return size_t(cellOf(d.y)) * size_t(mN) + size_t(cellOf(d.x)); }
+    std::vector<glm::vec3> mDiscs, mSorted;
+    std::vector<uint32_t> mBegin;
+    float mHalf = 0.f, mCell = 1.f, mRmax = 0.f;
+    int mN = 1;
 };
 
 // Candidate `id`'s acceptance number, uniform in [0, 1): a hash, so the density test (which
@@ -133,113 +193,131 @@ Status validate(const ScatterLayer& L, size_t i) {
 // What the rules say of a candidate on its own (before the no-overlap rule).
 enum Verdict : uint8_t { kPinned, kDensity, kAltitude, kSlope, kPasses };
 
-// Places one layer: its instances are appended to `out` (in id order), their footprints inserted
-// into `grid` when a later layer looks at them (`keepFootprints`) or this layer's own no-overlap
-// test needs them.
-Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, const std::vector<glm::vec2>& cand,
-                  FootprintGrid& grid, bool keepFootprints, ScatterResult& out) {
+// A layer's rules with what placement does not read cleared: a plan is valid while they match.
+ScatterLayer planRules(const ScatterLayer& L) {
+    // Field by field: copying the layer would copy its overrides (a painted layer holds thousands).
+    // A new placement field of ScatterLayer must be added here (ScatterTest's plan test changes
+    // each field and expects the re-thin to follow).
+    ScatterLayer k;
+    k.id = 0;
+    k.asset = L.asset;
+    k.seed = L.seed;
+    k.density = L.density;
+    k.count = L.count;
+    k.densityMask = L.densityMask;
+    k.spacing = L.spacing;
+    k.slope = L.slope;
+    k.altitude = L.altitude;
+    k.scale = L.scale;
+    k.scaleJitter = L.scaleJitter;
+    k.align = L.align;
+    k.rotation = L.rotation;
+    k.sink = L.sink;
+    k.avoidOverlap = L.avoidOverlap;
+    k.poisson = L.poisson;
+    return k;
+}
+
+}  // namespace
+
+struct ScatterCache::LayerPlan {
+    // What it was made from.
+    ScatterLayer rules;
+    const Heightfield* terrain = nullptr;
+    const Image* mask = nullptr;
+    float assetRadius = 0.f;
+    std::vector<glm::vec3> support;
+    size_t candidates = 0;
+    // What it holds, none of it touched by an override.
+    std::vector<uint8_t> verdict;          // per candidate
+    size_t verdicts[kPasses + 1] = {};     // how many candidates have each verdict
+    std::vector<uint32_t> order;           // the passing candidates, in the no-overlap rule's order
+    std::vector<glm::vec3> normal;         // per slot of `order`: the terrain's normal there
+    std::vector<float> radius;             // per slot: the footprint at the generated scale
+    std::vector<ScatterInstance> rest;     // per slot: where it rests; computed when first placed
+    std::vector<uint8_t> restDone;
+    // For replaying the no-overlap rule (built the first time a kept plan needs it): per slot, the
+    // earlier slots whose footprints overlap its own (CSR), and the slots by grid cell.
+    bool neighboursBuilt = false;
+    std::vector<uint32_t> neighbourBegin, neighbours;
+    float cell = 1.f, rmax = 0.f;
+    int cells = 1;
+    std::vector<uint32_t> cellBegin, cellSlots;
+    // Per slot: does its footprint overlap one of the earlier layers' (`cross`, as they were)?
+    DiscIndex cross;
+    std::vector<uint8_t> crossBlocked;
+    bool crossBuilt = false;
+
+    bool matches(const ScatterLayer& L, const ScatterInput& in, size_t li, const Image* m, size_t n) const {
+        return terrain == in.terrain && mask == m && assetRadius == in.radiusOf(li) && candidates == n && support == in.supportOf(li) &&
+               rules == planRules(L);
+    }
+};
+
+namespace {
+
+using LayerPlan = ScatterCache::LayerPlan;
+
+// Rest the instance on the terrain's tangent plane: its lowest point along the normal touches the
+// ground at the candidate point, then sink a fraction of its height; then the override's
+// position, rotation and scale (`ov` >= 0) replace the generated ones.
+ScatterInstance instanceAt(const ScatterLayer& L, size_t li, const ScatterInput& in, uint32_t id, glm::vec2 xz, const glm::vec3& n,
+                           const Attributes& a, int ov) {
+    ScatterInstance s;
+    s.id = id;
+    s.layer = uint16_t(li);
+    s.overrideIndex = int16_t(ov);
+    s.scale = a.scale;
+    s.rotation = orientation(L, a, n);
+    // dot(R (s * v), n) = dot(v, s * (R^T n)): one rotation per instance, a dot per point.
+    const glm::vec3 m = a.scale * (glm::conjugate(s.rotation) * n);
+    float lo = 1e30f, hi = -1e30f;
+    for (const glm::vec3& v : in.supportOf(li)) {
+        float d = v.x * m.x + v.y * m.y + v.z * m.z;
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+    }
+    if (in.supportOf(li).empty()) lo = hi = 0.f;
+    glm::vec3 ground(xz.x, in.terrain->height(xz.x, xz.y), xz.y);
+    s.position = ground - n * (lo + L.sink * (hi - lo));
+    if (ov >= 0) {
+        const InstanceOverride& o = L.overrides[size_t(ov)];
+        if (o.position) s.position = *o.position;
+        if (o.rotation) {
+            glm::vec3 r = glm::radians(*o.rotation);
+            s.rotation = glm::angleAxis(r.z, glm::vec3(0, 0, 1)) * glm::angleAxis(r.y, glm::vec3(0, 1, 0)) * glm::angleAxis(r.x, glm::vec3(1, 0, 0));
+        }
+        if (o.scale) s.scale = *o.scale;
+    }
+    return s;
+}
+
+// The layer's plan: the rules each candidate meets on its own, cheapest first (the density with
+// the mask rejects most), per candidate in parallel; the passing ones in the overlap rule's order
+// (id order, or by weighted key for an exact count); their footprints.
+std::shared_ptr<LayerPlan> buildPlan(const ScatterLayer& L, size_t li, const ScatterInput& in, const std::vector<glm::vec2>& cand, const Image* mask) {
+    auto P = std::make_shared<LayerPlan>();
+    P->rules = planRules(L);
+    P->terrain = in.terrain;
+    P->mask = mask;
+    P->assetRadius = in.radiusOf(li);
+    P->support = in.supportOf(li);
+    P->candidates = cand.size();
     const Heightfield& T = *in.terrain;
     const float size = T.size();
-    ScatterLayerStats& st = out.stats[li];
-    st = {};
-    st.candidates = cand.size();
-    const Image* mask = li < in.masks.size() ? in.masks[li] : nullptr;
-    const size_t layerBegin = out.instances.size();
-
-    // Overrides by id (a sorted index), and pinned (moved) instances placed first so that
-    // generated instances keep clear of them.
-    std::vector<std::pair<uint32_t, int>> byId;
-    for (size_t o = 0; o < L.overrides.size(); ++o) byId.push_back({L.overrides[o].id, int(o)});
-    std::sort(byId.begin(), byId.end());
-    auto overrideOf = [&](uint32_t id) -> int {
-        auto it = std::lower_bound(byId.begin(), byId.end(), std::pair<uint32_t, int>{id, -1});
-        return it != byId.end() && it->first == id ? it->second : -1;
-    };
-    bool anyPainted = false;
-    for (const InstanceOverride& o : L.overrides) anyPainted |= o.painted && !o.deleted;
-    auto paintedOf = [&](uint32_t id) -> int {
-        if (!anyPainted) return -1;
-        const int ov = overrideOf(id);
-        return ov >= 0 && L.overrides[size_t(ov)].painted && !L.overrides[size_t(ov)].deleted ? ov : -1;
-    };
-
-    // Rest the instance on the terrain's tangent plane: its lowest point along the normal touches
-    // the ground at the candidate point, then sink a fraction of its height.
-    auto instanceAt = [&](uint32_t id, glm::vec2 xz, const glm::vec3& n, const Attributes& a, int ov) {
-        ScatterInstance s;
-        s.id = id;
-        s.layer = uint16_t(li);
-        s.overrideIndex = int16_t(ov);
-        s.scale = a.scale;
-        s.rotation = orientation(L, a, n);
-        // dot(R (s * v), n) = dot(v, s * (R^T n)): one rotation per instance, a dot per point.
-        const glm::vec3 m = a.scale * (glm::conjugate(s.rotation) * n);
-        float lo = 1e30f, hi = -1e30f;
-        for (const glm::vec3& v : in.supportOf(li)) {
-            float d = v.x * m.x + v.y * m.y + v.z * m.z;
-            lo = std::min(lo, d);
-            hi = std::max(hi, d);
-        }
-        if (in.supportOf(li).empty()) lo = hi = 0.f;
-        glm::vec3 ground(xz.x, T.height(xz.x, xz.y), xz.y);
-        s.position = ground - n * (lo + L.sink * (hi - lo));
-        if (ov >= 0) {
-            const InstanceOverride& o = L.overrides[size_t(ov)];
-            if (o.position) s.position = *o.position;
-            if (o.rotation) {
-                glm::vec3 r = glm::radians(*o.rotation);
-                s.rotation = glm::angleAxis(r.z, glm::vec3(0, 0, 1)) * glm::angleAxis(r.y, glm::vec3(0, 1, 0)) *
-                             glm::angleAxis(r.x, glm::vec3(1, 0, 0));
-            }
-            if (o.scale) s.scale = *o.scale;
-        }
-        return s;
-    };
-
-    std::vector<uint8_t> verdict(cand.size(), kPasses);
-    std::vector<glm::vec3> normals(cand.size());
-    struct Pinned {
-        uint32_t id;
-        int ov;
-    };
-    std::vector<Pinned> pinned;
-    for (const InstanceOverride& o : L.overrides) {
-        if (o.deleted || !o.position || o.id >= cand.size()) continue;
-        Attributes a = attributesOf(L, o.id);
-        glm::vec3 sc = o.scale ? *o.scale : a.scale;
-        const float r = footprintRadius(L, sc, in.radiusOf(li));
-        grid.insert({o.position->x, o.position->z}, r);
-        glm::vec2 c = cand[o.id];
-        const int ov = overrideOf(o.id);
-        out.instances.push_back(instanceAt(o.id, c, T.normal(c.x, c.y), a, ov));
-        out.footprints.push_back({o.position->x, o.position->z, r});
-        verdict[o.id] = kPinned;
-        pinned.push_back({o.id, ov});
-    }
-
-    // The rules a candidate meets on its own, cheapest first (the density with the mask rejects
-    // most): per candidate, in parallel; the slope as the normal's y against the range's cosines.
+    // The slope as the normal's y against the range's cosines.
     const float cosMax = std::cos(glm::radians(L.slope.y)), cosMin = std::cos(glm::radians(L.slope.x));
     const double area = double(size) * double(size);
     const double candPer100 = double(cand.size()) / area * 100.0;
     const double prob = candPer100 > 0 ? double(L.density) / candPer100 : 0.0;
     const bool byCount = L.count >= 0;
+    std::vector<uint8_t>& verdict = P->verdict;
+    verdict.assign(cand.size(), kPasses);
+    std::vector<glm::vec3> normals(cand.size());
     std::vector<float> weight(byCount ? cand.size() : 0);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, cand.size(), 4096), [&](const tbb::blocked_range<size_t>& range) {
         for (size_t id = range.begin(); id != range.end(); ++id) {
-            if (verdict[id] == kPinned) continue;
             const glm::vec2 p = cand[id];
-            const int pov = paintedOf(uint32_t(id));
-            if (pov >= 0) {  // painted: no density test; with ignore_rules no rule at all
-                const InstanceOverride& o = L.overrides[size_t(pov)];
-                const glm::vec3 n = T.normal(p.x, p.y);
-                normals[id] = n;
-                if (o.ignoreRules) continue;
-                const float h = T.height(p.x, p.y);
-                if (h < L.altitude.x || h > L.altitude.y) verdict[id] = kAltitude;
-                else if (n.y < cosMax || n.y > cosMin) verdict[id] = kSlope;
-                continue;
-            }
             const float m = mask ? std::clamp(sampleMask(*mask, size, p.x, p.y), 0.f, 1.f) : 1.f;
             if (byCount) {
                 weight[id] = m;
@@ -264,68 +342,267 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
             normals[id] = n;
         }
     });
-    std::vector<uint32_t> order;  // the candidates that pass, in the order the overlap rule sees them
     for (size_t id = 0; id < cand.size(); ++id) {
-        switch (verdict[id]) {
-            case kDensity: st.rejectedDensity++; break;
-            case kAltitude: st.rejectedAltitude++; break;
-            case kSlope: st.rejectedSlope++; break;
-            case kPasses: order.push_back(uint32_t(id)); break;
-            default: break;
-        }
-    }
-    // Painted candidates go first (they are what the designer asked for), and do not count
-    // against an exact count.
-    size_t paintedCount = 0;
-    if (anyPainted) {
-        std::stable_partition(order.begin(), order.end(), [&](uint32_t id) { return paintedOf(id) >= 0; });
-        while (paintedCount < order.size() && paintedOf(order[paintedCount]) >= 0) ++paintedCount;
+        P->verdicts[verdict[id]]++;
+        if (verdict[id] == kPasses) P->order.push_back(uint32_t(id));
     }
     if (byCount) {
         // Exact count: weighted sampling without replacement (Efraimidis & Spirakis 2006),
         // key = ln(u) / w, largest first; overlap-rejected candidates make room for the next.
         std::vector<std::pair<float, uint32_t>> keys;
-        keys.reserve(order.size());
-        for (size_t i = paintedCount; i < order.size(); ++i) {
-            const uint32_t id = order[i];
-            keys.push_back({std::log(std::max(acceptanceOf(L, id), 1e-9f)) / weight[id], id});
-        }
+        keys.reserve(P->order.size());
+        for (uint32_t id : P->order) keys.push_back({std::log(std::max(acceptanceOf(L, id), 1e-9f)) / weight[id], id});
         std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
-        for (size_t i = 0; i < keys.size(); ++i) order[paintedCount + i] = keys[i].second;
+        for (size_t i = 0; i < keys.size(); ++i) P->order[i] = keys[i].second;
     }
-    // Their own random attributes and footprints, in parallel.
-    std::vector<Attributes> attrs(order.size());
-    std::vector<float> radius(order.size());
-    const float rmax = tbb::parallel_reduce(
-        tbb::blocked_range<size_t>(0, order.size(), 2048), 0.f,
-        [&](const tbb::blocked_range<size_t>& range, float m) {
-            for (size_t i = range.begin(); i != range.end(); ++i) {
-                attrs[i] = attributesOf(L, order[i]);
-                const int ov = overrideOf(order[i]);
-                const InstanceOverride* o = ov >= 0 ? &L.overrides[size_t(ov)] : nullptr;
-                radius[i] = footprintRadius(L, o && o->scale ? *o->scale : attrs[i].scale, in.radiusOf(li));
-                m = std::max(m, radius[i]);
+    const size_t n = P->order.size();
+    P->normal.resize(n);
+    P->radius.resize(n);
+    P->rest.resize(n);
+    P->restDone.assign(n, 0);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 2048), [&](const tbb::blocked_range<size_t>& range) {
+        for (size_t i = range.begin(); i != range.end(); ++i) {
+            const uint32_t id = P->order[i];
+            P->normal[i] = normals[id];
+            P->radius[i] = footprintRadius(L, attributesOf(L, id).scale, in.radiusOf(li));
+        }
+    });
+    return P;
+}
+
+// The overlap test of two footprints, in the footprint grid's arithmetic: q placed before p.
+inline bool footprintsOverlap(glm::vec2 q, float qr, glm::vec2 p, float r) {
+    const glm::vec2 d = q - p;
+    const float rr = qr + r;
+    return d.x * d.x + d.y * d.y < rr * rr;
+}
+
+// The plan's passing candidates by grid cell, and per slot the earlier slots it overlaps.
+void buildNeighbours(LayerPlan& P, const std::vector<glm::vec2>& cand, float size) {
+    const size_t n = P.order.size();
+    P.rmax = 0.f;
+    for (float r : P.radius) P.rmax = std::max(P.rmax, r);
+    P.cells = std::clamp(int(std::ceil(size / std::max(2.f * P.rmax, size / 4096.f))), 1, 4096);
+    P.cell = size / float(P.cells);
+    const float half = 0.5f * size;
+    auto cellOf = [&](float v) { return std::clamp(int(std::floor((v + half) / P.cell)), 0, P.cells - 1); };
+    P.cellBegin.assign(size_t(P.cells) * size_t(P.cells) + 1, 0);
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec2 p = cand[P.order[i]];
+        P.cellBegin[size_t(cellOf(p.y)) * size_t(P.cells) + size_t(cellOf(p.x)) + 1]++;
+    }
+    for (size_t c = 1; c < P.cellBegin.size(); ++c) P.cellBegin[c] += P.cellBegin[c - 1];
+    P.cellSlots.resize(n);
+    std::vector<uint32_t> fill(P.cellBegin.begin(), P.cellBegin.end() - 1);
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec2 p = cand[P.order[i]];
+        P.cellSlots[fill[size_t(cellOf(p.y)) * size_t(P.cells) + size_t(cellOf(p.x))]++] = uint32_t(i);
+    }
+    // Two passes over the slots in parallel: count, then fill.
+    auto visit = [&](size_t i, auto&& f) {
+        const glm::vec2 p = cand[P.order[i]];
+        const float reach = P.radius[i] + P.rmax;
+        const int x0 = cellOf(p.x - reach), x1 = cellOf(p.x + reach), y0 = cellOf(p.y - reach), y1 = cellOf(p.y + reach);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                const size_t c = size_t(y) * size_t(P.cells) + size_t(x);
+                for (uint32_t k = P.cellBegin[c]; k < P.cellBegin[c + 1]; ++k) {
+                    const uint32_t j = P.cellSlots[k];
+                    if (j < i && footprintsOverlap(cand[P.order[j]], P.radius[j], p, P.radius[i])) f(j);
+                }
             }
-            return m;
-        },
-        [](float a, float b) { return std::max(a, b); });
+    };
+    P.neighbourBegin.assign(n + 1, 0);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+            uint32_t c = 0;
+            visit(i, [&](uint32_t) { ++c; });
+            P.neighbourBegin[i + 1] = c;
+        }
+    });
+    for (size_t i = 1; i <= n; ++i) P.neighbourBegin[i] += P.neighbourBegin[i - 1];
+    P.neighbours.resize(P.neighbourBegin[n]);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i != r.end(); ++i) {
+            uint32_t at = P.neighbourBegin[i];
+            visit(i, [&](uint32_t j) { P.neighbours[at++] = j; });
+        }
+    });
+    P.neighboursBuilt = true;
+}
+
+// Places one layer: its instances are appended to `out` (in id order), their footprints inserted
+// into `grid` when a later layer looks at them (`keepFootprints`) or this layer's own no-overlap
+// test needs them. With `keepPlan` and a cache, the layer's plan is taken from the cache when it is
+// still valid, and left there.
+Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, const std::vector<glm::vec2>& cand,
+                  FootprintGrid& grid, bool keepFootprints, bool keepPlan, ScatterResult& out) {
+    const Heightfield& T = *in.terrain;
+    ScatterLayerStats& st = out.stats[li];
+    st = {};
+    st.candidates = cand.size();
+    const Image* mask = li < in.masks.size() ? in.masks[li] : nullptr;
+    const size_t layerBegin = out.instances.size();
+
+    std::shared_ptr<LayerPlan> plan;
+    if (keepPlan && in.cache) {
+        auto it = in.cache->plans.find(li);
+        if (it != in.cache->plans.end() && it->second->matches(L, in, li, mask, cand.size())) plan = it->second;
+    }
+    if (!plan) {
+        plan = buildPlan(L, li, in, cand, mask);
+        if (keepPlan && in.cache) in.cache->plans[li] = plan;
+    }
+    LayerPlan& P = *plan;
+    // With a kept plan the no-overlap rule is replayed from it: the earlier layers' footprints are
+    // tested once per plan (while they stay as they were), this layer's generated rocks through
+    // the plan's neighbour lists, and only pinned, painted and re-scaled rocks through a grid of
+    // their own (`mine`). The same tests in the same arithmetic as the footprint grid's, so the
+    // same answers; without a plan to keep, one grid does it all.
+    const bool replay = keepPlan && in.cache && L.avoidOverlap;
+    std::optional<FootprintGrid> mine;
+    if (replay) mine.emplace(T.size(), T.size() / 256.f);
+    if (!replay) grid.flush();
+    FootprintGrid& pinGrid = replay ? *mine : grid;
+
+    // Overrides by id (a sorted index).
+    std::vector<std::pair<uint32_t, int>> byId;
+    for (size_t o = 0; o < L.overrides.size(); ++o) byId.push_back({L.overrides[o].id, int(o)});
+    std::sort(byId.begin(), byId.end());
+    auto overrideOf = [&](uint32_t id) -> int {
+        if (byId.empty()) return -1;
+        auto it = std::lower_bound(byId.begin(), byId.end(), std::pair<uint32_t, int>{id, -1});
+        return it != byId.end() && it->first == id ? it->second : -1;
+    };
+
+    // Pinned (moved) instances are placed first, so that generated instances keep clear of them;
+    // painted candidates go next, in id order (they are what the designer asked for; no density
+    // test, and with ignore_rules no rule at all). Both leave the plan's order.
+    enum : uint8_t { kPlanned, kOwnPinned, kOwnPainted };
+    std::vector<uint8_t> own(byId.empty() ? 0 : cand.size(), kPlanned);
+    auto ownOf = [&](uint32_t id) { return own.empty() ? uint8_t(kPlanned) : own[id]; };
+    size_t verdicts[kPasses + 1];
+    std::copy(std::begin(P.verdicts), std::end(P.verdicts), verdicts);
+    for (const InstanceOverride& o : L.overrides) {
+        if (o.deleted || !o.position || o.id >= cand.size() || own[o.id] != kPlanned) continue;
+        Attributes a = attributesOf(L, o.id);
+        glm::vec3 sc = o.scale ? *o.scale : a.scale;
+        const float r = footprintRadius(L, sc, in.radiusOf(li));
+        pinGrid.insert({o.position->x, o.position->z}, r);
+        glm::vec2 c = cand[o.id];
+        const int ov = overrideOf(o.id);
+        out.instances.push_back(instanceAt(L, li, in, o.id, c, T.normal(c.x, c.y), a, ov));
+        out.footprints.push_back({o.position->x, o.position->z, r});
+        own[o.id] = kOwnPinned;
+        verdicts[P.verdict[o.id]]--;
+    }
+    const size_t pinnedCount = out.instances.size() - layerBegin;
+    // One entry per candidate the no-overlap rule sees: a plan slot, or -1 - the painted index.
+    struct Item {
+        uint32_t id;
+        int32_t slot;
+    };
+    std::vector<Item> items;
+    std::vector<glm::vec3> paintedNormal;
+    if (!byId.empty()) {
+        const float cosMax = std::cos(glm::radians(L.slope.y)), cosMin = std::cos(glm::radians(L.slope.x));
+        for (const auto& [id, ov] : byId) {
+            const InstanceOverride& o = L.overrides[size_t(ov)];
+            if (!o.painted || o.deleted || id >= cand.size() || own[id] != kPlanned) continue;
+            own[id] = kOwnPainted;
+            verdicts[P.verdict[id]]--;
+            const glm::vec2 p = cand[id];
+            const glm::vec3 n = T.normal(p.x, p.y);
+            uint8_t v = kPasses;
+            if (!o.ignoreRules) {
+                const float h = T.height(p.x, p.y);
+                if (h < L.altitude.x || h > L.altitude.y) v = kAltitude;
+                else if (n.y < cosMax || n.y > cosMin) v = kSlope;
+            }
+            verdicts[v]++;
+            if (v != kPasses) continue;
+            items.push_back({id, -1 - int32_t(paintedNormal.size())});
+            paintedNormal.push_back(n);
+        }
+    }
+    st.rejectedDensity = verdicts[kDensity];
+    st.rejectedAltitude = verdicts[kAltitude];
+    st.rejectedSlope = verdicts[kSlope];
+    const size_t paintedCount = items.size();
+    items.reserve(paintedCount + P.order.size());
+    for (size_t i = 0; i < P.order.size(); ++i)
+        if (ownOf(P.order[i]) == kPlanned) items.push_back({P.order[i], int32_t(i)});
+    // The footprints, with an override's scale where it has one.
+    std::vector<float> radius(items.size());
+    std::vector<uint8_t> rescaled(replay ? P.order.size() : 0, 0);  // per slot: an override's scale
+    float rmax = 0.f;
+    for (size_t i = 0; i < items.size(); ++i) {
+        const Item& it = items[i];
+        const int ov = overrideOf(it.id);
+        const InstanceOverride* o = ov >= 0 ? &L.overrides[size_t(ov)] : nullptr;
+        if (it.slot >= 0 && !(o && o->scale)) radius[i] = P.radius[size_t(it.slot)];
+        else radius[i] = footprintRadius(L, o && o->scale ? *o->scale : attributesOf(L, it.id).scale, in.radiusOf(li));
+        if (replay && it.slot >= 0 && o && o->scale) rescaled[size_t(it.slot)] = 1;
+        rmax = std::max(rmax, radius[i]);
+    }
+    const bool byCount = L.count >= 0;
     // Two of this layer's candidates are at least `spacing` apart (the Poisson grid tests the same
     // squared distance in the same float arithmetic), so when no footprint is wider than half the
     // spacing and the grid is still empty (no earlier layer, no pinned instance), no candidate can
     // overlap: the test is skipped, with the same answer. The common case of a level's first
     // layer; the test was a third of a 10^6 scatter.
-    const bool cannotOverlap = !L.avoidOverlap || (grid.empty() && 2.f * rmax <= L.spacing);
-    const bool insert = keepFootprints || !cannotOverlap;
+    const bool cannotOverlap = !L.avoidOverlap || (grid.empty() && (!mine || mine->empty()) && 2.f * rmax <= L.spacing);
+    const bool insert = replay ? false : keepFootprints || !cannotOverlap;
+    std::vector<uint8_t> placedSlot;  // replay: per slot, placed (and in no grid)
+    if (replay && !cannotOverlap) {
+        if (!P.neighboursBuilt) buildNeighbours(P, cand, T.size());
+        const std::vector<glm::vec3>& was = P.cross.discs();
+        const bool same = P.crossBuilt && was.size() == layerBegin && std::equal(was.begin(), was.end(), out.footprints.begin());
+        if (!same) {
+            P.cross = DiscIndex(T.size(), std::vector<glm::vec3>(out.footprints.begin(), out.footprints.begin() + std::ptrdiff_t(layerBegin)));
+            P.crossBlocked.assign(P.order.size(), 0);
+            tbb::parallel_for(tbb::blocked_range<size_t>(0, P.order.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+                for (size_t i = r.begin(); i != r.end(); ++i) P.crossBlocked[i] = P.cross.overlaps(cand[P.order[i]], P.radius[i]);
+            });
+            P.crossBuilt = true;
+        }
+        placedSlot.assign(P.order.size(), 0);
+    }
+    // Replay: does the footprint of item i (radius r at p) overlap an earlier placed one?
+    auto replayOverlaps = [&](const Item& it, glm::vec2 p, float r) {
+        if (mine->overlaps(p, r)) return true;
+        if (it.slot >= 0 && !rescaled[size_t(it.slot)]) {
+            const size_t s = size_t(it.slot);
+            if (P.crossBlocked[s]) return true;
+            for (uint32_t k = P.neighbourBegin[s]; k < P.neighbourBegin[s + 1]; ++k)
+                if (placedSlot[P.neighbours[k]]) return true;
+            return false;
+        }
+        // Painted or re-scaled: the earlier layers, and this layer's placed generated rocks.
+        if (P.cross.overlaps(p, r)) return true;
+        if (it.slot < 0) return false;  // painted rocks come before every generated one
+        const float half = 0.5f * T.size(), reach = r + P.rmax;
+        auto cellOf = [&](float v) { return std::clamp(int(std::floor((v + half) / P.cell)), 0, P.cells - 1); };
+        for (int y = cellOf(p.y - reach); y <= cellOf(p.y + reach); ++y)
+            for (int x = cellOf(p.x - reach); x <= cellOf(p.x + reach); ++x) {
+                const size_t c = size_t(y) * size_t(P.cells) + size_t(x);
+                for (uint32_t k = P.cellBegin[c]; k < P.cellBegin[c + 1]; ++k) {
+                    const uint32_t j = P.cellSlots[k];
+                    if (placedSlot[j] && footprintsOverlap(cand[P.order[j]], P.radius[j], p, r)) return true;
+                }
+            }
+        return false;
+    };
     // The no-overlap rule, in order (each instance sees the ones placed before it).
     struct Accepted {
-        uint32_t slot;  // into order / attrs
+        uint32_t item;
         int ov;
     };
     std::vector<Accepted> accepted;
-    accepted.reserve(order.size());
-    size_t placedCount = pinned.size();
-    for (size_t i = 0; i < order.size(); ++i) {
-        const uint32_t id = order[i];
+    accepted.reserve(items.size());
+    size_t placedCount = pinnedCount;
+    for (size_t i = 0; i < items.size(); ++i) {
+        const uint32_t id = items[i].id;
         const bool painted = i < paintedCount;
         if (byCount && !painted && placedCount >= size_t(L.count)) {
             st.rejectedDensity++;
@@ -339,37 +616,68 @@ Status placeLayer(const ScatterLayer& L, size_t li, const ScatterInput& in, cons
         const glm::vec2 p = cand[id];
         const float r = radius[i];
         const bool free = painted && L.overrides[size_t(ov)].ignoreRules;
-        if (!cannotOverlap && !free && grid.overlaps(p, r)) {
+        if (!cannotOverlap && !free && (replay ? replayOverlaps(items[i], p, r) : grid.overlaps(p, r))) {
             st.rejectedOverlap++;
             continue;
         }
         if (insert) grid.insert(p, r);
+        if (replay && !cannotOverlap) {
+            if (items[i].slot >= 0 && !rescaled[size_t(items[i].slot)]) placedSlot[size_t(items[i].slot)] = 1;
+            else mine->insert(p, r);
+        }
         accepted.push_back({uint32_t(i), ov});
         out.footprints.push_back({p.x, p.y, r});
         if (!painted) ++placedCount;
         else st.painted++;
     }
+    // Replayed: the layer's footprints (pinned ones too) go into the grid for the later layers.
+    if (replay && keepFootprints) grid.flush();
+    if (replay && keepFootprints)
+        for (size_t k = layerBegin; k < out.footprints.size(); ++k) grid.insert({out.footprints[k].x, out.footprints[k].y}, out.footprints[k].z);
     if (byCount) st.saturated = placedCount < size_t(L.count);
-    else st.saturated = prob > 1.0;
-    // Where each accepted instance rests, in parallel.
+    else {
+        const double candPer100 = double(cand.size()) / (double(T.size()) * double(T.size())) * 100.0;
+        st.saturated = (candPer100 > 0 ? double(L.density) / candPer100 : 0.0) > 1.0;
+    }
+    // Where each accepted instance rests, in parallel: the plan's resting transform unless an
+    // override moves, turns or scales it.
     const size_t base = out.instances.size();
     out.instances.resize(base + accepted.size());
     tbb::parallel_for(tbb::blocked_range<size_t>(0, accepted.size(), 1024), [&](const tbb::blocked_range<size_t>& range) {
         for (size_t k = range.begin(); k != range.end(); ++k) {
             const Accepted& a = accepted[k];
-            const uint32_t id = order[a.slot];
-            out.instances[base + k] = instanceAt(id, cand[id], normals[id], attrs[a.slot], a.ov);
+            const Item& it = items[a.item];
+            const InstanceOverride* o = a.ov >= 0 ? &L.overrides[size_t(a.ov)] : nullptr;
+            if (it.slot < 0) {
+                out.instances[base + k] = instanceAt(L, li, in, it.id, cand[it.id], paintedNormal[size_t(-1 - it.slot)], attributesOf(L, it.id), a.ov);
+            } else if (o && (o->position || o->rotation || o->scale)) {
+                out.instances[base + k] = instanceAt(L, li, in, it.id, cand[it.id], P.normal[size_t(it.slot)], attributesOf(L, it.id), a.ov);
+            } else {
+                const size_t slot = size_t(it.slot);
+                if (!P.restDone[slot]) {
+                    P.rest[slot] = instanceAt(L, li, in, it.id, cand[it.id], P.normal[slot], attributesOf(L, it.id), -1);
+                    P.restDone[slot] = 1;
+                }
+                ScatterInstance s = P.rest[slot];
+                s.layer = uint16_t(li);
+                s.overrideIndex = int16_t(a.ov);
+                out.instances[base + k] = s;
+            }
         }
     });
-    // Id order within the layer (pinned ones came first; count mode went by key), the footprints
-    // along. In density mode without pinned instances they already are.
+    // Id order within the layer (pinned ones came first, then painted; count mode went by key),
+    // the footprints along. In density mode without pinned or painted instances they already are.
     const size_t count = out.instances.size() - layerBegin;
     st.placed = count;
     const auto first = out.instances.begin() + std::ptrdiff_t(layerBegin);
     if (!std::is_sorted(first, out.instances.end(), [](const ScatterInstance& a, const ScatterInstance& b) { return a.id < b.id; })) {
-        std::vector<uint32_t> perm(count);
-        std::iota(perm.begin(), perm.end(), 0u);
-        std::sort(perm.begin(), perm.end(), [&](uint32_t a, uint32_t b) { return first[a].id < first[b].id; });
+        // Ids are candidate indices, each placed once: a pass over the candidates sorts them.
+        std::vector<int32_t> at(cand.size(), -1);
+        for (size_t k = 0; k < count; ++k) at[first[k].id] = int32_t(k);
+        std::vector<uint32_t> perm;
+        perm.reserve(count);
+        for (int32_t k : at)
+            if (k >= 0) perm.push_back(uint32_t(k));
         std::vector<ScatterInstance> sortedI(count);
         std::vector<glm::vec3> sortedF(count);
         for (size_t k = 0; k < count; ++k) {
@@ -434,6 +742,7 @@ Status checkLayers(const std::vector<ScatterLayer>& layers, const ScatterInput& 
 
 void dropUnusedCandidates(const std::vector<ScatterLayer>& layers, const ScatterInput& in) {
     if (!in.cache) return;  // keep only what the current layers use: memory stays bounded
+    std::erase_if(in.cache->plans, [&](const auto& e) { return e.first >= layers.size(); });
     std::erase_if(in.cache->candidates, [&](const auto& e) {
         for (const ScatterLayer& L : layers)
             if (e.first == ScatterCache::Key{L.seed, L.spacing, in.terrain->size(), int(L.poisson)}) return false;
@@ -477,8 +786,7 @@ Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput
         const bool keep = inOld && (li < first || (li > first && laterUnchanged && (!footprintsChanged || !L.avoidOverlap)));
         if (keep) {
             const size_t b = old.layerBegin[li], e = old.layerBegin[li + 1];
-            if (laterLooks[li])
-                for (size_t k = b; k < e; ++k) grid.insert({old.footprints[k].x, old.footprints[k].y}, old.footprints[k].z);
+            if (laterLooks[li]) grid.defer(old.footprints.data() + b, e - b);
             const size_t at = out.instances.size();
             out.instances.insert(out.instances.end(), old.instances.begin() + std::ptrdiff_t(b), old.instances.begin() + std::ptrdiff_t(e));
             out.footprints.insert(out.footprints.end(), old.footprints.begin() + std::ptrdiff_t(b), old.footprints.begin() + std::ptrdiff_t(e));
@@ -491,7 +799,7 @@ Status rescatterFrom(const std::vector<ScatterLayer>& layers, const ScatterInput
         Result<const std::vector<glm::vec2>*> cand = candidatesOf(L, li, in, fresh);
         if (!cand) return cand.takeError();
         const size_t begin = out.instances.size();
-        if (Status s = placeLayer(L, li, in, **cand, grid, laterLooks[li], out); !s) return s;
+        if (Status s = placeLayer(L, li, in, **cand, grid, laterLooks[li], laterUnchanged, out); !s) return s;
         out.layerBegin.push_back(out.instances.size());
         // Did this layer's instances change? (Then later layers that avoid overlap must follow.)
         bool same = li + 1 < old.layerBegin.size() && old.layerBegin[li + 1] - old.layerBegin[li] == out.instances.size() - begin;

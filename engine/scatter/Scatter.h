@@ -23,6 +23,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -137,6 +138,16 @@ struct ScatterCache {
         auto operator<=>(const Key&) const = default;
     };
     std::map<Key, std::vector<glm::vec2>> candidates;
+    // Per layer index: what a re-thin of that layer computed that no override changes — each
+    // candidate's verdict under the layer's rules, the passing candidates in the order the
+    // no-overlap rule sees them, their footprints and resting transforms. Kept by re-thins after an
+    // edit (rescatterFrom with laterUnchanged), so that an override edit (a brush dab paints,
+    // erases or moves rocks) only replays the no-overlap rule: the same result, bit for bit, as a
+    // placement from scratch, which builds the same plan and throws it away. A plan is used only
+    // while its layer's rules, terrain, mask and asset shape are the ones it was made from (the
+    // owner keeps the terrain and masks alive, or clears the plans, so their addresses are unique).
+    struct LayerPlan;
+    std::map<size_t, std::shared_ptr<LayerPlan>> plans;
 };
 
 struct ScatterInput {

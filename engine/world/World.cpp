@@ -146,6 +146,11 @@ Status World::placeLayers(size_t first, bool laterUnchanged, std::vector<bool>* 
         if (!img) return img.takeError();
         mMasks[i] = *img;
     }
+    if (!laterUnchanged || mPlanTerrain != mTerrain || mPlanMasks != mMasks) {
+        mScatterCache.plans.clear();
+        mPlanTerrain = mTerrain;
+        mPlanMasks = mMasks;
+    }
     std::vector<bool> layerChanged;
     ScatterResult next = mScatter;
     if (Status s = rescatterFrom(mScene.layers, scatterInput(), first, next, &layerChanged, laterUnchanged); !s)

@@ -210,6 +210,10 @@ private:
     std::shared_ptr<const std::vector<PresetImages>> mPresetMaps;
     std::vector<std::shared_ptr<const Image>> mMasks;  // per layer (null: none)
     ScatterCache mScatterCache;
+    // What the cache's layer plans were made from, held so that no other terrain or mask can take
+    // its address while a plan compares against it.
+    std::shared_ptr<const Heightfield> mPlanTerrain;
+    std::vector<std::shared_ptr<const Image>> mPlanMasks;
     ScatterResult mScatter;
     // Per layer: its base block (before variation and the instance's own override), and per
     // scattered row of the layer its variation draw (empty when the layer has no variation).
