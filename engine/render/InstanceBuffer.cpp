@@ -32,12 +32,12 @@ void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu,
     packColumns(in, cpu, capacity, row, columnsOf(fields));
 }
 
-void InstanceBuffer::packRow(const World& w, size_t row, uint32_t columns) {
+void InstanceBuffer::packRow(const World& w, size_t row, uint32_t columns, std::vector<glm::vec4>& stage, size_t stageRows, size_t stageRow) {
     const InstanceTable& t = w.table();
     const std::vector<PresetImages>& maps = w.presetMaps();
     const size_t preset = size_t(std::clamp(int(t.preset[row]), 0, int(maps.size()) - 1));
     packColumns({t.model[row], t.deposit[row], int(preset), w.presets().presets()[preset].mapping, maps[preset].packedColor, mShelterIndex[row]},
-                mCpu, mCapacity, row, columns);
+                stage, stageRows, stageRow, columns);
     if ((columns & kMatrices) && row < mRocks) {
         const glm::mat4& m = t.model[row];
         const float s = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
@@ -75,20 +75,20 @@ void InstanceBuffer::assignShelterMaps(const World& w, std::vector<int>& index, 
     mShelterDirections = std::move(dirs);
 }
 
-void InstanceBuffer::upload(size_t begin, size_t end, uint64_t fields, SyncResult& r) {
+void InstanceBuffer::upload(size_t begin, size_t end, uint32_t groups, const std::vector<glm::vec4>& stage, SyncResult& r) {
     if (begin >= end) return;
-    const uint32_t groups = columnsOf(fields);
-    auto sub = [&](size_t base, size_t perRow) {
-        const size_t first = base + begin * perRow, count = (end - begin) * perRow;
-        glNamedBufferSubData(mBuffer.id(), GLintptr(first * sizeof(glm::vec4)), GLsizeiptr(count * sizeof(glm::vec4)), &mCpu[first]);
+    const size_t n = end - begin;  // the stage's rows: its columns are n rows long
+    auto sub = [&](size_t base, size_t stageBase, size_t perRow) {
+        const size_t first = base + begin * perRow, count = n * perRow;
+        glNamedBufferSubData(mBuffer.id(), GLintptr(first * sizeof(glm::vec4)), GLsizeiptr(count * sizeof(glm::vec4)), &stage[stageBase]);
         r.bytesUploaded += count * sizeof(glm::vec4);
     };
     if (groups & kMatrices) {
-        sub(modelBase(), kModelVec4);
-        sub(normalBase(mCapacity), kNormalVec4);
+        sub(modelBase(), modelBase(), kModelVec4);
+        sub(normalBase(mCapacity), normalBase(n), kNormalVec4);
     }
     for (int g = 0; g < instanceLayout().groupCount(); ++g)
-        if (groups & (1u << g)) sub(groupBase(g, mCapacity), 1);
+        if (groups & (1u << g)) sub(groupBase(g, mCapacity), groupBase(g, n), 1);
 }
 
 InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChanges& changes) {
@@ -96,10 +96,11 @@ InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChang
     const InstanceTable& t = w.table();
     bool full = changes.everything || !mBuffer;
     if (!mBuffer || t.size() > mCapacity) {
-        mCapacity = std::max<size_t>(t.size(), 256) * 3 / 2;
+        // The first buffer fits the table with a sixteenth to spare (a brush stroke's rocks); one
+        // that has to grow grows by half, so a level that keeps growing is re-created seldom.
+        mCapacity = mBuffer ? std::max<size_t>(t.size(), 256) * 3 / 2 : std::max<size_t>(t.size() + t.size() / 16, 256);
         mBuffer = gl::createBuffer();
         glNamedBufferData(mBuffer.id(), GLsizeiptr(mCapacity * size_t(vec4PerRow()) * sizeof(glm::vec4)), nullptr, GL_DYNAMIC_DRAW);
-        mCpu.assign(mCapacity * size_t(vec4PerRow()), glm::vec4(0.f));
         r.recreated = full = true;
     }
     mRows = t.size();
@@ -147,11 +148,19 @@ InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChang
         assignShelterMaps(w, mShelterIndex, changedSet);
         r.directionsChanged = true;
     }
+    // Packed and uploaded a slice of rows at a time through a small stage (no CPU copy of the
+    // whole buffer: at 10^6 rows that copy was 290 MB).
+    constexpr size_t kSlice = 8192;
+    std::vector<glm::vec4> stage;
     for (const auto& d : dirty) {
         const uint32_t columns = columnsOf(d.fields);
-        for (size_t row = d.begin; row < d.end; ++row) packRow(w, row, columns);
+        for (size_t b = d.begin; b < d.end; b += kSlice) {
+            const size_t e = std::min(d.end, b + kSlice);
+            stage.resize((e - b) * size_t(vec4PerRow()));
+            for (size_t row = b; row < e; ++row) packRow(w, row, columns, stage, e - b, row - b);
+            upload(b, e, columns, stage, r);
+        }
         r.rowsPacked += d.end - d.begin;
-        upload(d.begin, d.end, d.fields, r);
     }
     if (full || (any & (rowfield::kPreset | rowfield::kShelter))) {
         mMappings = 0;

@@ -1,6 +1,6 @@
-// Internal to render/: the world's instance table on the GPU (columns, render/GpuLayout.h), with a
-// CPU mirror. sync() packs only the rows and columns the world says changed and uploads them as
-// sub-ranges; the buffer is recreated only when the rows outgrow its capacity.
+// Internal to render/: the world's instance table on the GPU (columns, render/GpuLayout.h).
+// sync() packs only the rows and columns the world says changed, a slice of rows at a time, and
+// uploads them as sub-ranges; the buffer is recreated only when the rows outgrow its capacity.
 #pragma once
 #include <cstdint>
 #include <glm/vec3.hpp>
@@ -47,14 +47,15 @@ public:
     bool shelterInUse() const { return mShelterInUse; }
 
 private:
-    void packRow(const World& w, size_t row, uint32_t columns);
+    // Packs `row` into row `stageRow` of a stage whose columns are `stageRows` long.
+    void packRow(const World& w, size_t row, uint32_t columns, std::vector<glm::vec4>& stage, size_t stageRows, size_t stageRow);
     void assignShelterMaps(const World& w, std::vector<int>& index, bool& changed);
-    void upload(size_t begin, size_t end, uint64_t fields, SyncResult& r);
+    // Uploads the columns `groups` of rows [begin, end) from a stage that holds just those rows.
+    void upload(size_t begin, size_t end, uint32_t groups, const std::vector<glm::vec4>& stage, SyncResult& r);
 
     gl::Buffer mBuffer;
     size_t mCapacity = 0, mRows = 0, mRocks = 0;
     int mTerrainRow = -1;
-    std::vector<glm::vec4> mCpu;  // the whole buffer, columns as on the GPU
     std::vector<glm::vec4> mSpheres;
     std::vector<uint16_t> mAssets;
     std::vector<glm::vec3> mShelterDirections;

@@ -459,8 +459,12 @@ int main(int argc, char** argv) {
     // 10^6 rocks (tools/big-level.py's level) at 640x360, 4 samples; the process's peak memory
     // (the level, its world and the GPU copies) after the frames.
     if (matches("frame 640x360, 10^6 rocks", filter)) {
+        rusage before{};
+        getrusage(RUSAGE_SELF, &before);
         Result<std::unique_ptr<World>> w = World::create(bigLevel(*scene, 1000000));
         if (!w) return fail(w.error(), 1);
+        rusage worldMade{};
+        getrusage(RUSAGE_SELF, &worldMade);
         auto r = Renderer::create();
         if (!r) return fail(r.error(), 1);
         RenderOptions o{.width = 640, .height = 360, .samples = 4};
@@ -471,9 +475,10 @@ int main(int argc, char** argv) {
         const FrameStats& st = (*r)->lastStats();
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);
-        char note[220];
-        std::snprintf(note, sizeof note, "%zu drawn / %zu culled, by LOD %s, %.2f M triangles; peak memory %.0f MB", st.instances, st.culled,
-                      lodShares(st).c_str(), double(st.triangles) * 1e-6, double(ru.ru_maxrss) / 1024.0);
+        char note[300];
+        std::snprintf(note, sizeof note, "%zu drawn / %zu culled, by LOD %s, %.2f M triangles; peak memory %.0f MB (%.0f before the level, %.0f with its world)",
+                      st.instances, st.culled, lodShares(st).c_str(), double(st.triangles) * 1e-6, double(ru.ru_maxrss) / 1024.0,
+                      double(before.ru_maxrss) / 1024.0, double(worldMade.ru_maxrss) / 1024.0);
         rows.push_back({"frame 640x360, 10^6 rocks", ms, "ms", note});
         addPipelineRows(rows, "frame 640x360, 10^6 rocks", **r, **w, cam, o);
     }
