@@ -42,7 +42,7 @@ scree_module(terrain SOURCES terrain/Heightfield.cpp terrain/Erosion.cpp terrain
 
 scree_module(anim SOURCES anim/Curve.cpp DEPS core)
 
-scree_module(scatter SOURCES scatter/Scatter.cpp scatter/ScatterLayer.cpp scatter/Poisson.cpp DEPS core asset terrain deposit PRIVATE TBB::tbb)
+scree_module(scatter SOURCES scatter/Scatter.cpp scatter/PlacementPlan.cpp scatter/ScatterLayer.cpp scatter/Poisson.cpp DEPS core asset terrain deposit PRIVATE TBB::tbb)
 
 scree_module(scene SOURCES scene/Scene.cpp scene/Kinds.cpp scene/Address.cpp scene/Edit.cpp scene/History.cpp scene/TimelineJson.cpp
   DEPS core anim deposit terrain scatter PRIVATE nlohmann_json::nlohmann_json)

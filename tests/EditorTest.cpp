@@ -652,7 +652,9 @@ TEST(EditorBrush, AFramesDabsAreOneEditThatPaintsAndErasesEachRockOnce) {
     Edit f = free.dabs(w, path);
     ids.clear();
     for (const Edit& x : std::get<EditBatch>(f.op).edits)
-        if (const auto* ins = std::get_if<InsertOverride>(&x.op)) EXPECT_TRUE(ids.insert(ins->record.id).second) << "candidate " << ins->record.id << " painted twice";
+        if (const auto* ins = std::get_if<InsertOverride>(&x.op)) {
+            EXPECT_TRUE(ids.insert(ins->record.id).second) << "candidate " << ins->record.id << " painted twice";
+        }
     ASSERT_GE(ids.size(), 4u);
     ASSERT_TRUE(doc->applyGrouped(f, f.label));
     EXPECT_EQ(w.scatter().stats[size_t(li)].painted, ids.size());

@@ -2,6 +2,8 @@
 // of other instances under edits, overrides through a save/load/regenerate cycle.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -713,4 +715,28 @@ TEST(ScatterTest, ReplayedPlansGiveTheSameLayoutAsAScatterFromScratch) {
     layers[0].density = 12.f;
     ASSERT_TRUE(rescatterFrom(layers, in, 0, kept));
     check("a's density");
+    // Every placement field of the layer makes a new plan (planRules copies each): change one at a
+    // time on the painted layer b, re-thin from its kept plan, compare with a scatter from scratch.
+    const std::vector<std::pair<const char*, std::function<void(ScatterLayer&)>>> fields{
+        {"seed", [](ScatterLayer& l) { l.seed = 77; }},
+        {"count", [](ScatterLayer& l) { l.count = 250; }},
+        {"density", [](ScatterLayer& l) { l.count = -1, l.density = 30.f; }},
+        {"spacing", [](ScatterLayer& l) { l.spacing = 1.3f; }},
+        {"slope", [](ScatterLayer& l) { l.slope = {5.f, 28.f}; }},
+        {"altitude", [](ScatterLayer& l) { l.altitude = {-100.f, 4.f}; }},
+        {"scale", [](ScatterLayer& l) { l.scale = {0.6f, 1.2f}; }},
+        {"scale_jitter", [](ScatterLayer& l) { l.scaleJitter = glm::vec3(0.4f, 0.f, 0.1f); }},
+        {"align", [](ScatterLayer& l) { l.rotation = RotationMode::Yaw, l.align = 0.8f; }},
+        {"rotation", [](ScatterLayer& l) { l.rotation = RotationMode::Random; }},
+        {"sink", [](ScatterLayer& l) { l.sink = 0.3f; }},
+        {"avoid_overlap", [](ScatterLayer& l) { l.avoidOverlap = false; }},
+        {"avoid_overlap back", [](ScatterLayer& l) { l.avoidOverlap = true; }},
+        {"poisson", [](ScatterLayer& l) { l.poisson = l.poisson == PoissonMode::Tiles ? PoissonMode::Sweep : PoissonMode::Tiles; }},
+    };
+    for (const auto& [name, change] : fields) {
+        ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));  // the plan of b as it is
+        change(layers[1]);
+        ASSERT_TRUE(rescatterFrom(layers, in, 1, kept));
+        check(name);
+    }
 }
