@@ -85,9 +85,13 @@ assert all(x["px"] == y["px"] for x, y in zip(a, b))  # the layout does not move
 PY
 
 # [Ctrl+C]: no file, exit 130 (while the level loads: it takes over a second; the export itself
-# takes 0.05 s).
+# takes 0.05 s). A background job of a script starts with SIGINT ignored until the tool installs
+# its handler, and a slow start (a sanitizer build on a busy machine) can take longer than a
+# fixed sleep: so Ctrl+C is pressed every 0.2 s from 0.4 s on until the tool stops.
 "$export_" "$level" -o "$out/cut.glb" --web "$out/cut_site" -q & pid=$!
-sleep 0.6; kill -INT $pid; wait $pid; rc=$?
+sleep 0.4
+while kill -INT $pid 2>/dev/null; do sleep 0.2; done
+wait $pid; rc=$?
 [[ $rc -eq 130 && ! -e $out/cut.glb && ! -e $out/cut_site/level.glb ]] && ok "Ctrl+C: exit 130, nothing written" || bad "Ctrl+C: $rc $(ls -A "$out" | grep cut)"
 ls -A "$out" "$out"/cut_site 2>/dev/null | grep -q '\.tmp\|partial' && bad "a temporary file was left: $(ls -A "$out")" || ok "no temporary file left"
 
