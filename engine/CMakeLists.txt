@@ -51,7 +51,7 @@ scree_module(world SOURCES world/AssetCache.cpp world/World.cpp world/WorldUpdat
 
 scree_module(render SOURCES
   render/GlContext.cpp render/GlfwContext.cpp render/ShaderLibrary.cpp render/ShaderVariants.cpp render/GpuResources.cpp
-  render/InstanceBuffer.cpp render/TerrainPatches.cpp render/Culling.cpp render/DepthPasses.cpp render/RenderTarget.cpp
+  render/InstanceBuffer.cpp render/TerrainPatches.cpp render/Culling.cpp render/GpuCull.cpp render/DepthPasses.cpp render/RenderTarget.cpp
   render/Picking.cpp render/Impostors.cpp render/Output.cpp render/FillProbe.cpp render/InstanceLayout.cpp render/LayoutProbe.cpp render/Renderer.cpp render/UiImage.cpp
   DEPS world PRIVATE PkgConfig::EPOXY PkgConfig::EGL glfw)
 target_compile_definitions(scree_render PRIVATE SCREE_SHADER_DIR="${SCREE_SHADER_DIR}")

@@ -2,7 +2,13 @@
 // eye (or against the depth map's direction), large enough to cover the rock's bounding sphere
 // in perspective. Each pixel then traces its ray in mesh space through the frame nearest the
 // direction the rock is seen from.
+#extension GL_ARB_shader_draw_parameters : enable
 #define SCREE_VERTEX
+#ifdef GL_ARB_shader_draw_parameters
+#define SCREE_BASE_INSTANCE gl_BaseInstanceARB  // the GPU cull's indirect draws (engine/render/GpuCull.h)
+#else
+#define SCREE_BASE_INSTANCE 0
+#endif
 #include "common.glsl"
 #include "impostor.glsl"
 
@@ -19,7 +25,7 @@ out ImpostorVs {
 } iv;
 
 void main() {
-    uint entry = visible[uVisibleBase + gl_InstanceID];
+    uint entry = visible[uVisibleBase + SCREE_BASE_INSTANCE + gl_InstanceID];
     int index = visibleRow(entry);
     mat4 model = instanceModel(index);
     mat4 inv = inverse(model);

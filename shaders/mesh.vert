@@ -2,7 +2,13 @@
 // range of the Visible list names the instances, whose transform and deposit parameters come from
 // the Instances buffer. DEPTH_ONLY: the sun shadow and shelter passes (uDepthViewProj). PICK: the
 // id pass (the instance index, flat, to pick.frag).
+#extension GL_ARB_shader_draw_parameters : enable
 #define SCREE_VERTEX
+#ifdef GL_ARB_shader_draw_parameters
+#define SCREE_BASE_INSTANCE gl_BaseInstanceARB  // the GPU cull's indirect draws (engine/render/GpuCull.h)
+#else
+#define SCREE_BASE_INSTANCE 0
+#endif
 #include "common.glsl"
 #include "varyings.glsl"
 
@@ -15,7 +21,7 @@ uniform int uVisibleBase;
 uniform mat4 uDepthViewProj;
 
 void main() {
-    uint entry = visible[uVisibleBase + gl_InstanceID];
+    uint entry = visible[uVisibleBase + SCREE_BASE_INSTANCE + gl_InstanceID];
     int index = visibleRow(entry);
     mat4 model = instanceModel(index);
     vec4 world = model * vec4(aPosition, 1.0);

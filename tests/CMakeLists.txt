@@ -47,7 +47,7 @@ target_compile_definitions(scree_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}")
 gtest_discover_tests(scree_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SAN_ENV}")
 
-add_executable(scree_gl_tests RenderGLTest.cpp LodGLTest.cpp DepositGLTest.cpp GoldenGLTest.cpp LiveGLTest.cpp AnimGLTest.cpp InstanceLayoutGLTest.cpp GoldenImage.cpp)
+add_executable(scree_gl_tests RenderGLTest.cpp LodGLTest.cpp CullGLTest.cpp DepositGLTest.cpp GoldenGLTest.cpp LiveGLTest.cpp AnimGLTest.cpp InstanceLayoutGLTest.cpp GoldenImage.cpp)
 target_link_libraries(scree_gl_tests PRIVATE scree_engine scree_test_main Scree::OpenImageIO)
 target_compile_definitions(scree_gl_tests PRIVATE
   SCREE_CONTENT_DIR="${SCREE_CONTENT_DIR}"

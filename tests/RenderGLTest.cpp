@@ -218,7 +218,8 @@ TEST_F(GL, DrawCallsStayConstantAsInstancesGrow) {
         for (size_t lod : st.lodInstances) used += lod > 0;
         EXPECT_GE(used, 3) << "LODs in use";
         EXPECT_GT(st.culled, 0u);
-        EXPECT_GT(st.instances, size_t(n) / 10);
+        // In view (drawn, or behind the terrain from this low camera: the GPU cull's pyramid).
+        EXPECT_GT(st.instances + st.occluded, size_t(n) / 10);
         EXPECT_LE(st.drawCalls, 2 * (kTerrainLodCount + kMaxRockLods));
         if (draws < 0) draws = st.drawCalls;
         EXPECT_EQ(st.drawCalls, draws);

@@ -73,16 +73,22 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     };
     std::vector<uint32_t> rocks;
     RockGroups rockCounts;
-    selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, true, lodInMap, rocks, rockCounts);
+    if (S.gpuCullThisFrame) {  // the same rule in cull.comp (lodInMap), all rows (hidden ones cast too)
+        Result<RockGroups> g = S.cull.run(S.shaders, {.viewProj = viewProj, .screen = false, .texel = texel}, S.cullAssets(), S.cull.casters);
+        if (!g) return 0;
+        rockCounts = std::move(*g);
+    } else {
+        selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, true, lodInMap, rocks, rockCounts);
+    }
     std::vector<glm::ivec4> chunks;
     size_t chunkCounts[kTerrainLodCount] = {};
     if (S.terrain.has() && terrainCasts) {
         const int lod = terrainLodForTexel(S.terrain.spacing(), texel);
         selectChunks(S.terrain.chunks(), S.terrain.side(), frustum, true, [lod](const TerrainChunk&) { return lod; }, chunks, chunkCounts);
     }
-    S.casters.upload(rocks.data(), rocks.size() * sizeof(uint32_t));
+    if (!S.gpuCullThisFrame) S.casters.upload(rocks.data(), rocks.size() * sizeof(uint32_t));
     S.casterChunks.upload(chunks.data(), chunks.size() * sizeof(glm::ivec4));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.casters.buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.gpuCullThisFrame ? S.cull.casters.visible.id() : S.casters.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, S.casterChunks.buffer.id());
 
     Result<GLuint> dRock = S.depthProgram(false), dTerrain = S.depthProgram(true), dImpostor = S.impostorDepthProgram();
@@ -107,7 +113,14 @@ int renderDepthPass(Renderer::State& S, const glm::mat4& viewProj, float texel, 
     glUniform1f(glGetUniformLocation(*dImpostor, "uDepthBias"), 1.5f * texel);
     int draws = 0;
     if (S.terrain.has() && terrainCasts) draws += S.terrain.draw(*dTerrain, S.instances.terrainRow(), chunkCounts, 0);
-    draws += S.drawRocks(*dRock, *dImpostor, rockCounts, 0, nullptr);
+    if (S.gpuCullThisFrame) {
+        GLuint programs[kRockSlots];
+        for (GLuint& q : programs) q = *dRock;
+        programs[kImpostorSlot] = *dImpostor;
+        draws += S.drawRocksIndirect(programs, rockCounts, S.cull.casters, nullptr);
+    } else {
+        draws += S.drawRocks(*dRock, *dImpostor, rockCounts, 0, nullptr);
+    }
     glDisable(GL_POLYGON_OFFSET_FILL);
     return draws;
 }

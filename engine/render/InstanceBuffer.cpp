@@ -43,6 +43,8 @@ void InstanceBuffer::packRow(const World& w, size_t row, uint32_t columns, std::
         const float s = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
         mAssets[row] = row < t.asset.size() && t.asset[row] < w.assetCount() ? t.asset[row] : 0;
         mSpheres[row] = glm::vec4(glm::vec3(m[3]), w.rock(mAssets[row]).radius * s);
+        mSphereBegin = std::min(mSphereBegin, row);
+        mSphereEnd = std::max(mSphereEnd, row + 1);
     }
 }
 

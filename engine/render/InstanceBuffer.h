@@ -2,6 +2,7 @@
 // sync() packs only the rows and columns the world says changed, a slice of rows at a time, and
 // uploads them as sub-ranges; the buffer is recreated only when the rows outgrow its capacity.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -45,6 +46,12 @@ public:
     unsigned mappingsInUse() const { return mMappings; }  // rocks: bit 0 UV, bit 1 triplanar
     int terrainMapping() const { return mTerrainMapping; }
     bool shelterInUse() const { return mShelterInUse; }
+    // The rock rows whose sphere or asset changed since the last call ([begin, end); empty when
+    // begin >= end), for the GPU cull's copy.
+    void takeSphereChanges(size_t& begin, size_t& end) {
+        begin = mSphereBegin, end = std::min(mSphereEnd, mRocks);
+        mSphereBegin = SIZE_MAX, mSphereEnd = 0;
+    }
 
 private:
     // Packs `row` into row `stageRow` of a stage whose columns are `stageRows` long.
@@ -58,6 +65,7 @@ private:
     int mTerrainRow = -1;
     std::vector<glm::vec4> mSpheres;
     std::vector<uint16_t> mAssets;
+    size_t mSphereBegin = SIZE_MAX, mSphereEnd = 0;
     std::vector<glm::vec3> mShelterDirections;
     std::vector<int> mShelterIndex;  // per row
     unsigned mMappings = 0;

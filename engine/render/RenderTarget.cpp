@@ -27,17 +27,20 @@ Status RenderTarget::Impl::ensure(int w, int h, int s) {
     glTextureParameteri(resolveColor.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(resolveColor.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glNamedFramebufferTexture(resolveFbo.id(), GL_COLOR_ATTACHMENT0, resolveColor.id(), 0);
-    depth = gl::createRenderbuffer();
     if (s > 1) {
         msFbo = gl::createFramebuffer();
         msColor = gl::createRenderbuffer();
         glNamedRenderbufferStorageMultisample(msColor.id(), s, GL_RGBA16F, w, h);
-        glNamedRenderbufferStorageMultisample(depth.id(), s, GL_DEPTH_COMPONENT24, w, h);
+        depth = gl::createTexture(GL_TEXTURE_2D_MULTISAMPLE);
+        glTextureStorage2DMultisample(depth.id(), s, GL_DEPTH_COMPONENT24, w, h, GL_TRUE);
         glNamedFramebufferRenderbuffer(msFbo.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor.id());
-        glNamedFramebufferRenderbuffer(msFbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+        glNamedFramebufferTexture(msFbo.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
     } else {
-        glNamedRenderbufferStorage(depth.id(), GL_DEPTH_COMPONENT24, w, h);
-        glNamedFramebufferRenderbuffer(resolveFbo.id(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+        depth = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(depth.id(), 1, GL_DEPTH_COMPONENT24, w, h);
+        glTextureParameteri(depth.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(depth.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glNamedFramebufferTexture(resolveFbo.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
     }
     return okStatus();
 }

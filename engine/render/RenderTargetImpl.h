@@ -10,7 +10,8 @@ struct RenderTarget::Impl {
     bool window = false;
     GlContext* context = nullptr;
     gl::Framebuffer msFbo, resolveFbo, displayFbo;
-    gl::Renderbuffer msColor, depth;
+    gl::Renderbuffer msColor;
+    gl::Texture depth;  // a texture (multisampled with the target), so the depth pyramid can read it
     gl::Texture resolveColor, display, displayView;  // displayView: RGBA8 view of display (RenderTarget::uiTexture)
 
     Status ensure(int w, int h, int s);

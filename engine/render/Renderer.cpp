@@ -338,6 +338,16 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     glFrontFace(GL_CCW);
     glDisable(GL_FRAMEBUFFER_SRGB);  // linear RGBA16F target: sRGB happens on output
 
+    // Culling on the GPU (GpuCull.h) where the driver has gl_BaseInstance: the rows' spheres go
+    // up with the edits that moved them, and the depth passes cull there too.
+    const bool gpuCull = o.gpuCull && gpu::GpuCull::supported() && std::max<size_t>(S.assets.size(), 1) * gpu::kRockSlots <= 1024;
+    S.gpuCullThisFrame = gpuCull;
+    if (gpuCull) {
+        S.cull.sync(S.instances, S.hiddenRows, S.hiddenChanged);
+        S.hiddenChanged = false;
+    }
+    mStats.gpuCulled = gpuCull;
+
     // Depth maps: re-rendered only when their direction, placement or casters changed. The frame
     // block goes up first (the depth programs read the instance columns through it).
     glNamedBufferSubData(S.frameUbo.id(), 0, sizeof f, &f);
@@ -390,17 +400,19 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
     const gpu::Frustum frustum(f.viewProj);
     std::vector<uint32_t> visible;
     gpu::RockGroups groups;
-    gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, o.cull, rockLod, visible, groups, &S.hiddenRows);
+    if (!gpuCull) {
+        gpu::selectInstances(S.instances.spheres(), S.instances.assets(), S.rockLods, frustum, o.cull, rockLod, visible, groups, &S.hiddenRows);
+        if (Status st = S.ensureImpostors(groups); !st) return st;
+    }
     std::vector<glm::ivec4> chunkList;
     size_t chunkCounts[kTerrainLodCount] = {};
     if (S.terrain.has()) gpu::selectChunks(S.terrain.chunks(), S.terrain.side(), frustum, o.cull, chunkLod, chunkList, chunkCounts, &cam.position);
-    if (Status st = S.ensureImpostors(groups); !st) return st;
     S.raySource = glm::vec4(cam.position, 1.f);
     S.pixelsPerRadian = pixelsPerRadian;
     S.impostorFade = glm::vec2(gpu::impostorSwitchPerMetre(pixelsPerRadian, o), std::max(o.impostorFade, 0.f));
-    S.visible.upload(visible.data(), visible.size() * sizeof(uint32_t));
+    if (!gpuCull) S.visible.upload(visible.data(), visible.size() * sizeof(uint32_t));
     S.chunks.upload(chunkList.data(), chunkList.size() * sizeof(glm::ivec4));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());
+    if (!gpuCull) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.visible.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, S.chunks.buffer.id());
 
     if (!S.shelterMaps) S.ensureShelterMaps(64);  // a valid binding when off
@@ -429,9 +441,34 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
             mStats.triangles += chunkCounts[l] * S.terrain.trianglesOfLod(l);
         }
     }
-    if (!visible.empty()) {
+    size_t entries = visible.size();
+    if (gpuCull) {
+        // The terrain is in the depth buffer now: its pyramid hides the rocks behind it.
+        gpu::CullView v{.viewProj = f.viewProj, .eye = cam.position, .forward = glm::normalize(cam.target - cam.position),
+                        .nearPlane = cam.nearPlane, .cull = o.cull, .hidden = true, .occlusion = o.occlusion && o.cull && S.terrain.has(),
+                        .pixelsPerRadian = pixelsPerRadian, .errorPixels = o.rockErrorPixels / std::max(o.lodScale, 1e-3f),
+                        .minPixels = o.minPixels, .switchPerMetre = S.impostorFade.x, .fadeBand = S.impostorFade.y, .forceLod = o.forceRockLod};
+        if (v.occlusion)
+            if (Status st = S.cull.buildPyramid(S.shaders, T); !st) return st;
+        Result<gpu::RockGroups> g = S.cull.run(S.shaders, v, S.cullAssets(), S.cull.main, &mStats.occluded);
+        if (!g) return g.takeError();
+        groups = std::move(*g);
+        for (size_t c : groups.counts) entries += c;
+        if (Status st = S.ensureImpostors(groups); !st) return st;
+        // (a bake leaves its own framebuffer and state)
+        glBindFramebuffer(GL_FRAMEBUFFER, T.drawFbo());
+        glViewport(0, 0, width, height);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.cull.main.visible.id());
+    }
+    if (entries > 0) {
         if (counting) S.rockQuery.begin();
-        mStats.drawCalls += S.drawRocks(rockPrograms, groups, 0, &mStats.triangles, &o.merged);
+        mStats.drawCalls += gpuCull ? S.drawRocksIndirect(rockPrograms, groups, S.cull.main, &mStats.triangles, &o.merged)
+                                    : S.drawRocks(rockPrograms, groups, 0, &mStats.triangles, &o.merged);
         if (counting) S.rockQuery.end();
         const int fromLod = std::max(o.pixelParamsFromLod, 0);
         bool coarse = false;
@@ -439,7 +476,7 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
         if (coarse)
             mStats.variant += "; LOD " + std::to_string(fromLod) + "+: params per pixel";
     }
-    mStats.instances = visible.size() - groups.both;  // (a rock in the cross-fade is drawn twice, counted once)
+    mStats.instances = entries - groups.both;  // (a rock in the cross-fade is drawn twice, counted once)
     mStats.culled = S.instances.rockCount() - mStats.instances;
     for (int l = 0; l < kMaxRockLods; ++l) mStats.lodInstances[l] = groups.lodTotal(l);
     mStats.impostorInstances = groups.lodTotal(gpu::kImpostorSlot);
@@ -515,7 +552,10 @@ Result<Image> Renderer::renderImage(const World& w, const Camera& cam, const Ren
     return readPixels(*S.scratch);
 }
 
-void Renderer::setHiddenRows(std::vector<uint8_t> hidden) { mState->hiddenRows = std::move(hidden); }
+void Renderer::setHiddenRows(std::vector<uint8_t> hidden) {
+    if (hidden != mState->hiddenRows) mState->hiddenChanged = true;
+    mState->hiddenRows = std::move(hidden);
+}
 
 void Renderer::clearWindow(int width, int height, float r, float g, float b) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

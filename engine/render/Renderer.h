@@ -73,6 +73,9 @@ struct RenderOptions {
                                 // while its direction is within this angle of the wanted one (the editor's
                                 // playback of an animated direction); 0: re-rendered on any change
     bool cull = true;           // frustum culling (off: every instance at LOD 0, for tests)
+    bool gpuCull = true;        // cull and pick LODs in a compute pass that writes indirect draws (GpuCull.h);
+                                // false: on the CPU (the same lists; tests compare the two)
+    bool occlusion = true;      // the GPU cull also leaves out rocks hidden behind the terrain (a depth pyramid)
     int forceRockLod = -1;      // >= 0: every rock at this LOD (clamped to its asset's; kImpostorLod: impostors), for tests
     bool impostors = true;      // far rocks as octahedral impostors (the deposit shader on every pixel)
     float impostorTexelPixels = 1.f;  // a rock is drawn as an impostor where a texel of its impostor
@@ -103,7 +106,9 @@ struct FrameStats {
     int drawCalls = 0;          // all passes
     int shadowDrawCalls = 0;    // of which in the shadow pass
     size_t instances = 0;       // rock instances drawn in the main pass
-    size_t culled = 0;          // rock instances outside the view
+    size_t culled = 0;          // rock instances outside the view (or hidden: occluded counts those behind the terrain)
+    size_t occluded = 0;        // of which left out by the depth pyramid (the GPU cull's occlusion test)
+    bool gpuCulled = false;     // the main pass was culled on the GPU
     size_t lodInstances[kMaxRockLods] = {};  // rocks drawn at each LOD (RockAsset::lods)
     size_t impostorInstances = 0;  // rocks drawn as impostors
     size_t terrainChunks = 0;   // drawn in the main pass

@@ -8,6 +8,7 @@
 #include "render/GlContext.h"
 #include "render/GlObjects.h"
 #include "render/GpuLayout.h"
+#include "render/GpuCull.h"
 #include "render/GpuResources.h"
 #include "render/Impostors.h"
 #include "render/InstanceBuffer.h"
@@ -89,6 +90,10 @@ struct Renderer::State {
     gl::Texture pickIds, pickDepth;
     int pickW = 0, pickH = 0;
     std::vector<uint8_t> hiddenRows;  // per rock row: not drawn, not picked (Renderer::setHiddenRows)
+    bool hiddenChanged = true;
+    gpu::GpuCull cull;
+    bool gpuCullThisFrame = false;  // the depth passes cull on the GPU too
+    std::vector<gpu::CullAsset> cullAssets() const;
     // Presenting (tone map into a display texture or a window).
     gl::VertexArray emptyVao;
     std::unique_ptr<RenderTarget> scratch;  // renderImage()'s target
@@ -124,6 +129,10 @@ struct Renderer::State {
     // slot gpu::kImpostorSlot draws the impostors).
     int drawRocks(const GLuint programs[gpu::kRockSlots], const gpu::RockGroups& groups, size_t base, size_t* triangles,
                   const bool* merged = nullptr) const;
+    // The same from a GPU cull's commands (GpuCull.cpp): one multi-draw per asset and run of LOD
+    // slots sharing a program, one indirect draw per asset for the impostors.
+    int drawRocksIndirect(const GLuint programs[gpu::kRockSlots], const gpu::RockGroups& groups, const gpu::CullOutput& from,
+                          size_t* triangles, const bool* merged = nullptr) const;
 };
 
 namespace gpu {

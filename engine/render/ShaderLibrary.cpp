@@ -96,31 +96,53 @@ Result<std::string> ShaderLibrary::preprocess(const std::string& file, const std
     return out;
 }
 
+Result<unsigned> ShaderLibrary::compileStage(unsigned stage, const std::string& file, const std::vector<std::string>& defines) const {
+    std::vector<std::string> files;
+    Result<std::string> src = preprocess(file, defines, files);
+    if (!src) return src.takeError();
+    GLuint sh = glCreateShader(stage);
+    const char* p = src->c_str();
+    glShaderSource(sh, 1, &p, nullptr);
+    glCompileShader(sh);
+    GLint ok = 0;
+    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        GLint len = 0;
+        glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
+        std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
+        glGetShaderInfoLog(sh, len, nullptr, log.data());
+        glDeleteShader(sh);
+        return makeError(mapLog(log, files, mDir + "/" + file));
+    }
+    return static_cast<unsigned>(sh);
+}
+
+Result<unsigned> ShaderLibrary::computeProgram(const std::string& file, const std::vector<std::string>& defines) {
+    std::string key = file;
+    for (const std::string& d : defines) key += "|" + d;
+    if (auto it = mPrograms.find(key); it != mPrograms.end()) return it->second;
+    Result<unsigned> c = compileStage(GL_COMPUTE_SHADER, file, defines);
+    if (!c) return c;
+    GLuint prog = glCreateProgram();
+    glAttachShader(prog, *c);
+    glLinkProgram(prog);
+    glDeleteShader(*c);
+    GLint ok = 0;
+    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        glDeleteProgram(prog);
+        return makeError(mDir + "/" + file + ": link failed");
+    }
+    mPrograms[key] = prog;
+    return static_cast<unsigned>(prog);
+}
+
 Result<unsigned> ShaderLibrary::program(const std::string& vs, const std::string& fs, const std::vector<std::string>& defines) {
     std::string key = vs + "|" + fs;
     for (const std::string& d : defines) key += "|" + d;
     if (auto it = mPrograms.find(key); it != mPrograms.end()) return it->second;
 
-    auto compile = [&](GLenum stage, const std::string& file) -> Result<unsigned> {
-        std::vector<std::string> files;
-        Result<std::string> src = preprocess(file, defines, files);
-        if (!src) return src.takeError();
-        GLuint sh = glCreateShader(stage);
-        const char* p = src->c_str();
-        glShaderSource(sh, 1, &p, nullptr);
-        glCompileShader(sh);
-        GLint ok = 0;
-        glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-        if (!ok) {
-            GLint len = 0;
-            glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-            std::string log(static_cast<size_t>(std::max(len, 1)), '\0');
-            glGetShaderInfoLog(sh, len, nullptr, log.data());
-            glDeleteShader(sh);
-            return makeError(mapLog(log, files, mDir + "/" + file));
-        }
-        return static_cast<unsigned>(sh);
-    };
+    auto compile = [&](GLenum stage, const std::string& file) { return compileStage(stage, file, defines); };
     Result<unsigned> v = compile(GL_VERTEX_SHADER, vs);
     if (!v) return v;
     Result<unsigned> f = compile(GL_FRAGMENT_SHADER, fs);

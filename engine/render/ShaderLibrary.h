@@ -24,6 +24,8 @@ public:
     // Returns the GL program name (owned by the library).
     Result<unsigned> program(const std::string& vertexFile, const std::string& fragmentFile,
                              const std::vector<std::string>& defines = {});
+    // A compute program (one file), cached the same way.
+    Result<unsigned> computeProgram(const std::string& file, const std::vector<std::string>& defines = {});
     // Forgets every cached program (for live reload); the next program() call rebuilds.
     void clear();
     const std::string& directory() const { return mDir; }
@@ -33,6 +35,7 @@ public:
                                    std::vector<std::string>& files) const;
 
 private:
+    Result<unsigned> compileStage(unsigned stage, const std::string& file, const std::vector<std::string>& defines) const;
     std::string mDir;
     std::map<std::string, unsigned> mPrograms;
 };

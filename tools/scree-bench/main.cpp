@@ -448,10 +448,10 @@ int main(int argc, char** argv) {
         (void)(*r)->renderImage(**w, *scene->findCamera(""), o);  // warm-up: programs, buffers, maps
         double ms = medianMs(3, [&] { (void)(*r)->renderImage(**w, *scene->findCamera(""), o); });
         const FrameStats& st = (*r)->lastStats();
-        char note[200];
-        std::snprintf(note, sizeof note, "%d draw calls (%d shadow), %zu drawn / %zu culled, by LOD %s, %.2f M triangles, %d samples",
-                      st.drawCalls, st.shadowDrawCalls, st.instances, st.culled, lodShares(st).c_str(), double(st.triangles) * 1e-6,
-                      scene->render.samples);
+        char note[260];
+        std::snprintf(note, sizeof note, "%d draw calls (%d shadow), %zu drawn / %zu culled (%zu behind the terrain), by LOD %s, %.2f M triangles, %d samples%s",
+                      st.drawCalls, st.shadowDrawCalls, st.instances, st.culled, st.occluded, lodShares(st).c_str(), double(st.triangles) * 1e-6,
+                      scene->render.samples, st.gpuCulled ? ", GPU cull" : ", CPU cull");
         rows.push_back({name, ms, "ms", note});
         addPipelineRows(rows, name, **r, **w, *scene->findCamera(""), o);
     }
@@ -475,9 +475,9 @@ int main(int argc, char** argv) {
         const FrameStats& st = (*r)->lastStats();
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);
-        char note[300];
-        std::snprintf(note, sizeof note, "%zu drawn / %zu culled, by LOD %s, %.2f M triangles; peak memory %.0f MB (%.0f before the level, %.0f with its world)",
-                      st.instances, st.culled, lodShares(st).c_str(), double(st.triangles) * 1e-6, double(ru.ru_maxrss) / 1024.0,
+        char note[360];
+        std::snprintf(note, sizeof note, "%zu drawn / %zu culled (%zu behind the terrain), by LOD %s, %.2f M triangles; peak memory %.0f MB (%.0f before the level, %.0f with its world)",
+                      st.instances, st.culled, st.occluded, lodShares(st).c_str(), double(st.triangles) * 1e-6, double(ru.ru_maxrss) / 1024.0,
                       double(before.ru_maxrss) / 1024.0, double(worldMade.ru_maxrss) / 1024.0);
         rows.push_back({"frame 640x360, 10^6 rocks", ms, "ms", note});
         addPipelineRows(rows, "frame 640x360, 10^6 rocks", **r, **w, cam, o);
