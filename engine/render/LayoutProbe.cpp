@@ -11,30 +11,9 @@ namespace scree {
 Result<std::vector<float>> readBackInstanceParams(const gpu::InstanceColumns& in, const std::string& shaderDir) {
     const gpu::InstanceLayout& L = gpu::instanceLayout();
     ShaderLibrary lib(shaderDir.empty() ? defaultShaderDirectory() : shaderDir);
-    std::vector<std::string> files;
-    Result<std::string> src = lib.preprocess("layout_probe.comp", {}, files);
-    if (!src) return src.takeError();
-    GLuint sh = glCreateShader(GL_COMPUTE_SHADER);
-    const char* p = src->c_str();
-    glShaderSource(sh, 1, &p, nullptr);
-    glCompileShader(sh);
-    GLint ok = 0;
-    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetShaderInfoLog(sh, sizeof log, nullptr, log);
-        glDeleteShader(sh);
-        return makeError(std::string("layout_probe.comp: ") + log);
-    }
-    GLuint prog = glCreateProgram();
-    glAttachShader(prog, sh);
-    glLinkProgram(prog);
-    glDeleteShader(sh);
-    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        glDeleteProgram(prog);
-        return makeError("layout_probe.comp: link failed");
-    }
+    Result<unsigned> program = lib.computeProgram("layout_probe.comp");
+    if (!program) return program.takeError();
+    const GLuint prog = *program;  // (the library deletes it)
     // One row, packed as the instance buffer packs it (every field), in a buffer of capacity 1.
     constexpr size_t cap = 1;
     std::vector<glm::vec4> cpu(cap * size_t(gpu::vec4PerRow()), glm::vec4(0.f));
@@ -58,7 +37,6 @@ Result<std::vector<float>> readBackInstanceParams(const gpu::InstanceColumns& in
     std::vector<float> got(floats);
     glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(floats * sizeof(float)), got.data());
     glUseProgram(0);
-    glDeleteProgram(prog);
     return got;
 }
 
