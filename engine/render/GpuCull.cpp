@@ -219,6 +219,25 @@ std::vector<gpu::CullAsset> Renderer::State::cullAssets() const {
     return out;
 }
 
+Status Renderer::State::cullOnGpu(const gpu::CullView& v, RenderTarget::Impl& T, gpu::RockGroups& groups, size_t& occluded) {
+    if (v.occlusion)
+        if (Status st = cull.buildPyramid(shaders, T); !st) return st;
+    Result<gpu::RockGroups> g = cull.run(shaders, v, cullAssets(), cull.main, &occluded);
+    if (!g) return g.takeError();
+    groups = std::move(*g);
+    if (Status st = ensureImpostors(groups); !st) return st;
+    // (a bake leaves its own framebuffer and state)
+    glBindFramebuffer(GL_FRAMEBUFFER, T.drawFbo());
+    glViewport(0, 0, T.width, T.height);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, cull.main.visible.id());
+    return okStatus();
+}
+
 int Renderer::State::drawRocksIndirect(const GLuint programs[gpu::kRockSlots], const gpu::RockGroups& groups, const gpu::CullOutput& from,
                                        size_t* triangles, const bool* merged) const {
     constexpr size_t kStride = 5 * sizeof(uint32_t);

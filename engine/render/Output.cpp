@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "core/FileIO.h"
+#include "render/RendererState.h"
 
 namespace scree {
 
@@ -32,6 +35,39 @@ Status saveRender(const std::string& path, const Image& linear, float exposure, 
                 out.at(x, y)[c] = png ? linearToSrgb(tonemap(op, v)) : v;
             }
     return saveImage(path, out);
+}
+
+// [SECTION] Reading back what the renderer presented (Renderer.h)
+Result<Image> Renderer::readDisplayPixels(RenderTarget& target) {
+    RenderTarget::Impl& T = target.impl();
+    if (!T.display) return makeError("render target: nothing presented yet");
+    const int w = T.width, h = T.height;
+    std::vector<uint8_t> raw(size_t(w) * size_t(h) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(T.display.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(raw.size()), raw.data());
+    Image img(w, h, 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 4; ++c) img.at(x, y)[c] = float(raw[(size_t(h - 1 - y) * size_t(w) + size_t(x)) * 4 + size_t(c)]) / 255.f;
+    return img;
+}
+
+Result<Image> Renderer::readWindow(int width, int height) {
+    if (width < 1 || height < 1) return makeError("read window: the window is empty");
+    std::vector<uint8_t> rgba(size_t(width) * size_t(height) * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.channels = 4;
+    img.pixels.resize(rgba.size());
+    for (int y = 0; y < height; ++y)
+        for (size_t x = 0; x < size_t(width) * 4; ++x)
+            img.pixels[size_t(y) * size_t(width) * 4 + x] = float(rgba[size_t(height - 1 - y) * size_t(width) * 4 + x]) / 255.f;
+    return img;
 }
 
 }  // namespace scree

@@ -448,22 +448,8 @@ Status Renderer::render(const World& w, const Camera& cam, const RenderOptions& 
                         .nearPlane = cam.nearPlane, .cull = o.cull, .hidden = true, .occlusion = o.occlusion && o.cull && S.terrain.has(),
                         .pixelsPerRadian = pixelsPerRadian, .errorPixels = o.rockErrorPixels / std::max(o.lodScale, 1e-3f),
                         .minPixels = o.minPixels, .switchPerMetre = S.impostorFade.x, .fadeBand = S.impostorFade.y, .forceLod = o.forceRockLod};
-        if (v.occlusion)
-            if (Status st = S.cull.buildPyramid(S.shaders, T); !st) return st;
-        Result<gpu::RockGroups> g = S.cull.run(S.shaders, v, S.cullAssets(), S.cull.main, &mStats.occluded);
-        if (!g) return g.takeError();
-        groups = std::move(*g);
+        if (Status st = S.cullOnGpu(v, T, groups, mStats.occluded); !st) return st;
         for (size_t c : groups.counts) entries += c;
-        if (Status st = S.ensureImpostors(groups); !st) return st;
-        // (a bake leaves its own framebuffer and state)
-        glBindFramebuffer(GL_FRAMEBUFFER, T.drawFbo());
-        glViewport(0, 0, width, height);
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, S.cull.main.visible.id());
     }
     if (entries > 0) {
         if (counting) S.rockQuery.begin();
@@ -521,20 +507,6 @@ Result<Image> Renderer::readPixels(RenderTarget& target) {
     return img;
 }
 
-Result<Image> Renderer::readDisplayPixels(RenderTarget& target) {
-    RenderTarget::Impl& T = target.impl();
-    if (!T.display) return makeError("render target: nothing presented yet");
-    const int w = T.width, h = T.height;
-    std::vector<uint8_t> raw(size_t(w) * size_t(h) * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(T.display.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(raw.size()), raw.data());
-    Image img(w, h, 4);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            for (int c = 0; c < 4; ++c) img.at(x, y)[c] = float(raw[(size_t(h - 1 - y) * size_t(w) + size_t(x)) * 4 + size_t(c)]) / 255.f;
-    return img;
-}
-
 Result<Image> Renderer::renderImage(const World& w, const Camera& cam, const RenderOptions& o) {
     State& S = *mState;
     const Scene& scene = w.evaluated();
@@ -563,24 +535,6 @@ void Renderer::clearWindow(int width, int height, float r, float g, float b) {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(r, g, b, 1.f);
     glClear(GL_COLOR_BUFFER_BIT);
-}
-
-Result<Image> Renderer::readWindow(int width, int height) {
-    if (width < 1 || height < 1) return makeError("read window: the window is empty");
-    std::vector<uint8_t> rgba(size_t(width) * size_t(height) * 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    Image img;
-    img.width = width;
-    img.height = height;
-    img.channels = 4;
-    img.pixels.resize(rgba.size());
-    for (int y = 0; y < height; ++y)
-        for (size_t x = 0; x < size_t(width) * 4; ++x)
-            img.pixels[size_t(y) * size_t(width) * 4 + x] = float(rgba[size_t(height - 1 - y) * size_t(width) * 4 + x]) / 255.f;
-    return img;
 }
 
 Status Renderer::present(RenderTarget& from, float exposure, Tonemap op, RenderTarget* window) {

@@ -94,6 +94,10 @@ struct Renderer::State {
     gpu::GpuCull cull;
     bool gpuCullThisFrame = false;  // the depth passes cull on the GPU too
     std::vector<gpu::CullAsset> cullAssets() const;
+    // The main pass's cull on the GPU, after the terrain is drawn into `target` (its pyramid when
+    // the view asks for occlusion): the groups, the impostors they need baked, the Visible list
+    // bound at binding 2, and the pass's framebuffer and state as a bake may have left them.
+    Status cullOnGpu(const gpu::CullView& view, RenderTarget::Impl& target, gpu::RockGroups& groups, size_t& occluded);
     // Presenting (tone map into a display texture or a window).
     gl::VertexArray emptyVao;
     std::unique_ptr<RenderTarget> scratch;  // renderImage()'s target
