@@ -100,7 +100,12 @@ void ViewportPanel::render() {
     opts.keepDepthMaps = low || mStroke != nullptr;
     // Playing: the shelter maps follow an animated direction in 3 degree steps (re-rendering them
     // every frame took a third of a frame on llvmpipe); the paused picture is exact.
-    if (low && s.timeline.play.playing) opts.shelterAngleStep = 3.f;
+    // They are also rendered at half the size then (1024²: a quarter of the texels to trace; at
+    // 2048² a 100 000-rock level's four maps took ~0.5 s whenever a direction stepped).
+    if (low && s.timeline.play.playing) {
+        opts.shelterAngleStep = 3.f;
+        opts.shelterMapSize = 1024;
+    }
     if (Status st = mUi.renderer.render(world, s.camera.toCamera(), opts, *target); !st) {
         s.message(st.error(), true);
         s.view.dirty = false;
