@@ -1,7 +1,6 @@
 #include "render/GpuCull.h"
 
 #include <algorithm>
-#include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 
 namespace scree::gpu {
@@ -31,10 +30,9 @@ bool GpuCull::supported() {
     return yes;
 }
 
-void GpuCull::sync(const InstanceBuffer& rows, const std::vector<uint8_t>& hidden, bool hiddenChanged) {
-    InstanceBuffer& in = const_cast<InstanceBuffer&>(rows);
+void GpuCull::sync(InstanceBuffer& rows, const std::vector<uint8_t>& hidden, bool hiddenChanged) {
     size_t b = 0, e = 0;
-    in.takeSphereChanges(b, e);
+    rows.takeSphereChanges(b, e);
     const size_t n = rows.rockCount();
     const bool grow = !mSpheres || n > mCapacity;
     if (grow) {

@@ -65,7 +65,7 @@ public:
     // ARB_shader_draw_parameters (gl_BaseInstance) is what the draws need beyond GL 4.5.
     static bool supported();
     // The rock rows' spheres and assets (and the hidden flags) into the cull's buffers.
-    void sync(const InstanceBuffer& rows, const std::vector<uint8_t>& hidden, bool hiddenChanged);
+    void sync(InstanceBuffer& rows, const std::vector<uint8_t>& hidden, bool hiddenChanged);  // (takes its sphere changes)
     // The depth pyramid of `target`'s depth buffer as it is now.
     Status buildPyramid(ShaderLibrary& shaders, const RenderTarget::Impl& target);
     // Culls for `view` into `out`; returns the groups' counts (and sets `occluded`).
