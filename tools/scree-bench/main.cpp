@@ -454,6 +454,13 @@ int main(int argc, char** argv) {
                       scene->render.samples, st.gpuCulled ? ", GPU cull" : ", CPU cull");
         rows.push_back({name, ms, "ms", note});
         addPipelineRows(rows, name, **r, **w, *scene->findCamera(""), o);
+        if (n == 100000) {  // the same frame culled on the CPU (no depth pyramid), for the comparison
+            RenderOptions cpu = o;
+            cpu.gpuCull = false;
+            (void)(*r)->renderImage(**w, *scene->findCamera(""), cpu);
+            const double cms = medianMs(3, [&] { (void)(*r)->renderImage(**w, *scene->findCamera(""), cpu); });
+            rows.push_back({name + ", culled on the CPU", cms, "ms", std::to_string((*r)->lastStats().instances) + " drawn"});
+        }
     }
 
     // 10^6 rocks (tools/big-level.py's level) at 640x360, 4 samples; the process's peak memory
@@ -481,6 +488,11 @@ int main(int argc, char** argv) {
                       double(before.ru_maxrss) / 1024.0, double(worldMade.ru_maxrss) / 1024.0);
         rows.push_back({"frame 640x360, 10^6 rocks", ms, "ms", note});
         addPipelineRows(rows, "frame 640x360, 10^6 rocks", **r, **w, cam, o);
+        RenderOptions cpu = o;  // the same frame culled on the CPU (no depth pyramid), for the comparison
+        cpu.gpuCull = false;
+        (void)(*r)->renderImage(**w, cam, cpu);
+        const double cms = medianMs(3, [&] { (void)(*r)->renderImage(**w, cam, cpu); });
+        rows.push_back({"frame 640x360, 10^6 rocks, culled on the CPU", cms, "ms", std::to_string((*r)->lastStats().instances) + " drawn"});
     }
 
     // [Edit rows] an edit to new pixels: apply (document + world), upload (sync), and a 960x540
