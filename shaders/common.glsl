@@ -21,20 +21,48 @@ layout(std140, binding = 0) uniform Frame {
 
 // The instances: one row per drawn instance (the world's instance table), stored by columns so
 // that an edit uploads only the columns it changed (a coverage edit: one vec4 per row). The
-// buffer holds `capacity` rows (frame.options.z): rows[i*4 .. i*4+3] the model matrix's
-// columns, then 3 vec4 per row of the normal matrix (the inverse-transpose of the model's 3x3),
-// then one vec4 per row for each group of the instance layout (instanceGroup; what each group
-// holds: instance_layout.glsl, generated).
+// buffer holds `capacity` rows (frame.options.z); column c of row i is rows[c * capacity + i].
+// Columns 0 and 1 are the transform (engine/render/InstanceLayout.cpp, packTransform): the
+// translation and scale.x, then the rotation as 64 bits ("smallest three": the largest
+// component's index, the other three at 20 bits), scale.y and scale.z; then the instance
+// layout's groups (what each holds: instance_layout.glsl, generated).
 layout(std430, binding = 1) readonly buffer Instances {
     vec4 rows[];
 };
 
-mat4 instanceModel(int i) { return mat4(rows[i * 4], rows[i * 4 + 1], rows[i * 4 + 2], rows[i * 4 + 3]); }
-mat3 instanceNormalMatrix(int i) {
-    int b = 4 * frame.options.z + 3 * i;
-    return mat3(rows[b].xyz, rows[b + 1].xyz, rows[b + 2].xyz);
+vec4 instanceColumn(int c, int i) { return rows[c * frame.options.z + i]; }
+// The rotation (a unit quaternion's matrix) and scale of row i.
+void instanceTransform(int i, out mat3 rotation, out vec3 scale, out vec3 translation) {
+    vec4 c0 = instanceColumn(0, i), c1 = instanceColumn(1, i);
+    uvec2 b = floatBitsToUint(c1.xy);
+    uint k = b.x & 3u;
+    vec3 s3 = (vec3(uvec3((b.x >> 2) & 0xFFFFFu, (b.x >> 22) | ((b.y & 0x3FFu) << 10), (b.y >> 10) & 0xFFFFFu)) / 1048574.0 * 2.0 - 1.0) * 0.70710678;
+    float l = sqrt(max(0.0, 1.0 - dot(s3, s3)));
+    vec4 q = k == 0u ? vec4(l, s3) : k == 1u ? vec4(s3.x, l, s3.yz) : k == 2u ? vec4(s3.xy, l, s3.z) : vec4(s3, l);  // x, y, z, w
+    q = normalize(q);
+    vec3 q2 = q.xyz * 2.0;
+    float xx = q.x * q2.x, yy = q.y * q2.y, zz = q.z * q2.z;
+    float xy = q.x * q2.y, xz = q.x * q2.z, yz = q.y * q2.z;
+    float wx = q.w * q2.x, wy = q.w * q2.y, wz = q.w * q2.z;
+    rotation = mat3(1.0 - (yy + zz), xy + wz, xz - wy,
+                    xy - wz, 1.0 - (xx + zz), yz + wx,
+                    xz + wy, yz - wx, 1.0 - (xx + yy));
+    scale = vec3(c0.w, c1.zw);
+    translation = c0.xyz;
 }
-vec4 instanceGroup(int group, int i) { return rows[(7 + group) * frame.options.z + i]; }
+mat4 instanceModel(int i) {
+    mat3 r;
+    vec3 s, t;
+    instanceTransform(i, r, s, t);
+    return mat4(vec4(r[0] * s.x, 0.0), vec4(r[1] * s.y, 0.0), vec4(r[2] * s.z, 0.0), vec4(t, 1.0));
+}
+// The inverse-transpose of the model's 3x3: rotation * scale^-1.
+mat3 instanceNormalMatrix(int i) {
+    mat3 r;
+    vec3 s, t;
+    instanceTransform(i, r, s, t);
+    return mat3(r[0] / s.x, r[1] / s.y, r[2] / s.z);
+}
 
 // The instances that survived culling this frame, grouped by LOD: each draw reads its range.
 layout(std430, binding = 2) readonly buffer Visible {

@@ -4,6 +4,8 @@
 // parameter from its own table row, each derived value from its formula.
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 #include <set>
 
@@ -17,7 +19,12 @@ namespace {
 // A row whose every parameter has its own value (none equal to another or to a default).
 gpu::InstanceColumns distinctRow() {
     gpu::InstanceColumns in;
-    in.model = glm::mat4(1.f);
+    // translate * Rz * Ry * Rx * scale, as instanceMatrix() builds it, with a mirror (scale.y < 0).
+    in.model = glm::translate(glm::mat4(1.f), glm::vec3(1234.5f, -87.25f, 311.125f));
+    in.model = glm::rotate(in.model, glm::radians(33.f), glm::vec3(0, 0, 1));
+    in.model = glm::rotate(in.model, glm::radians(-71.f), glm::vec3(0, 1, 0));
+    in.model = glm::rotate(in.model, glm::radians(152.f), glm::vec3(1, 0, 0));
+    in.model = glm::scale(in.model, glm::vec3(0.7f, -1.9f, 2.6f));
     const PropertyTable& t = depositProperties();
     float next = 0.137f;
     for (const Property& p : t.properties) {
@@ -76,13 +83,32 @@ TEST(InstanceLayout, EveryGpuParameterHasOneSlotAndNoTwoFieldsShareAComponent) {
         EXPECT_GE(f.components, 1);
         EXPECT_LE(f.offset + f.components, 4) << f.name << " runs past its group";
         EXPECT_LT(f.group, L.groupCount());
+        EXPECT_EQ(f.half, L.groupIsHalf(f.group)) << f.name << " in a group of the other kind";
+        if (f.param >= 0) {
+            EXPECT_EQ(f.half, !(depositProperties().properties[size_t(f.param)].flags & prop::kGpuFloat)) << f.name;
+        }
         for (int c = 0; c < f.components; ++c) EXPECT_TRUE(used.insert({f.group, f.offset + c}).second) << f.name << " overlaps another field";
     }
     const PropertyTable& t = depositProperties();
     for (size_t i = 0; i < t.size(); ++i)
         EXPECT_EQ(params.count(int(i)) > 0, (t.properties[i].flags & prop::kGpu) != 0) << t.properties[i].name;
-    // A coverage edit still uploads one vec4 a row.
-    EXPECT_EQ(__builtin_popcount(L.groupsOf(1ull << t.indexOf("coverage"))), 1);
+    // A coverage edit still uploads one vec4 a row; a move, the two transform columns.
+    EXPECT_EQ(__builtin_popcount(L.columnsOf(1ull << t.indexOf("coverage"))), 1);
+    EXPECT_EQ(L.columnsOf(rowfield::kTransform), 3u);
+    // No two groups share a component of a column, and a row is the transform and the groups' columns.
+    std::set<std::pair<int, int>> parts;
+    std::set<int> columns;
+    for (int g = 0; g < L.groupCount(); ++g) {
+        columns.insert(L.columnOf(g));
+        EXPECT_GE(L.columnOf(g), gpu::kTransformColumns);
+        EXPECT_LT(L.columnOf(g), L.columnCount());
+        EXPECT_TRUE(parts.insert({L.columnOf(g), L.partOf(g)}).second) << "group " << g;
+        if (!L.groupIsHalf(g)) {
+            EXPECT_TRUE(parts.insert({L.columnOf(g), 1}).second) << "a float group shares its column";
+        }
+    }
+    EXPECT_EQ(int(columns.size()), L.columnCount() - gpu::kTransformColumns) << "a column no group uses";
+    EXPECT_LE(gpu::vec4PerRow() * 16, 144) << "the packed row grew";
     // The generated GLSL reads each field where the CPU packs it.
     const std::string glsl = L.glsl();
     for (const gpu::GpuField& f : L.fields()) {
@@ -99,10 +125,27 @@ TEST_F(GL, TheShaderReadsEveryInstanceParameterWhereTheCpuPacksIt) {
     for (const gpu::GpuField& f : gpu::instanceLayout().fields()) {
         const std::vector<float> want = expected(f, in);
         ASSERT_EQ(int(want.size()), f.components) << f.name;
+        // A float exactly; a half float to its 11 significant bits (round to nearest: 2^-11 of the value).
         for (int c = 0; c < f.components; ++c, ++k) {
             ASSERT_LT(k, got->size());
-            EXPECT_NEAR((*got)[k], want[size_t(c)], 1e-6f * std::max(1.f, std::fabs(want[size_t(c)]))) << f.name << "[" << c << "]";
+            const float w = want[size_t(c)];
+            const float tol = f.half ? std::ldexp(std::fabs(w), -11) + 1e-7f : 1e-6f * std::max(1.f, std::fabs(w));
+            EXPECT_NEAR((*got)[k], w, tol) << f.name << "[" << c << "]" << (f.half ? " (half)" : "");
         }
     }
-    EXPECT_EQ(k, got->size());
+    // The model and normal matrices the shaders rebuild from the packed transform: the
+    // translation exact, the rotation to its 20-bit components (1e-6; allowed 2e-6 a unit).
+    ASSERT_EQ(k + 25, got->size());
+    const glm::mat3 normal = glm::inverseTranspose(glm::mat3(in.model));
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            EXPECT_NEAR((*got)[k + size_t(c * 4 + r)], in.model[c][r], c == 3 ? 1e-6f * std::fabs(in.model[c][r]) : 2e-5f) << "model[" << c << "][" << r << "]";
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) EXPECT_NEAR((*got)[k + 16 + size_t(c * 3 + r)], normal[c][r], 2e-5f) << "normal[" << c << "][" << r << "]";
+    // The CPU's own reading of the transform (what a test or a tool compares with) agrees too.
+    glm::vec4 c0, c1;
+    gpu::packTransform(in.model, c0, c1);
+    const glm::mat4 back = gpu::unpackTransform(c0, c1);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_NEAR(back[c][r], (*got)[k + size_t(c * 4 + r)], 2e-5f * std::max(1.f, std::fabs(back[c][r])));
 }

@@ -59,6 +59,7 @@ constexpr uint8_t kSkipIfDefault = 2;    // written only when it differs from th
 constexpr uint8_t kSkipIfEmpty = 4;      // strings and optionals: written only when set
 constexpr uint8_t kScalarOk = 8;         // an OptVec3 read from one number means (n, n, n)
 constexpr uint8_t kGpu = 16;             // deposit parameters: the shader reads it (it travels in the instance's GPU row)
+constexpr uint8_t kGpuFloat = 32;        // ... as a 32-bit float (world lengths, texture coordinates); without it a half float
 }  // namespace prop
 
 struct Property {

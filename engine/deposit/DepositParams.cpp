@@ -14,7 +14,12 @@ namespace {
 // G: the deposit shader reads it as it is, so it travels in every instance's GPU row
 // (render/InstanceLayout.cpp lays those rows out from these flags; a parameter the shader reads
 // only through a derived value, such as the texture's rotation, has none).
+// F: it travels as a 32-bit float (a height or a texture coordinate, where 2^-11 of the value is
+// more than a pixel); the rest travel as half floats (11 significant bits: colours, a band width,
+// unit directions, factors and exponents, whose relative error of 2^-11 moves no pixel by 1/255),
+// see render/InstanceLayout.cpp.
 #define G prop::kGpu
+#define F (prop::kGpu | prop::kGpuFloat)
 #define P(key, type, member, lo, hi, unit, interp, flags, help) \
     Property { key, PropType::type, SCREE_FIELD(DepositParams, member), lo, hi, unit, Interp::interp, {}, flags, help }
 
@@ -33,22 +38,23 @@ const Property kDeposit[] = {
     P("glossiness_deposit", Float, glossinessDeposit, 1.f, 10000.f, "", Linear, G, "GlossinessDeposit (Phong exponent)"),
     P("deposit_tiling", Float, depositTiling, 0.001f, 1000.f, "1/uv", Linear, 0, "DepositTiling: repeats per UV unit (per metre when triplanar)"),
     P("normal_deposit_strength", Float, normalDepositStrength, 0.f, 10.f, "", Linear, G, "NormalDepositStrength"),
-    P("detail_tiling", Float, detailTiling, 0.001f, 1000.f, "1/uv", Linear, G, "DetailTiling of the detail maps"),
+    P("detail_tiling", Float, detailTiling, 0.001f, 1000.f, "1/uv", Linear, F, "DetailTiling of the detail maps"),
     P("rim_light", Color, rimLight, 0.f, 100.f, "", Color, G, "RimLight of the bare surface"),
     P("rim_light_deposit", Color, rimLightDeposit, 0.f, 100.f, "", Color, G, "RimLightDeposit"),
     P("rim_power", Float, rimPower, 0.01f, 1000.f, "", Linear, G, "RimPower: how tight the rim light hugs the silhouette"),
     P("deposit_color", Color, depositColor, 0.f, 10.f, "", Color, G, "Multiplies the deposit's colour (linear RGB)"),
     P("crevice", Float, crevice, -4.f, 4.f, "", Linear, G, "Deposit that gathers in crevices (dark cavity map): moss"),
     P("shelter", Float, shelter, 0.f, 1.f, "", Linear, G, "How much a surface hidden from the direction loses its deposit"),
-    P("texture_offset", Vec2, textureOffset, -1e6f, 1e6f, "tiles", Linear, G, "Offset of the deposit texture"),
+    P("texture_offset", Vec2, textureOffset, -1e6f, 1e6f, "tiles", Linear, F, "Offset of the deposit texture"),
     P("texture_rotation", Float, textureRotation, -3600.f, 3600.f, "deg", Linear, 0, "Rotation of the deposit texture"),
-    withOff(labelled(P("line", Float, line, -1e6f, 1e6f, "m", Linear, G, "Deposit line: no deposit below this height (a snow line); animate it down for snow settling from the peaks"),
+    withOff(labelled(P("line", Float, line, -1e6f, 1e6f, "m", Linear, F, "Deposit line: no deposit below this height (a snow line); animate it down for snow settling from the peaks"),
                      "Deposit line"),
             -1e5f, "off"),
     P("line_band", Float, lineBand, 0.01f, 1e4f, "m", Linear, G, "Height over which the deposit fades in above the line"),
 };
 #undef P
 #undef G
+#undef F
 static_assert(std::size(kDeposit) == kDepositParamCount && kDepositParamCount <= 64, "override mask is 64 bits");
 const DepositParams kDepositDefaults{};
 const PropertyTable kDepositTable{"deposit", kDeposit, &kDepositDefaults};

@@ -4,27 +4,17 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
 
 namespace scree::gpu {
 
-uint32_t columnsOf(uint64_t fields) {
-    uint32_t g = instanceLayout().groupsOf(fields);
-    if (fields & rowfield::kTransform) g |= kMatrices;
-    return g;
-}
+uint32_t columnsOf(uint64_t fields) { return instanceLayout().columnsOf(fields); }
 
 void packColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint32_t columns) {
-    if (columns & kMatrices) {
-        const glm::mat4& m = in.model;
-        for (int c = 0; c < 4; ++c) cpu[modelBase() + row * 4 + size_t(c)] = m[c];
-        const glm::mat3 n = glm::inverseTranspose(glm::mat3(m));
-        for (int c = 0; c < 3; ++c) cpu[normalBase(capacity) + row * 3 + size_t(c)] = glm::vec4(n[c], 0.f);
-    }
+    if (columns & 1u) packTransform(in.model, cpu[columnBase(0, capacity) + row], cpu[columnBase(1, capacity) + row]);
     const InstanceLayout& L = instanceLayout();
-    for (uint32_t g = columns & ~kMatrices; g; g &= g - 1) {
-        const int k = __builtin_ctz(g);
-        L.packGroup(k, in, cpu[groupBase(k, capacity) + row]);
+    for (uint32_t c = columns & ~((1u << kTransformColumns) - 1); c; c &= c - 1) {
+        const int k = __builtin_ctz(c);
+        L.packColumn(k, in, cpu[columnBase(k, capacity) + row]);
     }
 }
 
@@ -38,7 +28,7 @@ void InstanceBuffer::packRow(const World& w, size_t row, uint32_t columns, std::
     const size_t preset = size_t(std::clamp(int(t.preset[row]), 0, int(maps.size()) - 1));
     packColumns({t.model[row], t.deposit[row], int(preset), w.presets().presets()[preset].mapping, maps[preset].packedColor, mShelterIndex[row]},
                 stage, stageRows, stageRow, columns);
-    if ((columns & kMatrices) && row < mRocks) {
+    if ((columns & 1u) && row < mRocks) {
         const glm::mat4& m = t.model[row];
         const float s = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
         mAssets[row] = row < t.asset.size() && t.asset[row] < w.assetCount() ? t.asset[row] : 0;
@@ -77,20 +67,15 @@ void InstanceBuffer::assignShelterMaps(const World& w, std::vector<int>& index, 
     mShelterDirections = std::move(dirs);
 }
 
-void InstanceBuffer::upload(size_t begin, size_t end, uint32_t groups, const std::vector<glm::vec4>& stage, SyncResult& r) {
+void InstanceBuffer::upload(size_t begin, size_t end, uint32_t columns, const std::vector<glm::vec4>& stage, SyncResult& r) {
     if (begin >= end) return;
     const size_t n = end - begin;  // the stage's rows: its columns are n rows long
-    auto sub = [&](size_t base, size_t stageBase, size_t perRow) {
-        const size_t first = base + begin * perRow, count = n * perRow;
-        glNamedBufferSubData(mBuffer.id(), GLintptr(first * sizeof(glm::vec4)), GLsizeiptr(count * sizeof(glm::vec4)), &stage[stageBase]);
-        r.bytesUploaded += count * sizeof(glm::vec4);
-    };
-    if (groups & kMatrices) {
-        sub(modelBase(), modelBase(), kModelVec4);
-        sub(normalBase(mCapacity), normalBase(n), kNormalVec4);
+    for (uint32_t c = columns; c; c &= c - 1) {
+        const int k = __builtin_ctz(c);
+        glNamedBufferSubData(mBuffer.id(), GLintptr((columnBase(k, mCapacity) + begin) * sizeof(glm::vec4)), GLsizeiptr(n * sizeof(glm::vec4)),
+                             &stage[columnBase(k, n)]);
+        r.bytesUploaded += n * sizeof(glm::vec4);
     }
-    for (int g = 0; g < instanceLayout().groupCount(); ++g)
-        if (groups & (1u << g)) sub(groupBase(g, mCapacity), groupBase(g, n), 1);
 }
 
 InstanceBuffer::SyncResult InstanceBuffer::sync(const World& w, const WorldChanges& changes) {

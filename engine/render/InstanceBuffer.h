@@ -17,9 +17,8 @@ namespace scree::gpu {
 
 // The columns of a row that `fields` (rowfield bits) touch, packed into the CPU mirror.
 void packInstanceColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint64_t fields);
-// The same for a set of columns: bit g for group g, kMatrices for the model and normal matrices
-// (columnsOf gives them for row fields once, for every row of a range).
-constexpr uint32_t kMatrices = 1u << 30;
+// The same for a set of buffer columns: bit c for column c (InstanceLayout::columnsOf gives them
+// for row fields once, for every row of a range; bits 0 and 1, the transform, go together).
 uint32_t columnsOf(uint64_t fields);
 void packColumns(const InstanceColumns& in, std::vector<glm::vec4>& cpu, size_t capacity, size_t row, uint32_t columns);
 
@@ -57,8 +56,8 @@ private:
     // Packs `row` into row `stageRow` of a stage whose columns are `stageRows` long.
     void packRow(const World& w, size_t row, uint32_t columns, std::vector<glm::vec4>& stage, size_t stageRows, size_t stageRow);
     void assignShelterMaps(const World& w, std::vector<int>& index, bool& changed);
-    // Uploads the columns `groups` of rows [begin, end) from a stage that holds just those rows.
-    void upload(size_t begin, size_t end, uint32_t groups, const std::vector<glm::vec4>& stage, SyncResult& r);
+    // Uploads the columns `columns` of rows [begin, end) from a stage that holds just those rows.
+    void upload(size_t begin, size_t end, uint32_t columns, const std::vector<glm::vec4>& stage, SyncResult& r);
 
     gl::Buffer mBuffer;
     size_t mCapacity = 0, mRows = 0, mRocks = 0;

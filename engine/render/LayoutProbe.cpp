@@ -26,6 +26,7 @@ Result<std::vector<float>> readBackInstanceParams(const gpu::InstanceColumns& in
     glNamedBufferStorage(frame.id(), sizeof f, &f, 0);
     size_t floats = 0;
     for (const gpu::GpuField& x : L.fields()) floats += size_t(x.components);
+    floats += 16 + 9;  // the model and normal matrices
     gl::Buffer out = gl::createBuffer();
     glNamedBufferStorage(out.id(), GLsizeiptr(floats * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, frame.id());
