@@ -568,4 +568,6 @@ Status Renderer::present(RenderTarget& from, float exposure, Tonemap op, RenderT
     return okStatus();
 }
 
+size_t gpuBytesPerInstance() { return size_t(gpu::vec4PerRow()) * sizeof(glm::vec4) + sizeof(glm::vec4) + 2 * sizeof(uint32_t) + 2 * sizeof(uint32_t); }
+
 }  // namespace scree

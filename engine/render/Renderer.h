@@ -197,4 +197,8 @@ private:
     SyncStats mSync;
 };
 
+// GPU memory per rock row: the instance buffer's packed row (render/InstanceLayout.h) and the GPU
+// cull's per-row buffers (sphere, asset, LOD code, the main view's visible list).
+size_t gpuBytesPerInstance();
+
 }  // namespace scree

@@ -371,8 +371,8 @@ int main(int argc, char** argv) {
                             "bytes", "the scatter result (position, rotation, scale, ids) and its footprints"});
             rows.push_back({"memory per instance, world row", double(sizeof(RowId) + sizeof(glm::mat4) + sizeof(DepositParams) + sizeof(int32_t) + sizeof(glm::vec3)),
                             "bytes", "id, matrix, resolved deposit block, preset, shelter direction"});
-            rows.push_back({"memory per instance, GPU", double(18 * 16 + sizeof(uint32_t)), "bytes",
-                            "instance columns (model, normal matrix, 11 deposit vec4) + visible index"});
+            rows.push_back({"memory per instance, GPU", double(gpuBytesPerInstance()), "bytes",
+                            "packed instance row (64-bit rotation, half-float deposit) + the cull's sphere, asset, code, visible list"});
         }
     }
 
