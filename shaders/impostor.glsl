@@ -144,9 +144,45 @@ bool impostorTraceAt(vec3 objPoint, bool refine, out ImpostorSample hit) {
     return true;
 }
 
-// This pixel: traced at its centre (what it shades), and in a multisampled target at each
-// sample for the coverage (gl_SampleMask), so an impostor's edge is antialiased like a mesh's;
-// where only some samples hit, the first of them is shaded. False where nothing is hit.
+// Is the ray through billboard point `objPoint` on the rock, judged at one depth only: where it
+// crosses the plane (perpendicular to the frame's direction) at `planeDepth` (mesh units / radius),
+// the frame texel under that point is on the surface. One texel fetch instead of a march: what a
+// sample's coverage costs (impostorTrace). `at`: that texel and the surface it saw.
+bool impostorCoversAt(vec3 objPoint, float planeDepth, vec3 d, vec3 right, vec3 up, int res, out ImpostorSample at) {
+    const float R = uImpostorRadius;
+    vec3 ro, rd;
+    if (uRaySource.w > 0.5) {
+        ro = iv.objEye / R;
+        rd = normalize(objPoint - iv.objEye);
+    } else {
+        rd = normalize(iv.objDir);
+        ro = objPoint / R - 2.0 * rd;
+    }
+    float along = dot(rd, d);
+    if (abs(along) < 1e-4) return false;
+    vec3 q = ro + rd * ((planeDepth - dot(ro, d)) / along);
+    if (dot(q, q) > 1.0) return false;
+    vec2 xy = vec2(dot(q, right), dot(q, up)) * 0.5 + 0.5;
+    at.texel = iv.frameCell * res + clamp(ivec2(floor(xy * float(res))), ivec2(0), ivec2(res - 1));
+    vec4 s = texelFetch(ImpostorPos, at.texel, 0);
+    // (What a pixel whose centre misses shades: the surface the frame sees at that texel.)
+    at.position = s.xyz * R;
+    at.coord = xy * float(res) + vec2(iv.frameCell * res);
+    at.ray = rd;
+    at.texelSize = 2.0 * R / float(res);
+    return s.w != 0.0;
+}
+
+// This pixel: traced at its centre (what it shades), and in a multisampled target its coverage
+// at each sample (gl_SampleMask), so an impostor's edge is antialiased like a mesh's; where only
+// some samples cover, the first of them is shaded. False where nothing is hit.
+//
+// A sample's coverage is one texel fetch (impostorCoversAt), at the depth of the surface the
+// centre found or, where the centre misses, at the frame's middle plane (a silhouette's depth):
+// a march per sample cost as much as the rest of the shader together on llvmpipe, whose SIMD
+// lanes run the loop wherever one lane of eight needs it (at 100 000 rocks, 1 280x720, 4 samples:
+// 2.17 s of impostor fragments with the march, 1.0 s without the per-sample work). Against the
+// mesh at the switch distance the edge coverage agrees as well as the march's did (LodGLTest).
 bool impostorTrace(out ImpostorSample hit) {
     if (impostorFadesOut(iv.fade)) return false;
     bool found = impostorTraceAt(iv.objPos, true, hit);
@@ -154,10 +190,10 @@ bool impostorTrace(out ImpostorSample hit) {
     // mask is undefined.)
     gl_SampleMask[0] = -1;
     if (gl_NumSamples <= 1) return found;
+    int res = textureSize(ImpostorPos, 0).x / uImpostorGrid;
     if (found) {
         // Inside the rock's picture (the hit texel's eight neighbours in the frame all on the
         // surface; an impostor's pixel is at most a texel wide): every sample is covered.
-        int res = textureSize(ImpostorPos, 0).x / uImpostorGrid;
         ivec2 lo = iv.frameCell * res, hi = lo + ivec2(res - 1);
         bool interior = true;
         for (int k = 0; k < 9 && interior; ++k)
@@ -166,15 +202,19 @@ bool impostorTrace(out ImpostorSample hit) {
     } else if (iv.steps.x >= 8) {
         return false;  // a rock of 16 px radius or more: a pixel whose centre misses is left out
     }
-    int mask = 0;
+    vec3 d = impostorFrameDir(iv.frameCell), right, up;
+    impostorBasis(d, right, up);
+    float planeDepth = found ? dot(hit.position / uImpostorRadius, d) : 0.0;
+    int mask = 0, first = -1;
     for (int i = 0; i < gl_NumSamples && i < 16; ++i) {
-        vec3 p = interpolateAtSample(iv.objPos, i);
         ImpostorSample s;
-        if (!impostorTraceAt(p, false, s)) continue;
+        if (!impostorCoversAt(interpolateAtSample(iv.objPos, i), planeDepth, d, right, up, res, s)) continue;
         mask |= 1 << i;
-        if (!found) found = impostorTraceAt(p, true, hit);
+        if (first < 0) first = i;
     }
-    if (!found || mask == 0) return false;
+    if (mask == 0) return false;
+    // A pixel whose centre misses is shaded where its first covered sample's ray meets the rock.
+    if (!found && !impostorTraceAt(interpolateAtSample(iv.objPos, first), true, hit)) return false;
     gl_SampleMask[0] = mask;
     return true;
 }

@@ -1,6 +1,6 @@
 // Impostor billboards (impostor.glsl): one quad per instance (4 vertices, a strip), facing the
 // eye (or against the depth map's direction), large enough to cover the rock's bounding sphere
-// in perspective. Each pixel then traces its ray in mesh space through the frame nearest the
+// in perspective (and no more than its frame's covered rectangle can reach). Each pixel then traces its ray in mesh space through the frame nearest the
 // direction the rock is seen from.
 #extension GL_ARB_shader_draw_parameters : enable
 #define SCREE_VERTEX
@@ -13,6 +13,7 @@
 #include "impostor.glsl"
 
 uniform int uVisibleBase;
+layout(binding = 16) uniform sampler2D ImpostorBounds;  // per frame: the rectangle its rock covers (Impostors.h)
 
 out ImpostorVs {
     vec3 objPos;
@@ -43,12 +44,47 @@ void main() {
     float front = perspective ? min(R, 0.99 * dist) : R;
     float extent = perspective ? (dist - front) * R / sqrt(max(dist * dist - R * R, 1e-4 * dist * dist)) : R;
     extent *= 1.01;
-    vec2 corner = vec2((gl_VertexID & 1) != 0 ? 1.0 : -1.0, (gl_VertexID & 2) != 0 ? 1.0 : -1.0);
-    vec3 world = c + f * front + (right * corner.x + up * corner.y) * extent;
-    iv.objPos = (inv * vec4(world, 1.0)).xyz;
     iv.objEye = perspective ? (inv * vec4(uRaySource.xyz, 1.0)).xyz : vec3(0.0);
     iv.objDir = perspective ? vec3(0.0) : normalize((inv * vec4(uRaySource.xyz, 0.0)).xyz);
     iv.frameCell = impostorFrameOf(perspective ? iv.objEye : -iv.objDir);
+    // Only the part of the sphere's square that a ray hitting the rock can cross: every surface
+    // point the trace finds lies in the frame's covered rectangle (right, up) and within the
+    // radius along the frame's direction; that box's eight corners, projected from the eye (or
+    // along the rays) onto the quad's plane, bound the pixels that can hit. A flat or long rock's
+    // quad shrinks by a third to a half: fewer fragments, each a trace.
+    vec2 lo = vec2(-extent), hi = vec2(extent);
+    vec4 rect = texelFetch(ImpostorBounds, iv.frameCell, 0);
+    vec3 plane = c + f * front;
+    if (rect.x > rect.z) {
+        hi = lo;  // nothing in this frame: no pixels
+    } else {
+        vec3 fd = impostorFrameDir(iv.frameCell), fr, fu;
+        impostorBasis(fd, fr, fu);
+        vec2 bl = vec2(1e30), bh = vec2(-1e30);
+        bool ok = true;
+        for (int k = 0; k < 8; ++k) {
+            vec3 q = (fr * ((k & 1) != 0 ? rect.z : rect.x) + fu * ((k & 2) != 0 ? rect.w : rect.y) + fd * ((k & 4) != 0 ? 1.0 : -1.0)) *
+                     uImpostorRadius;
+            vec3 X = (model * vec4(q, 1.0)).xyz, w;
+            if (perspective) {
+                float den = dot(X - uRaySource.xyz, f);
+                ok = ok && den < -1e-6 * dist;  // (a corner level with or behind the eye: the whole square)
+                w = uRaySource.xyz + (X - uRaySource.xyz) * (dot(plane - uRaySource.xyz, f) / min(den, -1e-6 * dist));
+            } else {
+                w = X - f * dot(X - plane, f);
+            }
+            vec2 uv = vec2(dot(w - plane, right), dot(w - plane, up));
+            bl = min(bl, uv);
+            bh = max(bh, uv);
+        }
+        if (ok) {
+            lo = max(lo, bl - 0.01 * extent);
+            hi = min(hi, bh + 0.01 * extent);
+        }
+    }
+    vec2 corner = vec2((gl_VertexID & 1) != 0 ? hi.x : lo.x, (gl_VertexID & 2) != 0 ? hi.y : lo.y);
+    vec3 world = plane + right * corner.x + up * corner.y;
+    iv.objPos = (inv * vec4(world, 1.0)).xyz;
     iv.instance = index;
     iv.fade = perspective ? impostorShareOf(entry, model) : 1.0;
     // The march's steps and the bisections grow with the rock's size on screen (a rock of a few

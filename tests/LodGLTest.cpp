@@ -29,6 +29,8 @@ struct Agreement {
     double maskAgree = 0;   // share of those pixels whose masks agree within 0.1 on R and G
     size_t pixels = 0;      // inside both pictures' rock
     size_t edge = 0;        // covered by one of them, or at the edge of either
+    double edgeAlpha = 0;   // mean |coverage - reference's| over the edge pixels (the antialiased silhouette)
+    double area[2] = {0, 0};  // each picture's coverage summed: the silhouette's area in pixels
 };
 
 // The rock's inside: pixels that both pictures cover with their 3x3 neighbourhood (the silhouette
@@ -46,14 +48,17 @@ Agreement agreement(const Image shaded[2], const Image masks[2]) {
     };
     Agreement a;
     size_t agree = 0;
-    double err = 0;
+    double err = 0, edgeAlpha = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const float* m0 = masks[0].at(x, y);
             const float* m1 = masks[1].at(x, y);
+            a.area[0] += m0[3];
+            a.area[1] += m1[3];
             if (m0[3] == 0.f && m1[3] == 0.f) continue;  // sky in both
             if (!covered(x, y)) {
                 ++a.edge;
+                edgeAlpha += std::fabs(m0[3] - m1[3]);
                 continue;
             }
             ++a.pixels;
@@ -64,6 +69,7 @@ Agreement agreement(const Image shaded[2], const Image masks[2]) {
             for (int c = 0; c < 3; ++c) e = std::max(e, std::fabs(linearToSrgb(s0[c]) - linearToSrgb(s1[c])));
             err += e;
         }
+    if (a.edge) a.edgeAlpha = edgeAlpha / double(a.edge);
     if (a.pixels) {
         a.meanError = err / double(a.pixels);
         a.maskAgree = double(agree) / double(a.pixels);
@@ -144,7 +150,7 @@ TEST_F(GL, EveryLodLooksLikeTheFinestWhereItIsChosen) {
 // each from three directions between the atlas's frames; the cross-fade draws both only in its
 // band.
 TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
-  double sumError = 0, sumMasks = 0;
+  double sumError = 0, sumMasks = 0, sumEdge = 0;
   int cases = 0;
   for (glm::vec3 rot : {glm::vec3(20.f, 35.f, 0.f), glm::vec3(200.f, 35.f, 0.f), glm::vec3(90.f, 10.f, 45.f)}) {
     SCOPED_TRACE("rotation " + std::to_string(rot.x) + ", " + std::to_string(rot.y) + ", " + std::to_string(rot.z));
@@ -182,8 +188,9 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
             dumpRender(masks[0], name + "_mesh_masks");
             dumpRender(masks[1], name + "_impostor_masks");
         }
-        std::printf("impostor at %.1f m: %zu pixels inside, %zu at the edge: mean error %.2f/255, masks agree %.1f%%\n", double(d), a.pixels,
-                    a.edge, a.meanError * 255.0, a.maskAgree * 100.0);
+        std::printf("impostor at %.1f m: %zu pixels inside, %zu at the edge: mean error %.2f/255, masks agree %.1f%%; "
+                    "edge coverage off by %.3f, area %.1f / %.1f px\n", double(d), a.pixels, a.edge, a.meanError * 255.0, a.maskAgree * 100.0,
+                    a.edgeAlpha, a.area[1], a.area[0]);
         ASSERT_GT(a.pixels, 500u);
         // Measured (llvmpipe), by orientation and direction: 2.00, 3.37, 2.81 / 6.62, 2.84, 2.05 /
         // 2.88, 3.62, 1.78 per 255; masks 96.8, 95.6, 98.4 / 91.3, 97.6, 99.7 / 95.7, 92.6, 97.2%
@@ -194,6 +201,12 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
         // a broken bake or trace (a wrong frame, a flipped basis or a lost UV is 20/255 and more).
         EXPECT_LE(a.meanError, 8.0 / 255.0);
         EXPECT_GE(a.maskAgree, 0.90);
+        // The silhouette: its area within 3% of the mesh's (measured 0.3-1.2%; the march per
+        // sample this replaced covered 2-5% too much), its antialiased edge within 0.25 of the
+        // mesh's coverage per pixel (0.12-0.17; without the per-sample mask, 0.3 and more).
+        EXPECT_NEAR(a.area[1] / a.area[0], 1.0, 0.03);
+        EXPECT_LE(a.edgeAlpha, 0.25);
+        sumEdge += a.edgeAlpha;
         sumError += a.meanError;
         sumMasks += a.maskAgree;
         ++cases;
@@ -212,7 +225,9 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
     }
   }
   ASSERT_EQ(cases, 9);
-  std::printf("impostor against mesh, all views: mean error %.2f/255, masks agree %.1f%%\n", sumError / cases * 255.0, sumMasks / cases * 100.0);
+  std::printf("impostor against mesh, all views: mean error %.2f/255, masks agree %.1f%%, edge coverage off by %.3f\n", sumError / cases * 255.0,
+              sumMasks / cases * 100.0, sumEdge / cases);
+  EXPECT_LE(sumEdge / cases, 0.16);
   EXPECT_LE(sumError / cases, 4.0 / 255.0);
   EXPECT_GE(sumMasks / cases, 0.95);
 }

@@ -1,5 +1,7 @@
 #include "render/Impostors.h"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/RendererState.h"
@@ -61,11 +63,41 @@ Status bakeImpostor(ShaderLibrary& shaders, const Mesh& mesh, GLint baseVertex, 
         }
     glBindVertexArray(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    // Each frame's covered rectangle, from the atlas read back once (a one-off 16 MB at bake).
+    std::vector<float> rgba(size_t(size) * size_t(size) * 4);
+    glGetTextureImage(out.pos.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(float)), rgba.data());
+    std::vector<float> alpha(size_t(size) * size_t(size));
+    for (size_t k = 0; k < alpha.size(); ++k) alpha[k] = rgba[4 * k + 3];
+    const std::vector<glm::vec4> rects = impostorFrameBounds(alpha, kImpostorGrid, kImpostorFrame);
+    out.bounds = atlasTexture(GL_RGBA32F, kImpostorGrid);
+    glTextureSubImage2D(out.bounds.id(), 0, 0, 0, kImpostorGrid, kImpostorGrid, GL_RGBA, GL_FLOAT, rects.data());
     out.baked = true;
     return okStatus();
 }
 
+std::vector<glm::vec4> impostorFrameBounds(const std::vector<float>& alpha, int grid, int frame) {
+    const int size = grid * frame;
+    std::vector<glm::vec4> out(size_t(grid) * size_t(grid), glm::vec4(1.f, 1.f, -1.f, -1.f));
+    for (int j = 0; j < grid; ++j)
+        for (int i = 0; i < grid; ++i) {
+            int x0 = frame, y0 = frame, x1 = -1, y1 = -1;
+            for (int y = 0; y < frame; ++y)
+                for (int x = 0; x < frame; ++x)
+                    if (alpha[size_t(j * frame + y) * size_t(size) + size_t(i * frame + x)] != 0.f) {
+                        x0 = std::min(x0, x), x1 = std::max(x1, x);
+                        y0 = std::min(y0, y), y1 = std::max(y1, y);
+                    }
+            if (x1 < 0) continue;
+            // Texel t covers 2t/frame - 1 .. 2(t+1)/frame - 1; one texel more each side (the
+            // bisection and the normals read a texel's neighbours).
+            auto at = [&](int t) { return std::clamp(2.f * float(t) / float(frame) - 1.f, -1.f, 1.f); };
+            out[size_t(j * grid + i)] = glm::vec4(at(x0 - 1), at(y0 - 1), at(x1 + 2), at(y1 + 2));
+        }
+    return out;
+}
+
 void bindImpostor(const Impostor& imp, GLuint program, const glm::vec4& raySource, float pixelsPerRadian) {
+    glBindTextureUnit(16, imp.bounds.id());
     glBindTextureUnit(13, imp.pos.id());
     glBindTextureUnit(14, imp.frame.id());
     glBindTextureUnit(15, imp.uv.id());
