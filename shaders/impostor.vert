@@ -55,9 +55,16 @@ void main() {
     vec2 lo = vec2(-extent), hi = vec2(extent);
     vec4 rect = texelFetch(ImpostorBounds, iv.frameCell, 0);
     vec3 plane = c + f * front;
+#ifdef PICK
+    // (Not for picking: its few pixels cost less than the fit's vertex work, 12 ms a click on
+    // the 100 000-rock level.)
+    if (false)
+#else
     if (rect.x > rect.z) {
         hi = lo;  // nothing in this frame: no pixels
-    } else {
+    } else
+#endif
+    {
         vec3 fd = impostorFrameDir(iv.frameCell), fr, fu;
         impostorBasis(fd, fr, fu);
         vec2 bl = vec2(1e30), bh = vec2(-1e30);
