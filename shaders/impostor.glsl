@@ -97,18 +97,24 @@ bool impostorBehindSmooth(vec3 q, vec3 d, vec3 right, vec3 up, int res) {
     return dot(q, d) <= depth;
 }
 
+// The view ray through billboard point `objPoint` in mesh space / radius: from the eye, or (depth
+// maps) along the rays' direction from outside the sphere.
+void impostorRay(vec3 objPoint, out vec3 ro, out vec3 rd) {
+    if (uRaySource.w > 0.5) {
+        ro = iv.objEye / uImpostorRadius;
+        rd = normalize(objPoint - iv.objEye);
+    } else {
+        rd = normalize(iv.objDir);
+        ro = objPoint / uImpostorRadius - 2.0 * rd;
+    }
+}
+
 // The ray through billboard point `objPoint` against the nearest frame; false where it misses
 // the rock. Without `refine`, the march alone (coverage).
 bool impostorTraceAt(vec3 objPoint, bool refine, out ImpostorSample hit) {
     const float R = uImpostorRadius;
     vec3 ro, rd;
-    if (uRaySource.w > 0.5) {
-        ro = iv.objEye / R;
-        rd = normalize(objPoint - iv.objEye);
-    } else {
-        rd = normalize(iv.objDir);
-        ro = objPoint / R - 2.0 * rd;
-    }
+    impostorRay(objPoint, ro, rd);
     float b = dot(ro, rd), c = dot(ro, ro) - 1.0, h = b * b - c;
     if (h < 0.0) return false;
     h = sqrt(h);
@@ -151,13 +157,7 @@ bool impostorTraceAt(vec3 objPoint, bool refine, out ImpostorSample hit) {
 bool impostorCoversAt(vec3 objPoint, float planeDepth, vec3 d, vec3 right, vec3 up, int res, out ImpostorSample at) {
     const float R = uImpostorRadius;
     vec3 ro, rd;
-    if (uRaySource.w > 0.5) {
-        ro = iv.objEye / R;
-        rd = normalize(objPoint - iv.objEye);
-    } else {
-        rd = normalize(iv.objDir);
-        ro = objPoint / R - 2.0 * rd;
-    }
+    impostorRay(objPoint, ro, rd);
     float along = dot(rd, d);
     if (abs(along) < 1e-4) return false;
     vec3 q = ro + rd * ((planeDepth - dot(ro, d)) / along);
