@@ -182,7 +182,8 @@ bool impostorCoversAt(vec3 objPoint, float planeDepth, vec3 d, vec3 right, vec3 
 // a march per sample cost as much as the rest of the shader together on llvmpipe, whose SIMD
 // lanes run the loop wherever one lane of eight needs it (at 100 000 rocks, 1 280x720, 4 samples:
 // 2.17 s of impostor fragments with the march, 1.0 s without the per-sample work). Against the
-// mesh at the switch distance the edge coverage agrees as well as the march's did (LodGLTest).
+// mesh at the switch distance it agrees better than the march did, which covered too much: the
+// silhouette's area within 1.2 % of the mesh's, against up to 4.8 % (LodGLTest).
 bool impostorTrace(out ImpostorSample hit) {
     if (impostorFadesOut(iv.fade)) return false;
     bool found = impostorTraceAt(iv.objPos, true, hit);
