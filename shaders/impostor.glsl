@@ -183,7 +183,7 @@ bool impostorCoversAt(vec3 objPoint, float planeDepth, vec3 d, vec3 right, vec3 
 // lanes run the loop wherever one lane of eight needs it (at 100 000 rocks, 1 280x720, 4 samples:
 // 2.17 s of impostor fragments with the march, 1.0 s without the per-sample work). Against the
 // mesh at the switch distance it agrees better than the march did, which covered too much: the
-// silhouette's area within 1.2 % of the mesh's, against up to 4.8 % (LodGLTest).
+// silhouette's area within 1.2 % of the mesh's, against up to 5.0 % (LodGLTest).
 bool impostorTrace(out ImpostorSample hit) {
     if (impostorFadesOut(iv.fade)) return false;
     bool found = impostorTraceAt(iv.objPos, true, hit);
