@@ -202,7 +202,7 @@ TEST_F(GL, ImpostorLooksLikeTheMeshWhereItIsChosen) {
         EXPECT_LE(a.meanError, 8.0 / 255.0);
         EXPECT_GE(a.maskAgree, 0.90);
         // The silhouette: its area within 3% of the mesh's (measured 0.3-1.2%; the march per
-        // sample this replaced covered 2-5% too much), its antialiased edge within 0.25 of the
+        // sample this replaced covered up to 5% too much), its antialiased edge within 0.25 of the
         // mesh's coverage per pixel (0.12-0.17; without the per-sample mask, 0.3 and more).
         EXPECT_NEAR(a.area[1] / a.area[0], 1.0, 0.03);
         EXPECT_LE(a.edgeAlpha, 0.25);
